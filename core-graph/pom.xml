@@ -1,0 +1,22 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<project xmlns="http://maven.apache.org/POM/4.0.0"
+         xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+         xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">
+    <modelVersion>4.0.0</modelVersion>
+    <parent>
+        <groupId>org.robustroute</groupId>
+        <artifactId>robustroute-parent</artifactId>
+        <version>0.1.0-SNAPSHOT</version>
+    </parent>
+    <artifactId>core-graph</artifactId>
+    <name>RobustRoute core-graph</name>
+
+    <dependencies>
+        <dependency><groupId>org.openstreetmap.osmosis</groupId><artifactId>osmosis-core</artifactId></dependency>
+        <dependency><groupId>org.openstreetmap.osmosis</groupId><artifactId>osmosis-xml</artifactId></dependency>
+        <dependency><groupId>org.openstreetmap.osmosis</groupId><artifactId>osmosis-pbf</artifactId></dependency>
+        <dependency><groupId>net.sf.geographiclib</groupId><artifactId>GeographicLib-Java</artifactId></dependency>
+        <dependency><groupId>com.fasterxml.jackson.dataformat</groupId><artifactId>jackson-dataformat-yaml</artifactId></dependency>
+    </dependencies>
+
+</project>

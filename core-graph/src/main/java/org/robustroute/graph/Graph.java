@@ -1,0 +1,292 @@
+package org.robustroute.graph;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.Map;
+
+/**
+ * The immutable road + off-road graph. Nodes and directed edges are ids into parallel primitive arrays; the
+ * outgoing edges of node {@code n} are the ids {@code edgesFrom(n) .. edgesFromEnd(n) - 1} (compressed sparse
+ * rows, edges sorted by source), and a reverse index lists the incoming edges for backward searches.
+ * <p>
+ * Only static attributes live here; anything that depends on the vehicle or the weather is computed by a
+ * {@link Weighting} at query time. Instances are safe to share between threads.
+ */
+public final class Graph {
+    // nodes
+    final double[] lat;
+    final double[] lon;
+    final float[] elevation;
+    final byte[] nodeKind;
+    // edges, sorted by source
+    final int[] firstEdge;        // nodeCount + 1
+    final int[] edgeSource;
+    final int[] edgeTarget;
+    final double[] edgeLength;
+    final byte[] edgeKind;
+    final byte[] roadClass;
+    final byte[] surface;
+    final float[] speed;
+    final float[] grade;
+    final float[] crossSlope;
+    final byte[] landClass;
+    final int[] flags;
+    final long[] wayId;
+    final int[] nameId;
+    final String[] names;
+    // inner geometry points of each edge, in edge direction, endpoints excluded
+    final int[] geomStart;        // edgeCount + 1
+    final double[] geomLat;
+    final double[] geomLon;
+    // reverse index
+    final int[] firstInEdge;      // nodeCount + 1
+    final int[] inEdges;
+    final Map<String, String> metadata;
+    private final BBox bounds;
+
+    Graph(double[] lat, double[] lon, float[] elevation, byte[] nodeKind, int[] firstEdge, int[] edgeSource,
+          int[] edgeTarget, double[] edgeLength, byte[] edgeKind, byte[] roadClass, byte[] surface, float[] speed,
+          float[] grade, float[] crossSlope, byte[] landClass, int[] flags, long[] wayId, int[] nameId,
+          String[] names, int[] geomStart, double[] geomLat, double[] geomLon, int[] firstInEdge, int[] inEdges,
+          Map<String, String> metadata) {
+        this.lat = lat;
+        this.lon = lon;
+        this.elevation = elevation;
+        this.nodeKind = nodeKind;
+        this.firstEdge = firstEdge;
+        this.edgeSource = edgeSource;
+        this.edgeTarget = edgeTarget;
+        this.edgeLength = edgeLength;
+        this.edgeKind = edgeKind;
+        this.roadClass = roadClass;
+        this.surface = surface;
+        this.speed = speed;
+        this.grade = grade;
+        this.crossSlope = crossSlope;
+        this.landClass = landClass;
+        this.flags = flags;
+        this.wayId = wayId;
+        this.nameId = nameId;
+        this.names = names;
+        this.geomStart = geomStart;
+        this.geomLat = geomLat;
+        this.geomLon = geomLon;
+        this.firstInEdge = firstInEdge;
+        this.inEdges = inEdges;
+        this.metadata = Collections.unmodifiableMap(new LinkedHashMap<>(metadata));
+        BBox b = BBox.empty();
+        for (int i = 0; i < lat.length; i++) {
+            b = b.extend(lat[i], lon[i]);
+        }
+        this.bounds = b;
+    }
+
+    /** @return number of nodes */
+    public int nodeCount() {
+        return lat.length;
+    }
+
+    /** @return number of directed edges */
+    public int edgeCount() {
+        return edgeTarget.length;
+    }
+
+    /** @return latitude of the node, degrees WGS84 */
+    public double lat(int node) {
+        return lat[node];
+    }
+
+    /** @return longitude of the node, degrees WGS84 */
+    public double lon(int node) {
+        return lon[node];
+    }
+
+    /** @return elevation of the node, metres above the geoid; NaN when no DEM was given */
+    public float elevation(int node) {
+        return elevation[node];
+    }
+
+    /** @return what the node stands for */
+    public NodeKind nodeKind(int node) {
+        return NodeKind.of(nodeKind[node]);
+    }
+
+    /** @return the first outgoing edge id of the node */
+    public int edgesFrom(int node) {
+        return firstEdge[node];
+    }
+
+    /** @return one past the last outgoing edge id of the node */
+    public int edgesFromEnd(int node) {
+        return firstEdge[node + 1];
+    }
+
+    /** @return the first index into {@link #inEdge(int)} for the node's incoming edges */
+    public int inEdgesFrom(int node) {
+        return firstInEdge[node];
+    }
+
+    /** @return one past the last index into {@link #inEdge(int)} for the node's incoming edges */
+    public int inEdgesFromEnd(int node) {
+        return firstInEdge[node + 1];
+    }
+
+    /** @return the edge id stored at position {@code index} of the reverse index */
+    public int inEdge(int index) {
+        return inEdges[index];
+    }
+
+    /** @return the source node of the edge */
+    public int source(int edge) {
+        return edgeSource[edge];
+    }
+
+    /** @return the target node of the edge */
+    public int target(int edge) {
+        return edgeTarget[edge];
+    }
+
+    /** @return the length of the edge along its geometry, metres (geodesic) */
+    public double length(int edge) {
+        return edgeLength[edge];
+    }
+
+    /** @return what the edge stands for */
+    public EdgeKind edgeKind(int edge) {
+        return EdgeKind.of(edgeKind[edge]);
+    }
+
+    /** @return the OSM highway class, {@link RoadClass#NONE} off-road */
+    public RoadClass roadClass(int edge) {
+        return RoadClass.of(roadClass[edge]);
+    }
+
+    /** @return the friction surface category */
+    public Surface surface(int edge) {
+        return Surface.of(surface[edge]);
+    }
+
+    /** @return legal speed from OSM maxspeed, km/h; NaN when the way has none */
+    public float speedKmh(int edge) {
+        return speed[edge];
+    }
+
+    /** @return signed grade along the edge, rise over run; NaN when no DEM was given */
+    public float grade(int edge) {
+        return grade[edge];
+    }
+
+    /** @return largest cross-slope along the edge, rise over run; NaN when unknown */
+    public float crossSlope(int edge) {
+        return crossSlope[edge];
+    }
+
+    /** @return LAS class of the ground the edge crosses ({@link LasClass}); {@link LasClass#NONE} on roads */
+    public int landClass(int edge) {
+        return landClass[edge] & 0xFF;
+    }
+
+    /** @return {@link EdgeFlags} bits of the edge */
+    public int flags(int edge) {
+        return flags[edge];
+    }
+
+    /** @return true when the edge has all bits of {@code flag} */
+    public boolean hasFlag(int edge, int flag) {
+        return (flags[edge] & flag) == flag;
+    }
+
+    /** @return the OSM way id, 0 off-road */
+    public long osmWayId(int edge) {
+        return wayId[edge];
+    }
+
+    /** @return the road name and ref, or null */
+    public String name(int edge) {
+        int id = nameId[edge];
+        return id < 0 ? null : names[id];
+    }
+
+    /** @return the number of points of the edge's polyline, its two end nodes included */
+    public int pointCount(int edge) {
+        return geomStart[edge + 1] - geomStart[edge] + 2;
+    }
+
+    /** @return latitude of point {@code i} of the edge's polyline (0 = source node), degrees */
+    public double pointLat(int edge, int i) {
+        if (i == 0) {
+            return lat[edgeSource[edge]];
+        }
+        int inner = geomStart[edge + 1] - geomStart[edge];
+        return i > inner ? lat[edgeTarget[edge]] : geomLat[geomStart[edge] + i - 1];
+    }
+
+    /** @return longitude of point {@code i} of the edge's polyline (0 = source node), degrees */
+    public double pointLon(int edge, int i) {
+        if (i == 0) {
+            return lon[edgeSource[edge]];
+        }
+        int inner = geomStart[edge + 1] - geomStart[edge];
+        return i > inner ? lon[edgeTarget[edge]] : geomLon[geomStart[edge] + i - 1];
+    }
+
+    /**
+     * @return the edge from {@code from} to {@code to} with the smallest length, or -1 when there is none
+     */
+    public int findEdge(int from, int to) {
+        int best = -1;
+        for (int e = firstEdge[from]; e < firstEdge[from + 1]; e++) {
+            if (edgeTarget[e] == to && (best < 0 || edgeLength[e] < edgeLength[best])) {
+                best = e;
+            }
+        }
+        return best;
+    }
+
+    /**
+     * @return the edge running the opposite way over the same geometry (same way, same length), or -1
+     */
+    public int reverseEdge(int edge) {
+        int s = edgeSource[edge];
+        int t = edgeTarget[edge];
+        for (int e = firstEdge[t]; e < firstEdge[t + 1]; e++) {
+            if (edgeTarget[e] == s && wayId[e] == wayId[edge] && Math.abs(edgeLength[e] - edgeLength[edge]) < 1e-6
+                    && pointCount(e) == pointCount(edge)) {
+                return e;
+            }
+        }
+        return -1;
+    }
+
+    /** @return the box holding every node, degrees */
+    public BBox bounds() {
+        return bounds;
+    }
+
+    /** @return build parameters and source checksums, in insertion order, unmodifiable */
+    public Map<String, String> metadata() {
+        return metadata;
+    }
+
+    /** @return number of nodes of the kind */
+    public int countNodes(NodeKind kind) {
+        int c = 0;
+        for (byte k : nodeKind) {
+            if (k == kind.ordinal()) {
+                c++;
+            }
+        }
+        return c;
+    }
+
+    /** @return number of edges of the kind */
+    public int countEdges(EdgeKind kind) {
+        int c = 0;
+        for (byte k : edgeKind) {
+            if (k == kind.ordinal()) {
+                c++;
+            }
+        }
+        return c;
+    }
+}

@@ -1,0 +1,33 @@
+package org.robustroute.graph;
+
+/**
+ * The cost of traversing edges, bound to one graph. Costs are in seconds for time-based weightings (metres for
+ * {@link ShortestWeighting}); {@code +Infinity} marks an edge that must not be used. Implementations are
+ * immutable and safe to share between threads; vehicle, weather and roadblocks wrap or replace a weighting, the
+ * graph never changes.
+ */
+public interface Weighting {
+
+    /** @return the graph this weighting is bound to */
+    Graph graph();
+
+    /** @return the cost of the directed edge, non-negative, or +Infinity when infeasible */
+    double weight(int edge);
+
+    /**
+     * @return the travel time of the directed edge, seconds, or +Infinity when infeasible. Equal to
+     * {@link #weight} for time weightings.
+     */
+    default double time(int edge) {
+        return weight(edge);
+    }
+
+    /**
+     * @return a lower bound of {@code weight(e) / length(e)} over every edge (cost per metre), used to turn a
+     * distance into an admissible A* heuristic; 0 is always safe
+     */
+    double minWeightPerMetre();
+
+    /** @return a short name for reports, for example {@code fastest} */
+    String name();
+}

@@ -1,0 +1,33 @@
+package org.robustroute.graph.routing;
+
+import java.util.Locale;
+import org.robustroute.graph.Weighting;
+
+/** The point-to-point algorithms a user can choose. All give the same optimal cost. */
+public enum AlgorithmKind {
+    DIJKSTRA, BIDIJKSTRA, ASTAR;
+
+    /** @return a new instance of the algorithm over the weighting */
+    public RoutingAlgorithm create(Weighting w) {
+        return switch (this) {
+            case DIJKSTRA -> new Dijkstra(w);
+            case BIDIJKSTRA -> new BidirectionalDijkstra(w);
+            case ASTAR -> new AStar(w);
+        };
+    }
+
+    /** @return the lower-case command-line name */
+    public String cliName() {
+        return name().toLowerCase(Locale.ROOT);
+    }
+
+    /** @throws IllegalArgumentException listing the valid names */
+    public static AlgorithmKind parse(String name) {
+        for (AlgorithmKind k : values()) {
+            if (k.cliName().equalsIgnoreCase(name)) {
+                return k;
+            }
+        }
+        throw new IllegalArgumentException("unknown algorithm '" + name + "'; use dijkstra, bidijkstra or astar");
+    }
+}

@@ -1,0 +1,127 @@
+package org.robustroute.graph.routing;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Weighting;
+
+/**
+ * Routes between snapped points, which may lie part-way along edges, and through ordered via points. Not
+ * thread-safe (it reuses its algorithm's work arrays).
+ */
+public final class Router {
+    private final Weighting weighting;
+    private final RoutingAlgorithm algorithm;
+
+    public Router(Weighting weighting, AlgorithmKind kind) {
+        this(weighting, kind.create(weighting));
+    }
+
+    public Router(Weighting weighting, RoutingAlgorithm algorithm) {
+        this.weighting = weighting;
+        this.algorithm = algorithm;
+    }
+
+    public Weighting weighting() {
+        return weighting;
+    }
+
+    /** @return the fastest (cheapest) path from a to b, or null when b cannot be reached from a */
+    public Path route(Snap a, Snap b) {
+        Graph g = weighting.graph();
+        int ea = a.edge();
+        int eaRev = g.reverseEdge(ea);
+        int eb = b.edge();
+        int ebRev = g.reverseEdge(eb);
+        double fa = a.fraction();
+        double fb = b.fraction();
+
+        Path direct = directOnSameEdge(ea, fa, eb, fb, ebRev);
+        if (direct == null && eaRev >= 0) {
+            direct = directOnSameEdge(eaRev, 1 - fa, eb, fb, ebRev);
+        }
+
+        // sources: 0 = ahead along ea, 1 = back along its reverse
+        int[] srcNodes = {g.target(ea), eaRev >= 0 ? g.target(eaRev) : g.source(ea)};
+        double[] srcW = {(1 - fa) * weighting.weight(ea),
+                eaRev >= 0 ? fa * weighting.weight(eaRev) : (fa == 0 ? 0 : Double.POSITIVE_INFINITY)};
+        // targets: 0 = enter eb at its source, 1 = enter its reverse at eb's target
+        int[] dstNodes = {g.source(eb), ebRev >= 0 ? g.source(ebRev) : g.target(eb)};
+        double[] dstW = {fb * weighting.weight(eb),
+                ebRev >= 0 ? (1 - fb) * weighting.weight(ebRev) : (fb == 1 ? 0 : Double.POSITIVE_INFINITY)};
+        SearchResult r = algorithm.search(new SearchEnds(srcNodes, srcW, dstNodes, dstW));
+        if (!r.found() || !(r.weight() < Double.POSITIVE_INFINITY)) {
+            return direct;
+        }
+        if (direct != null && direct.weight() <= r.weight()) {
+            return direct;
+        }
+        List<Path.Segment> segs = new ArrayList<>();
+        if (r.sourceIndex() == 0) {
+            segs.add(new Path.Segment(ea, fa, 1));
+        } else if (eaRev >= 0) {
+            segs.add(new Path.Segment(eaRev, 1 - fa, 1));
+        }
+        for (int e : r.edges()) {
+            segs.add(new Path.Segment(e, 0, 1));
+        }
+        if (r.targetIndex() == 0) {
+            segs.add(new Path.Segment(eb, 0, fb));
+        } else if (ebRev >= 0) {
+            segs.add(new Path.Segment(ebRev, 0, 1 - fb));
+        }
+        segs.removeIf(s -> s.share() <= 0);
+        return Path.of(weighting, segs, r.visited());
+    }
+
+    /** A path along one edge when both points lie on it in travel order, else null. */
+    private Path directOnSameEdge(int edge, double from, int eb, double fb, int ebRev) {
+        double to;
+        if (edge == eb) {
+            to = fb;
+        } else if (edge == ebRev) {
+            to = 1 - fb;
+        } else {
+            return null;
+        }
+        if (to < from || weighting.weight(edge) == Double.POSITIVE_INFINITY) {
+            return null;
+        }
+        List<Path.Segment> segs = new ArrayList<>();
+        if (to > from) {
+            segs.add(new Path.Segment(edge, from, to));
+        }
+        return Path.of(weighting, segs, 0);
+    }
+
+    /**
+     * @param points start, via points in order, destination (at least two)
+     * @return the legs joined, or null when a leg has no path
+     */
+    public Path routeVia(List<Snap> points) {
+        List<Path> legs = routeLegs(points);
+        return legs == null ? null : Path.concat(weighting, legs);
+    }
+
+    /** @return one path per consecutive pair of points, or null when a leg has no path */
+    public List<Path> routeLegs(List<Snap> points) {
+        if (points.size() < 2) {
+            throw new IllegalArgumentException("a route needs at least a start and a destination");
+        }
+        List<Path> legs = new ArrayList<>();
+        for (int i = 1; i < points.size(); i++) {
+            Path leg = route(points.get(i - 1), points.get(i));
+            if (leg == null) {
+                return null;
+            }
+            legs.add(leg);
+        }
+        return legs;
+    }
+
+    /** @return the cheapest node-to-node path, or null when unreachable */
+    public Path route(int from, int to) {
+        SearchResult r = algorithm.search(from, to);
+        return r.found() ? Path.ofEdges(weighting, r.edges(), r.visited()) : null;
+    }
+}

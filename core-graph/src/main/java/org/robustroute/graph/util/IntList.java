@@ -1,0 +1,57 @@
+package org.robustroute.graph.util;
+
+import java.util.Arrays;
+
+/** A growable array of {@code int} without boxing. */
+public final class IntList {
+    private int[] data;
+    private int size;
+
+    public IntList() {
+        this(16);
+    }
+
+    /** @param capacity initial capacity */
+    public IntList(int capacity) {
+        data = new int[Math.max(1, capacity)];
+    }
+
+    /** Appends a value. */
+    public void add(int v) {
+        if (size == data.length) {
+            data = Arrays.copyOf(data, Math.max(16, data.length + (data.length >> 1)));
+        }
+        data[size++] = v;
+    }
+
+    /** @return the value at the index */
+    public int get(int i) {
+        if (i >= size) {
+            throw new IndexOutOfBoundsException(i + " >= " + size);
+        }
+        return data[i];
+    }
+
+    /** Replaces the value at the index. */
+    public void set(int i, int v) {
+        if (i >= size) {
+            throw new IndexOutOfBoundsException(i + " >= " + size);
+        }
+        data[i] = v;
+    }
+
+    /** @return number of values */
+    public int size() {
+        return size;
+    }
+
+    /** Removes every value, keeping the capacity. */
+    public void clear() {
+        size = 0;
+    }
+
+    /** @return a copy of the values, exactly {@link #size()} long */
+    public int[] toArray() {
+        return Arrays.copyOf(data, size);
+    }
+}

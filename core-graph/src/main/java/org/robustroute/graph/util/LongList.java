@@ -1,0 +1,57 @@
+package org.robustroute.graph.util;
+
+import java.util.Arrays;
+
+/** A growable array of {@code long} without boxing. */
+public final class LongList {
+    private long[] data;
+    private int size;
+
+    public LongList() {
+        this(16);
+    }
+
+    /** @param capacity initial capacity */
+    public LongList(int capacity) {
+        data = new long[Math.max(1, capacity)];
+    }
+
+    /** Appends a value. */
+    public void add(long v) {
+        if (size == data.length) {
+            data = Arrays.copyOf(data, Math.max(16, data.length + (data.length >> 1)));
+        }
+        data[size++] = v;
+    }
+
+    /** @return the value at the index */
+    public long get(int i) {
+        if (i >= size) {
+            throw new IndexOutOfBoundsException(i + " >= " + size);
+        }
+        return data[i];
+    }
+
+    /** Replaces the value at the index. */
+    public void set(int i, long v) {
+        if (i >= size) {
+            throw new IndexOutOfBoundsException(i + " >= " + size);
+        }
+        data[i] = v;
+    }
+
+    /** @return number of values */
+    public int size() {
+        return size;
+    }
+
+    /** Removes every value, keeping the capacity. */
+    public void clear() {
+        size = 0;
+    }
+
+    /** @return a copy of the values, exactly {@link #size()} long */
+    public long[] toArray() {
+        return Arrays.copyOf(data, size);
+    }
+}
