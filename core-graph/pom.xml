@@ -18,5 +18,17 @@
         <dependency><groupId>net.sf.geographiclib</groupId><artifactId>GeographicLib-Java</artifactId></dependency>
         <dependency><groupId>com.fasterxml.jackson.dataformat</groupId><artifactId>jackson-dataformat-yaml</artifactId></dependency>
     </dependencies>
+    <build>
+        <resources>
+            <resource>
+                <directory>src/main/resources</directory>
+            </resource>
+            <!-- The defaults in config/ travel inside the jar, so the command works from anywhere. -->
+            <resource>
+                <directory>${project.basedir}/../config</directory>
+                <targetPath>config</targetPath>
+            </resource>
+        </resources>
+    </build>
 
 </project>
