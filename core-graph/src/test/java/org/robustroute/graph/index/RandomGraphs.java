@@ -38,8 +38,9 @@ public final class RandomGraphs {
         GraphBuilder b = new GraphBuilder();
         for (int i = 0; i < nodes; i++) {
             float ele = rnd.nextInt(4) == 0 ? Float.NaN : 300 + 200 * rnd.nextFloat();
-            b.addNode(MIN_LAT + (MAX_LAT - MIN_LAT) * rnd.nextDouble(), MIN_LON + (MAX_LON - MIN_LON) * rnd.nextDouble(),
-                    ele, rnd.nextInt(3) == 0 ? NodeKind.TERRAIN : NodeKind.ROAD);
+            double lat = MIN_LAT + (MAX_LAT - MIN_LAT) * rnd.nextDouble();
+            double lon = MIN_LON + (MAX_LON - MIN_LON) * rnd.nextDouble();
+            b.addNode(lat, lon, ele, rnd.nextInt(3) == 0 ? NodeKind.TERRAIN : NodeKind.ROAD);
         }
         EdgeAttributes a = new EdgeAttributes();
         int edges = nodes < 2 ? 0 : (int) Math.round(nodes * edgesPerNode);
