@@ -11,6 +11,7 @@ import picocli.CommandLine.Command;
         description = "Robust vehicle route planning over roads and open terrain.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                InfoCommand.class,
                 BenchCommand.class,
         })
 public final class RobustRouteCommand implements Runnable {

@@ -1,0 +1,29 @@
+package org.robustroute.app.cli;
+
+import java.util.Locale;
+import java.util.Map;
+import org.robustroute.graph.EdgeKind;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.NodeKind;
+
+/** A human-readable summary of a graph: counts per kind, bounding box, build parameters. */
+final class GraphInfo {
+    private GraphInfo() {
+    }
+
+    static String describe(Graph g) {
+        StringBuilder sb = new StringBuilder();
+        sb.append(String.format(Locale.ROOT, "nodes: %d (road %d, terrain %d)%n", g.nodeCount(),
+                g.countNodes(NodeKind.ROAD), g.countNodes(NodeKind.TERRAIN)));
+        sb.append(String.format(Locale.ROOT, "edges: %d (road %d, terrain %d, link %d)%n", g.edgeCount(),
+                g.countEdges(EdgeKind.ROAD), g.countEdges(EdgeKind.TERRAIN), g.countEdges(EdgeKind.LINK)));
+        sb.append("bounding box (minlon,minlat,maxlon,maxlat): ").append(g.bounds()).append('\n');
+        if (!g.metadata().isEmpty()) {
+            sb.append("build parameters:\n");
+            for (Map.Entry<String, String> e : g.metadata().entrySet()) {
+                sb.append("    ").append(e.getKey()).append(" = ").append(e.getValue()).append('\n');
+            }
+        }
+        return sb.toString();
+    }
+}
