@@ -1,0 +1,51 @@
+# Road network settings for the OSM import (config/roads.yaml).
+#
+# highways: the OSM highway=* classes a truck may drive. A class missing here is not imported.
+#   speed_kmh: typical travel speed on the class where a way has no usable maxspeed, km/h.
+#              The weighting caps it by the vehicle's top speed.
+highways:
+  motorway:       { speed_kmh: 100 }
+  motorway_link:  { speed_kmh: 60 }
+  trunk:          { speed_kmh: 80 }
+  trunk_link:     { speed_kmh: 50 }
+  primary:        { speed_kmh: 70 }
+  primary_link:   { speed_kmh: 45 }
+  secondary:      { speed_kmh: 60 }
+  secondary_link: { speed_kmh: 40 }
+  tertiary:       { speed_kmh: 50 }
+  tertiary_link:  { speed_kmh: 35 }
+  unclassified:   { speed_kmh: 40 }
+  residential:    { speed_kmh: 30 }
+  living_street:  { speed_kmh: 7 }
+  service:        { speed_kmh: 20 }
+  road:           { speed_kmh: 30 }
+  track:          { speed_kmh: 15 }
+
+# implicit_maxspeed_kmh: what an implicit maxspeed value stands for, km/h
+# (https://wiki.openstreetmap.org/wiki/Key:maxspeed#Implicit_maxspeed_values).
+# "none" (no limit) and the motorway codes without a limit use the typical speed driven there
+# (German advisory speed, Richtgeschwindigkeit, 130 km/h). Values of the form CC:zoneNN or
+# CC:zone:NN (for example DE:zone30) are read as NN km/h without an entry here.
+implicit_maxspeed_kmh:
+  "none": 130
+  "walk": 7
+  "DE:urban": 50
+  "DE:rural": 100
+  "DE:trunk": 100
+  "DE:motorway": 130
+  "DE:living_street": 7
+  "DE:bicycle_road": 30
+  "DE:walk": 7
+  "AT:urban": 50
+  "AT:rural": 100
+  "AT:trunk": 100
+  "AT:motorway": 130
+  "AT:living_street": 5
+  "AT:bicycle_road": 30
+  "AT:walk": 5
+  "CH:urban": 50
+  "CH:rural": 80
+  "CH:trunk": 100
+  "CH:motorway": 120
+  "CH:living_street": 20
+  "CH:walk": 5

@@ -1,0 +1,88 @@
+package org.robustroute.graph.osm;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
+import java.util.HexFormat;
+import java.util.Locale;
+import org.openstreetmap.osmosis.core.OsmosisConstants;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.GraphBuilder;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.StronglyConnectedComponents;
+
+/**
+ * Imports the road graph of an OSM file: reads the roads ({@link OsmRoadReader}), builds the graph, and keeps its
+ * largest strongly connected component, so every node can reach every other. Either a whole graph comes back or
+ * an exception: never a partial graph.
+ */
+public final class OsmImporter {
+    /** Version of the reading rules, recorded in the graph metadata; raise it when the import changes. */
+    public static final String READER_VERSION = "1";
+
+    private OsmImporter() {
+    }
+
+    /**
+     * @param osm      a {@code .osm}, {@code .osm.gz}, {@code .osm.bz2} or {@code .pbf} file
+     * @param speeds   drivable classes and implicit maxspeed codes ({@link RoadConfig#load()})
+     * @param progress receives the stages "reading OSM ways", "reading OSM nodes", "building edges",
+     *                 "building graph", "connectivity"; may cancel
+     * @return the graph and a report
+     * @throws DataException when the file cannot be read as OSM, naming the file and what to do
+     * @throws Progress.CancelledException when cancelled
+     */
+    public static ImportResult importFile(Path osm, RoadSpeeds speeds, Progress progress) {
+        long t0 = System.nanoTime();
+        ImportWarnings warnings = new ImportWarnings();
+        OsmRoadReader reader = new OsmRoadReader(speeds, warnings, progress);
+        GraphBuilder all = reader.read(osm);
+        progress.checkCancelled();
+        progress.update("building graph", 0, 1);
+        Graph full = all.build();
+        progress.update("building graph", 1, 1);
+        progress.checkCancelled();
+        progress.update("connectivity", 0, 1);
+        StronglyConnectedComponents scc = StronglyConnectedComponents.of(full);
+        GraphBuilder kept = GraphBuilder.from(full, scc.largestMask());
+        progress.update("connectivity", 1, 1);
+        progress.checkCancelled();
+        String sha = sha256(osm);
+        double seconds = (System.nanoTime() - t0) / 1e9;
+        kept.putMetadata("source.osm", osm.getFileName().toString());
+        kept.putMetadata("source.osm.sha256", sha);
+        kept.putMetadata("import.seconds", String.format(Locale.ROOT, "%.3f", seconds));
+        kept.putMetadata("reader", "robustroute-osm " + READER_VERSION + ", osmosis " + OsmosisConstants.VERSION
+                + ", " + reader.format().description());
+        kept.putMetadata("import.ways.read", Long.toString(reader.waysRead()));
+        kept.putMetadata("import.ways.kept", Long.toString(reader.roadWaysKept()));
+        kept.putMetadata("import.warnings", Long.toString(warnings.count()));
+        Graph graph = kept.build();
+        ImportReport report = new ImportReport(osm.getFileName().toString(), reader.format(), reader.waysRead(),
+                reader.roadWaysKept(), graph.nodeCount(), graph.edgeCount(), full.nodeCount() - graph.nodeCount(),
+                full.edgeCount() - graph.edgeCount(), warnings.count(), warnings.first(),
+                (System.nanoTime() - t0) / 1e9);
+        return new ImportResult(graph, report);
+    }
+
+    /** @return the file's SHA-256 as lower-case hex */
+    static String sha256(Path file) {
+        try (InputStream in = Files.newInputStream(file)) {
+            MessageDigest md = MessageDigest.getInstance("SHA-256");
+            byte[] buf = new byte[1 << 16];
+            for (int n; (n = in.read(buf)) > 0; ) {
+                md.update(buf, 0, n);
+            }
+            return HexFormat.of().formatHex(md.digest());
+        } catch (IOException e) {
+            throw new DataException("cannot read OSM file " + file + " for its checksum: " + e.getMessage(), e);
+        } catch (NoSuchAlgorithmException e) {
+            throw new IllegalStateException("SHA-256 is part of every Java runtime", e);
+        }
+    }
+}

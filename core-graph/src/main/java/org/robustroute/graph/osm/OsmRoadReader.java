@@ -1,0 +1,458 @@
+package org.robustroute.graph.osm;
+
+import crosby.binary.osmosis.OsmosisReader;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.BitSet;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.Consumer;
+import org.openstreetmap.osmosis.core.container.v0_6.EntityContainer;
+import org.openstreetmap.osmosis.core.domain.v0_6.Entity;
+import org.openstreetmap.osmosis.core.domain.v0_6.Node;
+import org.openstreetmap.osmosis.core.domain.v0_6.Tag;
+import org.openstreetmap.osmosis.core.domain.v0_6.Way;
+import org.openstreetmap.osmosis.core.domain.v0_6.WayNode;
+import org.openstreetmap.osmosis.core.task.v0_6.RunnableSource;
+import org.openstreetmap.osmosis.core.task.v0_6.Sink;
+import org.openstreetmap.osmosis.xml.common.CompressionMethod;
+import org.openstreetmap.osmosis.xml.v0_6.XmlReader;
+import org.robustroute.graph.EdgeAttributes;
+import org.robustroute.graph.EdgeFlags;
+import org.robustroute.graph.EdgeKind;
+import org.robustroute.graph.GeoMath;
+import org.robustroute.graph.GraphBuilder;
+import org.robustroute.graph.NodeKind;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.RoadClass;
+import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.Surface;
+import org.robustroute.graph.util.IntList;
+
+/**
+ * Reads the drivable road network of an OSM file ({@code .osm}, {@code .osm.gz}, {@code .osm.bz2}, {@code .pbf})
+ * with osmosis into a {@link GraphBuilder}.
+ * <p>
+ * Two passes over the file keep memory proportional to the roads, not to the whole file: the first keeps the
+ * ways whose {@code highway} class is listed in {@code config/roads.yaml} and that motor vehicles may use, and
+ * notes the nodes they use; the second reads the coordinates of just those nodes.
+ * <p>
+ * Nodes used by more than one kept way (or twice by one way) and way ends become graph nodes; the points between
+ * them become edge geometry. A two-way stretch gives two directed edges (same geometry, reversed), a one-way
+ * stretch one edge with {@link EdgeFlags#ONEWAY}. Lengths are geodesic.
+ * <p>
+ * Repairs, each a counted warning: a way that refers to a node missing from the file is split there and kept
+ * where its nodes are known (the known node next to the gap becomes a graph node; a way with fewer than two
+ * known nodes is dropped); an unreadable {@code maxspeed} leaves the speed unknown (NaN); an unknown
+ * {@code oneway} value counts as two-way. Not warnings: {@code oneway=reversible} ways are left out (their
+ * direction changes by time of day, so a plan can rely on neither); a closed way whose only graph node is its
+ * start is split at its middle point so that it is no self-loop; edges of zero length (two nodes at one place) are
+ * dropped.
+ */
+public final class OsmRoadReader {
+    /** Check for cancellation and report progress every this many OSM entities. */
+    private static final int PROGRESS_EVERY = 1 << 14;
+    /** OSM coordinates are integers of 1e-7 degrees. */
+    private static final double OSM_UNITS_PER_DEGREE = 1e7;
+
+    private final RoadSpeeds speeds;
+    private final ImportWarnings warnings;
+    private final Progress progress;
+    private final MaxSpeedParser maxSpeed;
+
+    // pass 1: kept ways and the nodes they use
+    private final List<KeptWay> ways = new ArrayList<>();
+    private final LongIntMap nodeIndex = new LongIntMap(1 << 16);
+    private final IntList nodeUse = new IntList();
+    private final IntList osmNodeIdsLow = new IntList();
+    private final IntList osmNodeIdsHigh = new IntList();
+    // pass 2: coordinates of the used nodes, NaN while unknown
+    private double[] nodeLat;
+    private double[] nodeLon;
+    private final BitSet fordNodes = new BitSet();
+
+    private long waysRead;
+    private long nodesRead;
+    private long reversibleSkipped;
+    private long degenerateDropped;
+    private long missingNodeRefs;
+    private OsmFormat format;
+
+    /**
+     * @param speeds   the drivable classes and implicit maxspeed codes
+     * @param warnings receives the repairs made
+     * @param progress receives the stages "reading OSM ways", "reading OSM nodes", "building edges"; cancels
+     */
+    public OsmRoadReader(RoadSpeeds speeds, ImportWarnings warnings, Progress progress) {
+        this.speeds = speeds;
+        this.warnings = warnings;
+        this.progress = progress;
+        this.maxSpeed = new MaxSpeedParser(speeds, warnings);
+    }
+
+    /**
+     * Reads the file. Call once per reader.
+     *
+     * @param file an OSM file
+     * @return a builder with the road nodes and edges (not yet reduced to a connected component)
+     * @throws org.robustroute.graph.DataException naming the file and the problem when it cannot be read
+     * @throws Progress.CancelledException when the progress asked to stop
+     */
+    public GraphBuilder read(Path file) {
+        format = OsmFormat.detect(file);
+        run(file, "reading OSM ways", this::acceptWay);
+        nodeLat = new double[nodeUse.size()];
+        nodeLon = new double[nodeUse.size()];
+        Arrays.fill(nodeLat, Double.NaN);
+        Arrays.fill(nodeLon, Double.NaN);
+        run(file, "reading OSM nodes", this::acceptNode);
+        if (nodesRead == 0 && waysRead == 0) {
+            throw new org.robustroute.graph.DataException("OSM file " + file + " holds no OSM nodes or ways (is it"
+                    + " an OSM extract at all?); give an OpenStreetMap extract of the area.");
+        }
+        GraphBuilder b = buildEdges();
+        if (b.edgeCount() == 0) {
+            throw new org.robustroute.graph.DataException("OSM file " + file + " holds " + waysRead + " ways but no"
+                    + " road a vehicle may drive (highway classes of config/roads.yaml without access=no/private);"
+                    + " check that the extract covers roads.");
+        }
+        return b;
+    }
+
+    /** @return the format the file was read as */
+    public OsmFormat format() {
+        return format;
+    }
+
+    /** @return number of OSM ways in the file */
+    public long waysRead() {
+        return waysRead;
+    }
+
+    /** @return number of OSM nodes in the file */
+    public long nodesRead() {
+        return nodesRead;
+    }
+
+    /** @return number of ways kept as roads */
+    public long roadWaysKept() {
+        return ways.size();
+    }
+
+    /** @return number of {@code oneway=reversible} road ways left out */
+    public long reversibleSkipped() {
+        return reversibleSkipped;
+    }
+
+    /** @return number of edge candidates dropped for zero length */
+    public long degenerateDropped() {
+        return degenerateDropped;
+    }
+
+    /** @return number of way node references to nodes missing from the file */
+    public long missingNodeRefs() {
+        return missingNodeRefs;
+    }
+
+    private void run(Path file, String stage, Consumer<Entity> consumer) {
+        progress.update(stage, 0, -1);
+        RunnableSource source;
+        switch (format) {
+            case PBF:
+                source = new OsmosisReader(file.toFile());
+                break;
+            case XML_GZIP:
+                source = new XmlReader(file.toFile(), false, CompressionMethod.GZip);
+                break;
+            case XML_BZIP2:
+                source = new XmlReader(file.toFile(), false, CompressionMethod.BZip2);
+                break;
+            default:
+                source = new XmlReader(file.toFile(), false, CompressionMethod.None);
+                break;
+        }
+        source.setSink(new EntitySink(stage, consumer));
+        try {
+            source.run();
+        } catch (RuntimeException | Error e) {
+            throw OsmErrors.translate(e, file, format);
+        }
+    }
+
+    private final class EntitySink implements Sink {
+        private final String stage;
+        private final Consumer<Entity> consumer;
+        private long seen;
+
+        EntitySink(String stage, Consumer<Entity> consumer) {
+            this.stage = stage;
+            this.consumer = consumer;
+        }
+
+        @Override
+        public void process(EntityContainer container) {
+            if (++seen % PROGRESS_EVERY == 0) {
+                progress.checkCancelled();
+                progress.update(stage, seen, -1);
+            }
+            consumer.accept(container.getEntity());
+        }
+
+        @Override
+        public void initialize(Map<String, Object> metaData) {
+        }
+
+        @Override
+        public void complete() {
+            progress.update(stage, seen, seen);
+        }
+
+        @Override
+        public void close() {
+        }
+    }
+
+    private void acceptNode(Entity e) {
+        if (!(e instanceof Node)) {
+            return;
+        }
+        nodesRead++;
+        int i = nodeIndex.get(e.getId());
+        if (i < 0) {
+            return;
+        }
+        Node n = (Node) e;
+        nodeLat[i] = toOsmPrecision(n.getLatitude());
+        nodeLon[i] = toOsmPrecision(n.getLongitude());
+        for (Tag t : n.getTags()) {
+            if (t.getKey().equals("ford") && WayTags.isSet(t.getValue())) {
+                fordNodes.set(i);
+            }
+        }
+    }
+
+    /**
+     * Rounds to 1e-7 degrees, the precision OSM stores. The PBF decoder multiplies integers by a granularity and
+     * lands one unit in the last place away from the XML decimal; rounding makes both formats give the same graph.
+     */
+    static double toOsmPrecision(double deg) {
+        return Math.round(deg * OSM_UNITS_PER_DEGREE) / OSM_UNITS_PER_DEGREE;
+    }
+
+    private void acceptWay(Entity e) {
+        if (!(e instanceof Way)) {
+            return;
+        }
+        waysRead++;
+        Way w = (Way) e;
+        String highway = null;
+        for (Tag t : w.getTags()) {
+            if (t.getKey().equals("highway")) {
+                highway = t.getValue();
+                break;
+            }
+        }
+        RoadClass c = RoadClass.fromOsm(highway);
+        if (c == null || !speeds.isDrivable(c)) {
+            return;
+        }
+        Map<String, String> tags = new HashMap<>();
+        for (Tag t : w.getTags()) {
+            tags.put(t.getKey(), t.getValue());
+        }
+        if (WayTags.accessDenied(tags) || WayTags.isArea(tags)) {
+            return;
+        }
+        WayTags.Direction dir = WayTags.direction(tags, c);
+        if (dir == null) {
+            warnings.warn("way " + w.getId() + ": unknown oneway='" + tags.get("oneway")
+                    + "'; the road is taken as two-way");
+            dir = WayTags.Direction.BOTH;
+        }
+        if (dir == WayTags.Direction.NONE) {
+            reversibleSkipped++;
+            return;
+        }
+        List<WayNode> wn = w.getWayNodes();
+        if (wn.size() < 2) {
+            return;
+        }
+        KeptWay k = new KeptWay();
+        k.id = w.getId();
+        k.roadClass = c;
+        k.direction = dir;
+        k.flags = WayTags.flags(tags);
+        k.surface = WayTags.surface(tags.get("surface"), c);
+        k.name = WayTags.name(tags);
+        double both = maxSpeed.parse(tags.get("maxspeed"), k.id, "maxspeed");
+        double fwd = maxSpeed.parse(tags.get("maxspeed:forward"), k.id, "maxspeed:forward");
+        double bwd = maxSpeed.parse(tags.get("maxspeed:backward"), k.id, "maxspeed:backward");
+        k.speedForward = (float) (Double.isNaN(fwd) ? both : fwd);
+        k.speedBackward = (float) (Double.isNaN(bwd) ? both : bwd);
+        k.nodes = new int[wn.size()];
+        for (int i = 0; i < wn.size(); i++) {
+            long id = wn.get(i).getNodeId();
+            int idx = nodeIndex.get(id);
+            if (idx < 0) {
+                idx = nodeUse.size();
+                nodeIndex.put(id, idx);
+                nodeUse.add(0);
+                osmNodeIdsLow.add((int) id);
+                osmNodeIdsHigh.add((int) (id >>> 32));
+            }
+            k.nodes[i] = idx;
+            // way ends are graph nodes: count them twice
+            int add = (i == 0 || i == wn.size() - 1) ? 2 : 1;
+            nodeUse.set(idx, Math.min(2, nodeUse.get(idx) + add));
+        }
+        ways.add(k);
+    }
+
+    private long osmNodeId(int idx) {
+        return ((long) osmNodeIdsHigh.get(idx) << 32) | (osmNodeIdsLow.get(idx) & 0xFFFFFFFFL);
+    }
+
+    private GraphBuilder buildEdges() {
+        GraphBuilder b = new GraphBuilder();
+        int[] graphNode = new int[nodeUse.size()];
+        Arrays.fill(graphNode, -1);
+        EdgeAttributes a = new EdgeAttributes();
+        IntList seg = new IntList();
+        long done = 0;
+        for (KeptWay w : ways) {
+            if (++done % 1024 == 0) {
+                progress.checkCancelled();
+                progress.update("building edges", done, ways.size());
+            }
+            seg.clear();
+            int known = 0;
+            for (int idx : w.nodes) {
+                if (Double.isNaN(nodeLat[idx])) {
+                    missingNodeRefs++;
+                    warnings.warn("way " + w.id + " refers to node " + osmNodeId(idx) + ", which is not in the"
+                            + " file; the way is split there and kept where its nodes are known");
+                    if (seg.size() >= 2) {
+                        emit(b, graphNode, w, seg, a);
+                    }
+                    seg.clear();
+                    continue;
+                }
+                known++;
+                if (seg.size() > 0 && seg.get(seg.size() - 1) == idx) {
+                    continue; // the same node twice in a row
+                }
+                seg.add(idx);
+                if (seg.size() >= 2 && nodeUse.get(idx) >= 2) {
+                    emit(b, graphNode, w, seg, a);
+                    seg.clear();
+                    seg.add(idx);
+                }
+            }
+            if (seg.size() >= 2) {
+                emit(b, graphNode, w, seg, a);
+            }
+            if (known < 2 && known < w.nodes.length) {
+                warnings.warn("way " + w.id + " has fewer than two of its nodes in the file and is left out");
+            }
+        }
+        progress.update("building edges", ways.size(), ways.size());
+        return b;
+    }
+
+    private int graphNode(GraphBuilder b, int[] graphNode, int idx) {
+        if (graphNode[idx] < 0) {
+            graphNode[idx] = b.addNode(nodeLat[idx], nodeLon[idx], Float.NaN, NodeKind.ROAD);
+        }
+        return graphNode[idx];
+    }
+
+    /** Adds the edge(s) of one stretch between graph nodes; {@code seg} holds its node indexes in way order. */
+    private void emit(GraphBuilder b, int[] graphNode, KeptWay w, IntList seg, EdgeAttributes a) {
+        int n = seg.size();
+        int first = seg.get(0);
+        int last = seg.get(n - 1);
+        if (first == last) {
+            if (n <= 2) {
+                degenerateDropped++;
+                return;
+            }
+            // a closed loop with no other junction: split it at its middle point so that it is no self-loop
+            int mid = n / 2;
+            IntList head = new IntList(mid + 1);
+            IntList tail = new IntList(n - mid);
+            for (int i = 0; i <= mid; i++) {
+                head.add(seg.get(i));
+            }
+            for (int i = mid; i < n; i++) {
+                tail.add(seg.get(i));
+            }
+            emit(b, graphNode, w, head, a);
+            emit(b, graphNode, w, tail, a);
+            return;
+        }
+        double length = 0;
+        boolean ford = false;
+        for (int i = 0; i < n; i++) {
+            int p = seg.get(i);
+            ford |= fordNodes.get(p);
+            if (i > 0) {
+                int q = seg.get(i - 1);
+                length += GeoMath.distance(nodeLat[q], nodeLon[q], nodeLat[p], nodeLon[p]);
+            }
+        }
+        if (!(length > 0)) {
+            degenerateDropped++;
+            return;
+        }
+        int from = graphNode(b, graphNode, first);
+        int to = graphNode(b, graphNode, last);
+        int flags = w.flags | (ford ? EdgeFlags.FORD : 0);
+        boolean oneway = w.direction != WayTags.Direction.BOTH;
+        if (w.direction != WayTags.Direction.BACKWARD) {
+            double[] geom = new double[2 * (n - 2)];
+            for (int i = 1; i < n - 1; i++) {
+                geom[2 * (i - 1)] = nodeLat[seg.get(i)];
+                geom[2 * (i - 1) + 1] = nodeLon[seg.get(i)];
+            }
+            fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedForward);
+            b.addEdge(from, to, a, geom);
+        }
+        if (w.direction != WayTags.Direction.FORWARD) {
+            double[] geom = new double[2 * (n - 2)];
+            for (int i = 1; i < n - 1; i++) {
+                int j = n - 1 - i;
+                geom[2 * (i - 1)] = nodeLat[seg.get(j)];
+                geom[2 * (i - 1) + 1] = nodeLon[seg.get(j)];
+            }
+            fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedBackward);
+            b.addEdge(to, from, a, geom);
+        }
+    }
+
+    private static void fill(EdgeAttributes a, KeptWay w, double length, int flags, float speed) {
+        a.reset();
+        a.lengthM = length;
+        a.kind = EdgeKind.ROAD;
+        a.roadClass = w.roadClass;
+        a.surface = w.surface;
+        a.speedKmh = speed;
+        a.flags = flags;
+        a.osmWayId = w.id;
+        a.name = w.name;
+    }
+
+    /** What the first pass keeps of a road way. */
+    private static final class KeptWay {
+        long id;
+        RoadClass roadClass;
+        WayTags.Direction direction;
+        int flags;
+        Surface surface;
+        String name;
+        float speedForward;
+        float speedBackward;
+        int[] nodes;
+    }
+}

@@ -1,0 +1,124 @@
+package org.robustroute.graph.osm;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
+import java.io.IOException;
+import java.io.InputStream;
+import java.util.EnumMap;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.RoadClass;
+import org.robustroute.graph.RoadSpeeds;
+
+/**
+ * Loads {@code config/roads.yaml}: the drivable highway classes with their typical speed (km/h) and the speeds
+ * that implicit maxspeed codes such as {@code DE:urban} stand for. Every value is checked; a bad one gives a
+ * {@link DataException} naming the file and the field.
+ */
+public final class RoadConfig {
+    /** Name of the file inside the config directory. */
+    public static final String FILE = "roads.yaml";
+    /** Largest speed accepted in the file, km/h: anything above is a typo. */
+    private static final double MAX_PLAUSIBLE_KMH = 300;
+
+    private RoadConfig() {
+    }
+
+    /** @return the speeds of the packaged defaults, or of the override directory when one is set */
+    public static RoadSpeeds load() {
+        return load(ConfigSource.defaults());
+    }
+
+    /**
+     * @param source where to find {@code roads.yaml}
+     * @return the validated speeds
+     * @throws DataException when the file is missing, not YAML, or a field is missing or out of range
+     */
+    public static RoadSpeeds load(ConfigSource source) {
+        String where = source.describe(FILE);
+        JsonNode root;
+        try (InputStream in = source.open(FILE)) {
+            root = new ObjectMapper(new YAMLFactory()).readTree(in);
+        } catch (JsonProcessingException e) {
+            String pos = e.getLocation() == null ? ""
+                    : " at line " + e.getLocation().getLineNr() + ", column " + e.getLocation().getColumnNr();
+            throw new DataException(where + " is not valid YAML" + pos + ": " + e.getOriginalMessage()
+                    + ". Fix the file or remove it to use the packaged defaults.", e);
+        } catch (IOException e) {
+            throw new DataException("cannot read " + where + ": " + e.getMessage(), e);
+        }
+        return parse(root, where);
+    }
+
+    /**
+     * @param root  the parsed YAML tree
+     * @param where the file name used in messages
+     * @return the validated speeds
+     */
+    static RoadSpeeds parse(JsonNode root, String where) {
+        if (root == null || !root.isObject()) {
+            throw new DataException(where + ": expected a mapping with 'highways' and 'implicit_maxspeed_kmh'");
+        }
+        JsonNode highways = root.get("highways");
+        if (highways == null || !highways.isObject() || highways.isEmpty()) {
+            throw new DataException(where + ": field 'highways' is missing or empty; it must map each drivable"
+                    + " OSM highway class to { speed_kmh: N }");
+        }
+        Map<RoadClass, Double> byClass = new EnumMap<>(RoadClass.class);
+        for (Iterator<Map.Entry<String, JsonNode>> it = highways.fields(); it.hasNext(); ) {
+            Map.Entry<String, JsonNode> e = it.next();
+            String field = "highways." + e.getKey();
+            RoadClass c = RoadClass.fromOsm(e.getKey());
+            if (c == null) {
+                throw new DataException(where + ": field '" + field + "': unknown highway class; known classes are "
+                        + knownClasses());
+            }
+            JsonNode speed = e.getValue() == null ? null : e.getValue().get("speed_kmh");
+            byClass.put(c, speed(speed, where, field + ".speed_kmh"));
+        }
+        Map<String, Double> codes = new LinkedHashMap<>();
+        JsonNode implicit = root.get("implicit_maxspeed_kmh");
+        if (implicit != null && !implicit.isNull()) {
+            if (!implicit.isObject()) {
+                throw new DataException(where + ": field 'implicit_maxspeed_kmh' must map codes such as DE:urban"
+                        + " to a speed in km/h");
+            }
+            for (Iterator<Map.Entry<String, JsonNode>> it = implicit.fields(); it.hasNext(); ) {
+                Map.Entry<String, JsonNode> e = it.next();
+                codes.put(e.getKey(), speed(e.getValue(), where, "implicit_maxspeed_kmh." + e.getKey()));
+            }
+        }
+        return new RoadSpeeds(byClass, codes);
+    }
+
+    private static double speed(JsonNode n, String where, String field) {
+        if (n == null || n.isNull()) {
+            throw new DataException(where + ": field '" + field + "' is missing; give a speed in km/h");
+        }
+        if (!n.isNumber()) {
+            throw new DataException(where + ": field '" + field + "' must be a number of km/h, not '"
+                    + n.asText() + "'");
+        }
+        double v = n.doubleValue();
+        if (!(v > 0 && v <= MAX_PLAUSIBLE_KMH)) {
+            throw new DataException(where + ": field '" + field + "' is " + n.asText()
+                    + " km/h; it must be above 0 and at most " + (int) MAX_PLAUSIBLE_KMH);
+        }
+        return v;
+    }
+
+    private static String knownClasses() {
+        StringBuilder sb = new StringBuilder();
+        for (RoadClass c : RoadClass.values()) {
+            if (c != RoadClass.NONE) {
+                sb.append(sb.length() == 0 ? "" : ", ").append(c.osmValue());
+            }
+        }
+        return sb.toString();
+    }
+}

@@ -1,0 +1,172 @@
+package org.robustroute.graph.osm;
+
+import java.util.Locale;
+import java.util.Map;
+import org.robustroute.graph.EdgeFlags;
+import org.robustroute.graph.RoadClass;
+import org.robustroute.graph.Surface;
+
+/**
+ * How the OSM tags of a way are read: whether a truck may use it, in which direction, on which surface, and under
+ * which name. These are OSM tagging conventions (wiki.openstreetmap.org), not tunable parameters.
+ */
+final class WayTags {
+    /** Travel directions a way allows, relative to its node order. */
+    enum Direction { BOTH, FORWARD, BACKWARD, NONE }
+
+    /**
+     * Access keys from the most specific to the most general for a motor vehicle: the first one present
+     * decides, so {@code access=no + motor_vehicle=yes} is open and {@code access=yes + motorcar=no} closed.
+     */
+    private static final String[] ACCESS_KEYS = {"motorcar", "motor_vehicle", "vehicle", "access"};
+
+    private WayTags() {
+    }
+
+    /** @return true when an access tag closes the way to motor vehicles ({@code no} or {@code private}) */
+    static boolean accessDenied(Map<String, String> tags) {
+        for (String k : ACCESS_KEYS) {
+            String v = tags.get(k);
+            if (v != null) {
+                String s = v.trim().toLowerCase(Locale.ROOT);
+                return s.equals("no") || s.equals("private");
+            }
+        }
+        return false;
+    }
+
+    /** @return true for {@code area=yes}: a square or parking lot outline, not a road line */
+    static boolean isArea(Map<String, String> tags) {
+        return "yes".equals(tags.get("area"));
+    }
+
+    /** @return true for {@code junction=roundabout} and {@code junction=circular} */
+    static boolean isRoundabout(Map<String, String> tags) {
+        String j = tags.get("junction");
+        return "roundabout".equals(j) || "circular".equals(j);
+    }
+
+    /**
+     * Reads {@code oneway}. {@code yes/true/1} is forward, {@code -1/reverse} backward, {@code no/false/0} and
+     * {@code alternating} (one lane, both directions take turns) both ways. {@code reversible} (direction
+     * changes by time of day) gives {@link Direction#NONE}: a plan can rely on neither direction, so the way is
+     * left out. Without the tag, roundabouts, motorways and motorway links are one-way (implied by OSM).
+     *
+     * @return the direction, or null for a value not listed above (the caller warns and uses both ways)
+     */
+    static Direction direction(Map<String, String> tags, RoadClass c) {
+        String ow = tags.get("oneway");
+        if (ow == null) {
+            boolean implied = isRoundabout(tags) || c == RoadClass.MOTORWAY || c == RoadClass.MOTORWAY_LINK;
+            return implied ? Direction.FORWARD : Direction.BOTH;
+        }
+        switch (ow.trim().toLowerCase(Locale.ROOT)) {
+            case "yes":
+            case "true":
+            case "1":
+                return Direction.FORWARD;
+            case "-1":
+            case "reverse":
+                return Direction.BACKWARD;
+            case "no":
+            case "false":
+            case "0":
+            case "alternating":
+                return Direction.BOTH;
+            case "reversible":
+                return Direction.NONE;
+            default:
+                return null;
+        }
+    }
+
+    /** @return {@link EdgeFlags} for bridge, tunnel, ford and roundabout */
+    static int flags(Map<String, String> tags) {
+        int f = 0;
+        if (isSet(tags.get("bridge"))) {
+            f |= EdgeFlags.BRIDGE;
+        }
+        if (isSet(tags.get("tunnel"))) {
+            f |= EdgeFlags.TUNNEL;
+        }
+        if (isSet(tags.get("ford"))) {
+            f |= EdgeFlags.FORD;
+        }
+        if (isRoundabout(tags)) {
+            f |= EdgeFlags.ROUNDABOUT;
+        }
+        return f;
+    }
+
+    /** @return true for a tag such as {@code bridge=yes|viaduct|...}, false when absent or {@code no} */
+    static boolean isSet(String v) {
+        if (v == null) {
+            return false;
+        }
+        String s = v.trim().toLowerCase(Locale.ROOT);
+        return !s.isEmpty() && !s.equals("no") && !s.equals("false") && !s.equals("0");
+    }
+
+    /**
+     * Maps {@code surface=*} to the friction categories of MODELS.md section 4: paved, asphalt and other sealed
+     * surfaces to asphalt, concrete* to concrete, gravel-like to gravel, unpaved soil to off-road. Without a
+     * (known) surface a track counts as off-road and every other road as asphalt.
+     */
+    static Surface surface(String surface, RoadClass c) {
+        Surface fallback = c == RoadClass.TRACK ? Surface.OFFROAD : Surface.ASPHALT;
+        if (surface == null) {
+            return fallback;
+        }
+        String s = surface.trim().toLowerCase(Locale.ROOT);
+        if (s.startsWith("concrete")) {
+            return Surface.CONCRETE;
+        }
+        switch (s) {
+            case "paved":
+            case "asphalt":
+            case "chipseal":
+            case "paving_stones":
+            case "sett":
+            case "cobblestone":
+            case "unhewn_cobblestone":
+            case "bricks":
+            case "metal":
+            case "wood":
+                return Surface.ASPHALT;
+            case "gravel":
+            case "compacted":
+            case "fine_gravel":
+            case "pebblestone":
+                return Surface.GRAVEL;
+            case "unpaved":
+            case "ground":
+            case "dirt":
+            case "earth":
+            case "grass":
+            case "grass_paver":
+            case "mud":
+            case "sand":
+                return Surface.OFFROAD;
+            default:
+                return fallback;
+        }
+    }
+
+    /** @return "ref name" (for example "B 22 Bayreuther Straße"), either part alone, or null */
+    static String name(Map<String, String> tags) {
+        String ref = blankToNull(tags.get("ref"));
+        String name = blankToNull(tags.get("name"));
+        if (ref != null && name != null) {
+            return ref + " " + name;
+        }
+        return ref != null ? ref : name;
+    }
+
+    private static String blankToNull(String s) {
+        if (s == null) {
+            return null;
+        }
+        String t = s.trim();
+        return t.isEmpty() ? null : t;
+    }
+}

@@ -1,0 +1,81 @@
+package org.robustroute.graph.osm;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.robustroute.graph.EdgeFlags;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.RoadSpeeds;
+
+/** Imports the real North Bayreuth extract (../shared/data) and pins what comes out. */
+class NorthBayreuthImportTest {
+    static final long[] CAR_BRIDGES_OVER_ROTER_MAIN = {14178466L, 14178463L, 25444767L, 14178505L};
+
+    static ImportResult pbf;
+    static ImportResult gz;
+
+    static Path data(String name) {
+        String root = System.getProperty("robustroute.root");
+        assertThat(root).as("system property robustroute.root (set by surefire)").isNotNull();
+        Path p = Path.of(root).resolve("../shared/data").resolve(name).normalize();
+        assertThat(p).as("real data file %s (see PROVENANCE.md)", p).exists();
+        return p;
+    }
+
+    @BeforeAll
+    static void importBoth() {
+        RoadSpeeds speeds = RoadConfig.load();
+        pbf = OsmImporter.importFile(data("north-bayreuth.osm.pbf"), speeds, Progress.NONE);
+        gz = OsmImporter.importFile(data("north-bayreuth.osm.gz"), speeds, Progress.NONE);
+    }
+
+    @Test
+    void pbfImportCountsArePinned() {
+        ImportReport r = pbf.report();
+        assertThat(r.waysRead()).isEqualTo(7801);
+        assertThat(r.roadWaysKept()).isEqualTo(1707);
+        assertThat(r.nodes()).isEqualTo(2344);
+        assertThat(r.edges()).isEqualTo(5634);
+        assertThat(r.droppedNodes()).isEqualTo(108);
+        assertThat(r.droppedEdges()).isEqualTo(124);
+        assertThat(r.warningCount()).as("the extract is referentially complete").isZero();
+        assertThat(pbf.graph().nodeCount()).isEqualTo(r.nodes());
+        assertThat(pbf.graph().edgeCount()).isEqualTo(r.edges());
+    }
+
+    @Test
+    void pbfAndGzipXmlGiveIdenticalGraphs() {
+        GraphAssertions.assertSameGraph(gz.graph(), pbf.graph());
+        assertThat(gz.report().nodes()).isEqualTo(pbf.report().nodes());
+    }
+
+    @Test
+    void metadataNamesTheSourceAndItsChecksum() {
+        assertThat(pbf.graph().metadata())
+                .containsEntry("source.osm", "north-bayreuth.osm.pbf")
+                .containsEntry("source.osm.sha256",
+                        "ff9ef030cd5d2eeef466496e93668599024399721aa847a1bb2f9fd010439391")
+                .containsKeys("import.seconds", "reader");
+        assertThat(gz.graph().metadata()).containsEntry("source.osm.sha256",
+                "ef5bb38766ef759960762c126fa64f21a2b1a0ce5d9b2a4aaf1d010ddfa080a6");
+    }
+
+    @Test
+    void fourCarBridgesOverTheRoterMainAreBridgeEdges() {
+        Graph g = pbf.graph();
+        for (long way : CAR_BRIDGES_OVER_ROTER_MAIN) {
+            int found = 0;
+            for (int e = 0; e < g.edgeCount(); e++) {
+                if (g.osmWayId(e) == way) {
+                    assertThat(g.hasFlag(e, EdgeFlags.BRIDGE)).as("edge %d of way %d is a bridge", e, way).isTrue();
+                    found++;
+                }
+            }
+            assertThat(found).as("edges of way %d", way).isGreaterThanOrEqualTo(2);
+        }
+    }
+}
