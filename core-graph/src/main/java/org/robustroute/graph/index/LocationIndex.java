@@ -1,0 +1,464 @@
+package org.robustroute.graph.index;
+
+import java.util.Arrays;
+import java.util.function.IntConsumer;
+import java.util.function.IntPredicate;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.GeoMath;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.routing.Snap;
+import org.robustroute.graph.util.IntList;
+
+/**
+ * Spatial queries over a graph's edge polylines and nodes: nearest point on the nearest edge, nearest node, every
+ * edge within a circle, every edge in a box.
+ * <p>
+ * A uniform grid of square cells (in metres at the graph's centre latitude) covers every node and geometry point;
+ * each cell lists the edges with a polyline segment crossing it, and the nodes inside it. Distances are exact
+ * point-to-segment distances in a local equirectangular projection centred on the query point (spherical earth of
+ * {@link GeoMath#MEAN_RADIUS_M}); over the few kilometres a query spans they differ from geodesic distances by well
+ * under 0.1 %. Longitudes are not wrapped at the antimeridian.
+ * <p>
+ * Immutable after construction; queries are safe from any number of threads.
+ */
+public final class LocationIndex {
+    /** Cells wanted per indexed segment: about one segment per cell keeps both cell lists and ring scans short. */
+    private static final double CELLS_PER_SEGMENT = 1.0;
+    private static final int MAX_CELLS = 1 << 22;
+    private static final double MIN_CELL_M = 5;
+    private static final double METRES_PER_DEG_LAT = GeoMath.metresPerDegreeLat();
+
+    private final Graph graph;
+    private final double minLat;
+    private final double minLon;
+    private final double cellLat;    // cell height, degrees
+    private final double cellLon;    // cell width, degrees
+    private final int nx;
+    private final int ny;
+    private final int[] edgeCellStart;
+    private final int[] edgeCellIds;
+    private final int[] nodeCellStart;
+    private final int[] nodeCellIds;
+
+    /** Builds the index with a cell size chosen from the graph's extent and segment count. */
+    public LocationIndex(Graph graph) {
+        this(graph, Double.NaN);
+    }
+
+    /**
+     * Builds the index.
+     *
+     * @param cellSizeM side of a grid cell, metres; NaN to choose it from the graph's extent and segment count
+     */
+    public LocationIndex(Graph graph, double cellSizeM) {
+        this.graph = graph;
+        BBox box = BBox.empty();
+        long segments = 0;
+        for (int n = 0; n < graph.nodeCount(); n++) {
+            box = box.extend(graph.lat(n), graph.lon(n));
+        }
+        for (int e = 0; e < graph.edgeCount(); e++) {
+            int pc = graph.pointCount(e);
+            segments += pc - 1;
+            for (int i = 1; i < pc - 1; i++) {
+                box = box.extend(graph.pointLat(e, i), graph.pointLon(e, i));
+            }
+        }
+        if (box.isEmpty()) {
+            box = new BBox(0, 0, 0, 0);
+        }
+        double midLat = (box.minLat() + box.maxLat()) / 2;
+        double mPerDegLon = Math.max(GeoMath.metresPerDegreeLon(midLat), 1e-3);
+        double heightM = (box.maxLat() - box.minLat()) * METRES_PER_DEG_LAT;
+        double widthM = (box.maxLon() - box.minLon()) * mPerDegLon;
+        double cell = cellSizeM;
+        if (Double.isNaN(cell)) {
+            double cells = Math.max(1, Math.min(MAX_CELLS, segments * CELLS_PER_SEGMENT));
+            double area = Math.max(widthM, MIN_CELL_M) * Math.max(heightM, MIN_CELL_M);
+            cell = Math.max(MIN_CELL_M, Math.sqrt(area / cells));
+        } else if (!(cell > 0) || Double.isInfinite(cell)) {
+            throw new IllegalArgumentException("cell size " + cellSizeM + " m must be positive");
+        }
+        // never more than MAX_CELLS cells, whatever the caller asked for
+        cell = Math.max(cell, Math.sqrt(Math.max(widthM, 1) * Math.max(heightM, 1) / MAX_CELLS));
+        this.cellLat = cell / METRES_PER_DEG_LAT;
+        this.cellLon = cell / mPerDegLon;
+        this.minLat = box.minLat();
+        this.minLon = box.minLon();
+        this.nx = Math.max(1, (int) Math.floor((box.maxLon() - box.minLon()) / cellLon) + 1);
+        this.ny = Math.max(1, (int) Math.floor((box.maxLat() - box.minLat()) / cellLat) + 1);
+
+        int cells = nx * ny;
+        int[] last = new int[cells];
+        int[] counts = new int[cells + 1];
+        Arrays.fill(last, -1);
+        for (int e = 0; e < graph.edgeCount(); e++) {
+            final int edge = e;
+            forEachCellOf(e, c -> {
+                if (last[c] != edge) {
+                    last[c] = edge;
+                    counts[c + 1]++;
+                }
+            });
+        }
+        for (int c = 0; c < cells; c++) {
+            counts[c + 1] += counts[c];
+        }
+        this.edgeCellStart = counts;
+        this.edgeCellIds = new int[counts[cells]];
+        int[] fill = Arrays.copyOf(counts, cells);
+        Arrays.fill(last, -1);
+        for (int e = 0; e < graph.edgeCount(); e++) {
+            final int edge = e;
+            forEachCellOf(e, c -> {
+                if (last[c] != edge) {
+                    last[c] = edge;
+                    edgeCellIds[fill[c]++] = edge;
+                }
+            });
+        }
+
+        this.nodeCellStart = new int[cells + 1];
+        for (int n = 0; n < graph.nodeCount(); n++) {
+            nodeCellStart[cellOf(graph.lat(n), graph.lon(n)) + 1]++;
+        }
+        for (int c = 0; c < cells; c++) {
+            nodeCellStart[c + 1] += nodeCellStart[c];
+        }
+        this.nodeCellIds = new int[graph.nodeCount()];
+        int[] nodeFill = Arrays.copyOf(nodeCellStart, cells);
+        for (int n = 0; n < graph.nodeCount(); n++) {
+            nodeCellIds[nodeFill[cellOf(graph.lat(n), graph.lon(n))]++] = n;
+        }
+    }
+
+    /** @return the indexed graph */
+    public Graph graph() {
+        return graph;
+    }
+
+    /** @return the side of a grid cell, metres (north-south) */
+    public double cellSizeM() {
+        return cellLat * METRES_PER_DEG_LAT;
+    }
+
+    private int clampX(int ix) {
+        return Math.max(0, Math.min(nx - 1, ix));
+    }
+
+    private int clampY(int iy) {
+        return Math.max(0, Math.min(ny - 1, iy));
+    }
+
+    private double u(double lon) {
+        return (lon - minLon) / cellLon;
+    }
+
+    private double v(double lat) {
+        return (lat - minLat) / cellLat;
+    }
+
+    private int cellOf(double lat, double lon) {
+        return clampY((int) Math.floor(v(lat))) * nx + clampX((int) Math.floor(u(lon)));
+    }
+
+    /** Calls back every cell that a segment of the edge's polyline crosses (a cell may come more than once). */
+    private void forEachCellOf(int e, IntConsumer cell) {
+        int pc = graph.pointCount(e);
+        double u0 = u(graph.pointLon(e, 0));
+        double v0 = v(graph.pointLat(e, 0));
+        for (int i = 1; i < pc; i++) {
+            double u1 = u(graph.pointLon(e, i));
+            double v1 = v(graph.pointLat(e, i));
+            int x0 = clampX((int) Math.floor(Math.min(u0, u1)));
+            int x1 = clampX((int) Math.floor(Math.max(u0, u1)));
+            int y0 = clampY((int) Math.floor(Math.min(v0, v1)));
+            int y1 = clampY((int) Math.floor(Math.max(v0, v1)));
+            boolean small = (x1 - x0) <= 1 && (y1 - y0) <= 1;
+            for (int iy = y0; iy <= y1; iy++) {
+                for (int ix = x0; ix <= x1; ix++) {
+                    // a long diagonal segment crosses few of the cells of its box: list only those
+                    if (small || Clip.segmentHitsBox(u0, v0, u1, v1, ix - 1e-9, iy - 1e-9, ix + 1 + 1e-9,
+                            iy + 1 + 1e-9)) {
+                        cell.accept(iy * nx + ix);
+                    }
+                }
+            }
+            u0 = u1;
+            v0 = v1;
+        }
+    }
+
+    /** @return the nearest point on the nearest edge, whatever its distance; null only for a graph with no edge */
+    public Snap snap(double lat, double lon) {
+        return snap(lat, lon, Double.POSITIVE_INFINITY, e -> true);
+    }
+
+    /**
+     * @param maxRadiusM search radius, metres
+     * @return the nearest point on the nearest edge within the radius, or null when no edge comes that close
+     */
+    public Snap snap(double lat, double lon, double maxRadiusM) {
+        return snap(lat, lon, maxRadiusM, e -> true);
+    }
+
+    /**
+     * @param maxRadiusM search radius, metres
+     * @param edgeFilter which edges may be snapped to (for example only road edges, or only feasible ones)
+     * @return the nearest point on the nearest accepted edge within the radius, or null when there is none. Of
+     * edges at the same distance (an edge and its reverse) the first found wins.
+     */
+    public Snap snap(double lat, double lon, double maxRadiusM, IntPredicate edgeFilter) {
+        Projection p = new Projection(lat, lon);
+        double cellM = Math.min(cellLon * p.kx, cellLat * p.ky);
+        int qx = (int) Math.floor(u(lon));
+        int qy = (int) Math.floor(v(lat));
+        int rStart = Math.max(0, Math.max(Math.max(-qx, qx - (nx - 1)), Math.max(-qy, qy - (ny - 1))));
+        int rEnd = Math.max(Math.max(qx, nx - 1 - qx), Math.max(qy, ny - 1 - qy));
+        double[] best = {Double.POSITIVE_INFINITY};
+        int[] bestEdge = {-1};
+        int[] bestSeg = {0};
+        double[] bestT = {0};
+        double[] seg = new double[2];
+        for (int r = rStart; r <= rEnd; r++) {
+            if ((r - 1) * cellM > maxRadiusM) {
+                break;
+            }
+            forEachCellInRing(qx, qy, r, c -> {
+                for (int k = edgeCellStart[c]; k < edgeCellStart[c + 1]; k++) {
+                    int e = edgeCellIds[k];
+                    if (!edgeFilter.test(e)) {
+                        continue;
+                    }
+                    double d = p.nearestOnEdge(graph, e, seg);
+                    if (d < best[0]) {
+                        best[0] = d;
+                        bestEdge[0] = e;
+                        bestSeg[0] = (int) seg[0];
+                        bestT[0] = seg[1];
+                    }
+                }
+            });
+            // every cell not yet scanned lies at least r cells from the query's cell
+            if (best[0] <= r * cellM) {
+                break;
+            }
+        }
+        if (bestEdge[0] < 0 || best[0] > maxRadiusM) {
+            return null;
+        }
+        return snapOf(bestEdge[0], bestSeg[0], bestT[0], lat, lon, best[0]);
+    }
+
+    private Snap snapOf(int e, int segment, double t, double qLat, double qLon, double distance) {
+        double run = 0;
+        double total = 0;
+        double segLen = 0;
+        int pc = graph.pointCount(e);
+        for (int i = 1; i < pc; i++) {
+            double s = GeoMath.haversine(graph.pointLat(e, i - 1), graph.pointLon(e, i - 1), graph.pointLat(e, i),
+                    graph.pointLon(e, i));
+            if (i - 1 < segment) {
+                run += s;
+            } else if (i - 1 == segment) {
+                segLen = s;
+            }
+            total += s;
+        }
+        double fraction = total > 0 ? Math.max(0, Math.min(1, (run + t * segLen) / total)) : 0;
+        double la0 = graph.pointLat(e, segment);
+        double lo0 = graph.pointLon(e, segment);
+        double la1 = graph.pointLat(e, segment + 1);
+        double lo1 = graph.pointLon(e, segment + 1);
+        return new Snap(e, fraction, la0 + t * (la1 - la0), lo0 + t * (lo1 - lo0), qLat, qLon, distance);
+    }
+
+    /** Calls back the in-grid cells whose index differs from (qx, qy) by exactly r in x or y and at most r in both. */
+    private void forEachCellInRing(int qx, int qy, int r, IntConsumer cell) {
+        int y0 = Math.max(0, qy - r);
+        int y1 = Math.min(ny - 1, qy + r);
+        int x0 = Math.max(0, qx - r);
+        int x1 = Math.min(nx - 1, qx + r);
+        for (int iy = y0; iy <= y1; iy++) {
+            if (iy == qy - r || iy == qy + r) {
+                for (int ix = x0; ix <= x1; ix++) {
+                    cell.accept(iy * nx + ix);
+                }
+            } else {
+                if (qx - r >= 0 && qx - r < nx) {
+                    cell.accept(iy * nx + qx - r);
+                }
+                if (r > 0 && qx + r >= 0 && qx + r < nx) {
+                    cell.accept(iy * nx + qx + r);
+                }
+            }
+        }
+    }
+
+    /** @return the nearest node, whatever its distance, or -1 for a graph without nodes */
+    public int nearestNode(double lat, double lon) {
+        return nearestNode(lat, lon, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * @param maxRadiusM search radius, metres
+     * @return the nearest node within the radius (the lowest id of equally near ones), or -1 when none is
+     */
+    public int nearestNode(double lat, double lon, double maxRadiusM) {
+        Projection p = new Projection(lat, lon);
+        double cellM = Math.min(cellLon * p.kx, cellLat * p.ky);
+        int qx = (int) Math.floor(u(lon));
+        int qy = (int) Math.floor(v(lat));
+        int rStart = Math.max(0, Math.max(Math.max(-qx, qx - (nx - 1)), Math.max(-qy, qy - (ny - 1))));
+        int rEnd = Math.max(Math.max(qx, nx - 1 - qx), Math.max(qy, ny - 1 - qy));
+        double[] best = {Double.POSITIVE_INFINITY};
+        int[] bestNode = {-1};
+        for (int r = rStart; r <= rEnd; r++) {
+            if ((r - 1) * cellM > maxRadiusM) {
+                break;
+            }
+            forEachCellInRing(qx, qy, r, c -> {
+                for (int k = nodeCellStart[c]; k < nodeCellStart[c + 1]; k++) {
+                    int n = nodeCellIds[k];
+                    double d = Math.hypot(p.x(graph.lon(n)), p.y(graph.lat(n)));
+                    if (d < best[0] || (d == best[0] && n < bestNode[0])) {
+                        best[0] = d;
+                        bestNode[0] = n;
+                    }
+                }
+            });
+            if (best[0] <= r * cellM) {
+                break;
+            }
+        }
+        return best[0] <= maxRadiusM ? bestNode[0] : -1;
+    }
+
+    /**
+     * Every edge whose polyline comes within the radius of the centre, both directions of a two-way road alike
+     * (the roadblock simulator closes these).
+     *
+     * @param radiusM circle radius, metres
+     * @return the edge ids in increasing order
+     */
+    public int[] edgesCrossingCircle(double lat, double lon, double radiusM) {
+        Projection p = new Projection(lat, lon);
+        double dLat = radiusM / p.ky;
+        double dLon = radiusM / p.kx;
+        int[] candidates = candidates(lat - dLat, lon - dLon, lat + dLat, lon + dLon);
+        IntList out = new IntList();
+        double[] seg = new double[2];
+        for (int e : candidates) {
+            if (p.nearestOnEdge(graph, e, seg) <= radiusM) {
+                out.add(e);
+            }
+        }
+        return out.toArray();
+    }
+
+    /**
+     * Calls back, in increasing id order, every edge with a polyline point inside the box or a segment crossing
+     * it (the map paints only these).
+     */
+    public void edgesInBox(BBox box, IntConsumer edges) {
+        if (box.isEmpty()) {
+            return;
+        }
+        for (int e : candidates(box.minLat(), box.minLon(), box.maxLat(), box.maxLon())) {
+            if (Clip.polylineHitsBox(graph, e, box)) {
+                edges.accept(e);
+            }
+        }
+    }
+
+    /** @return distinct ids, sorted, of the edges listed in the cells overlapping the box */
+    private int[] candidates(double lat0, double lon0, double lat1, double lon1) {
+        double ua = u(lon0);
+        double ub = u(lon1);
+        double va = v(lat0);
+        double vb = v(lat1);
+        if (ub < 0 || va >= ny || vb < 0 || ua >= nx) {
+            return new int[0];
+        }
+        int x0 = clampX((int) Math.floor(ua));
+        int x1 = clampX((int) Math.floor(ub));
+        int y0 = clampY((int) Math.floor(va));
+        int y1 = clampY((int) Math.floor(vb));
+        IntList ids = new IntList();
+        for (int iy = y0; iy <= y1; iy++) {
+            for (int ix = x0; ix <= x1; ix++) {
+                int c = iy * nx + ix;
+                for (int k = edgeCellStart[c]; k < edgeCellStart[c + 1]; k++) {
+                    ids.add(edgeCellIds[k]);
+                }
+            }
+        }
+        int[] a = ids.toArray();
+        Arrays.sort(a);
+        int n = 0;
+        for (int i = 0; i < a.length; i++) {
+            if (n == 0 || a[n - 1] != a[i]) {
+                a[n++] = a[i];
+            }
+        }
+        return Arrays.copyOf(a, n);
+    }
+
+    /**
+     * @return the distance from the point to the edge's polyline, metres, in the local projection centred on the
+     * point (the metric of every query of this class)
+     */
+    public static double distanceToEdgeM(Graph g, int edge, double lat, double lon) {
+        return new Projection(lat, lon).nearestOnEdge(g, edge, new double[2]);
+    }
+
+    /** Equirectangular projection centred on a query point: x east, y north, metres. */
+    private static final class Projection {
+        final double lat0;
+        final double lon0;
+        final double kx;
+        final double ky = METRES_PER_DEG_LAT;
+
+        Projection(double lat, double lon) {
+            this.lat0 = lat;
+            this.lon0 = lon;
+            this.kx = GeoMath.metresPerDegreeLon(lat);
+        }
+
+        double x(double lon) {
+            return (lon - lon0) * kx;
+        }
+
+        double y(double lat) {
+            return (lat - lat0) * ky;
+        }
+
+        /**
+         * @param out receives the index of the nearest segment and the position on it (0..1)
+         * @return the distance from the centre to the polyline, metres
+         */
+        double nearestOnEdge(Graph g, int e, double[] out) {
+            int pc = g.pointCount(e);
+            double ax = x(g.pointLon(e, 0));
+            double ay = y(g.pointLat(e, 0));
+            double best = Double.POSITIVE_INFINITY;
+            for (int i = 1; i < pc; i++) {
+                double bx = x(g.pointLon(e, i));
+                double by = y(g.pointLat(e, i));
+                double dx = bx - ax;
+                double dy = by - ay;
+                double len2 = dx * dx + dy * dy;
+                double t = len2 > 0 ? Math.max(0, Math.min(1, -(ax * dx + ay * dy) / len2)) : 0;
+                double d = Math.hypot(ax + t * dx, ay + t * dy);
+                if (d < best) {
+                    best = d;
+                    out[0] = i - 1;
+                    out[1] = t;
+                }
+                ax = bx;
+                ay = by;
+            }
+            return best;
+        }
+    }
+}
