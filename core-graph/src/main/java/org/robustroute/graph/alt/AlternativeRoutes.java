@@ -1,0 +1,396 @@
+package org.robustroute.graph.alt;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.routing.BidirectionalDijkstra;
+import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.Router;
+import org.robustroute.graph.routing.Snap;
+import org.robustroute.graph.util.IntList;
+
+/**
+ * Alternative routes by the via-node method of Abraham, Delling, Goldberg and Werneck, "Alternative routes in
+ * road networks" (ACM JEA 18, 2013), which is the study's two-way search made admissible. A forward search from s
+ * and a backward search to t run up to the bound c * d(s,t) ({@link TwoWaySearch}); every node v settled by both
+ * gives the candidate P(s,v) + P(v,t) of cost d(s,v) + d(v,t). Candidates through one plateau (a stretch both
+ * search trees agree on) are the same route, so each plateau is one candidate. Candidates are checked in the
+ * order of {@link AlternativeParams#ranking()} and accepted when
+ * <ul>
+ *     <li>the route passes no node and no piece of road twice (no loop);</li>
+ *     <li>its cost is at most c times the best (stretch, c = {@link AlternativeParams#maxStretch()});</li>
+ *     <li>it repeats at most gamma of the length of every route accepted before it (limited sharing, measured by
+ *     length, with off-road pieces compared by corridor, see {@link RouteFootprint});</li>
+ *     <li>it is locally optimal: the piece of cost alpha * d(s,t) centred on v, from the point alpha * d / 2 before
+ *     v to the point alpha * d / 2 after it, is a shortest path (the T-test; it passes without a search when the
+ *     piece lies on v's plateau, else a point-to-point bidirectional Dijkstra decides).</li>
+ * </ul>
+ * The first route is the shortest path. GraphHopper's {@code AlternativeRoute} (plateau method) uses
+ * max_weight_factor 1.25 and max_share_factor 0.6; {@link AlternativeParams#graphHopper()} gives those limits.
+ * <p>
+ * Not thread-safe: keeps its work arrays between queries; use one per thread.
+ */
+public final class AlternativeRoutes {
+    private static final double EPS = 1e-9;
+
+    private final Weighting weighting;
+    private final Graph graph;
+    private final AlternativeParams params;
+    private final TwoWaySearch search;
+    private final Router localRouter;
+    private final int[] nodeStamp;
+    private int stamp;
+    private float[][] dpForward = new float[0][];
+    private float[][] dpBackward = new float[0][];
+
+    /**
+     * @param weighting the cost of edges; its time gives each route's travel time
+     * @param params    limits and tuning values (validated by {@link AlternativeParams})
+     */
+    public AlternativeRoutes(Weighting weighting, AlternativeParams params) {
+        if (weighting == null || params == null) {
+            throw new IllegalArgumentException("weighting and params must not be null");
+        }
+        this.weighting = weighting;
+        this.graph = weighting.graph();
+        this.params = params;
+        this.search = new TwoWaySearch(weighting);
+        this.localRouter = new Router(weighting, new BidirectionalDijkstra(weighting));
+        this.nodeStamp = new int[graph.nodeCount()];
+    }
+
+    public AlternativeParams params() {
+        return params;
+    }
+
+    public Weighting weighting() {
+        return weighting;
+    }
+
+    /** @return the best route and the admissible alternatives between two snapped points */
+    public AlternativeSet find(Snap from, Snap to) {
+        return find(RouteEnds.of(weighting, from, to));
+    }
+
+    /** @return the best route and the admissible alternatives between two nodes */
+    public AlternativeSet find(int fromNode, int toNode) {
+        return find(RouteEnds.of(fromNode, toNode));
+    }
+
+    private record Candidate(int via, int start, int end, double cost, double plateau, double rank) {
+    }
+
+    private record Accepted(Alternative alt, RouteFootprint footprint, int slot) {
+    }
+
+    private AlternativeSet find(RouteEnds ends) {
+        double c = params.maxRoutes() > 1 ? params.maxStretch() : 1;
+        search.run(ends, c, ends.directCost);
+        double searchBest = search.best();
+        double d = Math.min(searchBest, ends.directCost);
+        if (!(d < Double.POSITIVE_INFINITY)) {
+            return new AlternativeSet(List.of(), 0, 0, 0, 0, 0, search.settledCount(), 0);
+        }
+        Path optPath;
+        int optVia;
+        if (ends.directCost <= searchBest) {
+            optPath = Path.of(weighting, ends.direct, search.settledCount());
+            optVia = -1;
+        } else {
+            optVia = search.meet();
+            optPath = extract(ends, optVia);
+        }
+        List<Accepted> accepted = new ArrayList<>();
+        RouteFootprint optFp = new RouteFootprint(optPath, params.corridorCellM());
+        Alternative opt = new Alternative(optPath, optVia, 1, 1, true, optPath.weight());
+        accepted.add(new Accepted(opt, optFp, 0));
+        if (params.maxRoutes() == 1 || d <= 0) {
+            return new AlternativeSet(List.of(opt), 0, 0, 0, 0, 0, search.settledCount(), 0);
+        }
+        computeSharing(ends, optFp, 0);
+        List<Candidate> cands = candidates(optVia, d);
+        int checked = 0;
+        int loops = 0;
+        int shared = 0;
+        int local = 0;
+        int localSearches = 0;
+        double gamma = params.maxShare();
+        for (Candidate cand : cands) {
+            if (accepted.size() >= params.maxRoutes() || checked >= params.maxCandidateChecks()) {
+                break;
+            }
+            // pre-filter: tree sharing is exact up to rounding (floats), so allow a metre
+            boolean tooShared = false;
+            for (Accepted a : accepted) {
+                if (a.slot >= 0) {
+                    double dp = dpForward[a.slot][cand.via] + dpBackward[a.slot][cand.via];
+                    if (dp > gamma * a.footprint.lengthM() + 1) {
+                        tooShared = true;
+                        break;
+                    }
+                }
+            }
+            if (tooShared) {
+                shared++;
+                continue;
+            }
+            checked++;
+            Path p = extract(ends, cand.via);
+            if (hasLoop(p)) {
+                loops++;
+                continue;
+            }
+            for (Accepted a : accepted) {
+                if (a.footprint.shareOf(p) > gamma + EPS) {
+                    tooShared = true;
+                    break;
+                }
+            }
+            if (tooShared) {
+                shared++;
+                continue;
+            }
+            int[] searches = new int[1];
+            boolean ok = passesTTest(p, cand, d, searches);
+            localSearches += searches[0];
+            if (!ok && params.requireLocalOptimality()) {
+                local++;
+                continue;
+            }
+            RouteFootprint fp = new RouteFootprint(p, params.corridorCellM());
+            int slot = -1;
+            if (accepted.size() + 1 < params.maxRoutes()) {
+                slot = accepted.size();
+                computeSharing(ends, fp, slot);
+            }
+            Alternative alt = new Alternative(p, cand.via, p.weight() / optPath.weight(), optFp.shareOf(p), ok,
+                    cand.plateau);
+            accepted.add(new Accepted(alt, fp, slot));
+        }
+        List<Alternative> routes = new ArrayList<>();
+        for (Accepted a : accepted) {
+            routes.add(a.alt);
+        }
+        return new AlternativeSet(routes, cands.size(), checked, loops, shared, local, search.settledCount(),
+                localSearches);
+    }
+
+    /** One candidate per plateau of via nodes within the bound, the best route's plateau left out, ranked. */
+    private List<Candidate> candidates(int optVia, double d) {
+        TwoWaySearch.Side f = search.fwd;
+        TwoWaySearch.Side b = search.bwd;
+        List<Candidate> out = new ArrayList<>();
+        IntList order = f.order;
+        for (int i = 0; i < order.size(); i++) {
+            int v = order.get(i);
+            if (!search.isCandidate(v)) {
+                continue;
+            }
+            int pe = f.parent[v];
+            if (pe >= 0 && isPlateauEdge(pe)) {
+                continue;  // not the first node of its plateau
+            }
+            int end = v;
+            boolean isOpt = v == optVia;
+            while (true) {
+                int e = b.parent[end];
+                if (e < 0 || !isPlateauEdge(e)) {
+                    break;
+                }
+                end = graph.target(e);
+                isOpt |= end == optVia;
+            }
+            if (isOpt) {
+                continue;
+            }
+            double w0 = f.weight[v];
+            double w1 = f.weight[end];
+            int via = v;
+            double bestMid = -1;
+            for (int x = v; ; x = graph.target(b.parent[x])) {
+                double mid = Math.min(f.weight[x] - w0, w1 - f.weight[x]);
+                if (mid > bestMid) {
+                    bestMid = mid;
+                    via = x;
+                }
+                if (x == end) {
+                    break;
+                }
+            }
+            double cost = f.weight[v] + b.weight[v];
+            double plateau = w1 - w0;
+            double rank = cost;
+            if (params.ranking() == AlternativeParams.Ranking.PLATEAU) {
+                double sharedM = dpForward[0][via] + dpBackward[0][via];
+                double optLen = Math.max(1e-9, lengthOfBest());
+                rank = 2 * cost + d * Math.min(1, sharedM / optLen) - plateau;
+            }
+            out.add(new Candidate(via, v, end, cost, plateau, rank));
+        }
+        out.sort(Comparator.comparingDouble(Candidate::rank).thenComparingDouble(Candidate::cost));
+        return out;
+    }
+
+    private double bestLengthM;
+
+    private double lengthOfBest() {
+        return bestLengthM;
+    }
+
+    /** An edge u-&gt;w on both trees: the forward tree enters w by it and the backward tree leaves u by it. */
+    private boolean isPlateauEdge(int e) {
+        int u = graph.source(e);
+        int w = graph.target(e);
+        return search.bwd.isSettled(u) && search.bwd.parent[u] == e && search.fwd.isSettled(w)
+                && search.fwd.parent[w] == e;
+    }
+
+    /** Fills slot's arrays with the metres each tree path shares with the footprint (parents before children). */
+    private void computeSharing(RouteEnds ends, RouteFootprint fp, int slot) {
+        if (slot == 0) {
+            bestLengthM = fp.lengthM();
+        }
+        int n = graph.nodeCount();
+        if (dpForward.length <= slot) {
+            dpForward = Arrays.copyOf(dpForward, slot + 1);
+            dpBackward = Arrays.copyOf(dpBackward, slot + 1);
+        }
+        if (dpForward[slot] == null) {
+            dpForward[slot] = new float[n];
+            dpBackward[slot] = new float[n];
+        }
+        fill(search.fwd, ends.sourceSegments, fp, dpForward[slot]);
+        fill(search.bwd, ends.targetSegments, fp, dpBackward[slot]);
+    }
+
+    private void fill(TwoWaySearch.Side side, Path.Segment[] rootSegments, RouteFootprint fp, float[] dp) {
+        Map<Integer, Float> rootShare = new HashMap<>();
+        IntList order = side.order;
+        for (int i = 0; i < order.size(); i++) {
+            int v = order.get(i);
+            int p = side.parent[v];
+            float value;
+            if (p < 0) {
+                Path.Segment s = rootSegments[-1 - p];
+                value = s == null ? 0 : rootShare.computeIfAbsent(-1 - p,
+                        k -> (float) fp.sharedM(s.edge(), s.from(), s.to()));
+            } else {
+                int prev = side.isBackward() ? graph.target(p) : graph.source(p);
+                value = dp[prev] + (float) fp.sharedM(p, 0, 1);
+            }
+            dp[v] = value;
+        }
+    }
+
+    /** @return the route through v: start segment, forward tree path, backward tree path, end segment */
+    private Path extract(RouteEnds ends, int v) {
+        TwoWaySearch.Side f = search.fwd;
+        TwoWaySearch.Side b = search.bwd;
+        IntList fEdges = new IntList();
+        int x = v;
+        int p = f.parent[x];
+        while (p >= 0) {
+            fEdges.add(p);
+            x = graph.source(p);
+            p = f.parent[x];
+        }
+        List<Path.Segment> segs = new ArrayList<>();
+        Path.Segment first = ends.sourceSegments[-1 - p];
+        if (first != null) {
+            segs.add(first);
+        }
+        for (int i = fEdges.size() - 1; i >= 0; i--) {
+            segs.add(new Path.Segment(fEdges.get(i), 0, 1));
+        }
+        x = v;
+        p = b.parent[x];
+        while (p >= 0) {
+            segs.add(new Path.Segment(p, 0, 1));
+            x = graph.target(p);
+            p = b.parent[x];
+        }
+        Path.Segment last = ends.targetSegments[-1 - p];
+        if (last != null) {
+            segs.add(last);
+        }
+        return Path.of(weighting, segs, search.settledCount());
+    }
+
+    /** @return true when the route passes a node twice or covers a piece of an edge (either way) twice */
+    boolean hasLoop(Path p) {
+        stamp++;
+        if (stamp == Integer.MAX_VALUE) {
+            Arrays.fill(nodeStamp, 0);
+            stamp = 1;
+        }
+        for (int n : p.nodes()) {
+            if (nodeStamp[n] == stamp) {
+                return true;
+            }
+            nodeStamp[n] = stamp;
+        }
+        Map<Integer, List<double[]>> covered = new HashMap<>();
+        for (Path.Segment s : p.segments()) {
+            int c = RouteFootprint.canonical(graph, s.edge());
+            double a = c == s.edge() ? s.from() : 1 - s.to();
+            double z = c == s.edge() ? s.to() : 1 - s.from();
+            List<double[]> list = covered.computeIfAbsent(c, k -> new ArrayList<>(1));
+            for (double[] iv : list) {
+                if (Math.min(z, iv[1]) - Math.max(a, iv[0]) > EPS) {
+                    return true;
+                }
+            }
+            list.add(new double[]{a, z});
+        }
+        return false;
+    }
+
+    /**
+     * The T-test: the piece of cost alpha * d centred on the via node (clipped to the route) must be a shortest
+     * path between its end points.
+     */
+    private boolean passesTTest(Path p, Candidate cand, double d, int[] searches) {
+        double half = params.localOptimality() * d / 2;
+        double xv = search.fwd.weight[cand.via];
+        double a = Math.max(0, xv - half);
+        double b = Math.min(p.weight(), xv + half);
+        if (b - a <= EPS * Math.max(1, d)) {
+            return true;
+        }
+        double pStart = search.fwd.weight[cand.start];
+        double pEnd = search.fwd.weight[cand.end];
+        double tol = EPS * Math.max(1, d);
+        if (pStart <= a + tol && pEnd >= b - tol) {
+            return true;  // a piece of one shortest path tree path is a shortest path
+        }
+        Snap sa = pointAt(p, a);
+        Snap sb = pointAt(p, b);
+        searches[0]++;
+        Path shortest = localRouter.route(sa, sb);
+        return shortest != null && shortest.weight() >= (b - a) - tol - 1e-7 * (b - a);
+    }
+
+    /** @return the point of the route at the given cost from its start, as a snap for the router */
+    private Snap pointAt(Path p, double cost) {
+        double acc = 0;
+        List<Path.Segment> segs = p.segments();
+        for (int i = 0; i < segs.size(); i++) {
+            Path.Segment s = segs.get(i);
+            double w = weighting.weight(s.edge());
+            double sw = s.share() * w;
+            if (acc + sw >= cost || i == segs.size() - 1) {
+                double f = w > 0 ? s.from() + (cost - acc) / w : s.from();
+                f = Math.max(s.from(), Math.min(s.to(), f));
+                // only edge and fraction matter for routing; the position fields are not used
+                return new Snap(s.edge(), f, Double.NaN, Double.NaN, Double.NaN, Double.NaN, 0);
+            }
+            acc += sw;
+        }
+        throw new IllegalStateException("empty route");
+    }
+}

@@ -1,0 +1,164 @@
+package org.robustroute.graph.alt;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.robustroute.graph.EdgeGeometry;
+import org.robustroute.graph.GeoMath;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.routing.Path;
+
+/**
+ * Where a route runs, for measuring how much of another route it repeats, by length. Road pieces are compared by
+ * edge identity (either direction of a two-way road is the same road, and partial edges at the ends count by the
+ * overlap of their fractions); off-road pieces (terrain and link edges) are compared by corridor: the route's
+ * polyline marks the grid cells of side {@code cellM} it passes through, and an off-road piece of another route is
+ * shared where it lies in one of those cells or in one of the 8 cells around them. Node ids would call two tracks
+ * through the same field one grid step apart different routes; the study found exactly that.
+ */
+final class RouteFootprint {
+    private final Graph graph;
+    private final double cellM;
+    private final double refCos;
+    private final double lengthM;
+    /** Canonical undirected edge id -> covered intervals in the canonical edge's direction. */
+    private final Map<Integer, List<double[]>> intervals = new HashMap<>();
+    private Set<Long> corridor;
+    private final Path path;
+
+    RouteFootprint(Path path, double cellM) {
+        this.path = path;
+        this.graph = path.graph();
+        this.cellM = cellM;
+        this.refCos = Math.cos(Math.toRadians(graph.bounds().isEmpty() ? 0 : centreLat(graph)));
+        this.lengthM = path.lengthM();
+        for (Path.Segment s : path.segments()) {
+            int e = s.edge();
+            int c = canonical(graph, e);
+            double a = c == e ? s.from() : 1 - s.to();
+            double b = c == e ? s.to() : 1 - s.from();
+            intervals.computeIfAbsent(c, k -> new ArrayList<>(1)).add(new double[]{a, b});
+        }
+    }
+
+    private static double centreLat(Graph g) {
+        return (g.bounds().minLat() + g.bounds().maxLat()) / 2;
+    }
+
+    /** @return the smaller id of the edge and its reverse: one id per road, whichever way it is driven */
+    static int canonical(Graph g, int edge) {
+        int r = g.reverseEdge(edge);
+        return r >= 0 && r < edge ? r : edge;
+    }
+
+    /** @return the route's length, metres */
+    double lengthM() {
+        return lengthM;
+    }
+
+    Path path() {
+        return path;
+    }
+
+    /** @return metres of the part {@code [from, to]} of the edge that this route also covers */
+    double sharedM(int edge, double from, double to) {
+        if (to <= from) {
+            return 0;
+        }
+        if (graph.edgeKind(edge).isOffRoad()) {
+            return corridorShareM(edge, from, to);
+        }
+        int c = canonical(graph, edge);
+        List<double[]> list = intervals.get(c);
+        if (list == null) {
+            return 0;
+        }
+        double a = c == edge ? from : 1 - to;
+        double b = c == edge ? to : 1 - from;
+        double covered = 0;
+        for (double[] iv : list) {
+            covered += Math.max(0, Math.min(b, iv[1]) - Math.max(a, iv[0]));
+        }
+        return Math.min(covered, b - a) * graph.length(edge);
+    }
+
+    /** @return metres of route {@code p} that this route also covers (by road identity and off-road corridor) */
+    double sharedM(Path p) {
+        double shared = 0;
+        for (Path.Segment s : p.segments()) {
+            shared += sharedM(s.edge(), s.from(), s.to());
+        }
+        return shared;
+    }
+
+    /** @return the fraction of this route's length that {@code p} repeats, 0..1 */
+    double shareOf(Path p) {
+        return lengthM > 0 ? Math.min(1, sharedM(p) / lengthM) : 1;
+    }
+
+    private double corridorShareM(int edge, double from, double to) {
+        if (corridor == null) {
+            corridor = buildCorridor();
+        }
+        double len = (to - from) * graph.length(edge);
+        int pieces = Math.max(1, (int) Math.ceil(len / (cellM / 2)));
+        int inside = 0;
+        for (int i = 0; i < pieces; i++) {
+            double f = from + (to - from) * (i + 0.5) / pieces;
+            double[] pt = EdgeGeometry.pointAt(graph, edge, f);
+            if (corridor.contains(cell(pt[0], pt[1]))) {
+                inside++;
+            }
+        }
+        return len * inside / pieces;
+    }
+
+    /** Marks every cell within one cell of the route's polyline, sampled at half a cell. */
+    private Set<Long> buildCorridor() {
+        Set<Long> cells = new HashSet<>();
+        double[][] line = path.polyline();
+        double[] lat = line[0];
+        double[] lon = line[1];
+        for (int i = 0; i < lat.length; i++) {
+            addAround(cells, lat[i], lon[i]);
+            if (i > 0) {
+                double d = GeoMath.haversine(lat[i - 1], lon[i - 1], lat[i], lon[i]);
+                int steps = (int) Math.ceil(d / (cellM / 2));
+                for (int k = 1; k < steps; k++) {
+                    double t = (double) k / steps;
+                    addAround(cells, lat[i - 1] + t * (lat[i] - lat[i - 1]), lon[i - 1] + t * (lon[i] - lon[i - 1]));
+                }
+            }
+        }
+        return cells;
+    }
+
+    private void addAround(Set<Long> cells, double lat, double lon) {
+        long cx = cellX(lon);
+        long cy = cellY(lat);
+        for (long dx = -1; dx <= 1; dx++) {
+            for (long dy = -1; dy <= 1; dy++) {
+                cells.add(key(cx + dx, cy + dy));
+            }
+        }
+    }
+
+    private long cell(double lat, double lon) {
+        return key(cellX(lon), cellY(lat));
+    }
+
+    private long cellX(double lon) {
+        return (long) Math.floor(lon * GeoMath.metresPerDegreeLat() * refCos / cellM);
+    }
+
+    private long cellY(double lat) {
+        return (long) Math.floor(lat * GeoMath.metresPerDegreeLat() / cellM);
+    }
+
+    private static long key(long x, long y) {
+        return (x << 32) ^ (y & 0xFFFFFFFFL);
+    }
+}
