@@ -1,0 +1,259 @@
+package org.robustroute.robustness.sim;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.routing.Path;
+
+/**
+ * Places roadblocks along routes and measures what each costs (DESIGN.md, section Simulation): sample points
+ * equidistant or random, a circle of closed edges around each, the penalty under the {@code discovered} or
+ * {@code known} model, found by the exact fast method (or the naive reference), on a thread pool over the shared
+ * immutable graph.
+ * <p>
+ * Results do not depend on the number of threads: every block is evaluated by the same deterministic code and
+ * stored at its own index. Progress reports sample points done (with an estimate of the time left in the stage
+ * text); a cancel is noticed between blocks and inside long searches, and ends the call with
+ * {@link Progress.CancelledException}.
+ * <p>
+ * The simulation uses whatever weighting it is given, so with a conditions-aware weighting (vehicle, weather) the
+ * detours obey the same conditions as the routing. Routes must have been planned on the same graph; their cost is
+ * re-evaluated under this weighting.
+ */
+public final class RoadblockSimulator {
+    private final Weighting weighting;
+    private final EdgeLocator locator;
+    private final SimulationSettings settings;
+
+    /**
+     * @param weighting the open graph's weighting (vehicle and weather included)
+     * @param locator   the spatial index of the same graph
+     * @param settings  sampling, block size, model, threads, method
+     */
+    public RoadblockSimulator(Weighting weighting, EdgeLocator locator, SimulationSettings settings) {
+        if (locator.graph() != weighting.graph()) {
+            throw new IllegalArgumentException("the edge locator indexes another graph than the weighting's");
+        }
+        this.weighting = weighting;
+        this.locator = locator;
+        this.settings = settings;
+    }
+
+    /** @return the settings */
+    public SimulationSettings settings() {
+        return settings;
+    }
+
+    /** Simulates one route; its colour values are normalised by its own worst finite penalty. */
+    public RouteSimulation simulate(Path route, Progress progress) {
+        return simulate(List.of(route), progress).routes().get(0);
+    }
+
+    /**
+     * Simulates every route and puts them on one colour scale.
+     *
+     * @throws Progress.CancelledException when the progress was cancelled
+     * @throws IllegalArgumentException    for an empty route or one the weighting cannot drive
+     */
+    public SimulationRun simulate(List<Path> routes, Progress progress) {
+        int threads = settings.effectiveThreads();
+        List<RouteContext> contexts = new ArrayList<>();
+        List<List<SamplePoint>> samples = new ArrayList<>();
+        long total = 0;
+        for (int i = 0; i < routes.size(); i++) {
+            progress.checkCancelled();
+            progress.update("preparing route " + (i + 1) + " of " + routes.size(), i, routes.size());
+            RouteContext ctx = new RouteContext(routes.get(i), weighting, settings.method() == DetourMethod.FAST);
+            List<SamplePoint> pts = settings.isRandom()
+                    ? Sampler.random(ctx, settings.randomPoints(), settings.seed())
+                    : Sampler.equidistant(ctx, settings.spacingM());
+            contexts.add(ctx);
+            samples.add(pts);
+            total += pts.size();
+        }
+        ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
+            Thread t = new Thread(r, "roadblock-simulation");
+            t.setDaemon(true);
+            return t;
+        });
+        DetourSolver[] solvers = new DetourSolver[threads];
+        Counter counter = new Counter(total, System.nanoTime());
+        List<RouteSimulation> out = new ArrayList<>();
+        try {
+            for (int i = 0; i < contexts.size(); i++) {
+                String stage = "simulating roadblocks on route " + (i + 1) + " of " + contexts.size();
+                out.add(simulateRoute(contexts.get(i), samples.get(i), pool, solvers, stage, counter, progress));
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+        progress.update("roadblock simulation done", total, total);
+        return new SimulationRun(out);
+    }
+
+    /**
+     * Evaluates one block on one route (a click on the map, a polygon block) with the configured model and method.
+     */
+    public BlockVerdict evaluate(Path route, Roadblock block) {
+        RouteContext ctx = new RouteContext(route, weighting, settings.method() == DetourMethod.FAST);
+        return BlockEvaluator.evaluate(ctx, block, locator.closedEdges(block), settings.model(),
+                newSolver(Progress.NONE));
+    }
+
+    private DetourSolver newSolver(Progress progress) {
+        return settings.method() == DetourMethod.FAST
+                ? new FastDetourSolver(weighting.graph(), progress)
+                : new NaiveDetourSolver(weighting, progress);
+    }
+
+    private RouteSimulation simulateRoute(RouteContext ctx, List<SamplePoint> points, ExecutorService pool,
+                                          DetourSolver[] solvers, String stage, Counter counter, Progress progress) {
+        int n = points.size();
+        int[][] closed = new int[n][];
+        for (int k = 0; k < n; k++) {
+            SamplePoint p = points.get(k);
+            closed[k] = locator.closedEdges(new CircleBlock(p.lat(), p.lon(), settings.radiusM()));
+        }
+        List<int[]> units = units(ctx, closed);
+        BlockVerdict[] verdicts = new BlockVerdict[units.size()];
+        AtomicInteger next = new AtomicInteger();
+        AtomicBoolean stop = new AtomicBoolean();
+        List<Future<?>> futures = new ArrayList<>();
+        for (int w = 0; w < solvers.length; w++) {
+            if (solvers[w] == null) {
+                solvers[w] = newSolver(progress);
+            }
+            DetourSolver solver = solvers[w];
+            futures.add(pool.submit(() -> {
+                try {
+                    while (!stop.get()) {
+                        progress.checkCancelled();
+                        int u = next.getAndIncrement();
+                        if (u >= verdicts.length) {
+                            return;
+                        }
+                        int first = units.get(u)[0];
+                        SamplePoint p = points.get(first);
+                        Roadblock block = new CircleBlock(p.lat(), p.lon(), settings.radiusM());
+                        verdicts[u] = BlockEvaluator.evaluate(ctx, block, closed[first], settings.model(), solver);
+                        counter.report(stage, units.get(u)[1] - first + 1, progress);
+                    }
+                } catch (RuntimeException | Error e) {
+                    stop.set(true);
+                    throw e;
+                }
+            }));
+        }
+        for (Future<?> f : futures) {
+            try {
+                f.get();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                stop.set(true);
+                throw new Progress.CancelledException();
+            } catch (ExecutionException e) {
+                stop.set(true);
+                Throwable c = e.getCause();
+                if (c instanceof RuntimeException re) {
+                    throw re;
+                }
+                if (c instanceof Error er) {
+                    throw er;
+                }
+                throw new IllegalStateException(c);
+            }
+        }
+        List<SampleResult> results = new ArrayList<>(n);
+        for (int u = 0; u < units.size(); u++) {
+            for (int k = units.get(u)[0]; k <= units.get(u)[1]; k++) {
+                BlockVerdict v = verdicts[u];
+                if (k != units.get(u)[0]) {
+                    v = new BlockVerdict(closed[k], v.affected(), v.penalty(), v.cut(), v.rerouteAlongM(), v.detour(),
+                            0);
+                }
+                results.add(new SampleResult(points.get(k), v));
+            }
+        }
+        RouteStatistics stats = RouteStatistics.of(results, settings.toleranceS(), settings.histogramBins(),
+                settings.isRandom() ? settings.confidenceZ() : Double.NaN);
+        return new RouteSimulation(ctx, results, stretches(results), stats, settings);
+    }
+
+    /**
+     * Groups consecutive points into units searched once: with merging on, points closing exactly the same edges
+     * share a verdict, except near a partial segment of the route (its start, destination or a via point), where
+     * the block's exact position still matters and every point is its own unit.
+     */
+    private List<int[]> units(RouteContext ctx, int[][] closed) {
+        int[] partial = ctx.segments.stream().filter(s -> s.from() > 0 || s.to() < 1)
+                .mapToInt(Path.Segment::edge).sorted().distinct().toArray();
+        List<int[]> units = new ArrayList<>();
+        int n = closed.length;
+        int k = 0;
+        while (k < n) {
+            int end = k;
+            if (settings.mergeRuns() && !touchesAny(closed[k], partial)) {
+                while (end + 1 < n && Arrays.equals(closed[end + 1], closed[k])) {
+                    end++;
+                }
+            }
+            units.add(new int[]{k, end});
+            k = end + 1;
+        }
+        return units;
+    }
+
+    private static boolean touchesAny(int[] closedSorted, int[] edges) {
+        for (int e : edges) {
+            if (Arrays.binarySearch(closedSorted, e) >= 0) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private static List<Stretch> stretches(List<SampleResult> results) {
+        List<Stretch> out = new ArrayList<>();
+        int k = 0;
+        while (k < results.size()) {
+            int end = k;
+            BlockVerdict v = results.get(k).verdict();
+            while (end + 1 < results.size() && results.get(end + 1).verdict().sameOutcome(v)) {
+                end++;
+            }
+            out.add(new Stretch(results.get(k).point().fromM(), results.get(end).point().toM(), k, end, v));
+            k = end + 1;
+        }
+        return out;
+    }
+
+    /** Points done over all routes, and the time-left estimate shown in the stage text. */
+    private static final class Counter {
+        private final long total;
+        private final long startNs;
+        private final AtomicLong done = new AtomicLong();
+
+        Counter(long total, long startNs) {
+            this.total = total;
+            this.startNs = startNs;
+        }
+
+        void report(String stage, int points, Progress progress) {
+            long d = done.addAndGet(points);
+            double elapsedS = (System.nanoTime() - startNs) / 1e9;
+            double leftS = d > 0 ? elapsedS * (total - d) / d : Double.NaN;
+            String left = Double.isNaN(leftS) ? "" : String.format(java.util.Locale.ROOT, ", about %.0f s left",
+                    Math.ceil(leftS));
+            progress.update(stage + left, d, total);
+        }
+    }
+}

@@ -1,0 +1,71 @@
+package org.robustroute.robustness.sim;
+
+import java.util.List;
+import org.robustroute.graph.routing.Path;
+
+/** The roadblock simulation of one route: every sample point's verdict, the merged stretches and the statistics. */
+public final class RouteSimulation {
+    private final RouteContext context;
+    private final List<SampleResult> samples;
+    private final List<Stretch> stretches;
+    private final RouteStatistics statistics;
+    private final SimulationSettings settings;
+
+    RouteSimulation(RouteContext context, List<SampleResult> samples, List<Stretch> stretches,
+                    RouteStatistics statistics, SimulationSettings settings) {
+        this.context = context;
+        this.samples = List.copyOf(samples);
+        this.stretches = List.copyOf(stretches);
+        this.statistics = statistics;
+        this.settings = settings;
+    }
+
+    /** @return the simulated route */
+    public Path route() {
+        return context.route;
+    }
+
+    /** @return the route's cost under the simulation's weighting (seconds for time weightings) */
+    public double routeCost() {
+        return context.routeCost;
+    }
+
+    /** @return the route's length, metres */
+    public double lengthM() {
+        return context.lengthM;
+    }
+
+    /** @return every sample point with its verdict, ordered along the route */
+    public List<SampleResult> samples() {
+        return samples;
+    }
+
+    /** @return consecutive points with the same outcome merged, ordered along the route */
+    public List<Stretch> stretches() {
+        return stretches;
+    }
+
+    /** @return the penalty statistics */
+    public RouteStatistics statistics() {
+        return statistics;
+    }
+
+    /** @return the settings the route was simulated with */
+    public SimulationSettings settings() {
+        return settings;
+    }
+
+    /** @return the route's polyline between two distances from its start, {lats, lons}, degrees */
+    public double[][] polyline(double fromM, double toM) {
+        return context.polyline(fromM, toM);
+    }
+
+    /** @return the sum of the detour searches' settled nodes over all sample points (work measure) */
+    public long settledNodes() {
+        long s = 0;
+        for (SampleResult r : samples) {
+            s += r.verdict().settledNodes();
+        }
+        return s;
+    }
+}

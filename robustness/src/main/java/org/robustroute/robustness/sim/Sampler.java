@@ -1,0 +1,52 @@
+package org.robustroute.robustness.sim;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.SplittableRandom;
+
+/** Places sample points along a route: equidistant, or random and seeded (Monte Carlo). */
+final class Sampler {
+    private Sampler() {
+    }
+
+    /**
+     * One point in the middle of every {@code spacingM} stretch of the route (the last stretch may be shorter), so
+     * the stretches cover the route exactly once.
+     */
+    static List<SamplePoint> equidistant(RouteContext ctx, double spacingM) {
+        double length = ctx.lengthM;
+        int n = Math.max(1, (int) Math.ceil(length / spacingM - 1e-9));
+        List<SamplePoint> out = new ArrayList<>(n);
+        for (int k = 0; k < n; k++) {
+            double from = k * spacingM;
+            double to = Math.min(length, (k + 1) * spacingM);
+            double along = (from + to) / 2;
+            double[] p = ctx.pointAt(along);
+            out.add(new SamplePoint(k, p[0], p[1], along, from, to, to - from));
+        }
+        return out;
+    }
+
+    /**
+     * {@code count} points uniformly distributed over the route's length, from a seeded generator (the same seed
+     * gives the same points), sorted along the route; each stands for the stretch up to halfway to its neighbours.
+     */
+    static List<SamplePoint> random(RouteContext ctx, int count, long seed) {
+        double length = ctx.lengthM;
+        SplittableRandom rnd = new SplittableRandom(seed);
+        double[] along = new double[count];
+        for (int i = 0; i < count; i++) {
+            along[i] = rnd.nextDouble() * length;
+        }
+        Arrays.sort(along);
+        List<SamplePoint> out = new ArrayList<>(count);
+        for (int k = 0; k < count; k++) {
+            double from = k == 0 ? 0 : (along[k - 1] + along[k]) / 2;
+            double to = k == count - 1 ? length : (along[k] + along[k + 1]) / 2;
+            double[] p = ctx.pointAt(along[k]);
+            out.add(new SamplePoint(k, p[0], p[1], along[k], from, to, length / count));
+        }
+        return out;
+    }
+}
