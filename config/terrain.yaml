@@ -1,0 +1,34 @@
+# Off-road terrain grid settings for preprocessing (config/terrain.yaml).
+# Read by org.robustroute.terrain.TerrainParams; the command line may override spacing, neighbours and bbox.
+
+# Distance between neighbouring terrain nodes in the local metric frame, metres.
+spacing_m: 20
+
+# Neighbours each terrain node is joined to: 8 (the ring) or 16 (adds the knight's moves).
+neighbours: 8
+
+# LAS 1.4 class codes (see DESIGN.md, Terrain) any vehicle may cross. Which of these a given vehicle really
+# crosses (a truck not through forest 5, water only on thick ice) is decided later by the weighting from the
+# class stored on each edge. A terrain node needs one of these classes under it; every class pixel a terrain
+# or link edge crosses must be one of these.
+buildable_classes: [2, 3, 4, 5, 9, 11]
+
+# Classes that are water: edges crossing them get the WATER flag (only a frozen lake with thick ice opens them).
+water_classes: [9]
+
+# Every class code the raster may legitimately hold. A code not listed here is unknown: it is counted in a
+# warning and treated as impassable.
+known_classes: [1, 2, 3, 4, 5, 6, 9, 11, 17]
+
+# From least to most restrictive. The class stored on an edge is the most restrictive buildable class it
+# crosses. Every buildable class must appear here.
+restrictiveness_order: [11, 2, 3, 4, 5, 9]
+
+# Links from each road node to nearby terrain nodes (both directions).
+link_max_per_road_node: 4
+# Search radius for link targets, in grid diagonals (1 = spacing_m * sqrt(2)).
+link_radius_diagonals: 1.0
+
+# Memory for decoded raster blocks, per raster file, megabytes. Rasters are read block by block, so memory
+# stays bounded by this however large the raster is.
+tile_cache_mb: 48

@@ -1,0 +1,157 @@
+package org.robustroute.terrain;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.apache.sis.referencing.CRS;
+import org.apache.sis.referencing.CommonCRS;
+import org.apache.sis.referencing.operation.transform.MathTransforms;
+import org.opengis.referencing.crs.CoordinateReferenceSystem;
+import org.opengis.referencing.crs.SingleCRS;
+import org.opengis.referencing.operation.Matrix;
+import org.opengis.referencing.operation.MathTransform;
+import org.opengis.util.FactoryException;
+import org.robustroute.graph.DataException;
+
+/**
+ * Opens elevation and land-class rasters, picking the reader by file type: GeoTIFF ({@code .tif}, any CRS the file
+ * declares, read through Apache SIS) or SRTM ({@code .hgt}, {@code .hgt.zip}). Bad files are refused with a
+ * {@link DataException} naming the file and what to do.
+ */
+public final class Rasters {
+    /** Default memory for decoded blocks per raster, bytes. */
+    public static final long DEFAULT_CACHE_BYTES = 48L << 20;
+
+    private Rasters() {
+    }
+
+    /** Opens elevation rasters (metres) with the default block cache. */
+    public static ElevationSource openElevation(Path... files) {
+        return openElevation(DEFAULT_CACHE_BYTES, files);
+    }
+
+    /**
+     * @param cacheBytes memory for decoded blocks per raster, bytes
+     * @param files      GeoTIFF or SRTM files
+     */
+    public static ElevationSource openElevation(long cacheBytes, Path... files) {
+        return new ElevationSource(openAll(files, cacheBytes, false));
+    }
+
+    /** Opens land-class rasters (integer LAS codes) with the default block cache. */
+    public static ClassSource openClasses(Path... files) {
+        return openClasses(DEFAULT_CACHE_BYTES, files);
+    }
+
+    /**
+     * @param cacheBytes memory for decoded blocks per raster, bytes
+     * @param files      GeoTIFF files of integer class codes
+     */
+    public static ClassSource openClasses(long cacheBytes, Path... files) {
+        return new ClassSource(openAll(files, cacheBytes, true));
+    }
+
+    /** Wraps a class grid made in memory in longitude/latitude (for classes derived from OSM). */
+    static ClassSource classesInMemory(String name, byte[] codes, int width, int height, double west,
+                                       double north, double pixelLon, double pixelLat) {
+        double[] g2c = {west + pixelLon / 2, pixelLon, 0, north - pixelLat / 2, 0, -pixelLat};
+        GridRaster r = new GridRaster(name, null, width, height, g2c, null, null, Double.NaN,
+                new ArrayBlockReader(codes, width), DEFAULT_CACHE_BYTES);
+        return new ClassSource(List.of(r));
+    }
+
+    private static List<GridRaster> openAll(Path[] files, long cacheBytes, boolean classes) {
+        if (files == null || files.length == 0) {
+            throw new DataException("no " + (classes ? "class" : "elevation") + " raster file given");
+        }
+        List<GridRaster> out = new ArrayList<>();
+        try {
+            for (Path f : files) {
+                out.add(open(f, cacheBytes, classes));
+            }
+        } catch (RuntimeException e) {
+            for (GridRaster r : out) {
+                r.close();
+            }
+            throw e;
+        }
+        return out;
+    }
+
+    static GridRaster open(Path file, long cacheBytes, boolean classes) {
+        if (!Files.isRegularFile(file)) {
+            throw new DataException("raster file " + file + " does not exist or is not a file");
+        }
+        String lower = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (lower.endsWith(".hgt") || lower.endsWith(".hgt.zip")) {
+            if (classes) {
+                throw new DataException(file + " is an SRTM elevation tile, not a land-class raster");
+            }
+            return openHgt(file, cacheBytes);
+        }
+        byte[] head = new byte[4];
+        int n;
+        try (InputStream in = Files.newInputStream(file)) {
+            n = in.readNBytes(head, 0, 4);
+        } catch (IOException e) {
+            throw new DataException("cannot read raster file " + file + ": " + e.getMessage(), e);
+        }
+        if (!TiffInfo.looksLikeTiff(head, n)) {
+            throw new DataException(file + " is neither a GeoTIFF nor an SRTM .hgt file; convert it to GeoTIFF,"
+                    + " for example with `gdal_translate in out.tif`");
+        }
+        return openTiff(file, cacheBytes, classes);
+    }
+
+    private static GridRaster openHgt(Path file, long cacheBytes) {
+        HgtBlockReader r = HgtBlockReader.open(file);
+        double step = r.step();
+        double[] g2c = {r.west, step, 0, r.south + 1, 0, -step};
+        return new GridRaster(file.getFileName().toString(), file, r.size, r.size, g2c, null, null,
+                HgtBlockReader.VOID, r, cacheBytes);
+    }
+
+    private static GridRaster openTiff(Path file, long cacheBytes, boolean classes) {
+        TiffInfo info = TiffInfo.read(file);
+        if (classes && info.sampleFormat == TiffInfo.SAMPLE_FLOAT) {
+            throw new DataException(file + " holds floating-point samples (" + info.sampleType() + "), but a class"
+                    + " raster must hold integer LAS class codes (uint8)");
+        }
+        if (!classes && info.bitsPerSample > 32 && info.sampleFormat != TiffInfo.SAMPLE_FLOAT) {
+            throw new DataException(file + " holds " + info.sampleType() + " samples; give int16, int32 or"
+                    + " float32 heights");
+        }
+        SisBlockReader reader = SisBlockReader.open(file, info);
+        try {
+            Matrix m = MathTransforms.getMatrix(reader.gridToCrs());
+            if (m == null || m.getNumRow() != 3 || m.getNumCol() != 3) {
+                throw new DataException(file + ": its grid-to-CRS transform is not a 2-D affine transform; warp it"
+                        + " to a regular grid with `gdalwarp`");
+            }
+            double[] g2c = {m.getElement(0, 2), m.getElement(0, 0), m.getElement(0, 1),
+                    m.getElement(1, 2), m.getElement(1, 0), m.getElement(1, 1)};
+            CoordinateReferenceSystem crs = reader.crs();
+            SingleCRS horizontal = CRS.getHorizontalComponent(crs);
+            if (horizontal == null || crs.getCoordinateSystem().getDimension() != 2) {
+                throw new DataException(file + ": its coordinate system " + crs.getName() + " is not a 2-D"
+                        + " horizontal system");
+            }
+            MathTransform fromWgs84 = CRS.findOperation(CommonCRS.WGS84.normalizedGeographic(), crs, null)
+                    .getMathTransform();
+            MathTransform toWgs84 = fromWgs84.inverse();
+            return new GridRaster(file.getFileName().toString(), file, info.width, info.height, g2c, fromWgs84,
+                    toWgs84, info.nodata, reader, cacheBytes);
+        } catch (FactoryException | org.opengis.referencing.operation.NoninvertibleTransformException e) {
+            reader.close();
+            throw new DataException(file + ": its coordinate system cannot be related to WGS 84 ("
+                    + e.getMessage() + "); reproject it, for example with `gdalwarp -t_srs EPSG:4326`", e);
+        } catch (RuntimeException e) {
+            reader.close();
+            throw e;
+        }
+    }
+}

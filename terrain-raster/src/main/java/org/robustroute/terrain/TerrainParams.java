@@ -1,0 +1,241 @@
+package org.robustroute.terrain;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
+import java.io.IOException;
+import java.io.InputStream;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+
+/**
+ * Settings of the terrain grid and its merge with the road graph, loaded from {@code config/terrain.yaml}.
+ * Immutable; the {@code with...} methods return changed copies.
+ */
+public final class TerrainParams {
+    /** Config file name inside the config directory. */
+    public static final String FILE = "terrain.yaml";
+
+    private final double spacingM;
+    private final int neighbours;
+    private final boolean[] buildable = new boolean[256];
+    private final boolean[] water = new boolean[256];
+    private final boolean[] known = new boolean[256];
+    private final int[] rank = new int[256];
+    private final int[] order;
+    private final int linkMax;
+    private final double linkRadiusDiagonals;
+    private final long cacheBytes;
+    private final BBox bbox;
+
+    private TerrainParams(double spacingM, int neighbours, int[] buildableCodes, int[] waterCodes, int[] knownCodes,
+                          int[] order, int linkMax, double linkRadiusDiagonals, long cacheBytes, BBox bbox) {
+        this.spacingM = spacingM;
+        this.neighbours = neighbours;
+        for (int c : buildableCodes) {
+            buildable[c] = true;
+        }
+        for (int c : waterCodes) {
+            water[c] = true;
+        }
+        for (int c : knownCodes) {
+            known[c] = true;
+        }
+        Arrays.fill(rank, -1);
+        for (int i = 0; i < order.length; i++) {
+            rank[order[i]] = i;
+        }
+        this.order = order.clone();
+        this.linkMax = linkMax;
+        this.linkRadiusDiagonals = linkRadiusDiagonals;
+        this.cacheBytes = cacheBytes;
+        this.bbox = bbox;
+    }
+
+    /** Loads {@code terrain.yaml} from the config source. */
+    public static TerrainParams load(ConfigSource config) {
+        String where = config.describe(FILE);
+        try (InputStream in = config.open(FILE)) {
+            JsonNode root = new ObjectMapper(new YAMLFactory()).readTree(in);
+            if (root == null || !root.isObject()) {
+                throw new DataException(where + ": expected a mapping of settings");
+            }
+            double spacing = number(root, "spacing_m", where);
+            int neighbours = (int) number(root, "neighbours", where);
+            int[] buildable = codes(root, "buildable_classes", where);
+            int[] water = codes(root, "water_classes", where);
+            int[] known = codes(root, "known_classes", where);
+            int[] order = codes(root, "restrictiveness_order", where);
+            int linkMax = (int) number(root, "link_max_per_road_node", where);
+            double radius = number(root, "link_radius_diagonals", where);
+            double cacheMb = number(root, "tile_cache_mb", where);
+            return create(spacing, neighbours, buildable, water, known, order, linkMax, radius,
+                    (long) (cacheMb * (1 << 20)), null, where);
+        } catch (IOException e) {
+            throw new DataException(where + " is not valid YAML: " + e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Builds and validates settings.
+     *
+     * @param where name of the source, for messages
+     */
+    static TerrainParams create(double spacing, int neighbours, int[] buildable, int[] water, int[] known,
+                                int[] order, int linkMax, double radius, long cacheBytes, BBox bbox,
+                                String where) {
+        if (!(spacing >= 1 && spacing <= 10_000)) {
+            throw new DataException(where + ": spacing_m must be between 1 and 10000 metres, not " + spacing);
+        }
+        if (neighbours != 8 && neighbours != 16) {
+            throw new DataException(where + ": neighbours must be 8 or 16, not " + neighbours);
+        }
+        if (linkMax < 0 || linkMax > 16) {
+            throw new DataException(where + ": link_max_per_road_node must be 0..16, not " + linkMax);
+        }
+        if (!(radius > 0 && radius <= 4)) {
+            throw new DataException(where + ": link_radius_diagonals must be in (0, 4], not " + radius);
+        }
+        if (cacheBytes < (1 << 20)) {
+            throw new DataException(where + ": tile_cache_mb must be at least 1");
+        }
+        List<Integer> orderList = new ArrayList<>();
+        for (int c : order) {
+            orderList.add(c);
+        }
+        for (int c : buildable) {
+            if (!orderList.contains(c)) {
+                throw new DataException(where + ": buildable class " + c + " is missing from restrictiveness_order");
+            }
+        }
+        for (int c : known) {
+            if (c == 0) {
+                throw new DataException(where + ": class 0 is reserved for road edges and cannot be a known class");
+            }
+        }
+        for (int c : buildable) {
+            if (!contains(known, c)) {
+                throw new DataException(where + ": buildable class " + c + " is not in known_classes");
+            }
+        }
+        return new TerrainParams(spacing, neighbours, buildable, water, known, order, linkMax, radius, cacheBytes,
+                bbox);
+    }
+
+    private static boolean contains(int[] a, int v) {
+        for (int x : a) {
+            if (x == v) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private static double number(JsonNode root, String key, String where) {
+        JsonNode n = root.get(key);
+        if (n == null || !n.isNumber()) {
+            throw new DataException(where + ": '" + key + "' must be a number" + (n == null ? " (missing)" : ""));
+        }
+        return n.asDouble();
+    }
+
+    private static int[] codes(JsonNode root, String key, String where) {
+        JsonNode n = root.get(key);
+        if (n == null || !n.isArray()) {
+            throw new DataException(where + ": '" + key + "' must be a list of class codes"
+                    + (n == null ? " (missing)" : ""));
+        }
+        int[] out = new int[n.size()];
+        for (int i = 0; i < n.size(); i++) {
+            JsonNode v = n.get(i);
+            if (!v.canConvertToInt() || v.asInt() < 0 || v.asInt() > 255 || !v.isIntegralNumber()) {
+                throw new DataException(where + ": '" + key + "' item " + (i + 1) + " (" + v
+                        + ") is not a class code 0..255");
+            }
+            out[i] = v.asInt();
+        }
+        return out;
+    }
+
+    /** @return grid spacing, metres */
+    public double spacingM() {
+        return spacingM;
+    }
+
+    /** @return 8 or 16 */
+    public int neighbours() {
+        return neighbours;
+    }
+
+    /** @return the explicit study area, or null to use the road graph's box intersected with the rasters */
+    public BBox bbox() {
+        return bbox;
+    }
+
+    /** @return memory for decoded raster blocks per raster file, bytes */
+    public long cacheBytes() {
+        return cacheBytes;
+    }
+
+    /** @return most link edges (pairs) per road node */
+    public int linkMax() {
+        return linkMax;
+    }
+
+    /** @return link search radius, metres */
+    public double linkRadiusM() {
+        return linkRadiusDiagonals * spacingM * Math.sqrt(2);
+    }
+
+    /** @return true when any vehicle may cross the class */
+    public boolean isBuildable(int code) {
+        return code >= 0 && code < 256 && buildable[code];
+    }
+
+    /** @return true for water classes */
+    public boolean isWater(int code) {
+        return code >= 0 && code < 256 && water[code];
+    }
+
+    /** @return true when the code is a class the rasters may hold */
+    public boolean isKnown(int code) {
+        return code >= 0 && code < 256 && known[code];
+    }
+
+    /** @return position in the restrictiveness order (higher = more restrictive), -1 when not listed */
+    public int restrictiveness(int code) {
+        return code >= 0 && code < 256 ? rank[code] : -1;
+    }
+
+    private int[] codesOf(boolean[] set) {
+        return java.util.stream.IntStream.range(0, 256).filter(i -> set[i]).toArray();
+    }
+
+    /** @return a copy with another grid spacing, metres */
+    public TerrainParams withSpacing(double metres) {
+        return create(metres, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
+                linkRadiusDiagonals, cacheBytes, bbox, "spacing");
+    }
+
+    /** @return a copy with 8 or 16 neighbours */
+    public TerrainParams withNeighbours(int n) {
+        return create(spacingM, n, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
+                linkRadiusDiagonals, cacheBytes, bbox, "neighbours");
+    }
+
+    /** @return a copy restricted to an explicit area (null: the road graph's box intersected with the rasters) */
+    public TerrainParams withBbox(BBox box) {
+        return new TerrainParams(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order,
+                linkMax, linkRadiusDiagonals, cacheBytes, box);
+    }
+
+    /** @return a copy with another block cache size per raster, bytes */
+    public TerrainParams withCacheBytes(long bytes) {
+        return create(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
+                linkRadiusDiagonals, bytes, bbox, "cache");
+    }
+}
