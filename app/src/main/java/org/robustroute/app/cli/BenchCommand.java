@@ -9,6 +9,7 @@ import picocli.CommandLine.Command;
  */
 @Command(name = "bench", description = "Measure performance; prints one JSON line per figure.",
         subcommands = {
+                BenchRoutingCommand.class,
         })
 public final class BenchCommand implements Runnable {
     @CommandLine.Spec

@@ -11,8 +11,12 @@ import picocli.CommandLine.Command;
         description = "Robust vehicle route planning over roads and open terrain.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                ImportCommand.class,
                 InfoCommand.class,
+                RouteCommand.class,
+                DemoCommand.class,
                 BenchCommand.class,
+                GuiCommand.class,
         })
 public final class RobustRouteCommand implements Runnable {
 

@@ -1,0 +1,157 @@
+package org.robustroute.app.cli;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import java.util.concurrent.Callable;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.FastestWeighting;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.GraphFile;
+import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.graph.routing.AlgorithmKind;
+import org.robustroute.graph.routing.Router;
+import org.robustroute.graph.routing.RoutingConfig;
+import org.robustroute.graph.routing.Snap;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code robustroute bench routing}: import time (with {@code --osm}), graph size, file size, load time, and per
+ * algorithm the median and p90 query time and mean settled nodes over seeded random pairs or a pairs file.
+ */
+@Command(name = "routing", mixinStandardHelpOptions = true,
+        description = "Benchmark import, graph file loading and point-to-point queries; one JSON line per figure.")
+public final class BenchRoutingCommand implements Callable<Integer> {
+    @Option(names = "--graph", description = "graph file to load; with --osm it is (re)written from the import")
+    Path graph;
+
+    @Option(names = "--osm", description = "OSM file: also time the import (warm JVM: second of two runs)")
+    Path osm;
+
+    @Option(names = "--pairs", defaultValue = "1000", description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
+    int pairs;
+
+    @Option(names = "--seed", defaultValue = "42", description = "seed of the random pairs (default ${DEFAULT-VALUE})")
+    long seed;
+
+    @Option(names = "--pairs-file", description = "CSV with columns id,lat1,lon1,lat2,lon2 instead of random pairs")
+    Path pairsFile;
+
+    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
+    Path config;
+
+    @Override
+    public Integer call() throws IOException {
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        RoadSpeeds speeds = RoadConfig.load(cs);
+        RoutingConfig rc = RoutingConfig.load(cs);
+        if (graph == null && osm == null) {
+            throw new DataException("bench routing needs --graph FILE.rrg, or --osm FILE to import first");
+        }
+        Path file = graph;
+        if (osm != null) {
+            OsmImporter.importFile(osm, speeds, org.robustroute.graph.Progress.NONE);   // warm-up
+            long t0 = System.nanoTime();
+            Graph imported = OsmImporter.importFile(osm, speeds, org.robustroute.graph.Progress.NONE).graph();
+            double importS = (System.nanoTime() - t0) / 1e9;
+            BenchJson.of("routing", "import_s").with("file", osm.getFileName().toString()).with("value", importS)
+                    .print();
+            if (file == null) {
+                file = Files.createTempFile("bench-routing", ".rrg");
+                file.toFile().deleteOnExit();
+            }
+            GraphFile.write(imported, file);
+        }
+        double[] loadMs = new double[5];
+        Graph g = null;
+        for (int i = 0; i < loadMs.length; i++) {
+            long t0 = System.nanoTime();
+            g = CliSupport.loadGraph(file);
+            loadMs[i] = (System.nanoTime() - t0) / 1e6;
+        }
+        long bytes = Files.size(file);
+        BenchJson.of("routing", "nodes").with("value", g.nodeCount()).print();
+        BenchJson.of("routing", "edges").with("value", g.edgeCount()).print();
+        BenchJson.of("routing", "file_bytes_per_edge").with("value", (double) bytes / Math.max(1, g.edgeCount()))
+                .print();
+        BenchJson.of("routing", "load_ms_median").with("runs", loadMs.length).with("value",
+                BenchJson.quantile(loadMs, 0.5)).print();
+
+        FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
+        List<Snap[]> queries = pairsFile != null ? readPairs(g, w, rc) : randomPairs(g);
+        for (AlgorithmKind kind : AlgorithmKind.values()) {
+            Router router = new Router(w, kind);
+            for (int i = 0; i < Math.min(200, queries.size()); i++) {      // JIT warm-up
+                router.route(queries.get(i)[0], queries.get(i)[1]);
+            }
+            double[] ms = new double[queries.size()];
+            long settled = 0;
+            int found = 0;
+            for (int i = 0; i < queries.size(); i++) {
+                long t0 = System.nanoTime();
+                org.robustroute.graph.routing.Path p = router.route(queries.get(i)[0], queries.get(i)[1]);
+                ms[i] = (System.nanoTime() - t0) / 1e6;
+                if (p != null) {
+                    settled += p.visitedNodes();
+                    found++;
+                }
+            }
+            BenchJson.of("routing", "query_ms_median").with("algorithm", kind.cliName()).with("pairs", ms.length)
+                    .with("value", BenchJson.quantile(ms, 0.5)).print();
+            BenchJson.of("routing", "query_ms_p90").with("algorithm", kind.cliName()).with("pairs", ms.length)
+                    .with("value", BenchJson.quantile(ms, 0.9)).print();
+            BenchJson.of("routing", "settled_nodes_mean").with("algorithm", kind.cliName()).with("found", found)
+                    .with("value", found == 0 ? 0.0 : (double) settled / found).print();
+        }
+        return 0;
+    }
+
+    /** Random node pairs, as snaps at the source end of an outgoing edge of each node. */
+    private List<Snap[]> randomPairs(Graph g) {
+        Random r = new Random(seed);
+        List<Snap[]> out = new ArrayList<>();
+        while (out.size() < pairs) {
+            int a = r.nextInt(g.nodeCount());
+            int b = r.nextInt(g.nodeCount());
+            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)) {
+                continue;
+            }
+            out.add(new Snap[]{Snap.atSource(g, g.edgesFrom(a)), Snap.atSource(g, g.edgesFrom(b))});
+        }
+        return out;
+    }
+
+    private List<Snap[]> readPairs(Graph g, FastestWeighting w, RoutingConfig rc) {
+        LocationIndex index = new LocationIndex(g);
+        List<Snap[]> out = new ArrayList<>();
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(pairsFile);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read pairs file " + pairsFile + ": " + e.getMessage(), e);
+        }
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i).trim();
+            if (line.isEmpty() || (i == 0 && line.startsWith("id"))) {
+                continue;
+            }
+            String[] f = line.split(",");
+            if (f.length != 5) {
+                throw new DataException(pairsFile + " line " + (i + 1) + ": expected id,lat1,lon1,lat2,lon2");
+            }
+            String where = pairsFile + " line " + (i + 1);
+            out.add(new Snap[]{RouteCommand.snap(index, w, where, f[1] + "," + f[2], rc),
+                    RouteCommand.snap(index, w, where, f[3] + "," + f[4], rc)});
+        }
+        return out;
+    }
+}

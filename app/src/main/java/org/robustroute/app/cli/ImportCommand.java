@@ -1,0 +1,36 @@
+package org.robustroute.app.cli;
+
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.GraphFile;
+import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.graph.osm.RoadConfig;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code robustroute import}: OSM roads into a graph file. */
+@Command(name = "import", mixinStandardHelpOptions = true,
+        description = "Build the road graph from an OSM file (.osm, .osm.gz, .osm.bz2, .pbf) and write a .rrg file.")
+public final class ImportCommand implements Callable<Integer> {
+    @Option(names = "--osm", required = true, description = "OSM input file")
+    Path osm;
+
+    @Option(names = "--out", required = true, description = "graph file to write (.rrg)")
+    Path out;
+
+    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
+    Path config;
+
+    @Override
+    public Integer call() {
+        ConsoleProgress progress = new ConsoleProgress(System.err);
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        org.robustroute.graph.osm.ImportResult result = OsmImporter.importFile(osm, RoadConfig.load(cs), progress);
+        GraphFile.write(result.graph(), out, progress);
+        progress.finishLine();
+        System.out.println(result.report().summary());
+        System.out.println("wrote " + out);
+        return 0;
+    }
+}
