@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.zip.ZipException;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Progress;
+import org.xml.sax.Locator;
 import org.xml.sax.SAXParseException;
 
 /**
@@ -17,7 +18,10 @@ final class OsmErrors {
     private OsmErrors() {
     }
 
-    static RuntimeException translate(Throwable e, Path file, OsmFormat format) {
+    /**
+     * @param locator where the XML parser was when it failed, or null
+     */
+    static RuntimeException translate(Throwable e, Path file, OsmFormat format, Locator locator) {
         for (Throwable t = e; t != null; t = t.getCause()) {
             if (t instanceof Progress.CancelledException) {
                 return (Progress.CancelledException) t;
@@ -30,7 +34,7 @@ final class OsmErrors {
             if (t instanceof SAXParseException) {
                 SAXParseException s = (SAXParseException) t;
                 return new DataException("OSM file " + file + " is not well-formed " + format.description()
-                        + ": line " + s.getLineNumber() + ", column " + s.getColumnNumber() + ": " + s.getMessage()
+                        + ": line " + s.getLineNumber() + ", column " + s.getColumnNumber() + ": " + clean(s.getMessage())
                         + "; " + AGAIN + ".", e);
             }
         }
@@ -41,16 +45,37 @@ final class OsmErrors {
                         + ": " + message(t) + "); " + AGAIN + ".", e);
             }
         }
+        String chain = describeChain(e);
+        String at = locator == null ? "" : " (near line " + locator.getLineNumber() + ", column "
+                + locator.getColumnNumber() + ")";
+        if (chain.contains("does not appear to be an OSM XML file")) {
+            return new DataException("OSM file " + file + " is XML but not OSM XML (its root element is not <osm>);"
+                    + " give an OpenStreetMap extract as .osm, .osm.gz, .osm.bz2 or .pbf.", e);
+        }
+        if (chain.contains("does not have a version attribute")) {
+            return new DataException("OSM file " + file + " is not valid OSM 0.6 XML" + at + ": " + chain
+                    + ". Every node, way and relation needs a version attribute (files saved by editors with new,"
+                    + " unuploaded objects lack it); add version=\"1\" or export the area from OpenStreetMap.", e);
+        }
         if (e instanceof OutOfMemoryError) {
             return new DataException("OSM file " + file + " needs more memory than the Java heap allows; run with"
                     + " a larger -Xmx or import a smaller extract.", e);
         }
-        return new DataException("cannot read OSM file " + file + " as " + format.description() + ": "
-                + describeChain(e) + "; " + AGAIN + ".", e);
+        return new DataException("cannot read OSM file " + file + " as " + format.description() + at + ": "
+                + chain + "; " + AGAIN + ".", e);
     }
 
     private static String message(Throwable t) {
-        return t.getMessage() == null ? t.getClass().getSimpleName() : t.getMessage();
+        return t.getMessage() == null ? t.getClass().getSimpleName() : clean(t.getMessage());
+    }
+
+    /** Drops the full stop and blanks at the end, so that messages can be joined. */
+    private static String clean(String m) {
+        String s = m == null ? "" : m.trim();
+        while (s.endsWith(".")) {
+            s = s.substring(0, s.length() - 1).trim();
+        }
+        return s;
     }
 
     private static String describeChain(Throwable e) {

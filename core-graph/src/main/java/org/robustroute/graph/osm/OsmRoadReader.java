@@ -1,14 +1,22 @@
 package org.robustroute.graph.osm;
 
 import crosby.binary.osmosis.OsmosisReader;
+import java.io.BufferedInputStream;
+import java.io.FilterInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.BitSet;
+import java.util.Collections;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.function.Consumer;
+import java.util.zip.GZIPInputStream;
+import javax.xml.parsers.SAXParser;
 import org.openstreetmap.osmosis.core.container.v0_6.EntityContainer;
 import org.openstreetmap.osmosis.core.domain.v0_6.Entity;
 import org.openstreetmap.osmosis.core.domain.v0_6.Node;
@@ -17,8 +25,10 @@ import org.openstreetmap.osmosis.core.domain.v0_6.Way;
 import org.openstreetmap.osmosis.core.domain.v0_6.WayNode;
 import org.openstreetmap.osmosis.core.task.v0_6.RunnableSource;
 import org.openstreetmap.osmosis.core.task.v0_6.Sink;
+import org.openstreetmap.osmosis.xml.common.CompressionActivator;
 import org.openstreetmap.osmosis.xml.common.CompressionMethod;
-import org.openstreetmap.osmosis.xml.v0_6.XmlReader;
+import org.openstreetmap.osmosis.xml.common.SaxParserFactory;
+import org.openstreetmap.osmosis.xml.v0_6.impl.OsmHandler;
 import org.robustroute.graph.EdgeAttributes;
 import org.robustroute.graph.EdgeFlags;
 import org.robustroute.graph.EdgeKind;
@@ -30,10 +40,12 @@ import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.Surface;
 import org.robustroute.graph.util.IntList;
+import org.xml.sax.Locator;
+import org.xml.sax.SAXException;
 
 /**
  * Reads the drivable road network of an OSM file ({@code .osm}, {@code .osm.gz}, {@code .osm.bz2}, {@code .pbf})
- * with osmosis into a {@link GraphBuilder}.
+ * with osmosis (its PBF reader and its XML handler) into a {@link GraphBuilder}.
  * <p>
  * Two passes over the file keep memory proportional to the roads, not to the whole file: the first keeps the
  * ways whose {@code highway} class is listed in {@code config/roads.yaml} and that motor vehicles may use, and
@@ -102,6 +114,9 @@ public final class OsmRoadReader {
      */
     public GraphBuilder read(Path file) {
         format = OsmFormat.detect(file);
+        if (format == OsmFormat.PBF) {
+            PbfStructure.check(file);
+        }
         run(file, "reading OSM ways", this::acceptWay);
         nodeLat = new double[nodeUse.size()];
         nodeLon = new double[nodeUse.size()];
@@ -158,26 +173,92 @@ public final class OsmRoadReader {
 
     private void run(Path file, String stage, Consumer<Entity> consumer) {
         progress.update(stage, 0, -1);
-        RunnableSource source;
-        switch (format) {
-            case PBF:
-                source = new OsmosisReader(file.toFile());
-                break;
-            case XML_GZIP:
-                source = new XmlReader(file.toFile(), false, CompressionMethod.GZip);
-                break;
-            case XML_BZIP2:
-                source = new XmlReader(file.toFile(), false, CompressionMethod.BZip2);
-                break;
-            default:
-                source = new XmlReader(file.toFile(), false, CompressionMethod.None);
-                break;
+        EntitySink sink = new EntitySink(stage, consumer);
+        if (format == OsmFormat.PBF) {
+            RunnableSource source = new OsmosisReader(file.toFile());
+            source.setSink(sink);
+            try {
+                source.run();
+            } catch (RuntimeException | Error e) {
+                throw OsmErrors.translate(e, file, format, null);
+            }
+            return;
         }
-        source.setSink(new EntitySink(stage, consumer));
-        try {
-            source.run();
-        } catch (RuntimeException | Error e) {
-            throw OsmErrors.translate(e, file, format);
+        // osmosis' XmlReader answers any XML syntax error by retrying the file as gzip, which hides the line and
+        // column of the error; so the XML is parsed here with osmosis' own handler.
+        LocatedHandler handler = new LocatedHandler(sink);
+        FailureRecorder recorder = null;
+        try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
+            recorder = new FailureRecorder(decompress(raw));
+            sink.initialize(Collections.emptyMap());
+            SAXParser parser = SaxParserFactory.createParser();
+            parser.parse(new BufferedInputStream(recorder, 1 << 16), handler);
+            sink.complete();
+        } catch (IOException | SAXException | RuntimeException | Error e) {
+            // the XML parser reports a read failure of the stream (gzip cut short) as "premature end of file"
+            Throwable cause = recorder != null && recorder.failure != null ? recorder.failure : e;
+            throw OsmErrors.translate(cause, file, format, handler.locator);
+        } finally {
+            sink.close();
+        }
+    }
+
+    /**
+     * Gzip goes through the JDK's stream, which reports a file cut short (osmosis' stream ends quietly there);
+     * bzip2 through osmosis' (commons-compress).
+     */
+    private InputStream decompress(InputStream raw) throws IOException {
+        switch (format) {
+            case XML_GZIP:
+                return new GZIPInputStream(raw, 1 << 16);
+            case XML_BZIP2:
+                return new CompressionActivator(CompressionMethod.BZip2).createCompressionInputStream(raw);
+            default:
+                return raw;
+        }
+    }
+
+    /** Remembers the first read failure of the decompressed stream, which the XML parser hides. */
+    private static final class FailureRecorder extends FilterInputStream {
+        IOException failure;
+
+        FailureRecorder(InputStream in) {
+            super(in);
+        }
+
+        @Override
+        public int read() throws IOException {
+            try {
+                return super.read();
+            } catch (IOException e) {
+                failure = failure == null ? e : failure;
+                throw e;
+            }
+        }
+
+        @Override
+        public int read(byte[] b, int off, int len) throws IOException {
+            try {
+                return super.read(b, off, len);
+            } catch (IOException e) {
+                failure = failure == null ? e : failure;
+                throw e;
+            }
+        }
+    }
+
+    /** Osmosis' XML handler that remembers where the parser is, for error messages. */
+    private static final class LocatedHandler extends OsmHandler {
+        Locator locator;
+
+        LocatedHandler(Sink sink) {
+            super(sink, false);
+        }
+
+        @Override
+        public void setDocumentLocator(Locator l) {
+            super.setDocumentLocator(l);
+            this.locator = l;
         }
     }
 
