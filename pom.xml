@@ -117,6 +117,11 @@
                 <version>${jackson.version}</version>
             </dependency>
             <dependency>
+                <groupId>com.fasterxml.jackson.core</groupId>
+                <artifactId>jackson-core</artifactId>
+                <version>${jackson.version}</version>
+            </dependency>
+            <dependency>
                 <groupId>org.apache.sis.storage</groupId>
                 <artifactId>sis-geotiff</artifactId>
                 <version>${sis.version}</version>

@@ -16,6 +16,7 @@
         <dependency><groupId>org.robustroute</groupId><artifactId>terrain-raster</artifactId></dependency>
         <dependency><groupId>org.robustroute</groupId><artifactId>robustness</artifactId></dependency>
         <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
+        <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-core</artifactId></dependency>
         <dependency><groupId>org.jfree</groupId><artifactId>jfreechart</artifactId></dependency>
         <dependency><groupId>com.formdev</groupId><artifactId>flatlaf</artifactId></dependency>
         <dependency><groupId>org.assertj</groupId><artifactId>assertj-swing-junit</artifactId><scope>test</scope></dependency>
