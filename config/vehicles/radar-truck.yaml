@@ -1,0 +1,28 @@
+# Default vehicle: a 6x6 terrain truck carrying a radar shelter (the study's Scania SBA 111 with the
+# ARTHUR radar), MODELS.md section 3. Units are in the key names.
+name: radar-truck
+kind: wheeled                 # wheeled | tracked
+mass_kg: 15000                # total mass, kg
+axles: 3
+axle_loads_kg: [5000, 5000, 5000]  # load per axle, kg; optional (default: mass spread evenly); must sum to mass_kg
+wheels_per_axle: 2
+tyre_radius_m: 0.55
+tyre_width_m: 0.37
+tyre_pressure_kpa: 350        # inflation pressure, kPa
+pressure_model: pca           # pca (Oloo et al. PCA contact area, default) | mellgren (nominal ground pressure)
+width_m: 2.5                  # vehicle width, m; also the track width for the tipping angle unless track_width_m
+height_m: 2.9                 # m; the centre of mass sits at half the height unless com_height_m is given
+length_m: 8.0
+top_speed_kmh: 90             # on roads, km/h
+offroad_speed_kmh: 30         # off-road on open ground, km/h, times the factor of the land class below
+# LAS land class -> off-road speed factor (0 < factor <= 1). A class not listed is impassable:
+# 5 (high vegetation, forest) and 6 (building, never allowed) are left out on purpose.
+# 9 (water) is only ever driven on ice that carries the vehicle by Gold's formula (config/ice.yaml).
+land_classes:
+  1: 0.6                      # unclassified
+  2: 1.0                      # ground
+  3: 0.8                      # low vegetation
+  4: 0.4                      # medium vegetation: slow
+  9: 0.5                      # water: on thick ice only
+  11: 1.0                     # road surface
+  17: 1.0                     # bridge deck

@@ -1,0 +1,81 @@
+package org.robustroute.robustness;
+
+import java.util.Collections;
+import java.util.Map;
+import java.util.TreeMap;
+import org.robustroute.graph.LasClass;
+import org.robustroute.robustness.model.ContactPressure;
+import org.robustroute.robustness.model.SlopeLimits;
+import org.robustroute.robustness.model.WheelPressure;
+
+/**
+ * A vehicle as configured in {@code config/vehicles/NAME.yaml} (MODELS.md section 3). Masses in kg, lengths in
+ * metres, pressures in kPa, speeds in km/h.
+ *
+ * @param axleLoadsKg          load per axle, kg (wheeled)
+ * @param trackContactLengthM  length of one track on the ground (tracked), metres
+ * @param trackBeltWidthM      width of one track belt (tracked), metres
+ * @param trackWidthM          lateral distance between the wheels or tracks used for the tipping angle, metres
+ * @param comHeightM           height of the centre of mass, metres
+ * @param landClassFactors     LAS class to off-road speed factor; a class not listed is impassable
+ */
+public record Vehicle(String name, Kind kind, double massKg, double[] axleLoadsKg, int wheelsPerAxle,
+                      double tyreRadiusM, double tyreWidthM, double tyrePressureKpa, double trackContactLengthM,
+                      double trackBeltWidthM, PressureModel pressureModel, double widthM, double trackWidthM,
+                      double heightM, double comHeightM, double lengthM, double topSpeedKmh, double offRoadSpeedKmh,
+                      Map<Integer, Double> landClassFactors) {
+
+    /** Standard gravity, m/s2. */
+    public static final double G = 9.80665;
+
+    /** Running gear. */
+    public enum Kind { WHEELED, TRACKED }
+
+    /** How wheel pressure is estimated (study 3.1.3.2). */
+    public enum PressureModel { PCA, MELLGREN }
+
+    public Vehicle {
+        axleLoadsKg = axleLoadsKg == null ? null : axleLoadsKg.clone();
+        landClassFactors = Collections.unmodifiableMap(new TreeMap<>(landClassFactors));
+    }
+
+    @Override
+    public double[] axleLoadsKg() {
+        return axleLoadsKg == null ? null : axleLoadsKg.clone();
+    }
+
+    /**
+     * @return the worst ground contact: the largest pressure over the axles (or the tracks), with its width
+     */
+    public ContactPressure contactPressure() {
+        if (kind == Kind.TRACKED) {
+            return WheelPressure.tracked(massKg * G, trackContactLengthM, trackBeltWidthM);
+        }
+        ContactPressure worst = null;
+        for (double axleKg : axleLoadsKg) {
+            double axleN = axleKg * G;
+            ContactPressure p = pressureModel == PressureModel.PCA
+                    ? WheelPressure.pca(axleN, wheelsPerAxle, tyrePressureKpa)
+                    : WheelPressure.mellgren(axleN / wheelsPerAxle, tyreRadiusM, tyreWidthM);
+            if (worst == null || p.pressureKpa() > worst.pressureKpa()) {
+                worst = p;
+            }
+        }
+        return worst;
+    }
+
+    /** @return the side tilt at which the vehicle tips, {@code atan(b / (2 h_com))}, radians */
+    public double tippingAngleRad() {
+        return SlopeLimits.tippingAngle(trackWidthM, comHeightM);
+    }
+
+    /** @return true when the vehicle may drive off-road over the LAS class (water only on ice, see the weighting) */
+    public boolean passable(int landClass) {
+        return landClass != LasClass.BUILDING && landClassFactors.containsKey(landClass);
+    }
+
+    /** @return off-road speed factor of the class, 0 when impassable */
+    public double speedFactor(int landClass) {
+        return passable(landClass) ? landClassFactors.get(landClass) : 0;
+    }
+}

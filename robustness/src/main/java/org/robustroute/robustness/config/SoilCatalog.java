@@ -1,0 +1,127 @@
+package org.robustroute.robustness.config;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.robustness.model.DongBlackSoil;
+import org.robustroute.robustness.model.Soil;
+import org.robustroute.robustness.model.TableSoil;
+
+/**
+ * The soils of {@code config/soils.yaml}, which soil lies under which LAS land class, the top layer depth of the
+ * moisture model and the frost settings.
+ *
+ * @param soils               soils by name, in file order
+ * @param classSoil           soil name per LAS class
+ * @param defaultSoil         soil of classes not listed and of unpaved roads
+ * @param topLayerM           depth of the top layer whose moisture rain raises, metres (eq. 3.18)
+ * @param frostMinDays        days below 0 C after which the ground counts as frozen
+ * @param frostCohesionFactor factor on the cohesion of frozen ground (the study cites 10-100)
+ */
+public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoil, String defaultSoil,
+                          double topLayerM, double frostMinDays, double frostCohesionFactor) {
+    /** The file name inside the config directory. */
+    public static final String FILE = "soils.yaml";
+
+    public SoilCatalog {
+        soils = Collections.unmodifiableMap(new LinkedHashMap<>(soils));
+        classSoil = Map.copyOf(classSoil);
+    }
+
+    /** @return the soil under the LAS class (the default soil when the class is not listed) */
+    public Soil soilFor(int landClass) {
+        String n = classSoil.getOrDefault(landClass, defaultSoil);
+        return soils.get(n);
+    }
+
+    /** @return the soil of that name, or null */
+    public Soil soil(String name) {
+        return soils.get(name);
+    }
+
+    /** Reads {@code soils.yaml}. */
+    public static SoilCatalog load(ConfigSource source) {
+        return read(ConfigFiles.open(source, FILE));
+    }
+
+    static SoilCatalog read(ConfigNode n) {
+        n.allowOnly("top_layer_m", "frost", "soils", "land_class_soil");
+        double top = n.number("top_layer_m", 0.01, 2, "m");
+        ConfigNode frost = n.child("frost");
+        frost.allowOnly("days_below_zero_min", "cohesion_factor");
+        double days = frost.number("days_below_zero_min", 0, 366, "days");
+        double factor = frost.number("cohesion_factor", 1, 1000, "(times the unfrozen cohesion)");
+        Map<String, Soil> soils = new LinkedHashMap<>();
+        ConfigNode s = n.child("soils");
+        for (String name : s.keys()) {
+            soils.put(name, readSoil(s.child(name), name));
+        }
+        if (soils.isEmpty()) {
+            throw new DataException(n.file() + ": section 'soils' lists no soil");
+        }
+        ConfigNode lc = n.child("land_class_soil");
+        String dflt = null;
+        Map<Integer, String> byClass = new LinkedHashMap<>();
+        for (String k : lc.keys()) {
+            String soil = lc.text(k, null);
+            if (!soils.containsKey(soil)) {
+                throw lc.error(k, "names unknown soil '" + soil + "'; known soils: "
+                        + String.join(", ", soils.keySet()));
+            }
+            if (k.equals("default")) {
+                dflt = soil;
+                continue;
+            }
+            try {
+                byClass.put(Integer.parseInt(k.trim()), soil);
+            } catch (NumberFormatException e) {
+                throw lc.error(k, "is neither 'default' nor a LAS class number (1 .. 255)");
+            }
+        }
+        if (dflt == null) {
+            throw new DataException(n.file() + ": missing field 'land_class_soil.default' (one of "
+                    + String.join(", ", soils.keySet()) + ")");
+        }
+        return new SoilCatalog(soils, byClass, dflt, top, days, factor);
+    }
+
+    private static Soil readSoil(ConfigNode n, String name) {
+        String model = n.choice("model", "dong-black-soil", "table");
+        double gamma = n.number("unit_weight_kn_m3", 5, 30, "kN/m3");
+        double rho = n.number("dry_density_kg_m3", 500, 3000, "kg/m3");
+        if (model.equals("dong-black-soil")) {
+            n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3");
+            return new DongBlackSoil(name, gamma, rho);
+        }
+        n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3", "points");
+        List<double[]> rows = n.rows("points", 3);
+        double[] w = new double[rows.size()];
+        double[] c = new double[rows.size()];
+        double[] phi = new double[rows.size()];
+        for (int i = 0; i < rows.size(); i++) {
+            double[] r = rows.get(i);
+            String f = "points[" + i + "]";
+            if (!(r[0] >= 0 && r[0] <= 100)) {
+                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + ", outside the allowed range 0 .. 100 %");
+            }
+            if (i > 0 && !(r[0] > w[i - 1])) {
+                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + " %, not above the previous point's "
+                        + ConfigNode.fmt(w[i - 1]) + " %; list points by increasing moisture");
+            }
+            if (!(r[1] >= 0 && r[1] <= 5000)) {
+                throw n.error(f, "has cohesion " + ConfigNode.fmt(r[1]) + ", outside the allowed range 0 .. 5000 kPa");
+            }
+            if (!(r[2] >= 0 && r[2] <= 60)) {
+                throw n.error(f, "has friction angle " + ConfigNode.fmt(r[2])
+                        + ", outside the allowed range 0 .. 60 degrees");
+            }
+            w[i] = r[0];
+            c[i] = r[1];
+            phi[i] = r[2];
+        }
+        return new TableSoil(name, w, c, phi, gamma, rho);
+    }
+}

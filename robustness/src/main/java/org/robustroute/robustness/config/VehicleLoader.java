@@ -1,0 +1,104 @@
+package org.robustroute.robustness.config;
+
+import java.util.LinkedHashMap;
+import java.util.Map;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.LasClass;
+import org.robustroute.robustness.Vehicle;
+
+/** Reads a vehicle from {@code config/vehicles/NAME.yaml} or a YAML file, validating every field. */
+public final class VehicleLoader {
+    /** The vehicle used when none is named. */
+    public static final String DEFAULT = "radar-truck";
+
+    private VehicleLoader() {
+    }
+
+    /**
+     * @param nameOrPath a name of {@code config/vehicles/} (for example {@code radar-truck}) or a file path
+     * @throws DataException naming the file, field and allowed range when a value is missing or out of range
+     */
+    public static Vehicle load(ConfigSource source, String nameOrPath) {
+        ConfigNode n = ConfigFiles.open(source, "vehicles", nameOrPath, "vehicle");
+        return read(n, ConfigFiles.baseName(nameOrPath));
+    }
+
+    static Vehicle read(ConfigNode n, String defaultName) {
+        n.allowOnly("name", "kind", "mass_kg", "axles", "axle_loads_kg", "wheels_per_axle", "tyre_radius_m",
+                "tyre_width_m", "tyre_pressure_kpa", "pressure_model", "track_contact_length_m",
+                "track_belt_width_m", "width_m", "track_width_m", "height_m", "com_height_m", "length_m",
+                "top_speed_kmh", "offroad_speed_kmh", "land_classes");
+        String name = n.text("name", defaultName);
+        Vehicle.Kind kind = n.choice("kind", "wheeled", "tracked").equals("tracked")
+                ? Vehicle.Kind.TRACKED : Vehicle.Kind.WHEELED;
+        double mass = n.number("mass_kg", 100, 200_000, "kg");
+        double[] axleLoads = null;
+        int wheels = 0;
+        double radius = Double.NaN;
+        double tyreWidth = Double.NaN;
+        double tyrePressure = Double.NaN;
+        double contactLength = Double.NaN;
+        double beltWidth = Double.NaN;
+        Vehicle.PressureModel model = Vehicle.PressureModel.PCA;
+        if (kind == Vehicle.Kind.WHEELED) {
+            int axles = n.integer("axles", 1, 12, "axles");
+            if (n.has("axle_loads_kg")) {
+                axleLoads = n.numbers("axle_loads_kg", 1, 100_000, "kg");
+                if (axleLoads.length != axles) {
+                    throw n.error("axle_loads_kg", "has " + axleLoads.length + " loads but axles is " + axles
+                            + "; give one load per axle");
+                }
+                double sum = 0;
+                for (double a : axleLoads) {
+                    sum += a;
+                }
+                if (Math.abs(sum - mass) > 0.01 * mass) {
+                    throw n.error("axle_loads_kg", "sums to " + ConfigNode.fmt(sum) + " kg but mass_kg is "
+                            + ConfigNode.fmt(mass) + " kg; the loads must add up to the mass (within 1 %)");
+                }
+            } else {
+                axleLoads = new double[axles];
+                java.util.Arrays.fill(axleLoads, mass / axles);
+            }
+            wheels = n.integer("wheels_per_axle", 1, 8, "wheels");
+            radius = n.number("tyre_radius_m", 0.1, 2.0, "m");
+            tyreWidth = n.number("tyre_width_m", 0.05, 1.5, "m");
+            tyrePressure = n.number("tyre_pressure_kpa", 50, 1500, "kPa");
+            model = n.choiceOr("pressure_model", "pca", "pca", "mellgren").equals("mellgren")
+                    ? Vehicle.PressureModel.MELLGREN : Vehicle.PressureModel.PCA;
+        } else {
+            contactLength = n.number("track_contact_length_m", 0.3, 10, "m");
+            beltWidth = n.number("track_belt_width_m", 0.1, 2.0, "m");
+        }
+        double width = n.number("width_m", 0.5, 6, "m");
+        double trackWidth = n.number("track_width_m", 0.3, width, "m (at most width_m)", width);
+        double height = n.number("height_m", 0.5, 6, "m");
+        double com = n.number("com_height_m", 0.1, height, "m (at most height_m)", height / 2);
+        double length = n.number("length_m", 0.5, 30, "m");
+        double top = n.number("top_speed_kmh", 1, 300, "km/h");
+        double offRoad = n.number("offroad_speed_kmh", 1, top, "km/h (at most top_speed_kmh)");
+        Map<Integer, Double> classes = new LinkedHashMap<>();
+        ConfigNode lc = n.child("land_classes");
+        for (String k : lc.keys()) {
+            int cls;
+            try {
+                cls = Integer.parseInt(k.trim());
+            } catch (NumberFormatException e) {
+                throw new DataException(n.file() + ": field 'land_classes." + k + "' is not a LAS class number"
+                        + " (1 .. 255)");
+            }
+            if (cls < 1 || cls > 255) {
+                throw new DataException(n.file() + ": field 'land_classes." + k + "' is not a LAS class number"
+                        + " (1 .. 255)");
+            }
+            if (cls == LasClass.BUILDING) {
+                throw new DataException(n.file() + ": field 'land_classes.6' lists buildings, which no vehicle"
+                        + " can drive through; remove it");
+            }
+            classes.put(cls, lc.number(k, 0.01, 1, "(speed factor)"));
+        }
+        return new Vehicle(name, kind, mass, axleLoads, wheels, radius, tyreWidth, tyrePressure, contactLength,
+                beltWidth, model, width, trackWidth, height, com, length, top, offRoad, classes);
+    }
+}
