@@ -14,6 +14,7 @@ import picocli.CommandLine.Command;
                 ImportCommand.class,
                 InfoCommand.class,
                 RouteCommand.class,
+                ExportCommand.class,
                 DemoCommand.class,
                 BenchCommand.class,
                 GuiCommand.class,

@@ -83,6 +83,14 @@ public final class MapView extends JComponent {
         repaint();
     }
 
+    /** Removes a layer and its buffered picture. */
+    public void removeLayer(MapLayer layer) {
+        layers.remove(layer);
+        buffers.remove(layer);
+        failures.remove(layer);
+        repaint();
+    }
+
     /** @return the layers in paint order */
     public List<MapLayer> layers() {
         return new ArrayList<>(layers);

@@ -1,0 +1,606 @@
+package org.robustroute.app.gui;
+
+import org.robustroute.graph.index.LocationIndex;
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Component;
+import java.awt.Dimension;
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Insets;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.function.Function;
+import java.util.logging.Logger;
+import javax.swing.BorderFactory;
+import javax.swing.ButtonGroup;
+import javax.swing.JButton;
+import javax.swing.JCheckBoxMenuItem;
+import javax.swing.JComponent;
+import javax.swing.JFileChooser;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JMenuItem;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.JSplitPane;
+import javax.swing.JTable;
+import javax.swing.JTextArea;
+import javax.swing.JTextField;
+import javax.swing.JToggleButton;
+import javax.swing.KeyStroke;
+import javax.swing.ListSelectionModel;
+import javax.swing.SwingUtilities;
+import javax.swing.WindowConstants;
+import javax.swing.filechooser.FileNameExtensionFilter;
+import javax.swing.table.DefaultTableCellRenderer;
+import org.robustroute.app.gui.layer.MarkersLayer;
+import org.robustroute.app.gui.layer.RoadsLayer;
+import org.robustroute.app.gui.layer.RoutesLayer;
+import org.robustroute.app.gui.layer.TerrainGraphLayer;
+import org.robustroute.app.gui.map.LatLon;
+import org.robustroute.app.gui.map.MapLayer;
+import org.robustroute.app.gui.map.MapMover;
+import org.robustroute.app.gui.map.MapView;
+import org.robustroute.app.gui.map.MapViewState;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.GraphFile;
+import org.robustroute.graph.routing.RoutingConfig;
+
+/**
+ * The main window: map in the centre, planning panel on the left, status bar with cursor coordinates and the
+ * running task at the bottom. Long work goes through {@link BackgroundTask}.
+ */
+public final class MainFrame extends JFrame {
+    private static final long serialVersionUID = 1L;
+    private static final Logger LOG = Logger.getLogger(MainFrame.class.getName());
+
+    /** What a plain left click on the map does. */
+    public enum ClickMode { NONE, START, DESTINATION }
+
+    private final transient ConfigSource config;
+    private final transient Function<Graph, LocationIndex> lookupFactory;
+    private final transient RecentFiles recent;
+    private final transient PlanningModel model = new PlanningModel();
+    private transient WeightingFactory weightings;
+    private final MapView map = new MapView();
+    private final transient MapMover mover;
+    private final TaskPanel tasks = new TaskPanel();
+    private final JLabel cursorLabel = new JLabel(" ");
+    private final JLabel conditionsLabel = new JLabel(" ");
+    private final JTextField startField = new JTextField(14);
+    private final JTextField destinationField = new JTextField(14);
+    private final JToggleButton pickStart = new JToggleButton("Pick");
+    private final JToggleButton pickDestination = new JToggleButton("Pick");
+    private final JButton generate = new JButton("Generate");
+    private final RouteTableModel routeTableModel = new RouteTableModel();
+    private final JTable routeTable = new JTable(routeTableModel);
+    private final JTextArea details = new JTextArea(6, 28);
+    private final JMenu layersMenu = new JMenu("Layers");
+    private final JMenu recentMenu = new JMenu("Open recent");
+    private final JPanel west = new JPanel(new GridBagLayout());
+    private transient RoutesLayer routesLayer;
+    private transient MarkersLayer markersLayer;
+    private transient RouteEditor editor;
+    private int editedIndex = -1;
+    private final JButton editRoute = new JButton("Edit route");
+    private final JButton drawRoute = new JButton("Draw new");
+    private final JButton saveEdit = new JButton("Save");
+    private final JButton cancelEdit = new JButton("Cancel");
+    private ClickMode clickMode = ClickMode.NONE;
+    private int westRow;
+
+    /**
+     * @param config        where the configuration files come from
+     * @param lookupFactory builds the spatial index of a graph (called off the event thread)
+     * @param recent        the recent files store
+     */
+    public MainFrame(ConfigSource config, Function<Graph, LocationIndex> lookupFactory, RecentFiles recent) {
+        super("RobustRoute");
+        this.config = config;
+        this.lookupFactory = lookupFactory;
+        this.recent = recent;
+        this.weightings = new FastestWeightingFactory(config);
+        setName("mainFrame");
+        setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
+        map.setName("mapView");
+        mover = MapMover.install(map);
+        buildLayers();
+        buildWest();
+        setJMenuBar(buildMenus());
+        JPanel status = new JPanel(new BorderLayout(12, 0));
+        status.setBorder(BorderFactory.createMatteBorder(1, 0, 0, 0, new Color(0xCCCCCC)));
+        cursorLabel.setName("cursorLabel");
+        cursorLabel.setPreferredSize(new Dimension(330, 20));
+        conditionsLabel.setName("conditionsLabel");
+        status.add(cursorLabel, BorderLayout.WEST);
+        status.add(conditionsLabel, BorderLayout.CENTER);
+        status.add(tasks, BorderLayout.EAST);
+        JPanel westTop = new JPanel(new BorderLayout());
+        westTop.add(west, BorderLayout.NORTH);
+        JScrollPane westScroll = new JScrollPane(westTop, JScrollPane.VERTICAL_SCROLLBAR_AS_NEEDED,
+                JScrollPane.HORIZONTAL_SCROLLBAR_NEVER);
+        westScroll.setBorder(null);
+        westScroll.setMinimumSize(new Dimension(340, 200));
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, westScroll, map);
+        split.setDividerLocation(430);
+        getContentPane().add(split, BorderLayout.CENTER);
+        getContentPane().add(status, BorderLayout.SOUTH);
+        installMapMouse();
+        editor = new RouteEditor(map, markersLayer, this::editorChanged);
+        editorChanged();
+        model.addListener(this::modelChanged);
+        updateConditionsLabel();
+        setSize(1400, 900);
+    }
+
+    // ---------------------------------------------------------------- building
+
+    private void buildLayers() {
+        routesLayer = new RoutesLayer(model);
+        markersLayer = new MarkersLayer(model);
+    }
+
+    private void buildWest() {
+        west.setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
+        startField.setName("startField");
+        destinationField.setName("destinationField");
+        pickStart.setName("pickStart");
+        pickDestination.setName("pickDestination");
+        generate.setName("generate");
+        routeTable.setName("routeTable");
+        details.setName("routeDetails");
+        pickStart.setToolTipText("Then click the map to place the start");
+        pickDestination.setToolTipText("Then click the map to place the destination");
+        startField.setToolTipText("latitude, longitude in degrees; Enter to apply");
+        destinationField.setToolTipText("latitude, longitude in degrees; Enter to apply");
+        ButtonGroup picks = new ButtonGroup() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public void setSelected(javax.swing.ButtonModel m, boolean b) {
+                if (!b) {
+                    clearSelection();
+                } else {
+                    super.setSelected(m, b);
+                }
+            }
+        };
+        picks.add(pickStart);
+        picks.add(pickDestination);
+        pickStart.addActionListener(e -> setClickMode(pickStart.isSelected() ? ClickMode.START : ClickMode.NONE));
+        pickDestination.addActionListener(e -> setClickMode(pickDestination.isSelected() ? ClickMode.DESTINATION
+                : ClickMode.NONE));
+        startField.addActionListener(e -> applyTyped(startField, true));
+        destinationField.addActionListener(e -> applyTyped(destinationField, false));
+        generate.addActionListener(e -> generate());
+
+        addRow(new JLabel("Start"), startField, pickStart);
+        addRow(new JLabel("Destination"), destinationField, pickDestination);
+        addFull(generate);
+        routeTable.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        routeTable.setRowHeight(22);
+        routeTable.getColumnModel().getColumn(0).setMaxWidth(22);
+        routeTable.setDefaultRenderer(Color.class, new DefaultTableCellRenderer() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public Component getTableCellRendererComponent(JTable t, Object v, boolean sel, boolean focus, int r,
+                                                           int c) {
+                super.getTableCellRendererComponent(t, "", sel, focus, r, c);
+                setBackground((Color) v);
+                return this;
+            }
+        });
+        routeTable.getSelectionModel().addListSelectionListener(e -> {
+            if (!e.getValueIsAdjusting()) {
+                model.setSelectedIndex(routeTable.getSelectedRow());
+            }
+        });
+        JScrollPane tableScroll = new JScrollPane(routeTable);
+        tableScroll.setPreferredSize(new Dimension(340, 150));
+        addFull(tableScroll);
+        editRoute.setName("editRoute");
+        drawRoute.setName("drawRoute");
+        saveEdit.setName("saveEdit");
+        cancelEdit.setName("cancelEdit");
+        editRoute.setToolTipText("Drag checkpoints to move them, right-click to delete, Alt+click on the route to add");
+        drawRoute.setToolTipText("Click the map to place checkpoints in order, then Save");
+        editRoute.addActionListener(e -> startEdit());
+        drawRoute.addActionListener(e -> startDraw());
+        saveEdit.addActionListener(e -> saveEdit());
+        cancelEdit.addActionListener(e -> cancelEdit());
+        JPanel editRow = new JPanel(new java.awt.GridLayout(1, 4, 4, 0));
+        editRow.add(editRoute);
+        editRow.add(drawRoute);
+        editRow.add(saveEdit);
+        editRow.add(cancelEdit);
+        addFull(editRow);
+        details.setEditable(false);
+        details.setLineWrap(true);
+        details.setWrapStyleWord(true);
+        details.setFont(new java.awt.Font(java.awt.Font.MONOSPACED, java.awt.Font.PLAIN, 12));
+        addFull(new JScrollPane(details));
+    }
+
+    /** Adds a label, a field and a button as one row of the planning panel. */
+    void addRow(JComponent label, JComponent field, JComponent button) {
+        GridBagConstraints c = new GridBagConstraints();
+        c.gridy = westRow++;
+        c.insets = new Insets(3, 2, 3, 2);
+        c.anchor = GridBagConstraints.WEST;
+        west.add(label, c);
+        c.fill = GridBagConstraints.HORIZONTAL;
+        c.weightx = 1;
+        west.add(field, c);
+        c.weightx = 0;
+        c.fill = GridBagConstraints.NONE;
+        west.add(button, c);
+    }
+
+    /** Adds a component across the planning panel's width. */
+    void addFull(JComponent comp) {
+        GridBagConstraints c = new GridBagConstraints();
+        c.gridy = westRow++;
+        c.gridwidth = 3;
+        c.insets = new Insets(4, 2, 4, 2);
+        c.fill = GridBagConstraints.BOTH;
+        c.weightx = 1;
+        west.add(comp, c);
+    }
+
+    private JMenuBar buildMenus() {
+        JMenuBar bar = new JMenuBar();
+        JMenu file = new JMenu("File");
+        file.setName("fileMenu");
+        JMenuItem open = new JMenuItem("Open graph...");
+        open.setName("openGraph");
+        open.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_O, java.awt.event.InputEvent.CTRL_DOWN_MASK));
+        open.addActionListener(e -> chooseGraph());
+        file.add(open);
+        recentMenu.setName("recentMenu");
+        file.add(recentMenu);
+        file.addSeparator();
+        JMenuItem exit = new JMenuItem("Exit");
+        exit.addActionListener(e -> dispose());
+        file.add(exit);
+        bar.add(file);
+        refreshRecentMenu();
+
+        JMenu view = new JMenu("View");
+        view.setName("viewMenu");
+        layersMenu.setName("layersMenu");
+        view.add(layersMenu);
+        JMenuItem home = new JMenuItem("Zoom to data");
+        home.setName("zoomData");
+        home.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0));
+        home.addActionListener(e -> map.zoomHome());
+        view.add(home);
+        JMenuItem zoomRoute = new JMenuItem("Zoom to routes");
+        zoomRoute.setName("zoomRoutes");
+        zoomRoute.addActionListener(e -> zoomToRoutes());
+        view.add(zoomRoute);
+        JCheckBoxMenuItem penalty = new JCheckBoxMenuItem("Penalty colours");
+        penalty.setName("penaltyColours");
+        penalty.addActionListener(e -> routesLayer.setPenaltyMode(penalty.isSelected()));
+        view.add(penalty);
+        bar.add(view);
+        return bar;
+    }
+
+    private void refreshRecentMenu() {
+        recentMenu.removeAll();
+        List<Path> files = recent.list();
+        for (Path p : files) {
+            JMenuItem item = new JMenuItem(p.toString());
+            item.addActionListener(e -> openGraph(p));
+            recentMenu.add(item);
+        }
+        recentMenu.setEnabled(!files.isEmpty());
+    }
+
+    private void rebuildLayersMenu() {
+        layersMenu.removeAll();
+        for (MapLayer l : map.layers()) {
+            JCheckBoxMenuItem item = new JCheckBoxMenuItem(l.name(), l.isVisible());
+            item.setName("layer." + l.name());
+            item.addActionListener(e -> l.setVisible(item.isSelected()));
+            layersMenu.add(item);
+        }
+    }
+
+    private void installMapMouse() {
+        map.addMouseMotionListener(new MouseAdapter() {
+            @Override
+            public void mouseMoved(MouseEvent e) {
+                showCursor(e);
+            }
+
+            @Override
+            public void mouseDragged(MouseEvent e) {
+                showCursor(e);
+            }
+        });
+        map.addMouseListener(new MouseAdapter() {
+            @Override
+            public void mouseClicked(MouseEvent e) {
+                if (!mover.isDragging() && SwingUtilities.isLeftMouseButton(e)) {
+                    mapClicked(map.state().toLatLon(e.getX(), e.getY()), e);
+                }
+            }
+        });
+    }
+
+    private void showCursor(MouseEvent e) {
+        LatLon p = map.state().toLatLon(e.getX(), e.getY());
+        cursorLabel.setText(String.format(Locale.ROOT, "%.5f N  %.5f E   (%.1f m/px)", p.lat(), p.lon(),
+                map.state().groundMetresPerPixel()));
+    }
+
+    // ---------------------------------------------------------------- actions
+
+    /** Sets what the next plain left click on the map does. */
+    public void setClickMode(ClickMode m) {
+        clickMode = m;
+        pickStart.setSelected(m == ClickMode.START);
+        pickDestination.setSelected(m == ClickMode.DESTINATION);
+        map.setCursor(java.awt.Cursor.getPredefinedCursor(m == ClickMode.NONE ? java.awt.Cursor.DEFAULT_CURSOR
+                : java.awt.Cursor.CROSSHAIR_CURSOR));
+    }
+
+    private void mapClicked(LatLon p, MouseEvent e) {
+        if (editor.isActive()) {
+            return;  // the route editor handles clicks while it runs
+        }
+        switch (clickMode) {
+            case START -> {
+                model.setStart(p);
+                setClickMode(model.destination() == null ? ClickMode.DESTINATION : ClickMode.NONE);
+            }
+            case DESTINATION -> {
+                model.setDestination(p);
+                setClickMode(ClickMode.NONE);
+            }
+            default -> {
+            }
+        }
+    }
+
+    private void applyTyped(JTextField field, boolean isStart) {
+        try {
+            LatLon p = LatLon.parse(field.getText());
+            if (isStart) {
+                model.setStart(p);
+            } else {
+                model.setDestination(p);
+            }
+        } catch (IllegalArgumentException ex) {
+            ErrorDialogs.advise(this, isStart ? "Start" : "Destination", ex.getMessage());
+        }
+    }
+
+    private void chooseGraph() {
+        JFileChooser fc = new JFileChooser(recent.list().isEmpty() ? null : recent.list().get(0).toFile());
+        fc.setFileFilter(new FileNameExtensionFilter("RobustRoute graph (*.rrg)", "rrg"));
+        if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+            openGraph(fc.getSelectedFile().toPath());
+        }
+    }
+
+    /** Loads a graph file in the background and shows it. Call on the event thread. */
+    public void openGraph(Path file) {
+        BackgroundTask.start("Opening " + file.getFileName(), p -> {
+            p.update("reading " + file.getFileName(), -1, -1);
+            Graph g = GraphFile.read(file);
+            p.update("indexing edges", -1, -1);
+            return new Loaded(g, lookupFactory.apply(g));
+        }, l -> {
+            recent.add(file);
+            refreshRecentMenu();
+            showGraph(l.graph, l.lookup, file.getFileName().toString());
+        }, null, this, tasks);
+    }
+
+    /** Indexes an in-memory graph in the background and shows it. Call on the event thread. */
+    public void openGraph(Graph g, String name) {
+        BackgroundTask.start("Indexing " + name, p -> new Loaded(g, lookupFactory.apply(g)),
+                l -> showGraph(l.graph, l.lookup, name), null, this, tasks);
+    }
+
+    private record Loaded(Graph graph, LocationIndex lookup) {
+    }
+
+    private void showGraph(Graph g, LocationIndex lookup, String name) {
+        for (MapLayer l : map.layers()) {
+            map.removeLayer(l);
+        }
+        map.addLayer(new RoadsLayer(g, lookup));
+        map.addLayer(new TerrainGraphLayer(g, lookup));
+        map.addLayer(routesLayer);
+        map.addLayer(markersLayer);
+        rebuildLayersMenu();
+        model.setGraph(g, lookup, name);
+        setTitle("RobustRoute - " + name);
+        map.setHome(g.bounds());
+        SwingUtilities.invokeLater(map::zoomHome);
+        LOG.info("showing graph " + name + ": " + g.nodeCount() + " nodes, " + g.edgeCount() + " edges");
+    }
+
+    private void generate() {
+        if (model.graph() == null) {
+            ErrorDialogs.advise(this, "Generate", "Open a graph file first (File > Open graph...).");
+            return;
+        }
+        if (model.start() == null || model.destination() == null) {
+            ErrorDialogs.advise(this, "Generate", "Place a start and a destination first: click Pick and then the "
+                    + "map, or type latitude, longitude and press Enter.");
+            return;
+        }
+        RoutePlanner planner = planner();
+        LatLon s = model.start();
+        LatLon d = model.destination();
+        generate.setEnabled(false);
+        BackgroundTask.start("Generating routes", p -> planner.generate(s, d, p), routes -> {
+            model.setRoutes(routes);
+            if (!routes.isEmpty()) {
+                routeTable.setRowSelectionInterval(0, 0);
+            }
+            zoomToRoutes();
+        }, () -> generate.setEnabled(true), this, tasks);
+    }
+
+    private void startEdit() {
+        PlannedRoute r = model.selectedRoute();
+        if (r == null) {
+            ErrorDialogs.advise(this, "Edit route", "Select a route in the list first.");
+            return;
+        }
+        editedIndex = model.selectedIndex();
+        setClickMode(ClickMode.NONE);
+        editor.edit(r.checkpoints(), r.path().polyline());
+    }
+
+    private void startDraw() {
+        if (model.graph() == null) {
+            ErrorDialogs.advise(this, "Draw route", "Open a graph file first (File > Open graph...).");
+            return;
+        }
+        editedIndex = -1;
+        setClickMode(ClickMode.NONE);
+        editor.draw();
+    }
+
+    private void cancelEdit() {
+        editor.stop();
+        editedIndex = -1;
+    }
+
+    private void saveEdit() {
+        List<LatLon> cps = editor.checkpoints();
+        if (cps.size() < 2) {
+            ErrorDialogs.advise(this, "Save route", "A route needs at least two checkpoints: click the map to add "
+                    + "more, or Cancel.");
+            return;
+        }
+        RoutePlanner planner = planner();
+        int index = editedIndex;
+        saveEdit.setEnabled(false);
+        BackgroundTask.start("Routing through " + cps.size() + " checkpoints", p -> planner.route(cps), path -> {
+            editor.stop();
+            if (index >= 0 && index < model.routes().size()) {
+                PlannedRoute old = model.routes().get(index);
+                model.setRoute(index, old.withPath(cps, path, null));
+            } else {
+                List<PlannedRoute> l = new java.util.ArrayList<>(model.routes());
+                int n = l.size();
+                l.add(new PlannedRoute(RouteColours.label(n), RouteColours.colour(n), cps, path, null, null, false));
+                model.setRoutes(l);
+                routeTable.setRowSelectionInterval(n, n);
+            }
+            editedIndex = -1;
+        }, this::editorChanged, this, tasks);
+    }
+
+    private void editorChanged() {
+        boolean on = editor != null && editor.isActive();
+        editRoute.setEnabled(!on);
+        drawRoute.setEnabled(!on);
+        saveEdit.setEnabled(on);
+        cancelEdit.setEnabled(on);
+        generate.setEnabled(!on);
+    }
+
+    /** @return the route editor (tests drive it through the map) */
+    public RouteEditor routeEditor() {
+        return editor;
+    }
+
+    /** @return a planner over the current graph and conditions */
+    RoutePlanner planner() {
+        RoutingConfig rc = RoutingConfig.load(config);
+        return new RoutePlanner(model.graph(), model.lookup(), weightings.create(model.graph()), rc.algorithm(),
+                rc.snapMaxDistanceM());
+    }
+
+    private void zoomToRoutes() {
+        BBox b = BBox.empty();
+        for (PlannedRoute r : model.routes()) {
+            double[][] pl = r.path().polyline();
+            for (int i = 0; i < pl[0].length; i++) {
+                b = b.extend(pl[0][i], pl[1][i]);
+            }
+        }
+        if (!b.isEmpty()) {
+            map.zoomTo(b);
+        }
+    }
+
+    private void modelChanged(PlanningModel.Change c) {
+        if (c == PlanningModel.Change.ENDPOINTS || c == PlanningModel.Change.GRAPH) {
+            startField.setText(model.start() == null ? "" : model.start().format());
+            destinationField.setText(model.destination() == null ? "" : model.destination().format());
+        }
+        if (c == PlanningModel.Change.ROUTES || c == PlanningModel.Change.GRAPH) {
+            int sel = model.selectedIndex();
+            routeTableModel.setRoutes(model.routes());
+            if (sel >= 0 && sel < model.routes().size()) {
+                routeTable.setRowSelectionInterval(sel, sel);
+            }
+        }
+        showDetails();
+    }
+
+    private void showDetails() {
+        PlannedRoute r = model.selectedRoute();
+        if (r == null) {
+            details.setText(model.routes().isEmpty() ? "No routes yet." : "Select a route.");
+            return;
+        }
+        StringBuilder sb = new StringBuilder();
+        sb.append(String.format(Locale.ROOT, "Route %s: %s, %.2f km, %d checkpoints%n", r.label(),
+                RouteTableModel.formatMinutes(r.timeS()), r.lengthM() / 1000, r.checkpoints().size()));
+        if (r.robustness() != null) {
+            sb.append(String.format(Locale.ROOT, "Robustness index %.3f%n", r.robustness().index()));
+            r.robustness().factors().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "  %-22s %.3f%n", k, v)));
+        }
+        if (r.simulation() != null) {
+            sb.append("Simulation: ").append(RouteTableModel.simulationText(r)).append('\n');
+        }
+        details.setText(sb.toString());
+        details.setCaretPosition(0);
+    }
+
+    private void updateConditionsLabel() {
+        conditionsLabel.setText("Planning: " + weightings.describe());
+    }
+
+    // ---------------------------------------------------------------- for tests and the demo
+
+    /** @return the planning model (read it on the event thread) */
+    public PlanningModel model() {
+        return model;
+    }
+
+    /** @return the map component */
+    public MapView mapView() {
+        return map;
+    }
+
+    /** @return the background task strip */
+    public TaskPanel taskPanel() {
+        return tasks;
+    }
+
+    /** @return the current view state */
+    public MapViewState viewState() {
+        return map.state();
+    }
+}

@@ -1,0 +1,57 @@
+package org.robustroute.app.gui;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.prefs.Preferences;
+
+/** The graph files opened last, newest first, remembered in the user's preferences (java.util.prefs). */
+public final class RecentFiles {
+    /** How many files are remembered. */
+    public static final int MAX = 8;
+    private static final String KEY = "recent.";
+    private final Preferences prefs;
+
+    /** @param prefs the node to store in (tests pass their own node) */
+    public RecentFiles(Preferences prefs) {
+        this.prefs = prefs;
+    }
+
+    /** @return the default node of the application */
+    public static RecentFiles forUser() {
+        return new RecentFiles(Preferences.userRoot().node("org/robustroute/gui"));
+    }
+
+    /** @return the remembered files, newest first */
+    public List<Path> list() {
+        List<Path> out = new ArrayList<>();
+        for (int i = 0; i < MAX; i++) {
+            String v = prefs.get(KEY + i, null);
+            if (v != null && !v.isBlank()) {
+                out.add(Path.of(v));
+            }
+        }
+        return out;
+    }
+
+    /** Puts the file first, dropping an older entry of it and the oldest entry beyond {@link #MAX}. */
+    public void add(Path file) {
+        Path abs = file.toAbsolutePath().normalize();
+        List<Path> l = list();
+        l.remove(abs);
+        l.add(0, abs);
+        for (int i = 0; i < MAX; i++) {
+            if (i < l.size()) {
+                prefs.put(KEY + i, l.get(i).toString());
+            } else {
+                prefs.remove(KEY + i);
+            }
+        }
+        try {
+            prefs.flush();
+        } catch (java.util.prefs.BackingStoreException e) {
+            java.util.logging.Logger.getLogger(RecentFiles.class.getName())
+                    .warning("could not save the recent files list: " + e.getMessage());
+        }
+    }
+}

@@ -1,0 +1,72 @@
+package org.robustroute.app.gui;
+
+import com.formdev.flatlaf.FlatLightLaf;
+import java.awt.GraphicsEnvironment;
+import java.lang.reflect.InvocationTargetException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.atomic.AtomicReference;
+import javax.swing.SwingUtilities;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.index.LocationIndex;
+
+/** Starts the desktop application. */
+public final class RobustRouteApp {
+    private RobustRouteApp() {
+    }
+
+    /**
+     * Opens the main window (FlatLaf look and feel, default configuration) and, when a file is given, loads it in
+     * the background. Returns once the window is showing; the caller's thread is not blocked by the loading.
+     *
+     * @param graphFile a {@code .rrg} graph file, or null for an empty window
+     * @return the window
+     * @throws DataException when there is no display or the file does not exist
+     */
+    public static MainFrame open(Path graphFile) {
+        return open(graphFile, ConfigSource.defaults());
+    }
+
+    /** As {@link #open(Path)} with the configuration from the given source. */
+    public static MainFrame open(Path graphFile, ConfigSource config) {
+        if (GraphicsEnvironment.isHeadless()) {
+            throw new DataException("no display: the desktop application needs a graphical session "
+                    + "(set DISPLAY, or run it under xvfb-run)");
+        }
+        if (graphFile != null && !Files.isRegularFile(graphFile)) {
+            throw new DataException("graph file " + graphFile + " does not exist: build one with "
+                    + "'robustroute import' or pick another file");
+        }
+        AtomicReference<MainFrame> frame = new AtomicReference<>();
+        try {
+            SwingUtilities.invokeAndWait(() -> {
+                installLookAndFeel();
+                MainFrame f = new MainFrame(config, LocationIndex::new, RecentFiles.forUser());
+                f.setLocationRelativeTo(null);
+                f.setVisible(true);
+                if (graphFile != null) {
+                    f.openGraph(graphFile);
+                }
+                frame.set(f);
+            });
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while opening the window", e);
+        } catch (InvocationTargetException e) {
+            Throwable c = e.getCause();
+            if (c instanceof RuntimeException r) {
+                throw r;
+            }
+            throw new IllegalStateException("could not open the window: " + c, c);
+        }
+        return frame.get();
+    }
+
+    /** Installs FlatLaf once. Call on the event thread. */
+    public static void installLookAndFeel() {
+        if (!(javax.swing.UIManager.getLookAndFeel() instanceof FlatLightLaf)) {
+            FlatLightLaf.setup();
+        }
+    }
+}

@@ -1,0 +1,68 @@
+package org.robustroute.app.gui;
+
+import java.awt.Color;
+import java.util.List;
+import java.util.Locale;
+import javax.swing.table.AbstractTableModel;
+
+/** Columns of the route list: colour, label, time, length, robustness index, simulation state. */
+public final class RouteTableModel extends AbstractTableModel {
+    private static final long serialVersionUID = 1L;
+    private static final String[] COLUMNS = {"", "Route", "Time", "Length", "Robustness", "Simulation"};
+    private transient List<PlannedRoute> routes = List.of();
+
+    /** Replaces the rows. */
+    public void setRoutes(List<PlannedRoute> r) {
+        routes = r;
+        fireTableDataChanged();
+    }
+
+    @Override
+    public int getRowCount() {
+        return routes.size();
+    }
+
+    @Override
+    public int getColumnCount() {
+        return COLUMNS.length;
+    }
+
+    @Override
+    public String getColumnName(int c) {
+        return COLUMNS[c];
+    }
+
+    @Override
+    public Class<?> getColumnClass(int c) {
+        return c == 0 ? Color.class : String.class;
+    }
+
+    @Override
+    public Object getValueAt(int row, int col) {
+        PlannedRoute r = routes.get(row);
+        return switch (col) {
+            case 0 -> r.colour();
+            case 1 -> r.label();
+            case 2 -> formatMinutes(r.timeS());
+            case 3 -> String.format(Locale.ROOT, "%.1f km", r.lengthM() / 1000);
+            case 4 -> r.robustness() == null ? "-" : String.format(Locale.ROOT, "%.2f", r.robustness().index());
+            default -> simulationText(r);
+        };
+    }
+
+    static String formatMinutes(double seconds) {
+        return String.format(Locale.ROOT, "%.1f min", seconds / 60);
+    }
+
+    static String simulationText(PlannedRoute r) {
+        SimulationView s = r.simulation();
+        if (s == null) {
+            return "-";
+        }
+        double[] p = s.finitePenalties();
+        java.util.Arrays.sort(p);
+        String median = p.length == 0 ? "-" : formatMinutes(p[p.length / 2]);
+        String text = "median +" + median + (s.cutCount() > 0 ? ", " + s.cutCount() + " cut" : "");
+        return r.stale() ? "stale: " + text : text;
+    }
+}
