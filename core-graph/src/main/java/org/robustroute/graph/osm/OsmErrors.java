@@ -34,8 +34,8 @@ final class OsmErrors {
             if (t instanceof SAXParseException) {
                 SAXParseException s = (SAXParseException) t;
                 return new DataException("OSM file " + file + " is not well-formed " + format.description()
-                        + ": line " + s.getLineNumber() + ", column " + s.getColumnNumber() + ": " + clean(s.getMessage())
-                        + "; " + AGAIN + ".", e);
+                        + ": line " + s.getLineNumber() + ", column " + s.getColumnNumber() + ": "
+                        + clean(s.getMessage()) + "; " + AGAIN + ".", e);
             }
         }
         for (Throwable t = e; t != null; t = t.getCause()) {

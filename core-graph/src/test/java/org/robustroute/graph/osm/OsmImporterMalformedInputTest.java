@@ -140,7 +140,8 @@ class OsmImporterMalformedInputTest {
 
     @Test
     void xmlCutShortNamesWhereItEnds() throws IOException {
-        Path p = Files.writeString(dir.resolve("cut.osm"), HEADER + "  <node id=\"1\" version=\"1\" lat=\"50\" lon=\"11\"/>\n");
+        Path p = Files.writeString(dir.resolve("cut.osm"),
+                HEADER + "  <node id=\"1\" version=\"1\" lat=\"50\" lon=\"11\"/>\n");
         assertImportFails(p).hasMessageContaining("is not well-formed OSM XML: line 4, column 1: XML document"
                 + " structures must start and end within the same entity");
     }
@@ -166,7 +167,8 @@ class OsmImporterMalformedInputTest {
         Path p = Files.writeString(dir.resolve("noroads.osm"), HEADER
                 + "  <node id=\"1\" version=\"1\" lat=\"50\" lon=\"11\"/>\n"
                 + "  <node id=\"2\" version=\"1\" lat=\"50\" lon=\"11.001\"/>\n"
-                + "  <way id=\"3\" version=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/><tag k=\"highway\" v=\"footway\"/></way>\n"
+                + "  <way id=\"3\" version=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/>"
+                + "<tag k=\"highway\" v=\"footway\"/></way>\n"
                 + "</osm>\n");
         assertImportFails(p).hasMessageContaining("holds 1 ways but no road a vehicle may drive");
     }

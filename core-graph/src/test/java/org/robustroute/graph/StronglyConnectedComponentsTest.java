@@ -1,0 +1,105 @@
+package org.robustroute.graph;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayDeque;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+
+class StronglyConnectedComponentsTest {
+    static Graph graph(int n, int[][] edges) {
+        GraphBuilder b = new GraphBuilder();
+        for (int i = 0; i < n; i++) {
+            b.addNode(50 + i * 1e-4, 11, Float.NaN, NodeKind.ROAD);
+        }
+        EdgeAttributes a = new EdgeAttributes();
+        for (int[] e : edges) {
+            a.reset();
+            a.lengthM = 1;
+            b.addEdge(e[0], e[1], a, null);
+        }
+        return b.build();
+    }
+
+    @Test
+    void cycleWithATailGivesOneComponentPerCycleAndSingletons() {
+        //  0 -> 1 -> 2 -> 0,  2 -> 3,  3 <-> 4,  4 -> 5
+        Graph g = graph(6, new int[][] {{0, 1}, {1, 2}, {2, 0}, {2, 3}, {3, 4}, {4, 3}, {4, 5}});
+        StronglyConnectedComponents scc = StronglyConnectedComponents.of(g);
+        assertThat(scc.count()).isEqualTo(3);
+        assertThat(scc.component(0)).isEqualTo(scc.component(1)).isEqualTo(scc.component(2));
+        assertThat(scc.component(3)).isEqualTo(scc.component(4)).isNotEqualTo(scc.component(0));
+        assertThat(scc.component(5)).isNotEqualTo(scc.component(3)).isNotEqualTo(scc.component(0));
+        assertThat(scc.size(scc.largest())).isEqualTo(3);
+        assertThat(scc.largestMask()).containsExactly(true, true, true, false, false, false);
+    }
+
+    @Test
+    void emptyGraphHasNoComponents() {
+        StronglyConnectedComponents scc = StronglyConnectedComponents.of(graph(0, new int[0][]));
+        assertThat(scc.count()).isZero();
+        assertThat(scc.largest()).isEqualTo(-1);
+        assertThat(scc.largestMask()).isEmpty();
+    }
+
+    @Test
+    void componentsMatchMutualReachabilityOnRandomGraphs() {
+        Random rnd = new Random(42);
+        for (int round = 0; round < 300; round++) {
+            int n = 1 + rnd.nextInt(40);
+            int m = rnd.nextInt(3 * n + 1);
+            int[][] edges = new int[m][];
+            for (int i = 0; i < m; i++) {
+                edges[i] = new int[] {rnd.nextInt(n), rnd.nextInt(n)};
+            }
+            Graph g = graph(n, edges);
+            StronglyConnectedComponents scc = StronglyConnectedComponents.of(g);
+            boolean[][] reach = new boolean[n][];
+            for (int s = 0; s < n; s++) {
+                reach[s] = reachable(g, s);
+            }
+            int total = 0;
+            for (int c = 0; c < scc.count(); c++) {
+                total += scc.size(c);
+            }
+            assertThat(total).isEqualTo(n);
+            for (int u = 0; u < n; u++) {
+                for (int v = 0; v < n; v++) {
+                    boolean mutual = reach[u][v] && reach[v][u];
+                    assertThat(scc.component(u) == scc.component(v))
+                            .as("round %d: nodes %d and %d", round, u, v).isEqualTo(mutual);
+                }
+            }
+        }
+    }
+
+    @Test
+    void longRingNeedsNoRecursion() {
+        int n = 300_000;
+        int[][] edges = new int[n][];
+        for (int i = 0; i < n; i++) {
+            edges[i] = new int[] {i, (i + 1) % n};
+        }
+        StronglyConnectedComponents scc = StronglyConnectedComponents.of(graph(n, edges));
+        assertThat(scc.count()).isEqualTo(1);
+        assertThat(scc.size(0)).isEqualTo(n);
+    }
+
+    static boolean[] reachable(Graph g, int s) {
+        boolean[] seen = new boolean[g.nodeCount()];
+        ArrayDeque<Integer> q = new ArrayDeque<>();
+        seen[s] = true;
+        q.add(s);
+        while (!q.isEmpty()) {
+            int v = q.poll();
+            for (int e = g.edgesFrom(v); e < g.edgesFromEnd(v); e++) {
+                int w = g.target(e);
+                if (!seen[w]) {
+                    seen[w] = true;
+                    q.add(w);
+                }
+            }
+        }
+        return seen;
+    }
+}

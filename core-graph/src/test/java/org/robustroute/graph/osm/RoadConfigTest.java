@@ -1,0 +1,97 @@
+package org.robustroute.graph.osm;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.RoadClass;
+import org.robustroute.graph.RoadSpeeds;
+
+class RoadConfigTest {
+    @TempDir
+    Path dir;
+
+    RoadSpeeds loadOverride(String yaml) throws IOException {
+        Files.writeString(dir.resolve("roads.yaml"), yaml);
+        return RoadConfig.load(new ConfigSource(dir));
+    }
+
+    @Test
+    void packagedDefaultsListEveryDrivableClassWithASpeed() {
+        RoadSpeeds s = RoadConfig.load(new ConfigSource(null));
+        for (RoadClass c : RoadClass.values()) {
+            if (c != RoadClass.NONE) {
+                assertThat(s.isDrivable(c)).as("%s drivable", c).isTrue();
+                assertThat(s.speedKmh(c)).as("%s speed", c).isBetween(5.0, 130.0);
+            }
+        }
+        assertThat(s.isDrivable(RoadClass.NONE)).isFalse();
+        assertThat(s.countryCodeKmh("DE:urban")).isEqualTo(50.0);
+        assertThat(s.countryCodeKmh("DE:rural")).isEqualTo(100.0);
+        assertThat(s.countryCodeKmh("DE:motorway")).isEqualTo(130.0);
+        assertThat(s.countryCodeKmh("DE:living_street")).isEqualTo(7.0);
+        assertThat(s.countryCodeKmh("AT:rural")).isEqualTo(100.0);
+        assertThat(s.countryCodeKmh("CH:rural")).isEqualTo(80.0);
+        assertThat(s.countryCodeKmh("none")).isEqualTo(130.0);
+    }
+
+    @Test
+    void overrideDirectoryWinsAndMayLeaveClassesOut() throws IOException {
+        RoadSpeeds s = loadOverride("highways:\n  primary: { speed_kmh: 77 }\n");
+        assertThat(s.speedKmh(RoadClass.PRIMARY)).isEqualTo(77.0);
+        assertThat(s.isDrivable(RoadClass.TRACK)).isFalse();
+        assertThat(s.countryCodes()).isEmpty();
+    }
+
+    @Test
+    void unknownHighwayClassNamesFileAndField() {
+        assertThatThrownBy(() -> loadOverride("highways:\n  footway: { speed_kmh: 5 }\n"))
+                .isInstanceOf(DataException.class)
+                .hasMessageContaining(dir.resolve("roads.yaml").toString())
+                .hasMessageContaining("field 'highways.footway': unknown highway class; known classes are motorway,");
+    }
+
+    @Test
+    void missingSpeedNamesTheField() {
+        assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed: 50 }\n"))
+                .isInstanceOf(DataException.class)
+                .hasMessageContaining("field 'highways.primary.speed_kmh' is missing; give a speed in km/h");
+    }
+
+    @Test
+    void nonNumericSpeedIsRefused() {
+        assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: fast }\n"))
+                .isInstanceOf(DataException.class)
+                .hasMessageContaining("field 'highways.primary.speed_kmh' must be a number of km/h, not 'fast'");
+    }
+
+    @Test
+    void negativeOrHugeSpeedIsRefused() {
+        assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: -5 }\n"))
+                .hasMessageContaining("field 'highways.primary.speed_kmh' is -5 km/h; it must be above 0 and at most"
+                        + " 300");
+        assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: 50 }\n"
+                + "implicit_maxspeed_kmh:\n  \"DE:urban\": 5000\n"))
+                .hasMessageContaining("field 'implicit_maxspeed_kmh.DE:urban' is 5000 km/h");
+    }
+
+    @Test
+    void missingHighwaysSectionIsRefused() {
+        assertThatThrownBy(() -> loadOverride("implicit_maxspeed_kmh:\n  none: 130\n"))
+                .isInstanceOf(DataException.class)
+                .hasMessageContaining("field 'highways' is missing or empty");
+    }
+
+    @Test
+    void yamlSyntaxErrorNamesLine() {
+        assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: 50\n  secondary: [\n"))
+                .isInstanceOf(DataException.class)
+                .hasMessageContaining(dir.resolve("roads.yaml") + " is not valid YAML at line");
+    }
+}
