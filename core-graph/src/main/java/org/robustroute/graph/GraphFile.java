@@ -94,6 +94,7 @@ public final class GraphFile {
             throw new DataException("graph file " + file + ": cannot create a temporary file in " + dir + ": "
                     + e.getMessage(), e);
         }
+        shareLikeTarget(tmp, abs);
         boolean moved = false;
         try {
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE,
@@ -117,6 +118,21 @@ public final class GraphFile {
                     // the original error matters more than a leftover temporary file
                 }
             }
+        }
+    }
+
+    /**
+     * Temporary files are created readable by the owner only; give the new file the permissions of the file it
+     * replaces, or rw-r--r-- like an ordinary new file, so other users can still read it.
+     */
+    private static void shareLikeTarget(Path tmp, Path target) {
+        try {
+            java.util.Set<java.nio.file.attribute.PosixFilePermission> perms = Files.exists(target)
+                    ? Files.getPosixFilePermissions(target)
+                    : java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--");
+            Files.setPosixFilePermissions(tmp, perms);
+        } catch (UnsupportedOperationException | IOException e) {
+            // not a POSIX file system (Windows): the default permissions are fine there
         }
     }
 

@@ -9,6 +9,8 @@ import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermission;
+import java.nio.file.attribute.PosixFilePermissions;
 import java.util.Arrays;
 import java.util.List;
 import java.util.stream.Stream;
@@ -276,6 +278,16 @@ class GraphFileTest {
             assertThat(s.map(p -> p.getFileName().toString())).containsExactly("taken.rrg");
         }
         assertThat(target.resolve("inside.txt")).hasContent("keep me");
+    }
+
+    @Test
+    void newFileIsReadableByOthersAndRewriteKeepsPermissions() throws IOException {
+        Path f = written(small());
+        assertThat(Files.getPosixFilePermissions(f)).contains(PosixFilePermission.OWNER_WRITE,
+                PosixFilePermission.GROUP_READ, PosixFilePermission.OTHERS_READ);
+        Files.setPosixFilePermissions(f, PosixFilePermissions.fromString("rw-rw----"));
+        GraphFile.write(small(), f);
+        assertThat(PosixFilePermissions.toString(Files.getPosixFilePermissions(f))).isEqualTo("rw-rw----");
     }
 
     @Test
