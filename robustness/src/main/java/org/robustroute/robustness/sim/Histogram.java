@@ -37,4 +37,27 @@ public record Histogram(double binWidth, int[] counts, int cut) {
     public double lowerEdge(int bin) {
         return bin * binWidth;
     }
+
+    /** @return a copy of the counts, so the record stays immutable */
+    @Override
+    public int[] counts() {
+        return counts.clone();
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Histogram h && Double.compare(h.binWidth, binWidth) == 0 && h.cut == cut
+                && java.util.Arrays.equals(h.counts, counts);
+    }
+
+    @Override
+    public int hashCode() {
+        return 31 * (31 * Double.hashCode(binWidth) + java.util.Arrays.hashCode(counts)) + cut;
+    }
+
+    @Override
+    public String toString() {
+        return "Histogram[binWidth=" + binWidth + ", counts=" + java.util.Arrays.toString(counts) + ", cut=" + cut
+                + "]";
+    }
 }

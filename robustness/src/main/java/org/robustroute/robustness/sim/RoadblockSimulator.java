@@ -190,12 +190,15 @@ public final class RoadblockSimulator {
 
     /**
      * Groups consecutive points into units searched once: with merging on, points closing exactly the same edges
-     * share a verdict, except near a partial segment of the route (its start, destination or a via point), where
-     * the block's exact position still matters and every point is its own unit.
+     * share a verdict, except on the route's first and last segment and on partial segments (via points), where
+     * the block's exact position still matters (whether it holds the start or the destination, which piece of a
+     * split edge it touches) and every point is its own unit.
      */
     private List<int[]> units(RouteContext ctx, int[][] closed) {
-        int[] partial = ctx.segments.stream().filter(s -> s.from() > 0 || s.to() < 1)
-                .mapToInt(Path.Segment::edge).sorted().distinct().toArray();
+        int last = ctx.segments.size() - 1;
+        int[] partial = java.util.stream.IntStream.rangeClosed(0, last)
+                .filter(i -> i == 0 || i == last || ctx.segments.get(i).from() > 0 || ctx.segments.get(i).to() < 1)
+                .map(i -> ctx.segments.get(i).edge()).sorted().distinct().toArray();
         List<int[]> units = new ArrayList<>();
         int n = closed.length;
         int k = 0;

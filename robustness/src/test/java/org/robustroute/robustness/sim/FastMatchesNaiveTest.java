@@ -42,6 +42,32 @@ class FastMatchesNaiveTest {
         assertSame(f.samples(), n.samples());
     }
 
+    @Property(tries = 40)
+    void discoveredIsNeverCheaperThanKnownForTheSameBlock(@ForAll @LongRange(min = 1, max = 1_000_000) long seed,
+                                                         @ForAll @IntRange(min = 5, max = 80) int radiusM) {
+        Graph g = SimTestGraphs.randomGrid(seed, 9, 110);
+        Weighting w = SimTestGraphs.weighting(g);
+        LocationIndex index = new LocationIndex(g);
+        Random rnd = new Random(seed);
+        Path route = SimTestGraphs.route(w, index, lat(rnd), lon(rnd), lat(rnd), lon(rnd));
+        if (route == null || route.isEmpty()) {
+            return;
+        }
+        EdgeLocator locator = new EdgeLocator(index);
+        SimulationSettings s = SimTestGraphs.settings(17, radiusM, PenaltyModel.KNOWN, DetourMethod.FAST, 1);
+        RouteSimulation known = new RoadblockSimulator(w, locator, s).simulate(route, Progress.NONE);
+        RouteSimulation disc = new RoadblockSimulator(w, locator, s.withModel(PenaltyModel.DISCOVERED))
+                .simulate(route, Progress.NONE);
+        for (int i = 0; i < known.samples().size(); i++) {
+            BlockVerdict k = known.samples().get(i).verdict();
+            BlockVerdict d = disc.samples().get(i).verdict();
+            assertThat(d.penalty()).as("point %d", i).isGreaterThanOrEqualTo(k.penalty() - 1e-9);
+            if (k.cut()) {
+                assertThat(d.cut()).as("point %d", i).isTrue();
+            }
+        }
+    }
+
     static void assertSame(List<SampleResult> fast, List<SampleResult> naive) {
         assertThat(fast).hasSameSizeAs(naive);
         for (int i = 0; i < fast.size(); i++) {

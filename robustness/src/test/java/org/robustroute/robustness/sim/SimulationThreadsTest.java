@@ -1,0 +1,106 @@
+package org.robustroute.robustness.sim;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicLong;
+import org.junit.jupiter.api.Test;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.routing.Path;
+
+/** The thread pool: same results with any number of threads, progress, and a prompt cancel. */
+class SimulationThreadsTest {
+
+    @Test
+    void oneAndFourThreadsGiveIdenticalResults() {
+        Graph g = SimTestGraphs.randomGrid(77, 25, 100);
+        Weighting w = SimTestGraphs.weighting(g);
+        LocationIndex index = new LocationIndex(g);
+        Path route = longRoute(w, index);
+        EdgeLocator locator = new EdgeLocator(index);
+        SimulationSettings s = SimTestGraphs.settings(20, 30, PenaltyModel.DISCOVERED, DetourMethod.FAST, 1);
+        RouteSimulation one = new RoadblockSimulator(w, locator, s).simulate(route, Progress.NONE);
+        RouteSimulation four = new RoadblockSimulator(w, locator, s.withThreads(4)).simulate(route, Progress.NONE);
+        assertThat(one.samples()).hasSizeGreaterThan(50);
+        for (int i = 0; i < one.samples().size(); i++) {
+            BlockVerdict a = one.samples().get(i).verdict();
+            BlockVerdict b = four.samples().get(i).verdict();
+            assertThat(a.sameOutcome(b)).as("point %d", i).isTrue();
+            assertThat(a.penalty()).isEqualTo(b.penalty());
+            assertThat(a.settledNodes()).isEqualTo(b.settledNodes());
+        }
+        assertThat(one.statistics()).isEqualTo(four.statistics());
+        assertThat(one.stretches().size()).isEqualTo(four.stretches().size());
+    }
+
+    @Test
+    void progressCountsEveryPointOnce() {
+        Graph g = SimTestGraphs.randomGrid(5, 15, 100);
+        Weighting w = SimTestGraphs.weighting(g);
+        LocationIndex index = new LocationIndex(g);
+        Path route = longRoute(w, index);
+        AtomicLong last = new AtomicLong();
+        List<String> stages = new ArrayList<>();
+        Progress p = (stage, done, total) -> {
+            synchronized (stages) {
+                stages.add(stage);
+                last.set(Math.max(last.get(), done));
+            }
+        };
+        RouteSimulation sim = new RoadblockSimulator(w, new EdgeLocator(index),
+                SimTestGraphs.settings(20, 30, PenaltyModel.DISCOVERED, DetourMethod.FAST, 3)).simulate(route, p);
+        assertThat(last.get()).isEqualTo(sim.samples().size());
+        assertThat(stages).anyMatch(st -> st.startsWith("simulating roadblocks on route 1 of 1, about "));
+    }
+
+    @Test
+    void cancelStopsWithinASecond() {
+        // a graph large enough that the naive method needs many seconds for all its points
+        Graph g = SimTestGraphs.randomGrid(11, 220, 60);
+        Weighting w = SimTestGraphs.weighting(g);
+        LocationIndex index = new LocationIndex(g);
+        Path route = longRoute(w, index);
+        AtomicLong cancelAt = new AtomicLong();
+        Progress p = new Progress() {
+            @Override
+            public void update(String stage, long done, long total) {
+                if (stage.startsWith("simulating") && done >= 2) {
+                    cancelAt.compareAndSet(0, System.nanoTime());
+                }
+            }
+
+            @Override
+            public boolean isCancelled() {
+                return cancelAt.get() != 0;
+            }
+        };
+        RoadblockSimulator sim = new RoadblockSimulator(w, new EdgeLocator(index),
+                SimTestGraphs.settings(5, 30, PenaltyModel.KNOWN, DetourMethod.NAIVE, 2).withMergeRuns(false));
+        assertThatThrownBy(() -> sim.simulate(route, p)).isInstanceOf(Progress.CancelledException.class);
+        double stoppedAfterS = (System.nanoTime() - cancelAt.get()) / 1e9;
+        assertThat(cancelAt.get()).isNotZero();
+        assertThat(stoppedAfterS).isLessThan(1.0);
+    }
+
+    /** @return a route between points near opposite corners of the grid (random grids have one-way dead ends) */
+    private static Path longRoute(Weighting w, LocationIndex index) {
+        var b = index.graph().bounds();
+        double dLat = b.maxLat() - b.minLat();
+        double dLon = b.maxLon() - b.minLon();
+        for (int k = 0; k < 40; k++) {
+            double inset = 0.02 * (k % 20);
+            double flip = k < 20 ? 0 : 0.01;
+            Path r = SimTestGraphs.route(w, index, b.minLat() + (inset + flip) * dLat, b.minLon() + inset * dLon,
+                    b.maxLat() - inset * dLat, b.maxLon() - (inset + flip) * dLon);
+            if (r != null && r.lengthM() > 0.8 * Math.max(dLat * 111_000, dLon * 71_000)) {
+                return r;
+            }
+        }
+        throw new AssertionError("no long route in the test grid");
+    }
+}
