@@ -1,0 +1,174 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The commands end to end on the North Bayreuth data, as a user runs them, and their errors. */
+class CommandLineTest {
+    static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
+    static final Path DATA = ROOT.resolve("../shared/data").normalize();
+    static final Path OSM = DATA.resolve("north-bayreuth.osm.pbf");
+
+    @TempDir
+    static Path dir;
+    static Path graph;
+
+    /** What a command printed and returned. */
+    record Run(int exit, String out, String err) {
+    }
+
+    static synchronized Run run(String... args) {
+        PrintStream oldOut = System.out;
+        PrintStream oldErr = System.err;
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        try {
+            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
+            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
+            picocli.CommandLine cl = RobustRouteCommand.commandLine();
+            cl.setErr(new java.io.PrintWriter(System.err, true));
+            cl.setOut(new java.io.PrintWriter(System.out, true));
+            int exit = cl.execute(args);
+            return new Run(exit, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+        } finally {
+            System.setOut(oldOut);
+            System.setErr(oldErr);
+        }
+    }
+
+    @BeforeAll
+    static void importNorthBayreuth() {
+        assertThat(OSM).as("the North Bayreuth data set must lie in ../shared/data").exists();
+        graph = dir.resolve("nb.rrg");
+        Run r = run("import", "--osm", OSM.toString(), "--out", graph.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("2344 nodes").contains("wrote");
+    }
+
+    @Test
+    void infoPrintsCountsBoxAndSourceChecksum() {
+        Run r = run("info", "--graph", graph.toString());
+        assertThat(r.exit()).isZero();
+        assertThat(r.out()).contains("nodes: 2344 (road 2344, terrain 0)")
+                .contains("source.osm.sha256 = ff9ef030cd5d2eeef466496e93668599024399721aa847a1bb2f9fd010439391");
+    }
+
+    @Test
+    void routeAcrossTheRoterMainTakesACarBridgeAndWritesGeoJsonAndGpx() throws IOException {
+        Path gj = dir.resolve("r.geojson");
+        Path gpx = dir.resolve("r.gpx");
+        Run r = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to", DemoCommand.DESTINATION,
+                "--geojson", gj.toString(), "--gpx", gpx.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("(bridge)").contains("KU 18");
+        assertThat(Files.readString(gj)).contains("\"LineString\"");
+        assertThat(Files.readString(gpx)).contains("<trkpt");
+    }
+
+    @Test
+    void allThreeAlgorithmsPrintTheSameRoute() {
+        String first = null;
+        for (String alg : new String[]{"dijkstra", "bidijkstra", "astar"}) {
+            Run r = run("route", "--graph", graph.toString(), "--from", "50.04,11.59", "--to", "49.975,11.49",
+                    "--algorithm", alg);
+            assertThat(r.exit()).as(r.err()).isZero();
+            String body = r.out().substring(r.out().indexOf(':'));      // drop "route (fastest, NAME)"
+            body = body.replaceAll("\\d+ nodes settled", "");
+            if (first == null) {
+                first = body;
+            }
+            assertThat(body).isEqualTo(first);
+        }
+    }
+
+    @Test
+    void viaPointMakesTheRouteLonger() {
+        Run direct = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+                DemoCommand.DESTINATION, "--weighting", "shortest");
+        Run via = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+                DemoCommand.DESTINATION, "--via", "50.0,11.58", "--weighting", "shortest");
+        assertThat(direct.exit()).isZero();
+        assertThat(via.exit()).isZero();
+        assertThat(km(via.out())).isGreaterThan(km(direct.out()));
+    }
+
+    private static double km(String out) {
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("\\): ([0-9.]+) km").matcher(out);
+        assertThat(m.find()).as(out).isTrue();
+        return Double.parseDouble(m.group(1));
+    }
+
+    @Test
+    void missingGraphFileIsOneLineWithWhatToDo() {
+        Run r = run("info", "--graph", dir.resolve("nope.rrg").toString());
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err().trim()).isEqualTo("error: graph file " + dir.resolve("nope.rrg")
+                + " does not exist; build one with 'robustroute import' or 'robustroute preprocess'");
+    }
+
+    @Test
+    void malformedCoordinatesNameTheOption() {
+        Run r = run("route", "--graph", graph.toString(), "--from", "50.03;11.57", "--to", "49.98,11.50");
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err().trim()).isEqualTo(
+                "error: --from '50.03;11.57' must be LAT,LON in degrees, for example 50.03,11.56");
+        Run swapped = run("route", "--graph", graph.toString(), "--from", "95.0,11.57", "--to", "49.98,11.50");
+        assertThat(swapped.err()).contains("latitude must be in -90..90");
+    }
+
+    @Test
+    void pointFarFromEveryRoadIsRefused() {
+        Run r = run("route", "--graph", graph.toString(), "--from", "50.03,11.57", "--to", "48.0,11.0");
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err()).startsWith("error: --to 48.0,11.0 is farther than 1000 m from every usable edge");
+        assertThat(r.err()).doesNotContain("Exception");
+    }
+
+    @Test
+    void exportOfABoxHoldsOnlyThatPartWithTravelTimes() throws IOException {
+        Path gj = dir.resolve("part.geojson");
+        Run r = run("export", "--graph", graph.toString(), "--geojson", gj.toString(), "--bbox",
+                "11.55,50.00,11.57,50.02");
+        assertThat(r.exit()).as(r.err()).isZero();
+        com.fasterxml.jackson.databind.JsonNode root = new com.fasterxml.jackson.databind.ObjectMapper()
+                .readTree(gj.toFile());
+        assertThat(root.get("features").size()).isBetween(20, 2000);
+        for (com.fasterxml.jackson.databind.JsonNode f : root.get("features")) {
+            if ("node".equals(f.get("properties").get("feature").asText())) {
+                double lon = f.get("geometry").get("coordinates").get(0).asDouble();
+                double lat = f.get("geometry").get("coordinates").get(1).asDouble();
+                assertThat(lon).isBetween(11.55, 11.57);
+                assertThat(lat).isBetween(50.00, 50.02);
+            } else {
+                assertThat(f.get("properties").has("time_s")).isTrue();
+            }
+        }
+    }
+
+    @Test
+    void badBboxIsExplained() {
+        Run r = run("export", "--graph", graph.toString(), "--geojson", dir.resolve("x.geojson").toString(),
+                "--bbox", "11.57,50.0,11.55");
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err().trim()).isEqualTo(
+                "error: bounding box '11.57,50.0,11.55' must be MINLON,MINLAT,MAXLON,MAXLAT (four numbers, degrees)");
+        assertThat(dir.resolve("x.geojson")).doesNotExist();
+    }
+
+    @Test
+    void demoWithoutDataSaysWhereItLooked() {
+        Run r = run("demo", "--data", dir.resolve("empty").toString(), "--out", dir.resolve("d").toString());
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err()).contains("the North Bayreuth data set was not found; looked in [" + dir.resolve("empty"))
+                .contains("Pass --data DIR or set ROBUSTROUTE_DATA");
+    }
+}
