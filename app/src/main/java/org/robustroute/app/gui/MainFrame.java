@@ -95,6 +95,11 @@ public final class MainFrame extends JFrame {
     private final JButton drawRoute = new JButton("Draw new");
     private final JButton saveEdit = new JButton("Save");
     private final JButton cancelEdit = new JButton("Cancel");
+    private final JButton simulate = new JButton("Simulate all routes");
+    private final javax.swing.JCheckBox penaltyToggle = new javax.swing.JCheckBox("Penalty colours");
+    private final JCheckBoxMenuItem penaltyMenuItem = new JCheckBoxMenuItem("Penalty colours");
+    private final SimulationPanel simulationPanel = new SimulationPanel();
+    private final HistogramPanel histogram = new HistogramPanel();
     private ClickMode clickMode = ClickMode.NONE;
     private int westRow;
 
@@ -224,6 +229,17 @@ public final class MainFrame extends JFrame {
         editRow.add(saveEdit);
         editRow.add(cancelEdit);
         addFull(editRow);
+        simulate.setName("simulate");
+        penaltyToggle.setName("penaltyToggle");
+        simulate.setToolTipText("Block each point along every listed route in turn and measure the detour");
+        simulate.addActionListener(e -> simulate());
+        penaltyToggle.addActionListener(e -> setPenaltyMode(penaltyToggle.isSelected()));
+        JPanel simRow = new JPanel(new BorderLayout(6, 0));
+        simRow.add(simulate, BorderLayout.CENTER);
+        simRow.add(penaltyToggle, BorderLayout.EAST);
+        addFull(simRow);
+        addFull(simulationPanel);
+        addFull(histogram);
         details.setEditable(false);
         details.setLineWrap(true);
         details.setWrapStyleWord(true);
@@ -288,10 +304,9 @@ public final class MainFrame extends JFrame {
         zoomRoute.setName("zoomRoutes");
         zoomRoute.addActionListener(e -> zoomToRoutes());
         view.add(zoomRoute);
-        JCheckBoxMenuItem penalty = new JCheckBoxMenuItem("Penalty colours");
-        penalty.setName("penaltyColours");
-        penalty.addActionListener(e -> routesLayer.setPenaltyMode(penalty.isSelected()));
-        view.add(penalty);
+        penaltyMenuItem.setName("penaltyColours");
+        penaltyMenuItem.addActionListener(e -> setPenaltyMode(penaltyMenuItem.isSelected()));
+        view.add(penaltyMenuItem);
         bar.add(view);
         return bar;
     }
@@ -369,9 +384,93 @@ public final class MainFrame extends JFrame {
                 model.setDestination(p);
                 setClickMode(ClickMode.NONE);
             }
-            default -> {
+            default -> showSampleAt(e.getPoint());
+        }
+    }
+
+    /** Switches the route colours to penalty colours and back. */
+    public void setPenaltyMode(boolean on) {
+        penaltyToggle.setSelected(on);
+        penaltyMenuItem.setSelected(on);
+        routesLayer.setPenaltyMode(on);
+    }
+
+    /** Shows the detour and penalty of the selected route's sample nearest the click, within a few pixels. */
+    private void showSampleAt(java.awt.Point pt) {
+        PlannedRoute r = model.selectedRoute();
+        if (r == null || r.simulation() == null) {
+            markersLayer.setSample(null, "");
+            return;
+        }
+        MapViewState s = map.state();
+        SimulationView.Sample best = null;
+        double bestD = SAMPLE_HIT_PX;
+        for (SimulationView.Sample smp : r.simulation().samples()) {
+            double d = s.toScreen(smp.lat(), smp.lon()).distance(pt);
+            if (d <= bestD) {
+                bestD = d;
+                best = smp;
             }
         }
+        if (best == null) {
+            markersLayer.setSample(null, "");
+            return;
+        }
+        String label = best.isCut() ? "cut: no detour" : best.detourLats().length == 0
+                ? "not affected: +0.0 min" : String.format(Locale.ROOT, "detour +%.1f min", best.penaltyS() / 60);
+        markersLayer.setSample(best, label);
+        details.setText(String.format(Locale.ROOT, "Roadblock at %.5f, %.5f on route %s%n%s%n", best.lat(),
+                best.lon(), r.label(), best.isCut() ? "The block cuts the route: no detour reaches the destination."
+                        : String.format(Locale.ROOT, "Penalty %.0f s (%.1f min); detour drawn dashed, %d points",
+                        best.penaltyS(), best.penaltyS() / 60, best.detourLats().length)));
+    }
+
+    /** Pixels within which a click hits a simulated sample point. */
+    public static final int SAMPLE_HIT_PX = 10;
+
+    private void simulate() {
+        List<PlannedRoute> routes = model.routes();
+        if (routes.isEmpty()) {
+            ErrorDialogs.advise(this, "Simulate", "Generate routes first: the simulation blocks points along the "
+                    + "listed routes.");
+            return;
+        }
+        RoutePlanner planner = planner();
+        org.robustroute.graph.index.LocationIndex index = model.lookup();
+        org.robustroute.robustness.sim.SimulationSettings settings =
+                org.robustroute.robustness.sim.SimulationConfig.load(config);
+        simulationPanel.begin(routes.stream().map(PlannedRoute::label).toList());
+        simulate.setEnabled(false);
+        simulate.setText("Simulating...");
+        BackgroundTask.start("Simulating roadblocks", p -> {
+            org.robustroute.robustness.sim.RoadblockSimulator sim = new org.robustroute.robustness.sim
+                    .RoadblockSimulator(planner.weighting(), new org.robustroute.robustness.sim.EdgeLocator(index),
+                    settings);
+            List<SimulationView> out = new java.util.ArrayList<>();
+            for (int i = 0; i < routes.size(); i++) {
+                p.checkCancelled();
+                out.add(SimulationView.of(sim.simulate(routes.get(i).path(), simulationPanel.progressFor(i, p))));
+            }
+            return out;
+        }, views -> {
+            if (model.routes() != routes) {
+                ErrorDialogs.advise(this, "Simulate", "The routes changed while the simulation ran; its results "
+                        + "were dropped. Press Simulate again.");
+                return;
+            }
+            List<PlannedRoute> done = new java.util.ArrayList<>();
+            for (int i = 0; i < routes.size(); i++) {
+                done.add(routes.get(i).withSimulation(views.get(i)));
+            }
+            model.setRoutes(done);
+            setPenaltyMode(true);
+        }, () -> {
+            simulate.setEnabled(true);
+            simulate.setText("Simulate all routes");
+            if (model.routes().stream().anyMatch(r -> r.simulation() == null)) {
+                simulationPanel.cancelled();
+            }
+        }, this, tasks);
     }
 
     private void applyTyped(JTextField field, boolean isStart) {
@@ -556,6 +655,10 @@ public final class MainFrame extends JFrame {
             }
         }
         showDetails();
+        if (c != PlanningModel.Change.ENDPOINTS) {
+            histogram.show(model.selectedRoute());
+            markersLayer.setSample(null, "");
+        }
     }
 
     private void showDetails() {
@@ -592,6 +695,21 @@ public final class MainFrame extends JFrame {
     /** @return the map component */
     public MapView mapView() {
         return map;
+    }
+
+    /** @return the histogram of the selected route */
+    public HistogramPanel histogram() {
+        return histogram;
+    }
+
+    /** @return the per-route simulation progress */
+    public SimulationPanel simulationPanel() {
+        return simulationPanel;
+    }
+
+    /** @return the markers layer (start, destination, checkpoints, clicked sample) */
+    public MarkersLayer markersLayer() {
+        return markersLayer;
     }
 
     /** @return the background task strip */

@@ -9,6 +9,10 @@ import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
+import org.robustroute.graph.alt.Alternative;
+import org.robustroute.graph.alt.AlternativeParams;
+import org.robustroute.graph.alt.AlternativeRoutes;
+import org.robustroute.graph.alt.AlternativeSet;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.Path;
 import org.robustroute.graph.routing.Router;
@@ -25,6 +29,7 @@ public final class RoutePlanner {
     private final Weighting weighting;
     private final double snapMaxM;
     private final AlgorithmKind algorithm;
+    private AlternativeParams alternativeParams = AlternativeParams.defaults();
 
     /**
      * @param snapMaxM a point farther than this from every edge is refused, metres
@@ -36,6 +41,12 @@ public final class RoutePlanner {
         this.weighting = weighting;
         this.algorithm = algorithm;
         this.snapMaxM = snapMaxM;
+    }
+
+    /** @return this planner with other alternative-route parameters */
+    public RoutePlanner withAlternativeParams(AlternativeParams p) {
+        alternativeParams = p;
+        return this;
     }
 
     public Weighting weighting() {
@@ -95,12 +106,27 @@ public final class RoutePlanner {
      * @return routes labelled A, B, ... in the order found (fastest first)
      */
     public List<PlannedRoute> generate(LatLon start, LatLon destination, Progress progress) {
-        progress.update("fastest route", 0, 1);
-        Path fastest = route(List.of(start, destination));
-        progress.update("fastest route", 1, 1);
+        progress.update("alternative routes", 0, 1);
+        Snap s = snap(start, "start");
+        Snap d = snap(destination, "destination");
+        AlternativeSet set = new AlternativeRoutes(weighting, alternativeParams).find(s, d);
+        progress.checkCancelled();
+        if (!set.found()) {
+            throw new DataException("no route from the start " + start.format() + " to the destination "
+                    + destination.format() + " under the current conditions: move a point or relax the conditions");
+        }
         List<PlannedRoute> out = new ArrayList<>();
-        out.add(new PlannedRoute(RouteColours.label(0), RouteColours.colour(0), List.of(start, destination),
-                fastest, null, null, false));
+        for (Alternative a : set.routes()) {
+            int i = out.size();
+            // an alternative runs through its via node: that node is its middle checkpoint, so that editing it and
+            // saving without changes gives the same route back
+            List<LatLon> cps = a.viaNode() >= 0 && i > 0
+                    ? List.of(start, new LatLon(graph.lat(a.viaNode()), graph.lon(a.viaNode())), destination)
+                    : List.of(start, destination);
+            out.add(new PlannedRoute(RouteColours.label(i), RouteColours.colour(i), cps, a.path(), null, null,
+                    false));
+        }
+        progress.update("alternative routes", 1, 1);
         return out;
     }
 }

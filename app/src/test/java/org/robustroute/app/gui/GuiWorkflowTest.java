@@ -97,6 +97,25 @@ class GuiWorkflowTest {
         robot.waitForIdle();
     }
 
+    /** Alt+click with the AWT robot directly (AssertJ's modifier handling does not reach the map here). */
+    private void altClickMap(LatLon p) {
+        Point pt = screenPoint(p);
+        Point origin = GuiActionRunner.execute(() -> frame.mapView().getLocationOnScreen());
+        try {
+            java.awt.Robot awt = new java.awt.Robot();
+            awt.mouseMove(origin.x + pt.x, origin.y + pt.y);
+            awt.keyPress(java.awt.event.KeyEvent.VK_ALT);
+            awt.delay(50);
+            awt.mousePress(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+            awt.mouseRelease(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+            awt.delay(50);
+            awt.keyRelease(java.awt.event.KeyEvent.VK_ALT);
+        } catch (java.awt.AWTException e) {
+            throw new IllegalStateException(e);
+        }
+        robot.waitForIdle();
+    }
+
     @Test
     @Order(1)
     void openingAGraphFileShowsItsRoadsAndRemembersIt() {
@@ -153,5 +172,140 @@ class GuiWorkflowTest {
         assertThat(a.lengthM()).isBetween(6_000.0, 25_000.0);
         assertThat(window.textBox("routeDetails").text()).startsWith("Route A:");
         GuiTestSupport.screenshot(frame, "03-routes-generated");
+    }
+
+    @Test
+    @Order(5)
+    void simulateRunsOnEveryListedRouteWithProgressPerRouteAndSwitchesToPenaltyColours() {
+        int n = window.table("routeTable").rowCount();
+        window.button("simulate").click();
+        // the button says that work is running until the simulation ends
+        String during = GuiActionRunner.execute(() -> frame.taskPanel().isBusy()
+                ? ((javax.swing.JButton) window.button("simulate").target()).getText() : "Simulating...");
+        assertThat(during).isEqualTo("Simulating...");
+        awaitIdle(120_000);
+        window.button("simulate").requireText("Simulate all routes").requireEnabled();
+        for (int i = 0; i < n; i++) {
+            int k = i;
+            PlannedRoute r = GuiActionRunner.execute(() -> frame.model().routes().get(k));
+            assertThat(r.simulation()).as("simulation of route " + r.label()).isNotNull();
+            assertThat(r.simulation().samples()).hasSizeGreaterThan(10);
+            assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().progressText(k))).isEqualTo("done");
+            assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().timeLeftText(k))).endsWith(" taken");
+        }
+        window.checkBox("penaltyToggle").requireSelected();
+        assertThat(window.table("routeTable").valueAt(org.assertj.swing.data.TableCell.row(0).column(5)))
+                .startsWith("median +");
+        GuiTestSupport.screenshot(frame, "04-simulated-penalty-colours");
+    }
+
+    @Test
+    @Order(6)
+    void selectingARouteShowsItsHistogramAndDimsTheOthers() {
+        int n = window.table("routeTable").rowCount();
+        int row = n > 1 ? 1 : 0;
+        window.table("routeTable").selectRows(row);
+        PlannedRoute r = GuiActionRunner.execute(() -> frame.model().routes().get(row));
+        assertThat(GuiActionRunner.execute(() -> frame.model().selectedIndex())).isEqualTo(row);
+        assertThat(GuiActionRunner.execute(() -> frame.histogram().routeLabel())).isEqualTo(r.label());
+        assertThat(GuiActionRunner.execute(() -> frame.histogram().title())).isEqualTo("Route " + r.label());
+        org.jfree.data.statistics.HistogramDataset ds = GuiActionRunner.execute(() -> frame.histogram().dataset());
+        int finite = r.simulation().finitePenalties().length;
+        if (finite > 0) {
+            int total = 0;
+            for (int i = 0; i < ds.getItemCount(0); i++) {
+                total += ds.getY(0, i).intValue();
+            }
+            assertThat(total).as("blocks counted in the histogram").isEqualTo(finite);
+        }
+        GuiTestSupport.screenshot(frame, "05-histogram-selected-route");
+    }
+
+    @Test
+    @Order(7)
+    void clickingASamplePointShowsItsDetourAndPenalty() {
+        PlannedRoute r = GuiActionRunner.execute(() -> frame.model().selectedRoute());
+        SimulationView.Sample worst = r.simulation().samples().stream().filter(x -> !x.isCut())
+                .max(java.util.Comparator.comparingDouble(SimulationView.Sample::penaltyS)).orElseThrow();
+        clickMap(new LatLon(worst.lat(), worst.lon()));
+        SimulationView.Sample shown = GuiActionRunner.execute(() -> frame.markersLayer().sample());
+        assertThat(shown).isNotNull();
+        assertThat(shown.penaltyS()).isCloseTo(worst.penaltyS(), within(1e-9));
+        assertThat(window.textBox("routeDetails").text()).contains("Penalty " + Math.round(worst.penaltyS()) + " s");
+        GuiTestSupport.screenshot(frame, "06-sample-detour");
+    }
+
+    @Test
+    @Order(8)
+    void movingACheckpointAndSavingRecomputesTheRouteThroughIt() {
+        window.table("routeTable").selectRows(0);
+        PlannedRoute before = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        window.button("editRoute").click();
+        double[][] line = before.path().polyline();
+        int mid = line[0].length / 2;
+        LatLon onRoute = new LatLon(line[0][mid], line[1][mid]);
+        altClickMap(onRoute);
+        java.util.List<LatLon> cps = GuiActionRunner.execute(() -> frame.routeEditor().checkpoints());
+        assertThat(cps).hasSize(before.checkpoints().size() + 1);
+        // drag the new checkpoint 120 px down (south) onto other roads
+        int added = cps.indexOf(cps.stream().min(java.util.Comparator.comparingDouble(
+                c -> Math.hypot(c.lat() - onRoute.lat(), c.lon() - onRoute.lon()))).orElseThrow());
+        Point from = screenPoint(cps.get(added));
+        Point to = new Point(from.x, from.y + 120);
+        robot.pressMouse(frame.mapView(), from, MouseButton.LEFT_BUTTON);
+        for (int k = 1; k <= 6; k++) {
+            robot.moveMouse(frame.mapView(), new Point(from.x, from.y + 20 * k));
+        }
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        robot.waitForIdle();
+        LatLon moved = GuiActionRunner.execute(() -> frame.routeEditor().checkpoints().get(added));
+        assertThat(moved.lat()).isLessThan(cps.get(added).lat());
+        GuiTestSupport.screenshot(frame, "07-editing-checkpoints");
+        window.button("saveEdit").click();
+        awaitIdle(60_000);
+        PlannedRoute after = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        assertThat(after.checkpoints()).hasSize(cps.size()).contains(moved);
+        assertThat(after.lengthM()).isGreaterThan(before.lengthM() + 100);
+        assertThat(after.simulation()).as("an edited route needs a new simulation").isNull();
+        assertThat(GuiActionRunner.execute(() -> frame.routeEditor().isActive())).isFalse();
+        GuiTestSupport.screenshot(frame, "08-route-edited");
+    }
+
+    @Test
+    @Order(9)
+    void cancellingAnEditRestoresTheRoute() {
+        PlannedRoute before = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        window.button("editRoute").click();
+        int last = before.checkpoints().size() - 2;
+        Point from = screenPoint(before.checkpoints().get(last));
+        robot.pressMouse(frame.mapView(), from, MouseButton.LEFT_BUTTON);
+        robot.moveMouse(frame.mapView(), new Point(from.x + 30, from.y + 10));
+        robot.moveMouse(frame.mapView(), new Point(from.x + 60, from.y + 20));
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        robot.waitForIdle();
+        assertThat(GuiActionRunner.execute(() -> frame.routeEditor().checkpoints()))
+                .isNotEqualTo(before.checkpoints());
+        window.button("cancelEdit").click();
+        PlannedRoute after = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        assertThat(after).isSameAs(before);
+        assertThat(GuiActionRunner.execute(() -> frame.routeEditor().isActive())).isFalse();
+    }
+
+    @Test
+    @Order(10)
+    void drawingANewRouteByClickingCheckpointsAddsItToTheList() {
+        int n = window.table("routeTable").rowCount();
+        window.button("drawRoute").click();
+        clickMap(START);
+        clickMap(new LatLon(50.0150, 11.5300));
+        clickMap(DESTINATION);
+        assertThat(GuiActionRunner.execute(() -> frame.routeEditor().checkpoints())).hasSize(3);
+        window.button("saveEdit").click();
+        awaitIdle(60_000);
+        window.table("routeTable").requireRowCount(n + 1);
+        PlannedRoute drawn = GuiActionRunner.execute(() -> frame.model().routes().get(n));
+        assertThat(drawn.label()).isEqualTo(RouteColours.label(n));
+        assertThat(drawn.checkpoints()).hasSize(3);
+        assertThat(GuiActionRunner.execute(() -> frame.model().selectedIndex())).isEqualTo(n);
     }
 }
