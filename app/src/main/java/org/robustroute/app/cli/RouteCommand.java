@@ -11,6 +11,10 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.ShortestWeighting;
 import org.robustroute.graph.Weighting;
+import org.robustroute.graph.alt.Alternative;
+import org.robustroute.graph.alt.AlternativeParams;
+import org.robustroute.graph.alt.AlternativeRoutes;
+import org.robustroute.graph.alt.AlternativeSet;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
@@ -52,6 +56,17 @@ public final class RouteCommand implements Callable<Integer> {
     @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
     Path config;
 
+    @Option(names = "--alternatives", defaultValue = "0",
+            description = "also find up to K admissible alternatives to the best route (default ${DEFAULT-VALUE})")
+    int alternatives;
+
+    @Option(names = "--max-stretch", description = "alternatives cost at most C times the best (default 1.4)")
+    Double maxStretch;
+
+    @Option(names = "--max-share", description = "alternatives share at most G of their length with each other "
+            + "(default 0.6)")
+    Double maxShare;
+
     @Override
     public Integer call() {
         Graph g = CliSupport.loadGraph(graph);
@@ -66,6 +81,14 @@ public final class RouteCommand implements Callable<Integer> {
             points.add(snap(index, w, "--via", v, rc));
         }
         points.add(snap(index, w, "--to", to, rc));
+        if (alternatives > 0) {
+            if (!via.isEmpty()) {
+                throw new DataException("--alternatives and --via cannot be combined: alternatives are searched "
+                        + "between a start and a destination");
+            }
+            printAlternatives(w, points.get(0), points.get(1));
+            return 0;
+        }
         Router router = new Router(w, kind);
         org.robustroute.graph.routing.Path p = router.routeVia(points);
         if (p == null) {
@@ -77,6 +100,42 @@ public final class RouteCommand implements Callable<Integer> {
         System.out.print(RouteDescription.format(p));
         RouteExports.write(List.of(p), List.of("route"), geojson, gpx);
         return 0;
+    }
+
+    private void printAlternatives(Weighting w, Snap a, Snap b) {
+        AlternativeParams params = AlternativeParams.defaults().withMaxRoutes(alternatives + 1);
+        if (maxStretch != null) {
+            params = params.withMaxStretch(maxStretch);
+        }
+        if (maxShare != null) {
+            params = params.withMaxShare(maxShare);
+        }
+        AlternativeSet set = new AlternativeRoutes(w, params).find(a, b);
+        if (!set.found()) {
+            throw new DataException("no route from " + from + " to " + to + " in " + graph
+                    + ": the points lie in parts of the graph that do not connect");
+        }
+        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        List<String> labels = new ArrayList<>();
+        List<java.util.Map<String, Object>> figures = new ArrayList<>();
+        for (int i = 0; i < set.routes().size(); i++) {
+            Alternative alt = set.routes().get(i);
+            String label = i == 0 ? "best" : "alternative " + i;
+            System.out.printf(Locale.ROOT, "%s: %s, %s, stretch %.3f, sharing with best %.0f %%, locally optimal %s%n",
+                    label, CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()),
+                    alt.stretch(), 100 * alt.sharingWithBest(), alt.locallyOptimal() ? "yes" : "no");
+            System.out.print(RouteDescription.format(alt.path()));
+            paths.add(alt.path());
+            labels.add(label);
+            java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
+            f.put("stretch", alt.stretch());
+            f.put("sharing_with_best", alt.sharingWithBest());
+            f.put("locally_optimal", alt.locallyOptimal());
+            figures.add(f);
+        }
+        System.out.printf(Locale.ROOT, "%d alternative(s) within stretch %.2f and sharing %.2f%n",
+                set.alternativeCount(), params.maxStretch(), params.maxShare());
+        RouteExports.write(RouteExports.of(paths, labels, figures), geojson, gpx);
     }
 
     private Weighting weighting(Graph g, ConfigSource cs, RoutingConfig rc) {
