@@ -505,6 +505,9 @@ public final class GraphFile {
             if (len < 0) {
                 return null;
             }
+            if (len > h.remaining()) {
+                throw new BufferUnderflowException();
+            }
             byte[] b = new byte[len];
             h.get(b);
             return new String(b, StandardCharsets.UTF_8);

@@ -66,6 +66,23 @@ class GraphFileTest {
         return RandomGraphs.random(7, 12, 2);
     }
 
+    /** Three nodes, three edges, one with inner points and a name: the smallest file with every section filled. */
+    private static Graph tiny() {
+        GraphBuilder b = new GraphBuilder();
+        b.addNode(49.96, 11.57, 350f, NodeKind.ROAD);
+        b.addNode(49.97, 11.58, Float.NaN, NodeKind.ROAD);
+        b.addNode(49.98, 11.56, 360f, NodeKind.TERRAIN);
+        EdgeAttributes a = new EdgeAttributes();
+        a.name = "Straße";
+        a.osmWayId = 7;
+        b.addEdge(0, 1, a, new double[]{49.965, 11.571, 49.966, 11.575});
+        a.reset();
+        b.addEdge(1, 2, a, null);
+        a.kind = EdgeKind.TERRAIN;
+        b.addEdge(2, 0, a, null);
+        return b.putMetadata("source.sha256", "abc").build();
+    }
+
     private Path withBytes(byte[] bytes) throws IOException {
         Path f = dir.resolve("x.rrg");
         Files.write(f, bytes);
@@ -162,7 +179,7 @@ class GraphFileTest {
 
     @Test
     void truncationAtEveryOffsetIsRefusedAsTruncated() throws IOException {
-        byte[] bytes = Files.readAllBytes(written(small()));
+        byte[] bytes = Files.readAllBytes(written(tiny()));
         for (int len = 1; len < bytes.length; len++) {
             Path f = withBytes(Arrays.copyOf(bytes, len));
             String expected = len < 24 ? " inside its header" : ", expected " + bytes.length;
@@ -182,7 +199,7 @@ class GraphFileTest {
 
     @Test
     void flippedByteInEachSectionNamesThatSection() throws IOException {
-        Graph g = small();
+        Graph g = tiny();
         assertThat(g.geomLat.length).as("fixture has geometry").isPositive();
         assertThat(g.names.length).as("fixture has names").isPositive();
         byte[] bytes = Files.readAllBytes(written(g));
@@ -198,7 +215,7 @@ class GraphFileTest {
 
     @Test
     void flippedByteInHeaderMetadataFailsHeaderChecksum() throws IOException {
-        byte[] bytes = Files.readAllBytes(written(small()));
+        byte[] bytes = Files.readAllBytes(written(tiny()));
         byte[] key = "source.sha256".getBytes(StandardCharsets.US_ASCII);
         int at = -1;
         for (int i = 0; i + key.length < bytes.length && at < 0; i++) {
@@ -215,7 +232,7 @@ class GraphFileTest {
 
     @Test
     void everySingleFlippedByteIsRefused() throws IOException {
-        byte[] bytes = Files.readAllBytes(written(small()));
+        byte[] bytes = Files.readAllBytes(written(tiny()));
         for (int i = 0; i < bytes.length; i++) {
             byte[] damaged = bytes.clone();
             damaged[i] ^= (byte) 0xFF;
@@ -246,7 +263,8 @@ class GraphFileTest {
     void cancelledWriteLeavesNoTemporaryFileAndExistingFileUntouched() throws IOException {
         Path f = written(small());
         byte[] before = Files.readAllBytes(f);
-        Graph other = RandomGraphs.random(8, 300_000, 1);
+        // nodeLat alone (8 bytes a node) takes more than one 1 MiB transfer chunk
+        Graph other = RandomGraphs.random(8, 140_000, 0.2);
         Progress cancelLater = new Progress() {
             private long calls;
 

@@ -47,6 +47,7 @@ final class AtomicFileWriter {
         } catch (IOException e) {
             throw new DataException(what + " " + target + ": cannot create a temporary file in " + dir + ": " + e, e);
         }
+        shareLikeTarget(tmp, abs);
         boolean moved = false;
         try {
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE,
@@ -72,6 +73,21 @@ final class AtomicFileWriter {
                     // the original failure is what the user needs to see
                 }
             }
+        }
+    }
+
+    /**
+     * Temporary files are created readable by the owner only; give the new file the permissions of the file it
+     * replaces, or rw-r--r-- like an ordinary new file, so other users can still read it.
+     */
+    private static void shareLikeTarget(Path tmp, Path target) {
+        try {
+            java.util.Set<java.nio.file.attribute.PosixFilePermission> perms = Files.exists(target)
+                    ? Files.getPosixFilePermissions(target)
+                    : java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--");
+            Files.setPosixFilePermissions(tmp, perms);
+        } catch (UnsupportedOperationException | IOException e) {
+            // not a POSIX file system (Windows): the default permissions are fine there
         }
     }
 }

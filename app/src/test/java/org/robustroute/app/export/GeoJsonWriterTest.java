@@ -8,6 +8,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
+import java.nio.file.attribute.PosixFilePermission;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -200,6 +201,13 @@ class GeoJsonWriterTest {
         JsonNode f = JSON.readTree(out.toFile()).get("features").get(0);
         assertThat(f.get("geometry").isNull()).isTrue();
         assertThat(f.get("properties").get("length_m").asDouble()).isZero();
+    }
+
+    @Test
+    void writtenFileIsReadableByOthers() throws IOException {
+        java.nio.file.Path out = dir.resolve("graph.geojson");
+        GeoJsonWriter.writeGraph(ExportFixtures.graph(), out);
+        assertThat(Files.getPosixFilePermissions(out)).contains(PosixFilePermission.OTHERS_READ);
     }
 
     @Test
