@@ -78,6 +78,21 @@ public final class MaxSpeedParser {
                 + " such as DE:urban");
     }
 
+    /**
+     * @return the implicit code a way states without a {@code maxspeed} tag ({@code maxspeed:type},
+     *         {@code source:maxspeed} or {@code zone:maxspeed}, for example {@code DE:rural}), or null when none
+     *         of them holds a code (e.g. {@code source:maxspeed=sign})
+     */
+    static String implicitCode(java.util.Map<String, String> tags) {
+        for (String k : new String[] {"maxspeed:type", "source:maxspeed", "zone:maxspeed"}) {
+            String v = tags.get(k);
+            if (v != null && CODE.matcher(v.trim()).matches()) {
+                return v.trim();
+            }
+        }
+        return null;
+    }
+
     private double code(String code, String value, long wayId, String key) {
         Double known = speeds.countryCodeKmh(code);
         if (known != null) {

@@ -55,7 +55,8 @@ import org.xml.sax.SAXException;
  * them become edge geometry. A two-way stretch gives two directed edges (same geometry, reversed), a one-way
  * stretch one edge with {@link EdgeFlags#ONEWAY}. Lengths are geodesic.
  * <p>
- * Repairs, each a counted warning: a way that refers to a node missing from the file is split there and kept
+ * Without {@code maxspeed}, an implicit code in {@code maxspeed:type}, {@code source:maxspeed} or
+ * {@code zone:maxspeed} gives the speed. Repairs, each a counted warning: a way that refers to a node missing from the file is split there and kept
  * where its nodes are known (the known node next to the gap becomes a graph node; a way with fewer than two
  * known nodes is dropped); an unreadable {@code maxspeed} leaves the speed unknown (NaN); an unknown
  * {@code oneway} value counts as two-way. Not warnings: {@code oneway=reversible} ways are left out (their
@@ -367,7 +368,14 @@ public final class OsmRoadReader {
         k.flags = WayTags.flags(tags);
         k.surface = WayTags.surface(tags.get("surface"), c);
         k.name = WayTags.name(tags);
-        double both = maxSpeed.parse(tags.get("maxspeed"), k.id, "maxspeed");
+        String ms = tags.get("maxspeed");
+        String msKey = "maxspeed";
+        if (ms == null) {
+            // only the implicit code is tagged, e.g. source:maxspeed=DE:rural
+            ms = MaxSpeedParser.implicitCode(tags);
+            msKey = "implicit maxspeed";
+        }
+        double both = maxSpeed.parse(ms, k.id, msKey);
         double fwd = maxSpeed.parse(tags.get("maxspeed:forward"), k.id, "maxspeed:forward");
         double bwd = maxSpeed.parse(tags.get("maxspeed:backward"), k.id, "maxspeed:backward");
         k.speedForward = (float) (Double.isNaN(fwd) ? both : fwd);

@@ -2,14 +2,17 @@ package org.robustroute.graph.osm;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.robustroute.graph.EdgeFlags;
+import org.robustroute.graph.EdgeKind;
+import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.StronglyConnectedComponents;
 
 /** Imports the real North Bayreuth extract (../shared/data) and pins what comes out. */
 class NorthBayreuthImportTest {
@@ -77,5 +80,40 @@ class NorthBayreuthImportTest {
             }
             assertThat(found).as("edges of way %d", way).isGreaterThanOrEqualTo(2);
         }
+    }
+
+    @Test
+    void resultIsOneStronglyConnectedComponent() {
+        assertThat(StronglyConnectedComponents.of(pbf.graph()).count()).isEqualTo(1);
+    }
+
+    @Test
+    void everyEdgeIsAtLeastTheStraightLineBetweenItsEndsAndNoSelfLoop() {
+        Graph g = pbf.graph();
+        for (int e = 0; e < g.edgeCount(); e++) {
+            int s = g.source(e);
+            int t = g.target(e);
+            assertThat(s).as("edge %d", e).isNotEqualTo(t);
+            double straight = GeoMath.distance(g.lat(s), g.lon(s), g.lat(t), g.lon(t));
+            assertThat(g.length(e)).as("edge %d", e).isPositive().isGreaterThanOrEqualTo(straight - 1e-6);
+            assertThat(g.edgeKind(e)).isEqualTo(EdgeKind.ROAD);
+        }
+    }
+
+    @Test
+    void twoWayEdgesHaveTheirReverseAndMotorwaysAreOneway() {
+        Graph g = pbf.graph();
+        int oneway = 0;
+        for (int e = 0; e < g.edgeCount(); e++) {
+            if (g.hasFlag(e, EdgeFlags.ONEWAY)) {
+                oneway++;
+            } else {
+                assertThat(g.reverseEdge(e)).as("reverse of edge %d (way %d)", e, g.osmWayId(e)).isNotNegative();
+            }
+            if (g.roadClass(e) == RoadClass.MOTORWAY) {   // (8 motorway_link ways here are tagged oneway=no)
+                assertThat(g.hasFlag(e, EdgeFlags.ONEWAY)).as("motorway edge %d", e).isTrue();
+            }
+        }
+        assertThat(oneway).isEqualTo(60);
     }
 }

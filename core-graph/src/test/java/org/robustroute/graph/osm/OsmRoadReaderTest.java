@@ -192,6 +192,14 @@ class OsmRoadReaderTest {
     }
 
     @Test
+    void implicitCodeWithoutMaxspeedGivesTheSpeed() {
+        Graph g = read("maxspeed.osm");
+        assertThat(speedOf(g, 514)).as("source:maxspeed=DE:rural").isEqualTo(100f);
+        assertThat(speedOf(g, 515)).as("maxspeed:type=DE:urban").isEqualTo(50f);
+        assertThat(speedOf(g, 516)).as("source:maxspeed=sign says nothing").isNaN();
+    }
+
+    @Test
     void maxspeedForwardAndBackwardApplyPerDirection() {
         Graph g = read("maxspeed.osm");
         List<Integer> es = edgesOfWay(g, 509);
