@@ -10,6 +10,8 @@ import picocli.CommandLine.Command;
 @Command(name = "bench", description = "Measure performance; prints one JSON line per figure.",
         subcommands = {
                 BenchRoutingCommand.class,
+                BenchPreprocessCommand.class,
+                BenchAlternativesCommand.class,
         })
 public final class BenchCommand implements Runnable {
     @CommandLine.Spec

@@ -2,16 +2,15 @@ package org.robustroute.graph.alt;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.Comparator;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.routing.BidirectionalDijkstra;
+import org.robustroute.graph.routing.MinHeap;
 import org.robustroute.graph.routing.Path;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
+import org.robustroute.graph.util.DoubleList;
 import org.robustroute.graph.util.IntList;
 
 /**
@@ -45,6 +44,15 @@ public final class AlternativeRoutes {
     private final Router localRouter;
     private final int[] nodeStamp;
     private int stamp;
+    /** One edge-mark array per accepted route of a query (footprints), stamped per query. */
+    private int[][] edgeMarks = new int[0][];
+    private int markStamp;
+    // candidates of the current query, in parallel arrays (one per plateau)
+    private final IntList candVia = new IntList();
+    private final IntList candStart = new IntList();
+    private final IntList candEnd = new IntList();
+    private final DoubleList candPlateau = new DoubleList();
+    private final MinHeap candHeap = new MinHeap();
     private float[][] dpForward = new float[0][];
     private float[][] dpBackward = new float[0][];
 
@@ -82,7 +90,7 @@ public final class AlternativeRoutes {
         return find(RouteEnds.of(fromNode, toNode));
     }
 
-    private record Candidate(int via, int start, int end, double cost, double plateau, double rank) {
+    private record Candidate(int via, int start, int end, double plateau) {
     }
 
     private record Accepted(Alternative alt, RouteFootprint footprint, int slot) {
@@ -106,24 +114,27 @@ public final class AlternativeRoutes {
             optPath = extract(ends, optVia);
         }
         List<Accepted> accepted = new ArrayList<>();
-        RouteFootprint optFp = new RouteFootprint(optPath, params.corridorCellM());
+        nextMarkStamp();
+        RouteFootprint optFp = footprint(optPath, 0);
         Alternative opt = new Alternative(optPath, optVia, 1, 1, true, optPath.weight());
         accepted.add(new Accepted(opt, optFp, 0));
         if (params.maxRoutes() == 1 || d <= 0) {
             return new AlternativeSet(List.of(opt), 0, 0, 0, 0, 0, search.settledCount(), 0);
         }
         computeSharing(ends, optFp, 0);
-        List<Candidate> cands = candidates(optVia, d);
+        int candidateCount = candidates(optVia, d);
         int checked = 0;
         int loops = 0;
         int shared = 0;
         int local = 0;
         int localSearches = 0;
         double gamma = params.maxShare();
-        for (Candidate cand : cands) {
+        while (!candHeap.isEmpty()) {
             if (accepted.size() >= params.maxRoutes() || checked >= params.maxCandidateChecks()) {
                 break;
             }
+            int ci = candHeap.pop();
+            Candidate cand = new Candidate(candVia.get(ci), candStart.get(ci), candEnd.get(ci), candPlateau.get(ci));
             // pre-filter: tree sharing is exact up to rounding (floats), so allow a metre
             boolean tooShared = false;
             for (Accepted a : accepted) {
@@ -162,7 +173,7 @@ public final class AlternativeRoutes {
                 local++;
                 continue;
             }
-            RouteFootprint fp = new RouteFootprint(p, params.corridorCellM());
+            RouteFootprint fp = footprint(p, accepted.size());
             int slot = -1;
             if (accepted.size() + 1 < params.maxRoutes()) {
                 slot = accepted.size();
@@ -176,16 +187,24 @@ public final class AlternativeRoutes {
         for (Accepted a : accepted) {
             routes.add(a.alt);
         }
-        return new AlternativeSet(routes, cands.size(), checked, loops, shared, local, search.settledCount(),
+        return new AlternativeSet(routes, candidateCount, checked, loops, shared, local, search.settledCount(),
                 localSearches);
     }
 
-    /** One candidate per plateau of via nodes within the bound, the best route's plateau left out, ranked. */
-    private List<Candidate> candidates(int optVia, double d) {
+    /**
+     * Collects one candidate per plateau of via nodes within the bound, the best route's plateau left out, into
+     * the candidate arrays and the heap by rank. @return the number of candidates
+     */
+    private int candidates(int optVia, double d) {
         TwoWaySearch.Side f = search.fwd;
         TwoWaySearch.Side b = search.bwd;
-        List<Candidate> out = new ArrayList<>();
+        candVia.clear();
+        candStart.clear();
+        candEnd.clear();
+        candPlateau.clear();
+        candHeap.clear();
         IntList order = f.order;
+        double optLen = Math.max(1e-9, bestLengthM);
         for (int i = 0; i < order.size(); i++) {
             int v = order.get(i);
             if (!search.isCandidate(v)) {
@@ -227,13 +246,37 @@ public final class AlternativeRoutes {
             double rank = cost;
             if (params.ranking() == AlternativeParams.Ranking.PLATEAU) {
                 double sharedM = dpForward[0][via] + dpBackward[0][via];
-                double optLen = Math.max(1e-9, lengthOfBest());
                 rank = 2 * cost + d * Math.min(1, sharedM / optLen) - plateau;
             }
-            out.add(new Candidate(via, v, end, cost, plateau, rank));
+            candHeap.push(rank, candVia.size());
+            candVia.add(via);
+            candStart.add(v);
+            candEnd.add(end);
+            candPlateau.add(plateau);
         }
-        out.sort(Comparator.comparingDouble(Candidate::rank).thenComparingDouble(Candidate::cost));
-        return out;
+        return candVia.size();
+    }
+
+    private void nextMarkStamp() {
+        markStamp++;
+        if (markStamp == Integer.MAX_VALUE) {
+            for (int[] m : edgeMarks) {
+                if (m != null) {
+                    Arrays.fill(m, 0);
+                }
+            }
+            markStamp = 1;
+        }
+    }
+
+    private RouteFootprint footprint(Path p, int slot) {
+        if (edgeMarks.length <= slot) {
+            edgeMarks = Arrays.copyOf(edgeMarks, slot + 1);
+        }
+        if (edgeMarks[slot] == null) {
+            edgeMarks[slot] = new int[graph.edgeCount()];
+        }
+        return new RouteFootprint(p, params.corridorCellM(), edgeMarks[slot], markStamp);
     }
 
     private double bestLengthM;
@@ -269,16 +312,18 @@ public final class AlternativeRoutes {
     }
 
     private void fill(TwoWaySearch.Side side, Path.Segment[] rootSegments, RouteFootprint fp, float[] dp) {
-        Map<Integer, Float> rootShare = new HashMap<>();
+        float[] rootShare = new float[rootSegments.length];
+        for (int i = 0; i < rootSegments.length; i++) {
+            Path.Segment s = rootSegments[i];
+            rootShare[i] = s == null ? 0 : (float) fp.sharedM(s.edge(), s.from(), s.to());
+        }
         IntList order = side.order;
         for (int i = 0; i < order.size(); i++) {
             int v = order.get(i);
             int p = side.parent[v];
             float value;
             if (p < 0) {
-                Path.Segment s = rootSegments[-1 - p];
-                value = s == null ? 0 : rootShare.computeIfAbsent(-1 - p,
-                        k -> (float) fp.sharedM(s.edge(), s.from(), s.to()));
+                value = rootShare[-1 - p];
             } else {
                 int prev = side.isBackward() ? graph.target(p) : graph.source(p);
                 value = dp[prev] + (float) fp.sharedM(p, 0, 1);
@@ -334,18 +379,28 @@ public final class AlternativeRoutes {
             }
             nodeStamp[n] = stamp;
         }
-        Map<Integer, List<double[]>> covered = new HashMap<>();
-        for (Path.Segment s : p.segments()) {
-            int c = RouteFootprint.canonical(graph, s.edge());
-            double a = c == s.edge() ? s.from() : 1 - s.to();
-            double z = c == s.edge() ? s.to() : 1 - s.from();
-            List<double[]> list = covered.computeIfAbsent(c, k -> new ArrayList<>(1));
-            for (double[] iv : list) {
-                if (Math.min(z, iv[1]) - Math.max(a, iv[0]) > EPS) {
+        // whole edges driven twice repeat a node; only partial end pieces can overlap another piece unseen
+        List<Path.Segment> segs = p.segments();
+        for (int i = 0; i < segs.size(); i++) {
+            Path.Segment s = segs.get(i);
+            if (s.from() <= 0 && s.to() >= 1) {
+                continue;
+            }
+            int e = s.edge();
+            int r = graph.reverseEdge(e);
+            for (int j = 0; j < segs.size(); j++) {
+                Path.Segment o = segs.get(j);
+                if (j == i || (o.edge() != e && o.edge() != r)) {
+                    continue;
+                }
+                double a = s.from();
+                double z = s.to();
+                double oa = o.edge() == e ? o.from() : 1 - o.to();
+                double oz = o.edge() == e ? o.to() : 1 - o.from();
+                if (Math.min(z, oz) - Math.max(a, oa) > EPS) {
                     return true;
                 }
             }
-            list.add(new double[]{a, z});
         }
         return false;
     }

@@ -1,10 +1,8 @@
 package org.robustroute.graph.alt;
 
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.HashSet;
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
 import org.robustroute.graph.EdgeGeometry;
 import org.robustroute.graph.GeoMath;
@@ -24,24 +22,46 @@ final class RouteFootprint {
     private final double cellM;
     private final double refCos;
     private final double lengthM;
-    /** Canonical undirected edge id -> covered intervals in the canonical edge's direction. */
-    private final Map<Integer, List<double[]>> intervals = new HashMap<>();
+    /** Edge marks: {@code marks[e] == stamp} when the route covers edge e or its reverse whole. */
+    private final int[] marks;
+    private final int stamp;
+    /** Partial edges the route covers, in both directions: {edge, from, to} in that edge's direction. */
+    private final List<double[]> partial = new ArrayList<>(4);
     private Set<Long> corridor;
     private final Path path;
 
-    RouteFootprint(Path path, double cellM) {
+    /**
+     * @param marks an array of one int per edge, shared between footprints that never live at the same time with
+     *              the same stamp (the caller hands out fresh stamps)
+     */
+    RouteFootprint(Path path, double cellM, int[] marks, int stamp) {
         this.path = path;
         this.graph = path.graph();
         this.cellM = cellM;
         this.refCos = Math.cos(Math.toRadians(graph.bounds().isEmpty() ? 0 : centreLat(graph)));
         this.lengthM = path.lengthM();
+        this.marks = marks;
+        this.stamp = stamp;
         for (Path.Segment s : path.segments()) {
             int e = s.edge();
-            int c = canonical(graph, e);
-            double a = c == e ? s.from() : 1 - s.to();
-            double b = c == e ? s.to() : 1 - s.from();
-            intervals.computeIfAbsent(c, k -> new ArrayList<>(1)).add(new double[]{a, b});
+            int r = graph.reverseEdge(e);
+            if (s.from() <= 0 && s.to() >= 1) {
+                marks[e] = stamp;
+                if (r >= 0) {
+                    marks[r] = stamp;
+                }
+            } else {
+                partial.add(new double[]{e, s.from(), s.to()});
+                if (r >= 0) {
+                    partial.add(new double[]{r, 1 - s.to(), 1 - s.from()});
+                }
+            }
         }
+    }
+
+    /** A footprint with its own marks, for one-off comparisons. */
+    RouteFootprint(Path path, double cellM) {
+        this(path, cellM, new int[path.graph().edgeCount()], 1);
     }
 
     private static double centreLat(Graph g) {
@@ -71,18 +91,19 @@ final class RouteFootprint {
         if (graph.edgeKind(edge).isOffRoad()) {
             return corridorShareM(edge, from, to);
         }
-        int c = canonical(graph, edge);
-        List<double[]> list = intervals.get(c);
-        if (list == null) {
+        if (marks[edge] == stamp) {
+            return (to - from) * graph.length(edge);
+        }
+        if (partial.isEmpty()) {
             return 0;
         }
-        double a = c == edge ? from : 1 - to;
-        double b = c == edge ? to : 1 - from;
         double covered = 0;
-        for (double[] iv : list) {
-            covered += Math.max(0, Math.min(b, iv[1]) - Math.max(a, iv[0]));
+        for (double[] iv : partial) {
+            if ((int) iv[0] == edge) {
+                covered += Math.max(0, Math.min(to, iv[2]) - Math.max(from, iv[1]));
+            }
         }
-        return Math.min(covered, b - a) * graph.length(edge);
+        return Math.min(covered, to - from) * graph.length(edge);
     }
 
     /** @return metres of route {@code p} that this route also covers (by road identity and off-road corridor) */

@@ -1,0 +1,238 @@
+package org.robustroute.app.cli;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Random;
+import java.util.concurrent.Callable;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.FastestWeighting;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.alt.Alternative;
+import org.robustroute.graph.alt.AlternativeParams;
+import org.robustroute.graph.alt.AlternativeRoutes;
+import org.robustroute.graph.alt.AlternativeSet;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.graph.routing.AlgorithmKind;
+import org.robustroute.graph.routing.Router;
+import org.robustroute.graph.routing.RoutingConfig;
+import org.robustroute.graph.routing.Snap;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code robustroute bench alternatives}: over seeded random origin-destination pairs (or a pairs file), the share
+ * of pairs with at least one and at least two admissible alternatives, mean stretch and sharing of the
+ * alternatives, and the median and p90 query time, at our defaults (or the given limits) and at GraphHopper's
+ * (stretch 1.25, share 0.6, 3 paths), compared in the same run with a single bidirectional Dijkstra.
+ */
+@Command(name = "alternatives", mixinStandardHelpOptions = true,
+        description = "Benchmark alternative routes against a single bidirectional Dijkstra; one JSON line per figure.")
+public final class BenchAlternativesCommand implements Callable<Integer> {
+    @Option(names = "--graph", required = true, description = "graph file (.rrg)")
+    Path graph;
+
+    @Option(names = "--pairs", defaultValue = "1000", description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
+    int pairs;
+
+    @Option(names = "--seed", defaultValue = "42", description = "seed of the random pairs (default ${DEFAULT-VALUE})")
+    long seed;
+
+    @Option(names = "--pairs-file", description = "CSV with columns id,lat1,lon1,lat2,lon2 instead of random pairs")
+    Path pairsFile;
+
+    @Option(names = "--max-stretch", description = "our setting's max stretch c (default "
+            + AlternativeParams.DEFAULT_MAX_STRETCH + ")")
+    Double maxStretch;
+
+    @Option(names = "--max-share", description = "our setting's max share gamma (default "
+            + AlternativeParams.DEFAULT_MAX_SHARE + ")")
+    Double maxShare;
+
+    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
+    Path config;
+
+    @Override
+    public Integer call() {
+        if (pairs < 1) {
+            throw new DataException("--pairs must be at least 1, got " + pairs);
+        }
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        RoadSpeeds speeds = RoadConfig.load(cs);
+        RoutingConfig rc = RoutingConfig.load(cs);
+        Graph g = CliSupport.loadGraph(graph);
+        FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
+        List<Snap[]> queries = pairsFile != null ? readPairs(w, rc) : randomPairs(g);
+        BenchJson.of("alternatives", "graph").with("nodes", g.nodeCount()).with("edges", g.edgeCount())
+                .with("pairs", queries.size()).with("seed", seed).print();
+
+        Router router = new Router(w, AlgorithmKind.BIDIJKSTRA);
+        int warm = Math.min(200, queries.size());
+        for (int i = 0; i < warm; i++) {
+            router.route(queries.get(i)[0], queries.get(i)[1]);
+        }
+        double[] biMs = new double[queries.size()];
+        boolean[] routable = new boolean[queries.size()];
+        long biSettled = 0;
+        for (int i = 0; i < queries.size(); i++) {
+            long t0 = System.nanoTime();
+            org.robustroute.graph.routing.Path p = router.route(queries.get(i)[0], queries.get(i)[1]);
+            biMs[i] = (System.nanoTime() - t0) / 1e6;
+            routable[i] = p != null;
+            biSettled += p != null ? p.visitedNodes() : 0;
+        }
+        int found = 0;
+        for (boolean b : routable) {
+            found += b ? 1 : 0;
+        }
+        double biMedian = BenchJson.quantile(biMs, 0.5);
+        double biP90 = BenchJson.quantile(biMs, 0.9);
+        BenchJson.of("alternatives", "bidijkstra_query_ms").with("pairs", queries.size()).with("routable", found)
+                .with("median", biMedian).with("p90", biP90)
+                .with("settled_nodes_mean", found == 0 ? 0.0 : (double) biSettled / found).print();
+
+        AlternativeParams ours = AlternativeParams.defaults();
+        if (maxStretch != null) {
+            ours = ours.withMaxStretch(maxStretch);
+        }
+        if (maxShare != null) {
+            ours = ours.withMaxShare(maxShare);
+        }
+        String oursName = maxStretch == null && maxShare == null ? "defaults" : "custom";
+        run(oursName, ours, w, queries, routable, biMedian, biP90);
+        run("graphhopper", AlternativeParams.graphHopper(), w, queries, routable, biMedian, biP90);
+        return 0;
+    }
+
+    private void run(String name, AlternativeParams params, FastestWeighting w, List<Snap[]> queries,
+                     boolean[] routable, double biMedian, double biP90) {
+        AlternativeRoutes alt = new AlternativeRoutes(w, params);
+        for (int i = 0; i < Math.min(200, queries.size()); i++) {
+            alt.find(queries.get(i)[0], queries.get(i)[1]);
+        }
+        double[] ms = new double[queries.size()];
+        int withOne = 0;
+        int withTwo = 0;
+        int routes = 0;
+        int inadmissible = 0;
+        double stretchSum = 0;
+        double shareSum = 0;
+        double maxSeenStretch = 0;
+        long settled = 0;
+        long localSearches = 0;
+        long checked = 0;
+        long loops = 0;
+        long sharing = 0;
+        long local = 0;
+        long candidates = 0;
+        int found = 0;
+        for (int i = 0; i < queries.size(); i++) {
+            long t0 = System.nanoTime();
+            AlternativeSet set = alt.find(queries.get(i)[0], queries.get(i)[1]);
+            ms[i] = (System.nanoTime() - t0) / 1e6;
+            if (set.found() != routable[i]) {
+                throw new IllegalStateException("pair " + i + ": alternatives and bidirectional Dijkstra disagree "
+                        + "on reachability");
+            }
+            if (!set.found()) {
+                continue;
+            }
+            found++;
+            settled += set.settledNodes();
+            localSearches += set.localSearches();
+            candidates += set.candidates();
+            checked += set.checked();
+            loops += set.rejectedLoop();
+            sharing += set.rejectedSharing();
+            local += set.rejectedLocal();
+            withOne += set.alternativeCount() >= 1 ? 1 : 0;
+            withTwo += set.alternativeCount() >= 2 ? 1 : 0;
+            for (int k = 1; k < set.routes().size(); k++) {
+                Alternative a = set.routes().get(k);
+                routes++;
+                stretchSum += a.stretch();
+                shareSum += a.sharingWithBest();
+                maxSeenStretch = Math.max(maxSeenStretch, a.stretch());
+                int[] nodes = a.path().nodes();
+                boolean loop = Arrays.stream(nodes).distinct().count() != nodes.length;
+                if (loop || a.stretch() > params.maxStretch() + 1e-9 || a.sharingWithBest() > params.maxShare() + 1e-9
+                        || (params.requireLocalOptimality() && !a.locallyOptimal())) {
+                    inadmissible++;
+                }
+            }
+        }
+        double median = BenchJson.quantile(ms, 0.5);
+        double p90 = BenchJson.quantile(ms, 0.9);
+        BenchJson.of("alternatives", "success").with("setting", name).with("max_stretch", params.maxStretch())
+                .with("max_share", params.maxShare()).with("max_routes", params.maxRoutes()).with("routable", found)
+                .with("share_with_1_alternative", found == 0 ? 0.0 : (double) withOne / found)
+                .with("share_with_2_alternatives", found == 0 ? 0.0 : (double) withTwo / found).print();
+        BenchJson.of("alternatives", "quality").with("setting", name).with("alternatives", routes)
+                .with("mean_stretch", routes == 0 ? Double.NaN : stretchSum / routes)
+                .with("max_stretch_seen", maxSeenStretch)
+                .with("mean_sharing_with_best", routes == 0 ? Double.NaN : shareSum / routes)
+                .with("inadmissible", inadmissible).print();
+        BenchJson.of("alternatives", "query_ms").with("setting", name).with("median", median).with("p90", p90)
+                .with("ratio_to_bidijkstra_median", median / biMedian).with("ratio_to_bidijkstra_p90", p90 / biP90)
+                .with("settled_nodes_mean", found == 0 ? 0.0 : (double) settled / found)
+                .with("t_test_searches_mean", found == 0 ? 0.0 : (double) localSearches / found).print();
+        double n = Math.max(1, found);
+        BenchJson.of("alternatives", "candidates").with("setting", name).with("candidates_mean", candidates / n)
+                .with("fully_checked_mean", checked / n).with("rejected_loop_mean", loops / n)
+                .with("rejected_sharing_mean", sharing / n).with("rejected_t_test_mean", local / n).print();
+    }
+
+    /** Random node pairs, as snaps at the source end of an outgoing edge of each node. */
+    private List<Snap[]> randomPairs(Graph g) {
+        Random r = new Random(seed);
+        List<Snap[]> out = new ArrayList<>();
+        int tries = 0;
+        while (out.size() < pairs) {
+            if (++tries > 100 * pairs + 1000) {
+                throw new DataException("graph " + graph + " has too few nodes with outgoing edges for random pairs");
+            }
+            int a = r.nextInt(g.nodeCount());
+            int b = r.nextInt(g.nodeCount());
+            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)) {
+                continue;
+            }
+            out.add(new Snap[]{Snap.atSource(g, g.edgesFrom(a)), Snap.atSource(g, g.edgesFrom(b))});
+        }
+        return out;
+    }
+
+    private List<Snap[]> readPairs(FastestWeighting w, RoutingConfig rc) {
+        LocationIndex index = new LocationIndex(w.graph());
+        List<Snap[]> out = new ArrayList<>();
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(pairsFile);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read pairs file " + pairsFile + ": " + e.getMessage(), e);
+        }
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i).trim();
+            if (line.isEmpty() || (i == 0 && line.startsWith("id"))) {
+                continue;
+            }
+            String[] f = line.split(",");
+            if (f.length != 5) {
+                throw new DataException(pairsFile + " line " + (i + 1) + ": expected id,lat1,lon1,lat2,lon2");
+            }
+            String where = pairsFile + " line " + (i + 1);
+            out.add(new Snap[]{RouteCommand.snap(index, w, where, f[1] + "," + f[2], rc),
+                    RouteCommand.snap(index, w, where, f[3] + "," + f[4], rc)});
+        }
+        if (out.isEmpty()) {
+            throw new DataException(pairsFile + " holds no pairs; expected lines id,lat1,lon1,lat2,lon2");
+        }
+        return out;
+    }
+}
