@@ -62,6 +62,7 @@ public final class GeoTiffWriter {
     private int tileSize;          // 0 = strips
     private int rowsPerStrip = 16;
     private boolean deflate = true;
+    private int deflateLevel = 6;
     private int predictor = 1;
     private int predictorTag = -1;
     private double nodata = Double.NaN;
@@ -126,6 +127,15 @@ public final class GeoTiffWriter {
     /** @param on true for Deflate (zlib) compression, false for none */
     public GeoTiffWriter deflate(boolean on) {
         this.deflate = on;
+        return this;
+    }
+
+    /** @param level zlib level 1 (fast) .. 9 (small) */
+    public GeoTiffWriter deflateLevel(int level) {
+        if (level < 1 || level > 9) {
+            throw new IllegalArgumentException("deflate level must be 1..9: " + level);
+        }
+        this.deflateLevel = level;
         return this;
     }
 
@@ -198,7 +208,7 @@ public final class GeoTiffWriter {
             double[] buf = new double[bw * bh];
             ByteBuffer raw = ByteBuffer.allocate(bw * bh * type.bytes).order(ByteOrder.LITTLE_ENDIAN);
             byte[] packed = new byte[raw.capacity() + 1024];
-            Deflater deflater = new Deflater(6);
+            Deflater deflater = new Deflater(deflateLevel);
             for (int by = 0; by < down; by++) {
                 for (int bx = 0; bx < across; bx++) {
                     int x0 = bx * bw;

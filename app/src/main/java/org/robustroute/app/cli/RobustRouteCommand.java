@@ -12,6 +12,7 @@ import picocli.CommandLine.Command;
         subcommands = {
                 CommandLine.HelpCommand.class,
                 ImportCommand.class,
+                PreprocessCommand.class,
                 InfoCommand.class,
                 RouteCommand.class,
                 ExportCommand.class,

@@ -1,0 +1,90 @@
+package org.robustroute.app.cli;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.GraphFile;
+import org.robustroute.graph.osm.ImportResult;
+import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.terrain.TerrainMerger;
+import org.robustroute.terrain.TerrainParams;
+import org.robustroute.terrain.TerrainPreprocessor;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code robustroute preprocess}: OSM roads merged with the off-road terrain grid into a graph file. */
+@Command(name = "preprocess", mixinStandardHelpOptions = true,
+        description = "Import the OSM roads, build the off-road terrain grid from elevation and land-class rasters"
+                + " (or classes derived from OSM) and write the merged graph (.rrg).")
+public final class PreprocessCommand implements Callable<Integer> {
+    @Option(names = "--osm", required = true, description = "OSM input file (.osm, .osm.gz, .osm.bz2, .pbf)")
+    Path osm;
+
+    @Option(names = "--dem", arity = "1..*", description = "elevation rasters: GeoTIFF (any CRS), SRTM .hgt or .hgt.zip")
+    List<Path> dem = new ArrayList<>();
+
+    @Option(names = "--classes", arity = "1..*", description = "land-class rasters (GeoTIFF, LAS class codes)")
+    List<Path> classes = new ArrayList<>();
+
+    @Option(names = "--classes-from-osm", description = "derive the land classes from the OSM file (config/landcover.yaml)")
+    boolean classesFromOsm;
+
+    @Option(names = "--class-pixel", description = "pixel size of classes derived from OSM, metres (default: landcover.yaml)")
+    Double classPixel;
+
+    @Option(names = "--spacing", description = "terrain grid spacing, metres (default: config/terrain.yaml)")
+    Double spacing;
+
+    @Option(names = "--neighbours", description = "8 or 16 neighbours per terrain node (default: config/terrain.yaml)")
+    Integer neighbours;
+
+    @Option(names = "--bbox", description = "area MINLON,MINLAT,MAXLON,MAXLAT, degrees (default: the OSM roads' box)")
+    String bbox;
+
+    @Option(names = "--out", required = true, description = "graph file to write (.rrg)")
+    Path out;
+
+    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
+    Path config;
+
+    @Override
+    public Integer call() {
+        if (classes.isEmpty() == !classesFromOsm) {
+            throw new DataException(classes.isEmpty()
+                    ? "give land classes: --classes FILE... or --classes-from-osm"
+                    : "give either --classes FILE... or --classes-from-osm, not both");
+        }
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        TerrainParams params = TerrainParams.load(cs);
+        if (spacing != null) {
+            params = params.withSpacing(spacing);
+        }
+        if (neighbours != null) {
+            params = params.withNeighbours(neighbours);
+        }
+        if (bbox != null) {
+            params = params.withBbox(BBox.parse(bbox));
+        }
+        long t0 = System.nanoTime();
+        ConsoleProgress progress = new ConsoleProgress(System.err);
+        ImportResult imported = OsmImporter.importFile(osm, RoadConfig.load(cs), progress);
+        progress.finishLine();
+        TerrainMerger.MergeResult merged = TerrainPreprocessor.run(imported.graph(), osm, dem, classes, params,
+                classPixel == null ? Double.NaN : classPixel, cs, progress);
+        progress.finishLine();
+        Graph g = merged.graph();
+        GraphFile.write(g, out, progress);
+        progress.finishLine();
+        System.out.print(merged.report().summary());
+        System.out.printf(java.util.Locale.ROOT, "graph: %,d nodes, %,d edges; total %.1f s%n", g.nodeCount(),
+                g.edgeCount(), (System.nanoTime() - t0) / 1e9);
+        System.out.println("wrote " + out);
+        return 0;
+    }
+}

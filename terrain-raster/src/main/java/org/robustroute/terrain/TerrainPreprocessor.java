@@ -1,0 +1,68 @@
+package org.robustroute.terrain;
+
+import java.nio.file.Path;
+import java.util.List;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Progress;
+
+/**
+ * The whole terrain step from files, for the command line and the preprocessing wizard: opens the elevation and
+ * class rasters (or derives the classes from the OSM file), merges them with the road graph and closes them.
+ */
+public final class TerrainPreprocessor {
+    private TerrainPreprocessor() {
+    }
+
+    /**
+     * @param roads          the road graph imported from {@code osm}
+     * @param osm            the OSM file (used when {@code classFiles} is empty, to derive the classes)
+     * @param demFiles       elevation rasters; empty for a graph without heights
+     * @param classFiles     class rasters; empty to derive the classes from the OSM file
+     * @param params         grid settings (spacing, neighbours, area)
+     * @param classPixelM    pixel size of classes derived from OSM, metres; NaN for the landcover.yaml default
+     * @param config         where landcover.yaml is found
+     * @param progress       progress and cancel
+     * @return the merged graph and the report; metadata records where the classes came from
+     */
+    public static TerrainMerger.MergeResult run(Graph roads, Path osm, List<Path> demFiles, List<Path> classFiles,
+                                                TerrainParams params, double classPixelM, ConfigSource config,
+                                                Progress progress) {
+        long cache = params.cacheBytes();
+        ElevationSource dem = demFiles.isEmpty() ? null : Rasters.openElevation(cache, demFiles.toArray(Path[]::new));
+        ClassSource classes = null;
+        try {
+            if (classFiles.isEmpty()) {
+                if (osm == null) {
+                    throw new DataException("no class raster given and no OSM file to derive the classes from");
+                }
+                OsmLandcover lc = OsmLandcover.load(config);
+                BBox area = params.bbox() != null ? params.bbox() : roads.bounds();
+                if (dem != null) {
+                    BBox e = dem.extent();
+                    area = new BBox(Math.max(area.minLon(), e.minLon()), Math.max(area.minLat(), e.minLat()),
+                            Math.min(area.maxLon(), e.maxLon()), Math.min(area.maxLat(), e.maxLat()));
+                    if (area.isEmpty()) {
+                        throw new DataException("the elevation raster " + String.join(", ", dem.names())
+                                + " (" + dem.describeExtent() + ") does not overlap the OSM area " + roads.bounds());
+                    }
+                }
+                double px = Double.isNaN(classPixelM) ? lc.pixelM() : classPixelM;
+                classes = lc.derive(osm, area, px, progress);
+            } else {
+                classes = Rasters.openClasses(cache, classFiles.toArray(Path[]::new));
+            }
+            TerrainMerger.MergeResult r = TerrainMerger.merge(roads, dem, classes, params, progress);
+            return r;
+        } finally {
+            if (classes != null) {
+                classes.close();
+            }
+            if (dem != null) {
+                dem.close();
+            }
+        }
+    }
+}
