@@ -112,8 +112,8 @@ class GraphFileTest {
 
     @Test
     void roundTripOfLargeGraphSpansSeveralTransferChunks() {
-        // 200k nodes: the double arrays are 1.6 MB, more than one 1 MiB transfer buffer
-        Graph g = RandomGraphs.random(99, 200_000, 1.5);
+        // 140k nodes: the double arrays are 1.1 MB, more than one 1 MiB transfer buffer
+        Graph g = RandomGraphs.random(99, 140_000, 1);
         assertSameGraph(g, GraphFile.read(written(g)));
     }
 

@@ -394,6 +394,20 @@ public final class LocationIndex {
             }
         }
         int[] a = ids.toArray();
+        if (a.length > graph.edgeCount() / 16) {
+            // a box over much of the graph (the whole map in view): a bit set sorts and dedupes in linear time
+            long[] seen = new long[(graph.edgeCount() + 63) >>> 6];
+            for (int e : a) {
+                seen[e >>> 6] |= 1L << e;
+            }
+            IntList out = new IntList();
+            for (int w = 0; w < seen.length; w++) {
+                for (long bits = seen[w]; bits != 0; bits &= bits - 1) {
+                    out.add((w << 6) + Long.numberOfTrailingZeros(bits));
+                }
+            }
+            return out.toArray();
+        }
         Arrays.sort(a);
         int n = 0;
         for (int i = 0; i < a.length; i++) {
