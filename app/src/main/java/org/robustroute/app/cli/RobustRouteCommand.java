@@ -19,6 +19,7 @@ import picocli.CommandLine.Command;
                 DemoCommand.class,
                 BenchCommand.class,
                 GuiCommand.class,
+                TrafficabilityCommand.class,
         })
 public final class RobustRouteCommand implements Runnable {
 

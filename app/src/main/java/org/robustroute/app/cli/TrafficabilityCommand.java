@@ -1,0 +1,126 @@
+package org.robustroute.app.cli;
+
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.robustness.BearingAssessment;
+import org.robustroute.robustness.BearingModel;
+import org.robustroute.robustness.Conditions;
+import org.robustroute.robustness.GroundFriction;
+import org.robustroute.robustness.Vehicle;
+import org.robustroute.robustness.Weather;
+import org.robustroute.robustness.model.ContactPressure;
+import org.robustroute.robustness.model.FrictionSurface;
+import org.robustroute.robustness.model.GoldIce;
+import org.robustroute.robustness.model.SlopeLimits;
+import org.robustroute.robustness.model.Soil;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code robustroute trafficability}: why ground is open or closed for a vehicle and weather: the maximum slope
+ * per surface dry and wet, and each soil's bearing capacity and success probability against moisture.
+ */
+@Command(name = "trafficability", mixinStandardHelpOptions = true,
+        description = "Print a vehicle's slope limits per surface and each soil's bearing capacity against moisture.")
+public final class TrafficabilityCommand implements Callable<Integer> {
+    @Option(names = "--vehicle", description = "vehicle name of config/vehicles/ or a YAML file (default radar-truck)")
+    String vehicle;
+
+    @Option(names = "--weather", description = "weather preset (dry-summer, after-rain, frozen) or a YAML file "
+            + "(default dry-summer)")
+    String weather;
+
+    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
+    Path config;
+
+    @Option(names = "--moisture-step", defaultValue = "2", description = "moisture step of the soil tables, % "
+            + "(default ${DEFAULT-VALUE})")
+    double step;
+
+    @Option(names = "--moisture-max", defaultValue = "50", description = "largest moisture of the soil tables, % "
+            + "(default ${DEFAULT-VALUE})")
+    double maxMoisture;
+
+    @Override
+    public Integer call() {
+        if (!(step > 0) || !(maxMoisture > 0 && maxMoisture <= 100)) {
+            throw new IllegalArgumentException("--moisture-step must be positive and --moisture-max in 0 .. 100 %");
+        }
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        Conditions c = Conditions.load(cs, vehicle, weather, null);
+        Vehicle v = c.vehicle();
+        Weather w = c.weather();
+        ContactPressure cp = v.contactPressure();
+        System.out.printf(Locale.ROOT, "vehicle %s: %s, %.0f kg, ground pressure %.1f kPa over a %.3f m contact (%s),"
+                        + " tipping angle %.1f deg, ice needed %.1f cm (Gold, A = %.1f kg/cm2)%n", v.name(),
+                v.kind().name().toLowerCase(Locale.ROOT), v.massKg(), cp.pressureKpa(), cp.widthM(),
+                v.kind() == Vehicle.Kind.TRACKED ? "tracks" : v.pressureModel().name().toLowerCase(Locale.ROOT),
+                Math.toDegrees(v.tippingAngleRad()), GoldIce.requiredThicknessCm(v.massKg(),
+                        c.settings().goldAKgPerCm2()), c.settings().goldAKgPerCm2());
+        GroundFriction f = new GroundFriction(c.settings(), w);
+        boolean frozen = GroundFriction.isFrozenGround(w, c.settings().soils().frostMinDays());
+        System.out.printf(Locale.ROOT, "weather %s: season moisture %.1f %%, rain %.1f mm in 24 h, %.1f C, %.0f days"
+                        + " below 0, ice %.1f cm; surfaces %s, ground %s%n%n", w.name(), w.seasonMoisturePct(),
+                w.rain24hMm(), w.temperatureC(), w.daysBelowZero(), w.iceThicknessCm(),
+                f.wetShare() >= 1 ? "wet" : f.wetShare() > 0 ? String.format(Locale.ROOT, "%.0f %% wet",
+                        100 * f.wetShare()) : "dry", frozen ? "frozen" : "not frozen");
+
+        System.out.println("maximum climbing slope atan(mu) per surface, degrees");
+        System.out.printf(Locale.ROOT, "%-9s %7s %8s %7s %8s   %s%n", "surface", "mu dry", "max dry", "mu wet",
+                "max wet", "now (" + w.name() + ")");
+        for (FrictionSurface s : FrictionSurface.values()) {
+            String now = "";
+            if (s.ordinal() <= FrictionSurface.OFFROAD.ordinal()) {
+                now = String.format(Locale.ROOT, "%.1f deg as %s", Math.toDegrees(SlopeLimits.climbAngle(f.mu(s))),
+                        f.effective(s).configName());
+            }
+            System.out.printf(Locale.ROOT, "%-9s %7.2f %8.1f %7.2f %8.1f   %s%n", s.configName(), f.muDry(s),
+                    Math.toDegrees(SlopeLimits.climbAngle(f.muDry(s))), f.muWet(s),
+                    Math.toDegrees(SlopeLimits.climbAngle(f.muWet(s))), now);
+        }
+
+        BearingModel bm = new BearingModel(c.settings(), v);
+        for (Soil soil : c.settings().soils().soils().values()) {
+            BearingAssessment now = bm.assess(soil, w);
+            System.out.printf(Locale.ROOT, "%nsoil %s: now %.1f %% moisture%s, q_f %.0f kPa, P %.3f -> %s%n",
+                    soil.name(), now.moisturePct(), now.frozen() ? " (frozen)" : "", now.qfKpa(),
+                    now.probability(), now.probability() >= c.settings().minEdgeProbability() ? "open" : "closed");
+            System.out.printf(Locale.ROOT, "%8s %8s %7s %10s %10s %7s%n", "w %", "c kPa", "phi", "q_f kPa",
+                    "sigma kPa", "P");
+            double lastOpen = Double.NaN;
+            double firstClosedAfterOpen = Double.NaN;
+            for (double m = 0; m <= maxMoisture + 1e-9; m += step) {
+                BearingAssessment a = bm.assessAt(soil, m, w);
+                System.out.printf(Locale.ROOT, "%8.1f %8.1f %7.2f %10.0f %10.0f %7.3f%n", m, a.cohesionKpa(),
+                        a.phiDeg(), a.qfKpa(), a.sigmaKpa(), a.probability());
+                if (a.probability() > 0) {
+                    lastOpen = m;
+                } else if (!Double.isNaN(lastOpen) && Double.isNaN(firstClosedAfterOpen)) {
+                    firstClosedAfterOpen = m;
+                }
+            }
+            if (!Double.isNaN(firstClosedAfterOpen)) {
+                System.out.printf(Locale.ROOT, "  stops carrying %s at %.2f %% moisture%n", v.name(),
+                        cutOff(bm, soil, w, lastOpen, firstClosedAfterOpen));
+            }
+        }
+        return 0;
+    }
+
+    /** @return the moisture where P reaches 0 between an open and a closed moisture, by bisection */
+    private static double cutOff(BearingModel bm, Soil soil, Weather w, double open, double closed) {
+        double lo = open;
+        double hi = closed;
+        for (int i = 0; i < 60; i++) {
+            double mid = (lo + hi) / 2;
+            if (bm.assessAt(soil, mid, w).probability() > 0) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return hi;
+    }
+}
