@@ -9,7 +9,10 @@ import java.security.DigestInputStream;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 import java.util.HexFormat;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
@@ -22,7 +25,17 @@ import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.Path.Segment;
-import org.robustroute.graph.routing.Router;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.alt.Alternative;
+import org.robustroute.graph.alt.AlternativeParams;
+import org.robustroute.graph.alt.AlternativeRoutes;
+import org.robustroute.graph.alt.AlternativeSet;
+import org.robustroute.robustness.sim.EdgeLocator;
+import org.robustroute.robustness.sim.RoadblockSimulator;
+import org.robustroute.robustness.sim.RouteStatistics;
+import org.robustroute.robustness.sim.SimulationConfig;
+import org.robustroute.robustness.sim.SimulationRun;
+import org.robustroute.robustness.sim.SimulationSettings;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
 import picocli.CommandLine.Command;
@@ -59,29 +72,60 @@ public final class DemoCommand implements Callable<Integer> {
         RoutingConfig rc = RoutingConfig.load(cs);
         ConsoleProgress progress = new ConsoleProgress(System.err);
 
-        Path osm = dir.resolve(DataLocator.OSM);
-        Path graphFile = out.resolve("north-bayreuth-roads.rrg");
-        Graph g = reuseOrImport(osm, graphFile, speeds, progress);
+        Path graphFile = out.resolve("north-bayreuth.rrg");
+        Graph g = DemoGraph.loadOrBuild(dir, graphFile, speeds, cs, progress);
         System.out.println("graph " + graphFile + ":");
         System.out.print(GraphInfo.describe(g));
 
-        FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
+        Weighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
         LocationIndex index = new LocationIndex(g);
         Snap from = RouteCommand.snap(index, w, "start", START, rc);
         Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, rc);
-        org.robustroute.graph.routing.Path p = new Router(w, rc.algorithm()).route(from, to);
-        if (p == null) {
+
+        AlternativeSet set = new AlternativeRoutes(w, AlternativeParams.defaults()).find(from, to);
+        if (!set.found()) {
             throw new org.robustroute.graph.DataException("demo: no route across the Roter Main in " + graphFile
                     + "; delete the file to rebuild it");
         }
-        System.out.printf(Locale.ROOT, "%nfastest route from %s (north-east of the Roter Main) to %s (south-west):"
-                + " %s, %s%n", START, DESTINATION, CliSupport.formatLength(p.lengthM()),
-                CliSupport.formatDuration(p.timeS()));
-        System.out.print(RouteDescription.format(p));
-        System.out.println("crosses the river on: " + bridges(p));
+        System.out.printf(Locale.ROOT, "%nroutes from %s (north-east of the Roter Main) to %s (south-west), %s:%n",
+                START, DESTINATION, w.name());
+        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        List<String> labels = new ArrayList<>();
+        for (int i = 0; i < set.routes().size(); i++) {
+            Alternative alt = set.routes().get(i);
+            String label = i == 0 ? "fastest" : "alternative " + i;
+            System.out.printf(Locale.ROOT, "%n%s: %s, %s, stretch %.3f, sharing with fastest %.0f %%%n", label,
+                    CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()), alt.stretch(),
+                    100 * alt.sharingWithBest());
+            System.out.print(RouteDescription.format(alt.path()));
+            System.out.println("    crosses the river on: " + bridges(alt.path()));
+            paths.add(alt.path());
+            labels.add(label);
+        }
+
+        SimulationSettings settings = SimulationConfig.load(cs);
+        RoadblockSimulator sim = new RoadblockSimulator(w, new EdgeLocator(index), settings);
+        SimulationRun run = sim.simulate(paths, progress);
+        progress.finishLine();
+        System.out.printf(Locale.ROOT, "%nroadblock simulation (%s model):%n", settings.model());
+        List<Map<String, Object>> figures = new ArrayList<>();
+        for (int i = 0; i < paths.size(); i++) {
+            RouteStatistics st = run.routes().get(i).statistics();
+            System.out.printf(Locale.ROOT, "    %-14s %4d blocks: mean %s, P90 %s, worst %s, cut %.0f %%, "
+                            + "re-routability %.2f%n", labels.get(i), st.points(), CliSupport.formatDuration(st.mean()),
+                    CliSupport.formatDuration(st.p90()), CliSupport.formatDuration(st.maxFinite()),
+                    100 * st.cutShare(), st.reroutability());
+            Map<String, Object> f = new LinkedHashMap<>();
+            f.put("penalty_mean_s", st.mean());
+            f.put("penalty_p90_s", st.p90());
+            f.put("penalty_max_s", st.maxFinite());
+            f.put("cut_share", st.cutShare());
+            f.put("reroutability", st.reroutability());
+            figures.add(f);
+        }
         Path geojson = out.resolve("routes.geojson");
         Path gpx = out.resolve("routes.gpx");
-        RouteExports.write(List.of(p), List.of("fastest"), geojson, gpx);
+        RouteExports.write(RouteExports.of(paths, labels, figures), geojson, gpx);
         System.out.println("\nwrote " + geojson + ", " + gpx);
         return 0;
     }
@@ -97,28 +141,6 @@ public final class DemoCommand implements Callable<Integer> {
             }
         }
         return names.isEmpty() ? "no bridge" : String.join(", ", names);
-    }
-
-    /** Loads the graph file when it was built from the same OSM file, else imports and writes it. */
-    static Graph reuseOrImport(Path osm, Path graphFile, RoadSpeeds speeds, ConsoleProgress progress) {
-        String sha = sha256(osm);
-        if (Files.isRegularFile(graphFile)) {
-            try {
-                Graph g = GraphFile.read(graphFile);
-                if (sha.equals(g.metadata().get("source.osm.sha256"))) {
-                    System.err.println("reusing " + graphFile + " (built from the same " + osm.getFileName() + ")");
-                    return g;
-                }
-                System.err.println(graphFile + " was built from another OSM file; rebuilding");
-            } catch (org.robustroute.graph.DataException e) {
-                System.err.println("cannot reuse " + graphFile + " (" + e.getMessage() + "); rebuilding");
-            }
-        }
-        ImportResult r = OsmImporter.importFile(osm, speeds, progress);
-        GraphFile.write(r.graph(), graphFile, progress);
-        progress.finishLine();
-        System.err.println(r.report().summary());
-        return r.graph();
     }
 
     static String sha256(Path file) {

@@ -1,0 +1,69 @@
+package org.robustroute.app.cli;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.GraphFile;
+import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.osm.ImportResult;
+import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.terrain.TerrainMerger;
+import org.robustroute.terrain.TerrainParams;
+import org.robustroute.terrain.TerrainPreprocessor;
+
+/**
+ * The demo's merged road + terrain graph of North Bayreuth: reused from the output folder when it was built from
+ * the same OSM file, rasters and grid spacing, otherwise imported, merged and written.
+ */
+final class DemoGraph {
+    private DemoGraph() {
+    }
+
+    static Graph loadOrBuild(Path dataDir, Path graphFile, RoadSpeeds speeds, ConfigSource cs,
+                             ConsoleProgress progress) {
+        Path osm = dataDir.resolve(DataLocator.OSM);
+        Path dem = dataDir.resolve(DataLocator.DEM);
+        Path classes = dataDir.resolve(DataLocator.CLASSES);
+        for (Path p : List.of(dem, classes)) {
+            if (!Files.isRegularFile(p)) {
+                throw new DataException("the demo needs " + p + " beside " + osm.getFileName() + " in " + dataDir);
+            }
+        }
+        TerrainParams params = TerrainParams.load(cs);
+        Map<String, String> want = Map.of(
+                "source.osm.sha256", DemoCommand.sha256(osm),
+                "terrain.dem.sha256", DemoCommand.sha256(dem),
+                "terrain.classes.sha256", DemoCommand.sha256(classes),
+                "terrain.spacing_m", spacing(params.spacingM()));
+        if (Files.isRegularFile(graphFile)) {
+            try {
+                Graph g = GraphFile.read(graphFile);
+                if (want.entrySet().stream().allMatch(e -> e.getValue().equals(g.metadata().get(e.getKey())))) {
+                    System.err.println("reusing " + graphFile + " (built from the same data and spacing)");
+                    return g;
+                }
+                System.err.println(graphFile + " was built from other data or another spacing; rebuilding");
+            } catch (DataException e) {
+                System.err.println("cannot reuse " + graphFile + " (" + e.getMessage() + "); rebuilding");
+            }
+        }
+        ImportResult roads = OsmImporter.importFile(osm, speeds, progress);
+        progress.finishLine();
+        System.err.println(roads.report().summary());
+        TerrainMerger.MergeResult merged = TerrainPreprocessor.run(roads.graph(), osm, List.of(dem), List.of(classes),
+                params, Double.NaN, cs, progress);
+        progress.finishLine();
+        System.err.println(merged.report().summary());
+        GraphFile.write(merged.graph(), graphFile, progress);
+        progress.finishLine();
+        return merged.graph();
+    }
+
+    private static String spacing(double v) {
+        return v == Math.rint(v) ? String.valueOf((long) v) : String.valueOf(v);
+    }
+}
