@@ -55,14 +55,19 @@ import org.xml.sax.SAXException;
  * them become edge geometry. A two-way stretch gives two directed edges (same geometry, reversed), a one-way
  * stretch one edge with {@link EdgeFlags#ONEWAY}. Lengths are geodesic.
  * <p>
- * Without {@code maxspeed}, an implicit code in {@code maxspeed:type}, {@code source:maxspeed} or
- * {@code zone:maxspeed} gives the speed. Repairs, each a counted warning: a way that refers to a node missing from the file is split there and kept
+ * Access: the most specific of {@code motorcar}, {@code motor_vehicle}, {@code vehicle}, {@code access} that is
+ * present decides; {@code no} and {@code private} close the way, any other value leaves it open. {@code area=yes}
+ * ways are left out. Without {@code maxspeed}, an implicit code in {@code maxspeed:type}, {@code source:maxspeed}
+ * or {@code zone:maxspeed} gives the speed; {@code maxspeed:forward/backward} override it per direction.
+ * <p>
+ * Repairs, each a counted warning: a way that refers to a node missing from the file is split there and kept
  * where its nodes are known (the known node next to the gap becomes a graph node; a way with fewer than two
  * known nodes is dropped); an unreadable {@code maxspeed} leaves the speed unknown (NaN); an unknown
- * {@code oneway} value counts as two-way. Not warnings: {@code oneway=reversible} ways are left out (their
- * direction changes by time of day, so a plan can rely on neither); a closed way whose only graph node is its
- * start is split at its middle point so that it is no self-loop; edges of zero length (two nodes at one place) are
- * dropped.
+ * {@code oneway} value counts as two-way.
+ * <p>
+ * Not warnings: {@code oneway=reversible} ways are left out (their direction changes by time of day, so a plan
+ * can rely on neither); a closed way whose only graph node is its start is split at its middle point so that it
+ * is no self-loop; edges of zero length (two nodes at one place) are dropped.
  */
 public final class OsmRoadReader {
     /** Check for cancellation and report progress every this many OSM entities. */

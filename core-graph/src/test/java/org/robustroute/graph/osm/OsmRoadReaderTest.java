@@ -283,6 +283,17 @@ class OsmRoadReaderTest {
     }
 
     @Test
+    void zeroLengthEdgesAndRepeatedNodesAreDropped() {
+        Graph g = read("degenerate.osm");
+        assertThat(edgesOfWay(g, 900)).as("zero length").isEmpty();
+        assertThat(edgesOfWay(g, 901)).hasSize(2).allSatisfy(e -> assertThat(g.pointCount(e)).isEqualTo(2));
+        assertThat(edgesOfWay(g, 902)).isEmpty();
+        assertThat(g.nodeCount()).as("nodes 3 and 4").isEqualTo(2);
+        assertThat(reader.degenerateDropped()).isEqualTo(1);
+        assertThat(warnings.count()).isZero();
+    }
+
+    @Test
     void bzip2CompressedXmlGivesTheSameGraphAsPlainXml() {
         Graph plain = read("junction-split.osm");
         Graph bz2 = read("junction-split.osm.bz2");
