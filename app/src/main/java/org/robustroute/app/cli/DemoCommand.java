@@ -63,8 +63,11 @@ public final class DemoCommand implements Callable<Integer> {
     @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
     Path config;
 
+    @Option(names = "--gui", description = "open the desktop application on the demo graph when done")
+    boolean gui;
+
     @Override
-    public Integer call() throws IOException {
+    public Integer call() throws IOException, InterruptedException {
         Path dir = DataLocator.locate(data);
         Files.createDirectories(out);
         ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
@@ -127,6 +130,9 @@ public final class DemoCommand implements Callable<Integer> {
         Path gpx = out.resolve("routes.gpx");
         RouteExports.write(RouteExports.of(paths, labels, figures), geojson, gpx);
         System.out.println("\nwrote " + geojson + ", " + gpx);
+        if (gui) {
+            GuiCommand.openAndWait(graphFile);
+        }
         return 0;
     }
 

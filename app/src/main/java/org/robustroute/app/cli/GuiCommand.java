@@ -17,6 +17,12 @@ public final class GuiCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws InterruptedException {
+        openAndWait(graph);
+        return 0;
+    }
+
+    /** Opens the application on the graph file (or none) and returns when its window is closed. */
+    static void openAndWait(Path graph) throws InterruptedException {
         MainFrame frame = RobustRouteApp.open(graph);
         CountDownLatch closed = new CountDownLatch(1);
         frame.addWindowListener(new java.awt.event.WindowAdapter() {
@@ -26,6 +32,5 @@ public final class GuiCommand implements Callable<Integer> {
             }
         });
         closed.await();
-        return 0;
     }
 }
