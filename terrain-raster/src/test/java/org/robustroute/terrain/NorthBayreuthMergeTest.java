@@ -1,0 +1,189 @@
+package org.robustroute.terrain;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.image.Raster;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.EdgeFlags;
+import org.robustroute.graph.EdgeKind;
+import org.robustroute.graph.GeoMath;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.LasClass;
+import org.robustroute.graph.NodeKind;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.graph.routing.Dijkstra;
+import org.robustroute.graph.routing.SearchEnds;
+import org.robustroute.graph.routing.SearchResult;
+import org.robustroute.graph.routing.ShortestPathTree;
+
+/** The merge on the shared North Bayreuth data, checked against an independent reading of the class raster. */
+class NorthBayreuthMergeTest {
+    static final BBox BOX = new BBox(11.4807, 49.9721, 11.6053, 50.0470);
+    // geotransform of north-bayreuth_landclass_las.tif (PROVENANCE.md): 1" pixels from the upper-left corner
+    static final double WEST = 11.389583333333334;
+    static final double NORTH = 50.105416666666663;
+
+    static Graph roads;
+    static Graph merged;
+    static TerrainReport report;
+
+    @BeforeAll
+    static void build() {
+        roads = OsmImporter.importFile(TestData.shared("north-bayreuth.osm.pbf"), RoadConfig.load(), Progress.NONE)
+                .graph();
+        try (ElevationSource dem = Rasters.openElevation(TestData.shared("north-bayreuth_srtm3_dem.tif"));
+             ClassSource cls = Rasters.openClasses(TestData.shared("north-bayreuth_landclass_las.tif"))) {
+            TerrainMerger.MergeResult r = TerrainMerger.merge(roads, dem, cls,
+                    TerrainParams.load(ConfigSource.defaults()).withBbox(BOX), Progress.NONE);
+            merged = r.graph();
+            report = r.report();
+        }
+    }
+
+    @Test
+    void noTerrainOrLinkEdgeCrossesABuildingAndEveryWaterCrossingIsFlagged() throws Exception {
+        Raster classes = RastersTest.readWithImageIo(TestData.shared("north-bayreuth_landclass_las.tif"));
+        long checked = 0;
+        long water = 0;
+        long buildingHits = 0;
+        long unflaggedWater = 0;
+        long otherBlocked = 0;
+        for (int e = 0; e < merged.edgeCount(); e++) {
+            if (!merged.edgeKind(e).isOffRoad()) {
+                continue;
+            }
+            checked++;
+            double lon0 = merged.lon(merged.source(e));
+            double lat0 = merged.lat(merged.source(e));
+            double lon1 = merged.lon(merged.target(e));
+            double lat1 = merged.lat(merged.target(e));
+            int n = (int) Math.ceil(merged.length(e)) + 1;     // a sample every metre or closer
+            boolean sawWater = false;
+            for (int k = 0; k <= n; k++) {
+                double t = (double) k / n;
+                int col = (int) Math.floor((lon0 + (lon1 - lon0) * t - WEST) * 3600);
+                int row = (int) Math.floor((NORTH - (lat0 + (lat1 - lat0) * t)) * 3600);
+                int c = classes.getSample(col, row, 0);
+                if (c == LasClass.BUILDING) {
+                    buildingHits++;
+                } else if (c == LasClass.WATER) {
+                    sawWater = true;
+                } else if (c == LasClass.UNCLASSIFIED) {
+                    otherBlocked++;
+                }
+            }
+            if (sawWater) {
+                water++;
+                if (!merged.hasFlag(e, EdgeFlags.WATER) || merged.landClass(e) != LasClass.WATER) {
+                    unflaggedWater++;
+                }
+            }
+        }
+        assertThat(checked).isGreaterThan(1_000_000);
+        assertThat(buildingHits).as("samples of off-road edges on building pixels").isZero();
+        assertThat(otherBlocked).as("samples on unclassified (impassable) pixels").isZero();
+        assertThat(unflaggedWater).as("edges over water without the WATER flag").isZero();
+        assertThat(water).as("edges over the Roter Main and ponds").isGreaterThan(100);
+        assertThat(report.rejectedEdges().get("impassable class 6")).isGreaterThan(1000);
+    }
+
+    @Test
+    void everyTerrainNodeLiesOnBuildableGroundWithAHeight() throws Exception {
+        Raster classes = RastersTest.readWithImageIo(TestData.shared("north-bayreuth_landclass_las.tif"));
+        int terrain = 0;
+        for (int n = 0; n < merged.nodeCount(); n++) {
+            if (merged.nodeKind(n) != NodeKind.TERRAIN) {
+                continue;
+            }
+            terrain++;
+            int c = classes.getSample((int) Math.floor((merged.lon(n) - WEST) * 3600),
+                    (int) Math.floor((NORTH - merged.lat(n)) * 3600), 0);
+            assertThat(c).isIn(2, 3, 4, 5, 9, 11);
+            assertThat(merged.elevation(n)).isBetween(285f, 606f);
+        }
+        assertThat(terrain).isEqualTo(report.terrainNodes()).isGreaterThan(150_000);
+        for (int n = 0; n < roads.nodeCount(); n++) {
+            if (BOX.contains(roads.lat(n), roads.lon(n))) {
+                assertThat(merged.elevation(n)).isBetween(300f, 567f);
+            }
+        }
+    }
+
+    @Test
+    void offRoadRouteShortcutsALongRoadDetour() {
+        Weighting roadOnly = lengthWeighting(roads, false);
+        // the pair of road nodes, 150..400 m apart in the box, with the longest road detour
+        int bestU = -1;
+        int bestV = -1;
+        double bestRoad = 0;
+        double bestStraight = 0;
+        for (int u = 0; u < roads.nodeCount(); u++) {
+            if (!BOX.contains(roads.lat(u), roads.lon(u))) {
+                continue;
+            }
+            ShortestPathTree spt = new ShortestPathTree(roadOnly, false, new int[]{u}, new double[]{0}, 20_000);
+            for (int v = 0; v < roads.nodeCount(); v++) {
+                if (v == u || !BOX.contains(roads.lat(v), roads.lon(v))) {
+                    continue;
+                }
+                double straight = GeoMath.haversine(roads.lat(u), roads.lon(u), roads.lat(v), roads.lon(v));
+                double road = spt.weight(v);
+                if (straight >= 150 && straight <= 400 && Double.isFinite(road)
+                        && road - straight > bestRoad - bestStraight) {
+                    bestU = u;
+                    bestV = v;
+                    bestRoad = road;
+                    bestStraight = straight;
+                }
+            }
+        }
+        assertThat(bestRoad).as("road detour between two roads %.0f m apart", bestStraight).isGreaterThan(3000);
+        SearchResult off = new Dijkstra(lengthWeighting(merged, true)).search(SearchEnds.of(bestU, bestV));
+        assertThat(off.found()).isTrue();
+        assertThat(off.weight()).as("off-road route between road nodes %d and %d", bestU, bestV)
+                .isLessThan(2 * bestStraight).isLessThan(bestRoad / 4);
+        boolean terrain = false;
+        boolean link = false;
+        for (int e : off.edges()) {
+            terrain |= merged.edgeKind(e) == EdgeKind.TERRAIN;
+            link |= merged.edgeKind(e) == EdgeKind.LINK;
+            assertThat(merged.hasFlag(e, EdgeFlags.WATER)).isFalse();
+        }
+        assertThat(terrain).isTrue();
+        assertThat(link).isTrue();
+    }
+
+    /** Cost = length; off-road edges only when allowed, never over water. */
+    static Weighting lengthWeighting(Graph g, boolean offRoad) {
+        return new Weighting() {
+            @Override
+            public Graph graph() {
+                return g;
+            }
+
+            @Override
+            public double weight(int edge) {
+                if (g.edgeKind(edge).isOffRoad() && (!offRoad || g.hasFlag(edge, EdgeFlags.WATER))) {
+                    return Double.POSITIVE_INFINITY;
+                }
+                return g.length(edge);
+            }
+
+            @Override
+            public double minWeightPerMetre() {
+                return 1;
+            }
+
+            @Override
+            public String name() {
+                return "length";
+            }
+        };
+    }
+}
