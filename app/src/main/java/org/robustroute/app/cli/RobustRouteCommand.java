@@ -20,6 +20,7 @@ import picocli.CommandLine.Command;
                 BenchCommand.class,
                 GuiCommand.class,
                 TrafficabilityCommand.class,
+                SimulateCommand.class,
         })
 public final class RobustRouteCommand implements Runnable {
 

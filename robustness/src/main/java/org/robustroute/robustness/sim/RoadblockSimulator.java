@@ -21,8 +21,8 @@ import org.robustroute.graph.routing.Path;
  * immutable graph.
  * <p>
  * Results do not depend on the number of threads: every block is evaluated by the same deterministic code and
- * stored at its own index. Progress reports sample points done (with an estimate of the time left in the stage
- * text); a cancel is noticed between blocks and inside long searches, and ends the call with
+ * stored at its own index. Progress reports sample points done out of all points of the run, in one stage, so the
+ * listener's rate gives the time left (the console and the GUI show it); a cancel is noticed between blocks and inside long searches, and ends the call with
  * {@link Progress.CancelledException}.
  * <p>
  * The simulation uses whatever weighting it is given, so with a conditions-aware weighting (vehicle, weather) the
@@ -86,11 +86,12 @@ public final class RoadblockSimulator {
             return t;
         });
         DetourSolver[] solvers = new DetourSolver[threads];
-        Counter counter = new Counter(total, System.nanoTime());
+        Counter counter = new Counter(total);
         List<RouteSimulation> out = new ArrayList<>();
         try {
+            // one stage over all routes, so a listener's rate and time-left estimate span the whole run
+            String stage = "simulating roadblocks" + (contexts.size() > 1 ? " on " + contexts.size() + " routes" : "");
             for (int i = 0; i < contexts.size(); i++) {
-                String stage = "simulating roadblocks on route " + (i + 1) + " of " + contexts.size();
                 out.add(simulateRoute(contexts.get(i), samples.get(i), pool, solvers, stage, counter, progress));
             }
         } finally {
@@ -239,24 +240,17 @@ public final class RoadblockSimulator {
         return out;
     }
 
-    /** Points done over all routes, and the time-left estimate shown in the stage text. */
+    /** Sample points done over all routes of the run. */
     private static final class Counter {
         private final long total;
-        private final long startNs;
         private final AtomicLong done = new AtomicLong();
 
-        Counter(long total, long startNs) {
+        Counter(long total) {
             this.total = total;
-            this.startNs = startNs;
         }
 
         void report(String stage, int points, Progress progress) {
-            long d = done.addAndGet(points);
-            double elapsedS = (System.nanoTime() - startNs) / 1e9;
-            double leftS = d > 0 ? elapsedS * (total - d) / d : Double.NaN;
-            String left = Double.isNaN(leftS) ? "" : String.format(java.util.Locale.ROOT, ", about %.0f s left",
-                    Math.ceil(leftS));
-            progress.update(stage + left, d, total);
+            progress.update(stage, done.addAndGet(points), total);
         }
     }
 }

@@ -68,4 +68,35 @@ public final class RouteSimulation {
         }
         return s;
     }
+
+    /**
+     * @return the re-routability factor of the robustness index (MODELS.md section 9): the share of the route's
+     * length whose block penalty stays within the tolerance, placed at the worst sample point (a cut, else the
+     * largest penalty)
+     */
+    public org.robustroute.robustness.index.Factor rerouteFactor() {
+        SampleResult worst = null;
+        for (SampleResult r : samples) {
+            BlockVerdict v = r.verdict();
+            if (worst == null || v.cut() && !worst.verdict().cut()
+                    || v.cut() == worst.verdict().cut() && v.penalty() > worst.verdict().penalty()) {
+                worst = r;
+            }
+        }
+        double value = Math.max(0, Math.min(1, statistics.reroutability()));
+        String reason = String.format(java.util.Locale.ROOT,
+                "%.0f %% of the length re-routable within %.0f min (%s model, %d points, %d cut)", 100 * value,
+                settings.toleranceS() / 60, settings.model().cliName(), statistics.points(), statistics.cutPoints());
+        if (worst == null || !worst.verdict().affected()) {
+            return org.robustroute.robustness.index.Factor.withoutPlace(REROUTE, value, reason);
+        }
+        int edge = worst.verdict().closedEdges().length > 0 ? worst.verdict().closedEdges()[0] : -1;
+        String where = worst.verdict().cut() ? "; worst: a block here cuts the route"
+                : String.format(java.util.Locale.ROOT, "; worst: a block here costs %.0f s", worst.verdict().penalty());
+        return new org.robustroute.robustness.index.Factor(REROUTE, value, worst.point().lat(), worst.point().lon(),
+                edge, reason + where);
+    }
+
+    /** Name of the re-routability factor in the robustness index and in {@code config/robustness.yaml}. */
+    public static final String REROUTE = "reroute";
 }

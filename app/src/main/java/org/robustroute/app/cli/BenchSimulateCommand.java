@@ -1,0 +1,169 @@
+package org.robustroute.app.cli;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.routing.Router;
+import org.robustroute.graph.routing.Snap;
+import org.robustroute.robustness.sim.BlockVerdict;
+import org.robustroute.robustness.sim.DetourMethod;
+import org.robustroute.robustness.sim.EdgeLocator;
+import org.robustroute.robustness.sim.PenaltyModel;
+import org.robustroute.robustness.sim.RoadblockSimulator;
+import org.robustroute.robustness.sim.RouteSimulation;
+import org.robustroute.robustness.sim.SimulationConfig;
+import org.robustroute.robustness.sim.SimulationSettings;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code robustroute bench simulate}: the exact fast method against one full Dijkstra per sample point on one
+ * route (default: across the North Bayreuth study area, over the Roter Main), with a check that every penalty
+ * agrees to the millisecond, then the fast method on 1 and 2 threads. One JSON line per figure. Every point is
+ * searched (no merging of equal blocks), so the two methods do the same number of searches.
+ */
+@Command(name = "simulate", mixinStandardHelpOptions = true,
+        description = "Benchmark the roadblock simulation: fast exact method vs one Dijkstra per point; threads.")
+public final class BenchSimulateCommand implements Callable<Integer> {
+    private static final String BENCH = "simulate";
+
+    @Option(names = "--graph", required = true, description = "graph file (.rrg), ideally the merged road + "
+            + "terrain graph")
+    Path graph;
+
+    @Option(names = "--from", defaultValue = "50.0400,11.6000", description = "start LAT,LON (default ${DEFAULT-VALUE})")
+    String from;
+
+    @Option(names = "--to", defaultValue = "49.9750,11.4900", description = "destination LAT,LON (default "
+            + "${DEFAULT-VALUE})")
+    String to;
+
+    @Option(names = "--spacing", defaultValue = "25", description = "metres between points (default ${DEFAULT-VALUE})")
+    double spacingM;
+
+    @Option(names = "--radius", description = "roadblock radius, metres (default: config/simulation.yaml)")
+    Double radiusM;
+
+    @Option(names = "--model", description = "discovered or known (default: config/simulation.yaml)")
+    String model;
+
+    @Option(names = "--weather", description = "weather preset or YAML file (vehicle + weather model)")
+    String weather;
+
+    @Option(names = "--vehicle", description = "vehicle name or YAML file (vehicle + weather model)")
+    String vehicle;
+
+    @Option(names = "--repeat", defaultValue = "3", description = "timed runs per figure, the best is reported "
+            + "(default ${DEFAULT-VALUE})")
+    int repeat;
+
+    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
+    Path config;
+
+    @Override
+    public Integer call() {
+        if (repeat < 1) {
+            throw new org.robustroute.graph.DataException("--repeat " + repeat + ": give 1 or more");
+        }
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        long t0 = System.nanoTime();
+        Graph g = CliSupport.loadGraph(graph);
+        BenchJson.of(BENCH, "graph").with("file", graph.getFileName().toString()).with("nodes", g.nodeCount())
+                .with("edges", g.edgeCount()).with("load_s", (System.nanoTime() - t0) / 1e9).print();
+        SimulateCommand.Setup setup = SimulateCommand.Setup.of(g, cs, weather, vehicle);
+        LocationIndex index = new LocationIndex(g);
+        Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
+        Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
+        org.robustroute.graph.routing.Path route = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
+        if (route == null || route.isEmpty()) {
+            throw new org.robustroute.graph.DataException("no route from " + from + " to " + to + " in " + graph);
+        }
+        SimulationSettings s = SimulationConfig.load(cs).withSpacing(spacingM).withMergeRuns(false);
+        if (radiusM != null) {
+            s = s.withRadius(radiusM);
+        }
+        if (model != null) {
+            s = s.withModel(PenaltyModel.parse(model));
+        }
+        EdgeLocator locator = new EdgeLocator(index);
+        BenchJson.of(BENCH, "route").with("weighting", setup.weighting.name()).with("length_m", route.lengthM())
+                .with("time_s", route.timeS()).with("at_least_8km", route.lengthM() >= 8000)
+                .with("model", s.model().cliName()).with("radius_m", s.radiusM()).with("spacing_m", spacingM).print();
+
+        SimulationSettings fast1 = s.withMethod(DetourMethod.FAST).withThreads(1);
+        SimulationSettings naive1 = s.withMethod(DetourMethod.NAIVE).withThreads(1);
+        Timed fast = time(setup, locator, route, fast1, true);
+        Timed naive = time(setup, locator, route, naive1, false);
+        int points = fast.sim.samples().size();
+        BenchJson.of(BENCH, "fast_s").with("value", fast.seconds).with("points", points)
+                .with("ms_per_point", 1000 * fast.seconds / points)
+                .with("settled_per_point", (double) fast.sim.settledNodes() / points).print();
+        BenchJson.of(BENCH, "naive_s").with("value", naive.seconds).with("points", points)
+                .with("ms_per_point", 1000 * naive.seconds / points)
+                .with("settled_per_point", (double) naive.sim.settledNodes() / points).print();
+        BenchJson.of(BENCH, "speedup").with("value", naive.seconds / fast.seconds).print();
+        agreement(fast.sim, naive.sim).print();
+        for (int threads : new int[]{1, 2}) {
+            SimulationSettings st = s.withMethod(DetourMethod.FAST).withThreads(threads);
+            Timed t = time(setup, locator, route, st, true);
+            BenchJson.of(BENCH, "fast_threads_s").with("threads", threads).with("value", t.seconds)
+                    .with("points", t.sim.samples().size()).print();
+        }
+        SimulationSettings merged = SimulationConfig.load(cs).withSpacing(spacingM).withRadius(s.radiusM())
+                .withModel(s.model()).withThreads(1);
+        Timed m = time(setup, locator, route, merged, true);
+        BenchJson.of(BENCH, "fast_merged_runs_s").with("threads", 1).with("value", m.seconds)
+                .with("stretches", m.sim.stretches().size()).print();
+        return 0;
+    }
+
+    private record Timed(double seconds, RouteSimulation sim) {
+    }
+
+    /** @return the best of the repeated runs (after one warm-up run when asked) */
+    private Timed time(SimulateCommand.Setup setup, EdgeLocator locator, org.robustroute.graph.routing.Path route,
+                       SimulationSettings s, boolean warmUp) {
+        RoadblockSimulator sim = new RoadblockSimulator(setup.weighting, locator, s);
+        if (warmUp) {
+            sim.simulate(List.of(route), Progress.NONE);
+        }
+        double best = Double.POSITIVE_INFINITY;
+        RouteSimulation last = null;
+        int runs = warmUp ? repeat : Math.max(1, Math.min(repeat, 2));
+        for (int i = 0; i < runs; i++) {
+            long t0 = System.nanoTime();
+            last = sim.simulate(List.of(route), Progress.NONE).routes().get(0);
+            best = Math.min(best, (System.nanoTime() - t0) / 1e9);
+        }
+        return new Timed(best, last);
+    }
+
+    private static BenchJson agreement(RouteSimulation fast, RouteSimulation naive) {
+        int mismatches = 0;
+        double maxDiff = 0;
+        int cut = 0;
+        for (int i = 0; i < fast.samples().size(); i++) {
+            BlockVerdict a = fast.samples().get(i).verdict();
+            BlockVerdict b = naive.samples().get(i).verdict();
+            if (a.cut() != b.cut()) {
+                mismatches++;
+                continue;
+            }
+            if (a.cut()) {
+                cut++;
+                continue;
+            }
+            double d = Math.abs(a.penalty() - b.penalty());
+            maxDiff = Math.max(maxDiff, d);
+            if (d > 1e-3) {
+                mismatches++;
+            }
+        }
+        return BenchJson.of(BENCH, "penalties_agree").with("value", mismatches == 0).with("mismatches", mismatches)
+                .with("max_abs_diff_s", maxDiff).with("cut_points", cut).with("tolerance_s", 1e-3);
+    }
+}

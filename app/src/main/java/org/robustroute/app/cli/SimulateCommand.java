@@ -1,0 +1,272 @@
+package org.robustroute.app.cli;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import org.robustroute.app.report.PenaltyHistogramChart;
+import org.robustroute.app.report.SimulatedRoute;
+import org.robustroute.app.report.SimulationGeoJson;
+import org.robustroute.app.report.SimulationReport;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.FastestWeighting;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.alt.Alternative;
+import org.robustroute.graph.alt.AlternativeParams;
+import org.robustroute.graph.alt.AlternativeRoutes;
+import org.robustroute.graph.alt.AlternativeSet;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.graph.routing.Router;
+import org.robustroute.graph.routing.RoutingConfig;
+import org.robustroute.graph.routing.Snap;
+import org.robustroute.robustness.Conditions;
+import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.config.ModelSettings;
+import org.robustroute.robustness.index.RobustnessIndex;
+import org.robustroute.robustness.index.RouteRobustness;
+import org.robustroute.robustness.sim.DetourMethod;
+import org.robustroute.robustness.sim.EdgeLocator;
+import org.robustroute.robustness.sim.PenaltyModel;
+import org.robustroute.robustness.sim.RoadblockSimulator;
+import org.robustroute.robustness.sim.RouteSimulation;
+import org.robustroute.robustness.sim.RouteStatistics;
+import org.robustroute.robustness.sim.SimulationConfig;
+import org.robustroute.robustness.sim.SimulationRun;
+import org.robustroute.robustness.sim.SimulationSettings;
+import picocli.CommandLine.ArgGroup;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code robustroute simulate}: roadblocks along the route (and its alternatives), the detour penalty of each, the
+ * statistics and re-routability of every route; a JSON report, and optionally GeoJSON and a histogram PNG.
+ */
+@Command(name = "simulate", mixinStandardHelpOptions = true,
+        description = "Simulate roadblocks along a route and its alternatives; write a JSON report "
+                + "(and GeoJSON, histogram PNG).")
+public final class SimulateCommand implements Callable<Integer> {
+    @Option(names = "--graph", required = true, description = "graph file (.rrg)")
+    Path graph;
+
+    @Option(names = "--from", required = true, description = "start as LAT,LON (degrees)")
+    String from;
+
+    @Option(names = "--to", required = true, description = "destination as LAT,LON (degrees)")
+    String to;
+
+    @Option(names = "--alternatives", defaultValue = "0",
+            description = "also simulate up to K admissible alternatives (default ${DEFAULT-VALUE})")
+    int alternatives;
+
+    @ArgGroup(exclusive = true)
+    Sampling sampling;
+
+    static final class Sampling {
+        @Option(names = "--spacing", description = "metres between equidistant sample points "
+                + "(default: config/simulation.yaml)")
+        Double spacingM;
+
+        @ArgGroup(exclusive = false)
+        RandomSampling random;
+    }
+
+    static final class RandomSampling {
+        @Option(names = "--random", required = true, description = "N random (Monte Carlo) sample points per route")
+        int points;
+
+        @Option(names = "--seed", defaultValue = "1", description = "seed of the random points (default ${DEFAULT-VALUE})")
+        long seed;
+    }
+
+    @Option(names = "--radius", description = "roadblock radius, metres (default: config/simulation.yaml)")
+    Double radiusM;
+
+    @Option(names = "--model", description = "discovered or known (default: config/simulation.yaml)")
+    String model;
+
+    @Option(names = "--method", defaultValue = "fast",
+            description = "fast (exact A* method) or naive (one full Dijkstra per block; for checking)")
+    String method;
+
+    @Option(names = "--weather", description = "weather preset (dry-summer, after-rain, frozen) or YAML file; "
+            + "with --weather or --vehicle the vehicle/weather model decides costs and closures")
+    String weather;
+
+    @Option(names = "--vehicle", description = "vehicle name of config/vehicles or YAML file")
+    String vehicle;
+
+    @Option(names = "--threads", description = "worker threads (default: config/simulation.yaml, 0 = one per "
+            + "processor)")
+    Integer threads;
+
+    @Option(names = "--out", required = true, description = "JSON report to write")
+    Path out;
+
+    @Option(names = "--geojson", description = "write the penalty stretches and detours as GeoJSON")
+    Path geojson;
+
+    @Option(names = "--histogram", description = "write the penalty histogram as PNG")
+    Path histogram;
+
+    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
+    Path config;
+
+    @Override
+    public Integer call() {
+        Graph g = CliSupport.loadGraph(graph);
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        Setup setup = Setup.of(g, cs, weather, vehicle);
+        SimulationSettings s = settings(cs);
+        LocationIndex index = new LocationIndex(g);
+        Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
+        Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
+        List<String> labels = new ArrayList<>();
+        List<org.robustroute.graph.routing.Path> paths = routes(setup, a, b, labels);
+        ConsoleProgress progress = new ConsoleProgress(System.err);
+        SimulationRun run = new RoadblockSimulator(setup.weighting, new EdgeLocator(index), s)
+                .simulate(paths, progress);
+        progress.finishLine();
+        List<SimulatedRoute> routes = new ArrayList<>();
+        for (int i = 0; i < paths.size(); i++) {
+            RouteSimulation sim = run.routes().get(i);
+            routes.add(new SimulatedRoute(labels.get(i), sim, index(setup, cs, sim)));
+        }
+        Map<String, String> about = new LinkedHashMap<>();
+        about.put("graph", graph.toString());
+        about.put("from", from);
+        about.put("to", to);
+        about.put("weighting", setup.weighting.name());
+        about.put("penalty_unit", "s");
+        SimulationReport.write(out, about, routes, run);
+        if (geojson != null) {
+            SimulationGeoJson.write(geojson, routes, run);
+        }
+        if (histogram != null) {
+            PenaltyHistogramChart.write(histogram, routes, s.histogramBins());
+        }
+        print(routes, s);
+        return 0;
+    }
+
+    private SimulationSettings settings(ConfigSource cs) {
+        SimulationSettings s = SimulationConfig.load(cs);
+        try {
+            if (sampling != null && sampling.spacingM != null) {
+                s = s.withSpacing(sampling.spacingM);
+            }
+            if (sampling != null && sampling.random != null) {
+                if (sampling.random.points <= 0) {
+                    throw new DataException("--random " + sampling.random.points + ": give a positive number of "
+                            + "sample points");
+                }
+                s = s.withRandom(sampling.random.points, sampling.random.seed);
+            }
+            if (radiusM != null) {
+                s = s.withRadius(radiusM);
+            }
+            if (model != null) {
+                s = s.withModel(PenaltyModel.parse(model));
+            }
+            if (threads != null) {
+                s = s.withThreads(threads);
+            }
+            s = s.withMethod(switch (method.toLowerCase(Locale.ROOT)) {
+                case "fast" -> DetourMethod.FAST;
+                case "naive" -> DetourMethod.NAIVE;
+                default -> throw new DataException("--method '" + method + "': use fast or naive");
+            });
+        } catch (IllegalArgumentException e) {
+            throw new DataException(e.getMessage());
+        }
+        return s;
+    }
+
+    private List<org.robustroute.graph.routing.Path> routes(Setup setup, Snap a, Snap b, List<String> labels) {
+        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        if (alternatives > 0) {
+            AlternativeSet set = new AlternativeRoutes(setup.weighting,
+                    AlternativeParams.defaults().withMaxRoutes(alternatives + 1)).find(a, b);
+            if (set.found()) {
+                for (int i = 0; i < set.routes().size(); i++) {
+                    Alternative alt = set.routes().get(i);
+                    paths.add(alt.path());
+                    labels.add(i == 0 ? "best" : "alternative " + i);
+                }
+            }
+        } else {
+            org.robustroute.graph.routing.Path p = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
+            if (p != null) {
+                paths.add(p);
+                labels.add("best");
+            }
+        }
+        if (paths.isEmpty()) {
+            throw new DataException("no route from " + from + " to " + to + " in " + graph
+                    + ": the points lie in parts of the graph that do not connect"
+                    + (setup.conditions ? " under this vehicle and weather" : ""));
+        }
+        if (paths.get(0).isEmpty()) {
+            throw new DataException("--from " + from + " and --to " + to + " snap to the same point: nothing to "
+                    + "simulate");
+        }
+        return paths;
+    }
+
+    private static RobustnessIndex index(Setup setup, ConfigSource cs, RouteSimulation sim) {
+        if (setup.weighting instanceof ConditionsWeighting cw) {
+            return RouteRobustness.evaluate(sim.route(), cw).with(sim.rerouteFactor());
+        }
+        // without a vehicle model only the re-routability factor is known
+        return RobustnessIndex.combine(List.of(sim.rerouteFactor()), ModelSettings.load(cs).combination());
+    }
+
+    private static void print(List<SimulatedRoute> routes, SimulationSettings s) {
+        System.out.printf(Locale.ROOT, "roadblock simulation: %s model, radius %.0f m, %s%n", s.model().cliName(),
+                s.radiusM(), s.isRandom() ? s.randomPoints() + " random points per route (seed " + s.seed() + ")"
+                        : "a point every " + CliSupport.formatLength(s.spacingM()));
+        for (SimulatedRoute r : routes) {
+            RouteStatistics st = r.simulation().statistics();
+            System.out.printf(Locale.ROOT, "%s: %s, %s; %d points, mean penalty %s, P90 %s, max %s, cut at %d points;"
+                            + " re-routable within %.0f min: %.1f %% of the length; robustness index %.3f%n",
+                    r.label(), CliSupport.formatLength(r.simulation().lengthM()),
+                    CliSupport.formatDuration(r.simulation().routeCost()), st.points(),
+                    CliSupport.formatDuration(st.mean()), st.p90() == Double.POSITIVE_INFINITY ? "cut"
+                            : CliSupport.formatDuration(st.p90()), CliSupport.formatDuration(st.maxFinite()),
+                    st.cutPoints(), s.toleranceS() / 60, 100 * st.reroutability(),
+                    r.index() == null ? Double.NaN : r.index().value());
+            if (!Double.isNaN(st.ciLow())) {
+                System.out.printf(Locale.ROOT, "  mean penalty 95 %% CI: %.1f .. %.1f s%n", st.ciLow(), st.ciHigh());
+            }
+        }
+    }
+
+    /** The weighting and routing defaults of a simulation run; shared with {@code bench simulate}. */
+    static final class Setup {
+        final Weighting weighting;
+        final RoutingConfig routing;
+        final boolean conditions;
+
+        private Setup(Weighting weighting, RoutingConfig routing, boolean conditions) {
+            this.weighting = weighting;
+            this.routing = routing;
+            this.conditions = conditions;
+        }
+
+        /** Plain fastest routing, or the vehicle + weather model when either is named. */
+        static Setup of(Graph g, ConfigSource cs, String weather, String vehicle) {
+            RoutingConfig rc = RoutingConfig.load(cs);
+            if (weather != null || vehicle != null) {
+                Conditions c = Conditions.load(cs, vehicle, weather, null);
+                return new Setup(new ConditionsWeighting(g, RoadConfig.load(cs), c), rc, true);
+            }
+            return new Setup(new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh()),
+                    rc, false);
+        }
+    }
+}
