@@ -94,8 +94,16 @@ public final class HistogramPanel extends JPanel {
         return chart.getTitle() == null ? "" : chart.getTitle().getText();
     }
 
-    /** Writes the chart as a PNG. */
+    /** Writes the chart as a PNG (to a temporary file first, then moved into place: never half-written). */
     public void savePng(Path file, int width, int height) throws IOException {
-        ChartUtils.saveChartAsPNG(file.toFile(), chart, width, height);
+        Path abs = file.toAbsolutePath();
+        Path tmp = java.nio.file.Files.createTempFile(abs.getParent(), abs.getFileName().toString(), ".tmp");
+        try {
+            ChartUtils.saveChartAsPNG(tmp.toFile(), chart, width, height);
+            java.nio.file.Files.move(tmp, abs, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
+                    java.nio.file.StandardCopyOption.ATOMIC_MOVE);
+        } finally {
+            java.nio.file.Files.deleteIfExists(tmp);
+        }
     }
 }

@@ -19,6 +19,7 @@ import java.util.logging.Logger;
 import javax.swing.BorderFactory;
 import javax.swing.ButtonGroup;
 import javax.swing.JButton;
+import javax.swing.JComboBox;
 import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JComponent;
 import javax.swing.JFileChooser;
@@ -100,6 +101,8 @@ public final class MainFrame extends JFrame {
     private final JCheckBoxMenuItem penaltyMenuItem = new JCheckBoxMenuItem("Penalty colours");
     private final SimulationPanel simulationPanel = new SimulationPanel();
     private final HistogramPanel histogram = new HistogramPanel();
+    private final JComboBox<String> vehicle = new JComboBox<>();
+    private final JButton weatherButton = new JButton("Weather...");
     private ClickMode clickMode = ClickMode.NONE;
     private int westRow;
 
@@ -113,7 +116,7 @@ public final class MainFrame extends JFrame {
         this.config = config;
         this.lookupFactory = lookupFactory;
         this.recent = recent;
-        this.weightings = new FastestWeightingFactory(config);
+        this.weightings = initialWeightings(config);
         setName("mainFrame");
         setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
         map.setName("mapView");
@@ -148,6 +151,17 @@ public final class MainFrame extends JFrame {
     }
 
     // ---------------------------------------------------------------- building
+
+    /** The conditions model with the default vehicle and weather; plain fastest routing if it cannot load. */
+    private static WeightingFactory initialWeightings(ConfigSource config) {
+        try {
+            return new ConditionsWeightingFactory(org.robustroute.graph.osm.RoadConfig.load(config),
+                    org.robustroute.robustness.Conditions.load(config, null, null, null));
+        } catch (org.robustroute.graph.DataException e) {
+            LOG.warning("conditions model unavailable, planning plain fastest routes: " + e.getMessage());
+            return new FastestWeightingFactory(config);
+        }
+    }
 
     private void buildLayers() {
         routesLayer = new RoutesLayer(model);
@@ -190,6 +204,20 @@ public final class MainFrame extends JFrame {
 
         addRow(new JLabel("Start"), startField, pickStart);
         addRow(new JLabel("Destination"), destinationField, pickDestination);
+        vehicle.setName("vehicle");
+        weatherButton.setName("weatherButton");
+        for (String v : vehicleNames()) {
+            vehicle.addItem(v);
+        }
+        if (weightings instanceof ConditionsWeightingFactory cf) {
+            vehicle.setSelectedItem(cf.conditions().vehicle().name());
+        } else {
+            vehicle.setEnabled(false);
+            weatherButton.setEnabled(false);
+        }
+        vehicle.addActionListener(e -> chooseVehicle((String) vehicle.getSelectedItem()));
+        weatherButton.addActionListener(e -> editWeather());
+        addRow(new JLabel("Vehicle"), vehicle, weatherButton);
         addFull(generate);
         routeTable.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         routeTable.setRowHeight(22);
@@ -284,6 +312,25 @@ public final class MainFrame extends JFrame {
         file.add(open);
         recentMenu.setName("recentMenu");
         file.add(recentMenu);
+        JMenuItem pre = new JMenuItem("Preprocess OSM and terrain...");
+        pre.setName("preprocess");
+        pre.addActionListener(e -> openWizard());
+        file.add(pre);
+        JMenu export = new JMenu("Export");
+        export.setName("exportMenu");
+        JMenuItem geojson = new JMenuItem("Routes as GeoJSON...");
+        geojson.setName("exportGeoJson");
+        geojson.addActionListener(e -> chooseAndExport("geojson", this::exportGeoJson));
+        JMenuItem gpx = new JMenuItem("Routes as GPX...");
+        gpx.setName("exportGpx");
+        gpx.addActionListener(e -> chooseAndExport("gpx", this::exportGpx));
+        JMenuItem png = new JMenuItem("Histogram as PNG...");
+        png.setName("exportHistogram");
+        png.addActionListener(e -> chooseAndExport("png", this::exportHistogram));
+        export.add(geojson);
+        export.add(gpx);
+        export.add(png);
+        file.add(export);
         file.addSeparator();
         JMenuItem exit = new JMenuItem("Exit");
         exit.addActionListener(e -> dispose());
@@ -308,6 +355,13 @@ public final class MainFrame extends JFrame {
         penaltyMenuItem.addActionListener(e -> setPenaltyMode(penaltyMenuItem.isSelected()));
         view.add(penaltyMenuItem);
         bar.add(view);
+        JMenu conditions = new JMenu("Conditions");
+        conditions.setName("conditionsMenu");
+        JMenuItem weather = new JMenuItem("Weather...");
+        weather.setName("weatherMenuItem");
+        weather.addActionListener(e -> editWeather());
+        conditions.add(weather);
+        bar.add(conditions);
         return bar;
     }
 
@@ -425,6 +479,18 @@ public final class MainFrame extends JFrame {
                         best.penaltyS(), best.penaltyS() / 60, best.detourLats().length)));
     }
 
+    /** Adds the simulation's re-routability (MODELS.md section 9) to the route's robustness index. */
+    private static PlannedRoute withReroutability(PlannedRoute r) {
+        if (r.robustness() == null || r.robustness().source() == null || r.simulation().source() == null) {
+            return r;
+        }
+        org.robustroute.robustness.sim.RouteStatistics st = r.simulation().source().statistics();
+        String reason = String.format(Locale.ROOT, "%.0f %% of the route has a detour beyond the tolerance or is cut",
+                100 * st.beyondToleranceShare());
+        return r.withRobustness(RobustnessView.of(r.robustness().source().with(
+                org.robustroute.robustness.index.Factor.withoutPlace("reroute", st.reroutability(), reason))));
+    }
+
     /** Pixels within which a click hits a simulated sample point. */
     public static final int SAMPLE_HIT_PX = 10;
 
@@ -460,7 +526,8 @@ public final class MainFrame extends JFrame {
             }
             List<PlannedRoute> done = new java.util.ArrayList<>();
             for (int i = 0; i < routes.size(); i++) {
-                done.add(routes.get(i).withSimulation(views.get(i)));
+                PlannedRoute r = routes.get(i).withSimulation(views.get(i));
+                done.add(withReroutability(r));
             }
             model.setRoutes(done);
             setPenaltyMode(true);
@@ -622,6 +689,174 @@ public final class MainFrame extends JFrame {
         return editor;
     }
 
+    /** @return the vehicle names of config/vehicles (or the default one when the config is packaged) */
+    private List<String> vehicleNames() {
+        List<String> names = new java.util.ArrayList<>();
+        Path dir = config.directory() == null ? null : config.directory().resolve("vehicles");
+        if (dir != null && java.nio.file.Files.isDirectory(dir)) {
+            try (java.util.stream.Stream<Path> s = java.nio.file.Files.list(dir)) {
+                s.map(p -> p.getFileName().toString()).filter(n -> n.endsWith(".yaml"))
+                        .map(n -> n.substring(0, n.length() - 5)).sorted().forEach(names::add);
+            } catch (java.io.IOException e) {
+                LOG.warning("cannot list " + dir + ": " + e.getMessage());
+            }
+        }
+        if (names.isEmpty()) {
+            names.add(org.robustroute.robustness.config.VehicleLoader.DEFAULT);
+        }
+        return names;
+    }
+
+    private void chooseVehicle(String name) {
+        if (!(weightings instanceof ConditionsWeightingFactory cf) || name == null
+                || name.equals(cf.conditions().vehicle().name())) {
+            return;
+        }
+        try {
+            setConditions(cf.conditions().withVehicle(org.robustroute.robustness.config.VehicleLoader.load(config,
+                    name)));
+        } catch (org.robustroute.graph.DataException e) {
+            ErrorDialogs.show(this, "Loading vehicle " + name, e);
+        }
+    }
+
+    private void editWeather() {
+        if (!(weightings instanceof ConditionsWeightingFactory cf)) {
+            return;
+        }
+        WeatherDialog d = new WeatherDialog(this, config, cf.conditions().weather());
+        d.setVisible(true);
+        if (d.result() != null) {
+            setConditions(cf.conditions().withWeather(d.result()));
+        }
+    }
+
+    /** @return the conditions in force, or null when planning plain fastest routes */
+    public org.robustroute.robustness.Conditions conditions() {
+        return weightings instanceof ConditionsWeightingFactory cf ? cf.conditions() : null;
+    }
+
+    /**
+     * Puts new conditions in force: every listed route is planned again through its checkpoints and its
+     * simulation is marked stale.
+     */
+    public void setConditions(org.robustroute.robustness.Conditions c) {
+        if (!(weightings instanceof ConditionsWeightingFactory cf)) {
+            return;
+        }
+        weightings = cf.with(c);
+        updateConditionsLabel();
+        model.conditionsChanged();
+        replan();
+    }
+
+    private void replan() {
+        List<PlannedRoute> routes = model.routes();
+        if (routes.isEmpty() || model.graph() == null) {
+            return;
+        }
+        model.markSimulationsStale();
+        List<PlannedRoute> staleRoutes = model.routes();
+        RoutePlanner planner = planner();
+        BackgroundTask.start("Re-planning under new conditions", p -> {
+            List<PlannedRoute> out = new java.util.ArrayList<>();
+            List<String> dropped = new java.util.ArrayList<>();
+            for (int i = 0; i < staleRoutes.size(); i++) {
+                p.update("route " + staleRoutes.get(i).label(), i, staleRoutes.size());
+                PlannedRoute r = staleRoutes.get(i);
+                try {
+                    org.robustroute.graph.routing.Path path = planner.route(r.checkpoints());
+                    out.add(r.replanned(path, planner.robustness(path)));
+                } catch (org.robustroute.graph.DataException e) {
+                    dropped.add(r.label() + " (" + e.getMessage() + ")");
+                }
+            }
+            return new Replanned(out, dropped);
+        }, res -> {
+            if (model.routes() != staleRoutes) {
+                return;  // the operator changed the routes meanwhile; theirs win
+            }
+            model.setRoutes(res.routes);
+            if (!res.dropped.isEmpty()) {
+                ErrorDialogs.advise(this, "Re-planning", "These routes cannot be driven under the new conditions "
+                        + "and were removed: " + String.join("; ", res.dropped));
+            }
+        }, null, this, tasks);
+    }
+
+    private record Replanned(List<PlannedRoute> routes, List<String> dropped) {
+    }
+
+    /** Opens the preprocessing wizard; its result is opened when it finishes. */
+    public PreprocessWizard openWizard() {
+        PreprocessWizard w = new PreprocessWizard(this, config, this::openGraph);
+        w.setVisible(true);
+        return w;
+    }
+
+    private void chooseAndExport(String ext, java.util.function.Consumer<Path> writer) {
+        if (model.routes().isEmpty()) {
+            ErrorDialogs.advise(this, "Export", "There is nothing to export yet: generate routes first.");
+            return;
+        }
+        JFileChooser fc = new JFileChooser();
+        fc.setFileFilter(new FileNameExtensionFilter(ext.toUpperCase(Locale.ROOT) + " (*." + ext + ")", ext));
+        if (fc.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
+            Path p = fc.getSelectedFile().toPath();
+            if (!p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith("." + ext)) {
+                p = p.resolveSibling(p.getFileName() + "." + ext);
+            }
+            try {
+                writer.accept(p);
+                tasks.end("Wrote " + p);
+            } catch (RuntimeException ex) {
+                ErrorDialogs.show(this, "Writing " + p.getFileName(), ex);
+            }
+        }
+    }
+
+    private List<org.robustroute.app.export.ExportRoute> exportRoutes() {
+        List<org.robustroute.app.export.ExportRoute> out = new java.util.ArrayList<>();
+        for (PlannedRoute r : model.routes()) {
+            java.util.Map<String, Object> figures = new java.util.LinkedHashMap<>();
+            if (r.robustness() != null) {
+                figures.put("robustness_index", r.robustness().index());
+                r.robustness().factors().forEach((k, v) -> figures.put("factor_" + k, v));
+            }
+            if (r.simulation() != null && r.simulation().source() != null) {
+                org.robustroute.robustness.sim.RouteStatistics st = r.simulation().source().statistics();
+                figures.put("penalty_mean_s", st.mean());
+                figures.put("penalty_p50_s", st.p50());
+                figures.put("penalty_p90_s", st.p90());
+                figures.put("cut_share", st.cutShare());
+                figures.put("simulation_stale", r.stale());
+            }
+            out.add(new org.robustroute.app.export.ExportRoute(r.path(), r.label(),
+                    String.format(Locale.ROOT, "#%06x", r.colour().getRGB() & 0xFFFFFF), figures));
+        }
+        return out;
+    }
+
+    /** Writes the listed routes as GeoJSON (io module's writer). */
+    public void exportGeoJson(Path file) {
+        org.robustroute.app.export.GeoJsonWriter.writeRoutes(exportRoutes(), file);
+    }
+
+    /** Writes the listed routes as GPX tracks (io module's writer). */
+    public void exportGpx(Path file) {
+        org.robustroute.app.export.GpxWriter.write(exportRoutes(), "RobustRoute " + model.graphName(), file);
+    }
+
+    /** Writes the selected route's histogram as a PNG. */
+    public void exportHistogram(Path file) {
+        try {
+            histogram.savePng(file, 800, 500);
+        } catch (java.io.IOException e) {
+            throw new org.robustroute.graph.DataException("cannot write " + file + ": " + e.getMessage()
+                    + "; pick a folder you can write to", e);
+        }
+    }
+
     /** @return a planner over the current graph and conditions */
     RoutePlanner planner() {
         RoutingConfig rc = RoutingConfig.load(config);
@@ -647,6 +882,9 @@ public final class MainFrame extends JFrame {
             startField.setText(model.start() == null ? "" : model.start().format());
             destinationField.setText(model.destination() == null ? "" : model.destination().format());
         }
+        if (c == PlanningModel.Change.GRAPH) {
+            simulationPanel.begin(List.of());
+        }
         if (c == PlanningModel.Change.ROUTES || c == PlanningModel.Change.GRAPH) {
             int sel = model.selectedIndex();
             routeTableModel.setRoutes(model.routes());
@@ -671,8 +909,7 @@ public final class MainFrame extends JFrame {
         sb.append(String.format(Locale.ROOT, "Route %s: %s, %.2f km, %d checkpoints%n", r.label(),
                 RouteTableModel.formatMinutes(r.timeS()), r.lengthM() / 1000, r.checkpoints().size()));
         if (r.robustness() != null) {
-            sb.append(String.format(Locale.ROOT, "Robustness index %.3f%n", r.robustness().index()));
-            r.robustness().factors().forEach((k, v) -> sb.append(String.format(Locale.ROOT, "  %-22s %.3f%n", k, v)));
+            sb.append(r.robustness().description()).append('\n');
         }
         if (r.simulation() != null) {
             sb.append("Simulation: ").append(RouteTableModel.simulationText(r)).append('\n');

@@ -29,9 +29,19 @@ public record PlannedRoute(String label, Color colour, List<LatLon> checkpoints,
         return new PlannedRoute(label, colour, newCheckpoints, newPath, newRobustness, null, false);
     }
 
+    /** @return the route re-planned under new conditions; an old simulation is kept but marked stale */
+    public PlannedRoute replanned(Path newPath, RobustnessView newRobustness) {
+        return new PlannedRoute(label, colour, checkpoints, newPath, newRobustness, simulation, simulation != null);
+    }
+
     /** @return the route with a simulation result */
     public PlannedRoute withSimulation(SimulationView s) {
         return new PlannedRoute(label, colour, checkpoints, path, robustness, s, false);
+    }
+
+    /** @return the route with another robustness index (for example with the re-routability factor added) */
+    public PlannedRoute withRobustness(RobustnessView r) {
+        return new PlannedRoute(label, colour, checkpoints, path, r, simulation, stale);
     }
 
     /** @return the route with its simulation marked as belonging to older conditions */

@@ -2,15 +2,28 @@ package org.robustroute.app.gui;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.robustroute.robustness.index.Factor;
+import org.robustroute.robustness.index.RobustnessIndex;
 
 /**
  * The robustness index of a route as the route list shows it.
  *
- * @param index   the index, 0 (fragile) .. 1 (robust)
- * @param factors the factors it is made of, name to value, in display order
+ * @param index       the index, 0 (fragile) .. 1 (robust)
+ * @param factors     the factors it is made of, name to value, in display order
+ * @param description the robustness module's summary with each factor's weakest place
+ * @param source      the index itself (null for a view built by hand)
  */
-public record RobustnessView(double index, Map<String, Double> factors) {
+public record RobustnessView(double index, Map<String, Double> factors, String description, RobustnessIndex source) {
     public RobustnessView {
         factors = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(factors));
+    }
+
+    /** @return the view of an index */
+    public static RobustnessView of(RobustnessIndex ri) {
+        Map<String, Double> f = new LinkedHashMap<>();
+        for (Factor x : ri.factors()) {
+            f.put(x.name(), x.value());
+        }
+        return new RobustnessView(ri.value(), f, ri.describe(), ri);
     }
 }

@@ -10,6 +10,8 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
+import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.index.RouteRobustness;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
@@ -100,6 +102,14 @@ public final class RoutePlanner {
         return Path.concat(weighting, legs);
     }
 
+    /** @return the robustness index of the path under the planner's conditions, or null for plain weightings */
+    public RobustnessView robustness(Path path) {
+        if (weighting instanceof ConditionsWeighting cw) {
+            return RobustnessView.of(RouteRobustness.evaluate(path, cw));
+        }
+        return null;
+    }
+
     /**
      * Generates the routes listed for start and destination.
      *
@@ -123,8 +133,8 @@ public final class RoutePlanner {
             List<LatLon> cps = a.viaNode() >= 0 && i > 0
                     ? List.of(start, new LatLon(graph.lat(a.viaNode()), graph.lon(a.viaNode())), destination)
                     : List.of(start, destination);
-            out.add(new PlannedRoute(RouteColours.label(i), RouteColours.colour(i), cps, a.path(), null, null,
-                    false));
+            out.add(new PlannedRoute(RouteColours.label(i), RouteColours.colour(i), cps, a.path(),
+                    robustness(a.path()), null, false));
         }
         progress.update("alternative routes", 1, 1);
         return out;

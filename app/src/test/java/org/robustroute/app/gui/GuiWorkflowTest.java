@@ -308,4 +308,104 @@ class GuiWorkflowTest {
         assertThat(drawn.checkpoints()).hasSize(3);
         assertThat(GuiActionRunner.execute(() -> frame.model().selectedIndex())).isEqualTo(n);
     }
+
+    private java.util.List<String> tableRows() {
+        return GuiActionRunner.execute(() -> {
+            java.util.List<String> rows = new java.util.ArrayList<>();
+            javax.swing.table.TableModel m = window.table("routeTable").target().getModel();
+            for (int r = 0; r < m.getRowCount(); r++) {
+                StringBuilder sb = new StringBuilder();
+                for (int c = 1; c < m.getColumnCount(); c++) {
+                    sb.append(m.getValueAt(r, c)).append(" | ");
+                }
+                rows.add(sb.toString());
+            }
+            return rows;
+        });
+    }
+
+    @Test
+    @Order(11)
+    void changingTheWeatherValidatesEachFieldReplansAndMarksSimulationsStale() {
+        java.util.List<String> before = tableRows();
+        assertThat(before).anyMatch(r -> r.contains("median +") && !r.contains("stale"));
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("dry-summer");
+        window.button("weatherButton").click();
+        org.assertj.swing.fixture.DialogFixture dialog = window.dialog("weatherDialog");
+        dialog.textBox("weather.rain_24h_mm").deleteText().enterText("lots");
+        dialog.label("weather.rain_24h_mm.error").requireText("'lots' is not a number");
+        dialog.textBox("weather.season_moisture_pct").deleteText().enterText("140");
+        assertThat(dialog.label("weather.season_moisture_pct.error").text()).startsWith("outside the allowed range");
+        dialog.button("weatherOk").click();
+        dialog.requireVisible();  // OK refuses while a field is wrong
+        GuiTestSupport.screenshot(dialog.target(), "09-weather-dialog-validation");
+        dialog.comboBox("weatherPreset").selectItem("after-rain");
+        dialog.label("weather.rain_24h_mm.error").requireText(" ");
+        dialog.textBox("weather.rain_24h_mm").requireText("15");
+        dialog.button("weatherOk").click();
+        awaitIdle(60_000);
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("after-rain");
+        java.util.List<String> after = tableRows();
+        assertThat(after).isNotEqualTo(before);
+        assertThat(after).anyMatch(r -> r.contains("stale: median +"));
+        assertThat(window.label("conditionsLabel").text()).contains("after-rain");
+        GuiTestSupport.screenshot(frame, "10-weather-changed-routes-stale");
+    }
+
+    @Test
+    @Order(12)
+    void exportsWriteRoutesAsGeoJsonAndGpxAndTheHistogramAsPng() throws Exception {
+        Path geo = tmp.resolve("routes.geojson");
+        Path gpx = tmp.resolve("routes.gpx");
+        Path png = tmp.resolve("histogram.png");
+        GuiActionRunner.execute(() -> {
+            frame.exportGeoJson(geo);
+            frame.exportGpx(gpx);
+            frame.exportHistogram(png);
+        });
+        int n = GuiActionRunner.execute(() -> frame.model().routes().size());
+        String json = java.nio.file.Files.readString(geo);
+        assertThat(json).contains("\"FeatureCollection\"").contains("\"A\"");
+        assertThat(json.split("\"LineString\"", -1)).hasSize(n + 1);
+        assertThat(java.nio.file.Files.readString(gpx)).contains("<trk>").contains("<trkpt");
+        java.awt.image.BufferedImage img = javax.imageio.ImageIO.read(png.toFile());
+        assertThat(img.getWidth()).isEqualTo(800);
+    }
+
+    @Test
+    @Order(13)
+    void wizardBuildsTheMergedNorthBayreuthGraphAndOpensIt() {
+        PreprocessWizard wizard = GuiActionRunner.execute(() -> frame.openWizard());
+        org.assertj.swing.fixture.DialogFixture d = new org.assertj.swing.fixture.DialogFixture(robot, wizard);
+        Path out = tmp.resolve("north-bayreuth-terrain.rrg");
+        org.robustroute.graph.BBox area = new org.robustroute.graph.BBox(11.4807, 49.9721, 11.6053, 50.0470);
+        GuiActionRunner.execute(() -> wizard.fill(GuiTestSupport.data("north-bayreuth.osm.pbf"),
+                GuiTestSupport.data("north-bayreuth_srtm3_dem.tif"),
+                GuiTestSupport.data("north-bayreuth_landclass_las.tif"), 100, area, out));
+        d.textBox("wizardSpacing").deleteText().enterText("ten");
+        d.button("wizardRun").click();
+        assertThat(GuiActionRunner.execute(wizard::errorText)).isEqualTo(
+                "grid spacing 'ten' is not a number: type metres, for example 20");
+        d.textBox("wizardSpacing").deleteText().enterText("100");
+        d.button("wizardRun").click();
+        robot.waitForIdle();
+        GuiTestSupport.await("the wizard to finish", 180_000, () -> !wizard.taskPanel().isBusy());
+        awaitIdle(120_000);
+        assertThat(GuiActionRunner.execute(wizard::summaryText)).isNotBlank();
+        GuiTestSupport.screenshot(wizard, "11-wizard-done");
+        Graph merged = GuiActionRunner.execute(() -> frame.model().graph());
+        assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.TERRAIN)).isGreaterThan(1000);
+        assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.LINK)).isGreaterThan(0);
+        assertThat(java.nio.file.Files.exists(out)).isTrue();
+        d.button("wizardClose").click();
+        window.menuItem("layer.Terrain graph").click();
+        GuiActionRunner.execute(() -> frame.mapView().setState(frame.viewState()
+                .centeredOn(50.005, 11.52).zoomAt(1, 0, 0)));
+        GuiActionRunner.execute(() -> {
+            org.robustroute.app.gui.map.MapViewState s = frame.viewState();
+            frame.mapView().setState(org.robustroute.app.gui.map.MapViewState.of(50.005, 11.52, 6, s.width(),
+                    s.height()));
+        });
+        GuiTestSupport.screenshot(frame, "12-merged-graph-terrain-layer");
+    }
 }
