@@ -3,6 +3,8 @@
 # highways: the OSM highway=* classes a truck may drive. A class missing here is not imported.
 #   speed_kmh: typical travel speed on the class where a way has no usable maxspeed, km/h.
 #              The weighting caps it by the vehicle's top speed.
+#   default_surface: friction category (see osm_surfaces) of a way of this class without a known surface tag;
+#              asphalt when not given.
 highways:
   motorway:       { speed_kmh: 100 }
   motorway_link:  { speed_kmh: 60 }
@@ -19,7 +21,7 @@ highways:
   living_street:  { speed_kmh: 7 }
   service:        { speed_kmh: 20 }
   road:           { speed_kmh: 30 }
-  track:          { speed_kmh: 15 }
+  track:          { speed_kmh: 15, default_surface: offroad }
 
 # implicit_maxspeed_kmh: what an implicit maxspeed value stands for, km/h
 # (https://wiki.openstreetmap.org/wiki/Key:maxspeed#Implicit_maxspeed_values).
@@ -49,3 +51,12 @@ implicit_maxspeed_kmh:
   "CH:motorway": 120
   "CH:living_street": 20
   "CH:walk": 5
+
+# osm_surfaces: which OSM surface=* values count as which friction category of config/surfaces.yaml
+# (MODELS.md section 4). Values starting with "concrete" (concrete:plates, concrete:lanes) count as concrete.
+# A value not listed gives the class's default_surface.
+osm_surfaces:
+  asphalt:  [paved, asphalt, chipseal, paving_stones, sett, cobblestone, unhewn_cobblestone, bricks, metal, wood]
+  concrete: [concrete]
+  gravel:   [gravel, compacted, fine_gravel, pebblestone]
+  offroad:  [unpaved, ground, dirt, earth, grass, grass_paver, mud, sand]

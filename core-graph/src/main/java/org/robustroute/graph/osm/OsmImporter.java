@@ -9,6 +9,7 @@ import java.security.NoSuchAlgorithmException;
 import java.util.HexFormat;
 import java.util.Locale;
 import org.openstreetmap.osmosis.core.OsmosisConstants;
+import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphBuilder;
@@ -29,6 +30,8 @@ public final class OsmImporter {
     }
 
     /**
+     * Imports with the given speeds and the surface mapping of {@link ConfigSource#defaults()}.
+     *
      * @param osm      a {@code .osm}, {@code .osm.gz}, {@code .osm.bz2} or {@code .pbf} file
      * @param speeds   drivable classes and implicit maxspeed codes ({@link RoadConfig#load()})
      * @param progress receives the stages "reading OSM ways", "reading OSM nodes", "building edges",
@@ -38,9 +41,32 @@ public final class OsmImporter {
      * @throws Progress.CancelledException when cancelled
      */
     public static ImportResult importFile(Path osm, RoadSpeeds speeds, Progress progress) {
+        return importFile(osm, speeds, RoadConfig.loadSurfaces(ConfigSource.defaults()), progress);
+    }
+
+    /**
+     * Imports with the speeds and surface mapping of one config source.
+     *
+     * @param osm      the OSM file
+     * @param config   where {@code roads.yaml} comes from
+     * @param progress receives the stages; may cancel
+     * @return the graph and a report
+     */
+    public static ImportResult importFile(Path osm, ConfigSource config, Progress progress) {
+        return importFile(osm, RoadConfig.load(config), RoadConfig.loadSurfaces(config), progress);
+    }
+
+    /**
+     * @param osm      the OSM file
+     * @param speeds   drivable classes and implicit maxspeed codes
+     * @param surfaces friction category of OSM surface values ({@link RoadConfig#loadSurfaces})
+     * @param progress receives the stages; may cancel
+     * @return the graph and a report
+     */
+    public static ImportResult importFile(Path osm, RoadSpeeds speeds, SurfaceRules surfaces, Progress progress) {
         long t0 = System.nanoTime();
         ImportWarnings warnings = new ImportWarnings();
-        OsmRoadReader reader = new OsmRoadReader(speeds, warnings, progress);
+        OsmRoadReader reader = new OsmRoadReader(speeds, surfaces, warnings, progress);
         GraphBuilder all = reader.read(osm);
         progress.checkCancelled();
         progress.update("building graph", 0, 1);

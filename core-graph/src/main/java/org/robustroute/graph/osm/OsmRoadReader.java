@@ -29,6 +29,7 @@ import org.openstreetmap.osmosis.xml.common.CompressionActivator;
 import org.openstreetmap.osmosis.xml.common.CompressionMethod;
 import org.openstreetmap.osmosis.xml.common.SaxParserFactory;
 import org.openstreetmap.osmosis.xml.v0_6.impl.OsmHandler;
+import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.EdgeAttributes;
 import org.robustroute.graph.EdgeFlags;
 import org.robustroute.graph.EdgeKind;
@@ -76,6 +77,7 @@ public final class OsmRoadReader {
     private static final double OSM_UNITS_PER_DEGREE = 1e7;
 
     private final RoadSpeeds speeds;
+    private final SurfaceRules surfaces;
     private final ImportWarnings warnings;
     private final Progress progress;
     private final MaxSpeedParser maxSpeed;
@@ -99,12 +101,25 @@ public final class OsmRoadReader {
     private OsmFormat format;
 
     /**
+     * Uses the surface mapping of {@link ConfigSource#defaults()}.
+     *
      * @param speeds   the drivable classes and implicit maxspeed codes
      * @param warnings receives the repairs made
      * @param progress receives the stages "reading OSM ways", "reading OSM nodes", "building edges"; cancels
      */
     public OsmRoadReader(RoadSpeeds speeds, ImportWarnings warnings, Progress progress) {
+        this(speeds, RoadConfig.loadSurfaces(ConfigSource.defaults()), warnings, progress);
+    }
+
+    /**
+     * @param speeds   the drivable classes and implicit maxspeed codes
+     * @param surfaces the friction category of OSM surface values
+     * @param warnings receives the repairs made
+     * @param progress receives the stages "reading OSM ways", "reading OSM nodes", "building edges"; cancels
+     */
+    public OsmRoadReader(RoadSpeeds speeds, SurfaceRules surfaces, ImportWarnings warnings, Progress progress) {
         this.speeds = speeds;
+        this.surfaces = surfaces;
         this.warnings = warnings;
         this.progress = progress;
         this.maxSpeed = new MaxSpeedParser(speeds, warnings);
@@ -371,7 +386,7 @@ public final class OsmRoadReader {
         k.roadClass = c;
         k.direction = dir;
         k.flags = WayTags.flags(tags);
-        k.surface = WayTags.surface(tags.get("surface"), c);
+        k.surface = surfaces.surface(tags.get("surface"), c);
         k.name = WayTags.name(tags);
         String ms = tags.get("maxspeed");
         String msKey = "maxspeed";

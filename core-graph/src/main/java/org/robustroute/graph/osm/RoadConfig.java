@@ -7,18 +7,21 @@ import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
 import java.io.IOException;
 import java.io.InputStream;
 import java.util.EnumMap;
+import java.util.HashMap;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
+import java.util.Locale;
 import java.util.Map;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.Surface;
 
 /**
- * Loads {@code config/roads.yaml}: the drivable highway classes with their typical speed (km/h) and the speeds
- * that implicit maxspeed codes such as {@code DE:urban} stand for. Every value is checked; a bad one gives a
- * {@link DataException} naming the file and the field.
+ * Loads {@code config/roads.yaml}: the drivable highway classes with their typical speed (km/h), the speeds
+ * that implicit maxspeed codes such as {@code DE:urban} stand for, and the friction category of OSM surfaces.
+ * Every value is checked; a bad one gives a {@link DataException} naming the file and the field.
  */
 public final class RoadConfig {
     /** Name of the file inside the config directory. */
@@ -41,9 +44,23 @@ public final class RoadConfig {
      */
     public static RoadSpeeds load(ConfigSource source) {
         String where = source.describe(FILE);
-        JsonNode root;
+        return parse(read(source, where), where);
+    }
+
+    /**
+     * @param source where to find {@code roads.yaml}
+     * @return the mapping of OSM surface values to friction categories ({@code osm_surfaces}, and each highway
+     *         class's {@code default_surface})
+     * @throws DataException when the file is missing, not YAML, or a field is missing or unknown
+     */
+    public static SurfaceRules loadSurfaces(ConfigSource source) {
+        String where = source.describe(FILE);
+        return parseSurfaces(read(source, where), where);
+    }
+
+    private static JsonNode read(ConfigSource source, String where) {
         try (InputStream in = source.open(FILE)) {
-            root = new ObjectMapper(new YAMLFactory()).readTree(in);
+            return new ObjectMapper(new YAMLFactory()).readTree(in);
         } catch (JsonProcessingException e) {
             String pos = e.getLocation() == null ? ""
                     : " at line " + e.getLocation().getLineNr() + ", column " + e.getLocation().getColumnNr();
@@ -52,7 +69,65 @@ public final class RoadConfig {
         } catch (IOException e) {
             throw new DataException("cannot read " + where + ": " + e.getMessage(), e);
         }
-        return parse(root, where);
+    }
+
+    static SurfaceRules parseSurfaces(JsonNode root, String where) {
+        if (root == null || !root.isObject()) {
+            throw new DataException(where + ": expected a mapping with 'highways' and 'osm_surfaces'");
+        }
+        JsonNode surfaces = root.get("osm_surfaces");
+        if (surfaces == null || !surfaces.isObject()) {
+            throw new DataException(where + ": field 'osm_surfaces' is missing; it must map each friction category ("
+                    + categories() + ") to a list of OSM surface values");
+        }
+        Map<String, Surface> byValue = new HashMap<>();
+        for (Iterator<Map.Entry<String, JsonNode>> it = surfaces.fields(); it.hasNext(); ) {
+            Map.Entry<String, JsonNode> e = it.next();
+            String field = "osm_surfaces." + e.getKey();
+            Surface category = category(e.getKey(), where, field);
+            if (!e.getValue().isArray()) {
+                throw new DataException(where + ": field '" + field + "' must be a list of OSM surface values");
+            }
+            for (JsonNode v : e.getValue()) {
+                String value = v.asText().trim().toLowerCase(Locale.ROOT);
+                Surface before = byValue.put(value, category);
+                if (before != null && before != category) {
+                    throw new DataException(where + ": field '" + field + "': surface '" + value + "' is also listed"
+                            + " under osm_surfaces." + before.configName() + "; list it once");
+                }
+            }
+        }
+        Map<RoadClass, Surface> classDefault = new EnumMap<>(RoadClass.class);
+        JsonNode highways = root.get("highways");
+        if (highways != null && highways.isObject()) {
+            for (Iterator<Map.Entry<String, JsonNode>> it = highways.fields(); it.hasNext(); ) {
+                Map.Entry<String, JsonNode> e = it.next();
+                RoadClass c = RoadClass.fromOsm(e.getKey());
+                JsonNode d = e.getValue() == null ? null : e.getValue().get("default_surface");
+                if (c != null && d != null && !d.isNull()) {
+                    classDefault.put(c, category(d.asText(), where, "highways." + e.getKey() + ".default_surface"));
+                }
+            }
+        }
+        return new SurfaceRules(byValue, classDefault);
+    }
+
+    private static Surface category(String name, String where, String field) {
+        for (Surface s : Surface.values()) {
+            if (s.configName().equals(name)) {
+                return s;
+            }
+        }
+        throw new DataException(where + ": field '" + field + "': unknown surface category '" + name
+                + "'; known categories are " + categories());
+    }
+
+    private static String categories() {
+        StringBuilder sb = new StringBuilder();
+        for (Surface s : Surface.values()) {
+            sb.append(sb.length() == 0 ? "" : ", ").append(s.configName());
+        }
+        return sb.toString();
     }
 
     /**

@@ -4,7 +4,6 @@ import java.util.Locale;
 import java.util.Map;
 import org.robustroute.graph.EdgeFlags;
 import org.robustroute.graph.RoadClass;
-import org.robustroute.graph.Surface;
 
 /**
  * How the OSM tags of a way are read: whether a truck may use it, in which direction, on which surface, and under
@@ -105,51 +104,6 @@ final class WayTags {
         }
         String s = v.trim().toLowerCase(Locale.ROOT);
         return !s.isEmpty() && !s.equals("no") && !s.equals("false") && !s.equals("0");
-    }
-
-    /**
-     * Maps {@code surface=*} to the friction categories of MODELS.md section 4: paved, asphalt and other sealed
-     * surfaces to asphalt, concrete* to concrete, gravel-like to gravel, unpaved soil to off-road. Without a
-     * (known) surface a track counts as off-road and every other road as asphalt.
-     */
-    static Surface surface(String surface, RoadClass c) {
-        Surface fallback = c == RoadClass.TRACK ? Surface.OFFROAD : Surface.ASPHALT;
-        if (surface == null) {
-            return fallback;
-        }
-        String s = surface.trim().toLowerCase(Locale.ROOT);
-        if (s.startsWith("concrete")) {
-            return Surface.CONCRETE;
-        }
-        switch (s) {
-            case "paved":
-            case "asphalt":
-            case "chipseal":
-            case "paving_stones":
-            case "sett":
-            case "cobblestone":
-            case "unhewn_cobblestone":
-            case "bricks":
-            case "metal":
-            case "wood":
-                return Surface.ASPHALT;
-            case "gravel":
-            case "compacted":
-            case "fine_gravel":
-            case "pebblestone":
-                return Surface.GRAVEL;
-            case "unpaved":
-            case "ground":
-            case "dirt":
-            case "earth":
-            case "grass":
-            case "grass_paver":
-            case "mud":
-            case "sand":
-                return Surface.OFFROAD;
-            default:
-                return fallback;
-        }
     }
 
     /** @return "ref name" (for example "B 22 Bayreuther Straße"), either part alone, or null */

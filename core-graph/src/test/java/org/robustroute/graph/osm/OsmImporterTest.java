@@ -124,4 +124,25 @@ class OsmImporterTest {
         assertThat(r.graph().metadata().get("reader")).isEqualTo("robustroute-osm 1, osmosis 0.49.2, OSM XML");
         assertThat(OsmImporter.sha256(fixture("junction-split.osm"))).hasSize(64).matches("[0-9a-f]+");
     }
+
+    @Test
+    void configSourceOverloadTakesSpeedsAndSurfacesFromThatDirectory() throws IOException {
+        Files.writeString(dir.resolve("roads.yaml"), "highways:\n  primary: { speed_kmh: 50 }\n"
+                + "  track: { speed_kmh: 10, default_surface: gravel }\n"
+                + "osm_surfaces:\n  offroad: [asphalt]\n");
+        Graph g = OsmImporter.importFile(fixture("attributes.osm"), new org.robustroute.graph.ConfigSource(dir),
+                Progress.NONE).graph();
+        Set<Long> ways = new java.util.TreeSet<>();
+        for (int e = 0; e < g.edgeCount(); e++) {
+            ways.add(g.osmWayId(e));
+            if (g.osmWayId(e) == 700) {
+                assertThat(g.surface(e)).as("asphalt mapped to offroad")
+                        .isEqualTo(org.robustroute.graph.Surface.OFFROAD);
+            }
+            if (g.osmWayId(e) == 703) {
+                assertThat(g.surface(e)).as("track default").isEqualTo(org.robustroute.graph.Surface.GRAVEL);
+            }
+        }
+        assertThat(ways).as("only primary and track are drivable here").containsExactly(700L, 701L, 702L, 703L);
+    }
 }

@@ -12,6 +12,7 @@ import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.Surface;
 
 class RoadConfigTest {
     @TempDir
@@ -93,5 +94,59 @@ class RoadConfigTest {
         assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: 50\n  secondary: [\n"))
                 .isInstanceOf(DataException.class)
                 .hasMessageContaining(dir.resolve("roads.yaml") + " is not valid YAML at line");
+    }
+
+    @Test
+    void packagedSurfaceMappingFollowsModelsSection4() {
+        SurfaceRules r = RoadConfig.loadSurfaces(new ConfigSource(null));
+        assertThat(r.surface("paved", RoadClass.PRIMARY)).isEqualTo(Surface.ASPHALT);
+        assertThat(r.surface("asphalt", RoadClass.TRACK)).isEqualTo(Surface.ASPHALT);
+        assertThat(r.surface("concrete", RoadClass.PRIMARY)).isEqualTo(Surface.CONCRETE);
+        assertThat(r.surface("concrete:plates", RoadClass.PRIMARY)).isEqualTo(Surface.CONCRETE);
+        assertThat(r.surface("gravel", RoadClass.RESIDENTIAL)).isEqualTo(Surface.GRAVEL);
+        assertThat(r.surface("compacted", RoadClass.TRACK)).isEqualTo(Surface.GRAVEL);
+        assertThat(r.surface("fine_gravel", RoadClass.TRACK)).isEqualTo(Surface.GRAVEL);
+        for (String soil : new String[] {"unpaved", "ground", "dirt", "grass"}) {
+            assertThat(r.surface(soil, RoadClass.SERVICE)).as(soil).isEqualTo(Surface.OFFROAD);
+        }
+        assertThat(r.surface(null, RoadClass.TRACK)).as("track without surface").isEqualTo(Surface.OFFROAD);
+        assertThat(r.surface("unknown_value", RoadClass.TRACK)).isEqualTo(Surface.OFFROAD);
+        assertThat(r.surface(null, RoadClass.RESIDENTIAL)).isEqualTo(Surface.ASPHALT);
+        assertThat(r.surface("Asphalt ", RoadClass.TRACK)).as("case and blanks").isEqualTo(Surface.ASPHALT);
+    }
+
+    @Test
+    void unknownSurfaceCategoryNamesFileAndField() {
+        assertThatThrownBy(() -> {
+            Files.writeString(dir.resolve("roads.yaml"), "highways:\n  primary: { speed_kmh: 50 }\n"
+                    + "osm_surfaces:\n  tarmac: [asphalt]\n");
+            RoadConfig.loadSurfaces(new ConfigSource(dir));
+        }).isInstanceOf(DataException.class)
+                .hasMessageContaining(dir.resolve("roads.yaml").toString())
+                .hasMessageContaining("field 'osm_surfaces.tarmac': unknown surface category 'tarmac'; known"
+                        + " categories are asphalt, concrete, gravel, offroad");
+    }
+
+    @Test
+    void surfaceListedUnderTwoCategoriesIsRefused() {
+        assertThatThrownBy(() -> {
+            Files.writeString(dir.resolve("roads.yaml"), "highways:\n  primary: { speed_kmh: 50 }\n"
+                    + "osm_surfaces:\n  asphalt: [paved]\n  gravel: [paved]\n");
+            RoadConfig.loadSurfaces(new ConfigSource(dir));
+        }).hasMessageContaining("field 'osm_surfaces.gravel': surface 'paved' is also listed under"
+                + " osm_surfaces.asphalt; list it once");
+    }
+
+    @Test
+    void badDefaultSurfaceAndMissingSectionAreRefused() {
+        assertThatThrownBy(() -> {
+            Files.writeString(dir.resolve("roads.yaml"), "highways:\n  track: { speed_kmh: 15, default_surface: mud }\n"
+                    + "osm_surfaces:\n  asphalt: [paved]\n");
+            RoadConfig.loadSurfaces(new ConfigSource(dir));
+        }).hasMessageContaining("field 'highways.track.default_surface': unknown surface category 'mud'");
+        assertThatThrownBy(() -> {
+            Files.writeString(dir.resolve("roads.yaml"), "highways:\n  track: { speed_kmh: 15 }\n");
+            RoadConfig.loadSurfaces(new ConfigSource(dir));
+        }).hasMessageContaining("field 'osm_surfaces' is missing");
     }
 }
