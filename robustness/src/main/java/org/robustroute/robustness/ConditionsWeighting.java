@@ -42,6 +42,8 @@ public final class ConditionsWeighting implements RiskWeighting {
     public static final String SLOPE = "slope";
     public static final String BEARING = "bearing";
     public static final String EXPOSURE = "exposure";
+    /** Closed-reason placeholder while filling the arrays; {@link #explain} works out the words. */
+    private static final String CLOSED = "closed";
 
     private final Graph graph;
     private final Conditions conditions;
@@ -113,7 +115,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         risk = new double[m];
         double minPerMetre = Double.POSITIVE_INFINITY;
         for (int e = 0; e < m; e++) {
-            EdgeState st = compute(e);
+            EdgeState st = compute(e, false);
             weight[e] = st.weight();
             time[e] = st.timeS();
             pSlope[e] = (float) st.pSlope();
@@ -134,7 +136,7 @@ public final class ConditionsWeighting implements RiskWeighting {
     }
 
     /** Works out one edge from scratch; used to fill the arrays and to explain an edge. */
-    private EdgeState compute(int e) {
+    private EdgeState compute(int e, boolean explain) {
         Vehicle v = conditions.vehicle();
         ModelSettings s = conditions.settings();
         Weather w = conditions.weather();
@@ -165,12 +167,12 @@ public final class ConditionsWeighting implements RiskWeighting {
             int cls = water ? LasClass.WATER : landClass;
             v0 = v.offRoadSpeedKmh() / 3.6 * v.speedFactor(cls);
             if (!v.passable(cls)) {
-                closed = "land class " + cls + " is impassable for " + v.name();
+                closed = explain ? "land class " + cls + " is impassable for " + v.name() : CLOSED;
             }
         } else {
             v0 = flat.speedMs(e);
             if (!(v0 > 0)) {
-                closed = "road class " + graph.roadClass(e).osmValue() + " is not drivable";
+                closed = explain ? "road class " + graph.roadClass(e).osmValue() + " is not drivable" : CLOSED;
             }
         }
 
@@ -182,28 +184,31 @@ public final class ConditionsWeighting implements RiskWeighting {
             double h = w.temperatureC() < 0 ? w.iceThicknessCm() : 0;
             pb = SuccessProbability.of(h - iceNeeded, s.iceSigmaCm());
             if (closed == null && !(h >= iceNeeded)) {
-                closed = h <= 0 ? "open water" : String.format(java.util.Locale.ROOT,
+                closed = !explain ? CLOSED : h <= 0 ? "open water" : String.format(java.util.Locale.ROOT,
                         "ice %.1f cm is thinner than the %.1f cm the vehicle needs", h, iceNeeded);
             }
         } else if (stored == FrictionSurface.OFFROAD && (offRoad || s.bearingOnUnpavedRoads())) {
             bearing = bearingByClass[offRoad ? landClass : LasClass.NONE];
             pb = bearing.probability();
             if (closed == null && pb <= 0) {
-                closed = "soil does not carry the vehicle: " + bearing.reason();
+                closed = explain ? "soil does not carry the vehicle: " + bearing.reason() : CLOSED;
             }
         }
 
         if (closed == null && theta >= climbMax) {
-            closed = String.format(java.util.Locale.ROOT, "grade %.1f deg reaches the %.1f deg limit on %s",
+            closed = !explain ? CLOSED : String.format(java.util.Locale.ROOT,
+                    "grade %.1f deg reaches the %.1f deg limit on %s",
                     Math.toDegrees(theta), Math.toDegrees(climbMax), surface.configName());
         }
         if (closed == null && phi >= tip) {
-            closed = String.format(java.util.Locale.ROOT, "cross-slope %.1f deg reaches the tipping angle %.1f deg",
+            closed = !explain ? CLOSED : String.format(java.util.Locale.ROOT,
+                    "cross-slope %.1f deg reaches the tipping angle %.1f deg",
                     Math.toDegrees(phi), Math.toDegrees(tip));
         }
         double minP = s.minEdgeProbability();
         if (closed == null && (ps < minP || pb < minP)) {
-            closed = String.format(java.util.Locale.ROOT, "success probability below %.2f (slope %.3f, bearing %.3f)",
+            closed = !explain ? CLOSED : String.format(java.util.Locale.ROOT,
+                    "success probability below %.2f (slope %.3f, bearing %.3f)",
                     minP, ps, pb);
         }
         if (closed == null && exposure.noGo(e)) {
@@ -280,7 +285,7 @@ public final class ConditionsWeighting implements RiskWeighting {
 
     /** @return why the edge is open or closed and every factor's probability, worked out again */
     public EdgeState explain(int edge) {
-        return compute(edge);
+        return compute(edge, true);
     }
 
     /** @return the bearing assessment of the soil under a LAS class for this weather and vehicle */

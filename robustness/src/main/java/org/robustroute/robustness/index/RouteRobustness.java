@@ -69,7 +69,8 @@ public final class RouteRobustness {
             default -> st.exposureReason();
         };
         if (!st.open()) {
-            reason = "closed: " + st.closedReason() + "; " + reason;
+            reason = st.closedReason().contains(reason) ? "closed: " + st.closedReason()
+                    : "closed: " + st.closedReason() + "; " + reason;
         }
         return new Factor(name, value, at[0], at[1], worst.edge(),
                 String.format(java.util.Locale.ROOT, "weakest P %.4f, %s", worstP, reason));

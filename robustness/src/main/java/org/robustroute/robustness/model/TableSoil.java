@@ -22,7 +22,8 @@ public final class TableSoil implements Soil {
      */
     public TableSoil(String name, double[] moisturePct, double[] cohesionKpa, double[] phiDeg, double unitWeightKnM3,
                      double dryDensityKgM3) {
-        if (moisturePct.length == 0 || moisturePct.length != cohesionKpa.length || moisturePct.length != phiDeg.length) {
+        int n = moisturePct.length;
+        if (n == 0 || n != cohesionKpa.length || n != phiDeg.length) {
             throw new IllegalArgumentException("soil " + name + ": the w, c and phi lists must be non-empty and equal");
         }
         for (int i = 1; i < moisturePct.length; i++) {

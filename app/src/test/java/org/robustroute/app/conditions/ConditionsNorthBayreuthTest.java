@@ -1,0 +1,138 @@
+package org.robustroute.app.conditions;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.EdgeKind;
+import org.robustroute.graph.GeoMath;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.NodeKind;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.graph.routing.AlgorithmKind;
+import org.robustroute.graph.routing.Path.Segment;
+import org.robustroute.graph.routing.Router;
+import org.robustroute.robustness.Conditions;
+import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.index.Factor;
+import org.robustroute.robustness.index.RobustnessIndex;
+import org.robustroute.robustness.index.RouteRobustness;
+import org.robustroute.terrain.TerrainParams;
+import org.robustroute.terrain.TerrainPreprocessor;
+
+/**
+ * Weather changes routes on the real merged road + terrain graph of North Bayreuth (a 2.9 km x 3.3 km part
+ * of the study area east of Neudrossenfeld, 20 m terrain grid from the SRTM DEM and the LAS class raster).
+ */
+class ConditionsNorthBayreuthTest {
+    static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
+    static final Path DATA = ROOT.resolve("../shared/data").normalize();
+    static final BBox AREA = BBox.parse("11.52,49.99,11.56,50.02");
+    // two road points found on this graph whose dry fastest route cuts across fields
+    static final double[] FROM = {50.00682, 11.55284};
+    static final double[] TO = {50.01682, 11.52331};
+
+    static Graph graph;
+    static RoadSpeeds speeds;
+    static ConfigSource config;
+
+    @BeforeAll
+    static void buildMergedGraph() {
+        Path osm = DATA.resolve("north-bayreuth.osm.pbf");
+        Path dem = DATA.resolve("north-bayreuth_srtm3_dem.tif");
+        Path las = DATA.resolve("north-bayreuth_landclass_las.tif");
+        for (Path p : List.of(osm, dem, las)) {
+            assertThat(Files.isRegularFile(p)).as("North Bayreuth data file missing: %s", p).isTrue();
+        }
+        config = new ConfigSource(ROOT.resolve("config"));
+        speeds = RoadConfig.load(config);
+        Graph roads = OsmImporter.importFile(osm, speeds, Progress.NONE).graph();
+        TerrainParams params = TerrainParams.load(config).withBbox(AREA);
+        graph = TerrainPreprocessor.run(roads, osm, List.of(dem), List.of(las), params, Double.NaN, config,
+                Progress.NONE).graph();
+    }
+
+    private static int nearestRoadNode(double[] ll) {
+        int best = -1;
+        double bestD = Double.MAX_VALUE;
+        for (int n = 0; n < graph.nodeCount(); n++) {
+            if (graph.nodeKind(n) != NodeKind.ROAD) {
+                continue;
+            }
+            double d = GeoMath.haversine(ll[0], ll[1], graph.lat(n), graph.lon(n));
+            if (d < bestD) {
+                bestD = d;
+                best = n;
+            }
+        }
+        assertThat(bestD).as("road node near %s,%s", ll[0], ll[1]).isLessThan(50);
+        return best;
+    }
+
+    private static double offRoadMetres(org.robustroute.graph.routing.Path p) {
+        double m = 0;
+        for (Segment s : p.segments()) {
+            if (graph.edgeKind(s.edge()) != EdgeKind.ROAD) {
+                m += s.share() * graph.length(s.edge());
+            }
+        }
+        return m;
+    }
+
+    @Test
+    void dryRouteCutsAcrossFieldsThatAfterRainCloses() {
+        ConditionsWeighting dry = new ConditionsWeighting(graph, speeds, Conditions.load(config, null, "dry-summer",
+                null));
+        ConditionsWeighting wet = new ConditionsWeighting(graph, speeds, Conditions.load(config, null, "after-rain",
+                null));
+        int s = nearestRoadNode(FROM);
+        int t = nearestRoadNode(TO);
+        org.robustroute.graph.routing.Path pDry = new Router(dry, AlgorithmKind.ASTAR).route(s, t);
+        org.robustroute.graph.routing.Path pWet = new Router(wet, AlgorithmKind.ASTAR).route(s, t);
+        assertThat(pDry).isNotNull();
+        assertThat(pWet).isNotNull();
+
+        // the dry route drives more than 500 m off-road; after rain every one of those edges is closed
+        assertThat(offRoadMetres(pDry)).isGreaterThan(500);
+        int closedByRain = 0;
+        for (Segment seg : pDry.segments()) {
+            if (graph.edgeKind(seg.edge()) != EdgeKind.ROAD) {
+                assertThat(dry.weight(seg.edge())).isFinite();
+                if (wet.weight(seg.edge()) == Double.POSITIVE_INFINITY) {
+                    closedByRain++;
+                }
+            }
+        }
+        assertThat(closedByRain).isGreaterThan(0);
+        // after rain the route keeps to the roads and takes longer
+        assertThat(offRoadMetres(pWet)).isZero();
+        assertThat(pWet.timeS()).isGreaterThan(pDry.timeS());
+
+        // the same (dry) route scored under both weathers: the index falls, bearing is the reason, placed on an
+        // off-road edge of the route inside the area
+        RobustnessIndex iDry = RouteRobustness.evaluate(pDry, dry);
+        RobustnessIndex iWet = RouteRobustness.evaluate(pDry, wet);
+        assertThat(iDry.value()).isGreaterThan(0.9);
+        assertThat(iWet.value()).isLessThan(iDry.value()).isZero();
+        Factor bearing = iWet.factor(ConditionsWeighting.BEARING);
+        assertThat(iWet.weakest().name()).isEqualTo(ConditionsWeighting.BEARING);
+        assertThat(bearing.value()).isZero();
+        assertThat(graph.edgeKind(bearing.edge())).isNotEqualTo(EdgeKind.ROAD);
+        assertThat(AREA.contains(bearing.lat(), bearing.lon())).isTrue();
+        assertThat(bearing.reason()).contains("soil does not carry the vehicle").contains("black-soil");
+        System.out.printf(java.util.Locale.ROOT, "dry: %.0f s, %.0f m off-road, %s%nafter rain: %.0f s%n"
+                        + "dry route after rain: %s%n", pDry.timeS(), offRoadMetres(pDry), iDry.describe(),
+                pWet.timeS(), iWet.describe());
+        // the after-rain route is fully usable after rain
+        assertThat(RouteRobustness.evaluate(pWet, wet).factor(ConditionsWeighting.BEARING).value())
+                .isGreaterThan(0.9);
+    }
+}
