@@ -1,0 +1,82 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class TrafficabilityCommandTest {
+    static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
+
+    record Run(int exit, String out, String err) {
+    }
+
+    static synchronized Run run(String... args) {
+        PrintStream oldOut = System.out;
+        PrintStream oldErr = System.err;
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        try {
+            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
+            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
+            picocli.CommandLine cl = RobustRouteCommand.commandLine();
+            cl.setErr(new java.io.PrintWriter(System.err, true));
+            cl.setOut(new java.io.PrintWriter(System.out, true));
+            int exit = cl.execute(args);
+            return new Run(exit, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+        } finally {
+            System.setOut(oldOut);
+            System.setErr(oldErr);
+        }
+    }
+
+    private static String config() {
+        return ROOT.resolve("config").toString();
+    }
+
+    @Test
+    void defaultTruckInDrySummer() {
+        Run r = run("trafficability", "--config", config());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("vehicle radar-truck: wheeled, 15000 kg, ground pressure 401.7 kPa")
+                .contains("tipping angle 40.8 deg, ice needed 65.5 cm")
+                .contains("weather dry-summer")
+                // asphalt: atan(0.75) = 36.9 deg dry, atan(0.45) = 24.2 deg wet
+                .containsPattern("asphalt\\s+0\\.75\\s+36\\.9\\s+0\\.45\\s+24\\.2\\s+36\\.9 deg as asphalt")
+                .contains("soil black-soil: now 18.0 % moisture")
+                .contains("stops carrying radar-truck at 32.4")
+                .contains("soil gypseous-soil");
+    }
+
+    @Test
+    void frozenWeatherShowsSnowOffRoadAndFrozenGround() {
+        Run r = run("trafficability", "--config", config(), "--weather", "frozen", "--vehicle", "tracked-carrier");
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("vehicle tracked-carrier: tracked, 12300 kg, ground pressure 59.4 kPa")
+                .contains("ground frozen")
+                .containsPattern("offroad .* 8\\.5 deg as snow")
+                .contains("(frozen)");
+    }
+
+    @Test
+    void badWeatherFileIsOneLineWithoutStackTrace(@TempDir Path tmp) throws Exception {
+        Path w = tmp.resolve("w.yaml");
+        Files.writeString(w, "season_moisture_pct: 20\nrain_24h_mm: -2\ntemperature_c: 5\n");
+        Run r = run("trafficability", "--config", config(), "--weather", w.toString());
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err().strip()).isEqualTo("error: " + w + ": field 'rain_24h_mm' is -2, outside the allowed"
+                + " range 0 .. 500 mm");
+    }
+
+    @Test
+    void unknownVehicleIsNamed() {
+        Run r = run("trafficability", "--config", config(), "--vehicle", "hovercraft");
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err()).startsWith("error: unknown vehicle 'hovercraft'").doesNotContain("Exception");
+    }
+}
