@@ -138,12 +138,13 @@ public final class OsmRoadReader {
         if (format == OsmFormat.PBF) {
             PbfStructure.check(file);
         }
-        run(file, "reading OSM ways", this::acceptWay);
+        long entities = run(file, "reading OSM ways", this::acceptWay, -1);
         nodeLat = new double[nodeUse.size()];
         nodeLon = new double[nodeUse.size()];
         Arrays.fill(nodeLat, Double.NaN);
         Arrays.fill(nodeLon, Double.NaN);
-        run(file, "reading OSM nodes", this::acceptNode);
+        // the first pass counted the entities, so the second can report how far it is
+        run(file, "reading OSM nodes", this::acceptNode, entities);
         if (nodesRead == 0 && waysRead == 0) {
             throw new org.robustroute.graph.DataException("OSM file " + file + " holds no OSM nodes or ways (is it"
                     + " an OSM extract at all?); give an OpenStreetMap extract of the area.");
@@ -192,9 +193,10 @@ public final class OsmRoadReader {
         return missingNodeRefs;
     }
 
-    private void run(Path file, String stage, Consumer<Entity> consumer) {
-        progress.update(stage, 0, -1);
-        EntitySink sink = new EntitySink(stage, consumer);
+    /** @return the number of entities (nodes, ways, relations, bounds) in the file */
+    private long run(Path file, String stage, Consumer<Entity> consumer, long expected) {
+        progress.update(stage, 0, expected);
+        EntitySink sink = new EntitySink(stage, consumer, expected);
         if (format == OsmFormat.PBF) {
             RunnableSource source = new OsmosisReader(file.toFile());
             source.setSink(sink);
@@ -203,7 +205,7 @@ public final class OsmRoadReader {
             } catch (RuntimeException | Error e) {
                 throw OsmErrors.translate(e, file, format, null);
             }
-            return;
+            return sink.seen;
         }
         // osmosis' XmlReader answers any XML syntax error by retrying the file as gzip, which hides the line and
         // column of the error; so the XML is parsed here with osmosis' own handler.
@@ -222,6 +224,7 @@ public final class OsmRoadReader {
         } finally {
             sink.close();
         }
+        return sink.seen;
     }
 
     /**
@@ -286,18 +289,20 @@ public final class OsmRoadReader {
     private final class EntitySink implements Sink {
         private final String stage;
         private final Consumer<Entity> consumer;
+        private final long expected;
         private long seen;
 
-        EntitySink(String stage, Consumer<Entity> consumer) {
+        EntitySink(String stage, Consumer<Entity> consumer, long expected) {
             this.stage = stage;
             this.consumer = consumer;
+            this.expected = expected;
         }
 
         @Override
         public void process(EntityContainer container) {
             if (++seen % PROGRESS_EVERY == 0) {
                 progress.checkCancelled();
-                progress.update(stage, seen, -1);
+                progress.update(stage, seen, expected);
             }
             consumer.accept(container.getEntity());
         }

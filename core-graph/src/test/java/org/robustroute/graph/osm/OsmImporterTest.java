@@ -80,7 +80,7 @@ class OsmImporterTest {
         Progress p = new Progress() {
             @Override
             public void update(String stage, long done, long total) {
-                seen.add(stage + " " + done);
+                seen.add(stage + " " + done + " " + total);
             }
 
             @Override
@@ -90,9 +90,24 @@ class OsmImporterTest {
         };
         assertThatThrownBy(() -> OsmImporter.importFile(realData("north-bayreuth.osm.pbf"), SPEEDS, p))
                 .isInstanceOf(Progress.CancelledException.class);
-        assertThat(seen).first().isEqualTo("reading OSM ways 0");
+        assertThat(seen).first().isEqualTo("reading OSM ways 0 -1");
         assertThatThrownBy(() -> OsmImporter.importFile(realData("north-bayreuth.osm.gz"), SPEEDS, p))
                 .isInstanceOf(Progress.CancelledException.class);
+    }
+
+    @Test
+    void secondPassReportsItsTotalFromTheFirst() {
+        List<long[]> nodesPass = Collections.synchronizedList(new ArrayList<>());
+        Progress p = (stage, done, total) -> {
+            if (stage.equals("reading OSM nodes")) {
+                nodesPass.add(new long[] {done, total});
+            }
+        };
+        OsmImporter.importFile(realData("north-bayreuth.osm.pbf"), SPEEDS, p);
+        // 58 631 nodes + 7 801 ways + 179 relations (PROVENANCE.md), and the header bounds
+        long entities = 58_631 + 7_801 + 179 + 1;
+        assertThat(nodesPass).hasSizeGreaterThan(2).allSatisfy(u -> assertThat(u[1]).isEqualTo(entities));
+        assertThat(nodesPass.get(nodesPass.size() - 1)[0]).isEqualTo(entities);
     }
 
     @Test
