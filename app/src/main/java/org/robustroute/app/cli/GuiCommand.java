@@ -15,15 +15,26 @@ public final class GuiCommand implements Callable<Integer> {
     @Option(names = "--graph", paramLabel = "FILE", description = "graph file (.rrg) to open")
     Path graph;
 
+    @Option(names = "--dem", paramLabel = "FILE", description = "elevation raster shown as hillshade")
+    Path dem;
+
+    @Option(names = "--classes", paramLabel = "FILE", description = "land-class raster (LAS codes) shown in colour")
+    Path classes;
+
     @Override
     public Integer call() throws InterruptedException {
-        openAndWait(graph);
+        openAndWait(graph, dem, classes);
         return 0;
     }
 
     /** Opens the application on the graph file (or none) and returns when its window is closed. */
     static void openAndWait(Path graph) throws InterruptedException {
-        MainFrame frame = RobustRouteApp.open(graph);
+        openAndWait(graph, null, null);
+    }
+
+    /** As {@link #openAndWait(Path)}, also showing the rasters (either may be null) as map layers. */
+    static void openAndWait(Path graph, Path dem, Path classes) throws InterruptedException {
+        MainFrame frame = RobustRouteApp.open(graph, dem, classes);
         CountDownLatch closed = new CountDownLatch(1);
         frame.addWindowListener(new java.awt.event.WindowAdapter() {
             @Override

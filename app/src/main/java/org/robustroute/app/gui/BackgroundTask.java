@@ -74,12 +74,10 @@ public final class BackgroundTask<T> extends SwingWorker<T, Void> {
                 message = what + ": cancelled";
             } else {
                 message = what + ": failed";
-                panel.end(message);
                 ErrorDialogs.show(parent, what, cause);
             }
         } catch (RuntimeException e) {
             message = what + ": failed";
-            panel.end(message);
             ErrorDialogs.show(parent, what, e);
         } finally {
             panel.end(message);

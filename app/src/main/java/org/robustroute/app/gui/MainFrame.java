@@ -342,6 +342,10 @@ public final class MainFrame extends JFrame {
         view.setName("viewMenu");
         layersMenu.setName("layersMenu");
         view.add(layersMenu);
+        JMenuItem rasters = new JMenuItem("Terrain rasters...");
+        rasters.setName("terrainRasters");
+        rasters.addActionListener(e -> chooseRasters());
+        view.add(rasters);
         JMenuItem home = new JMenuItem("Zoom to data");
         home.setName("zoomData");
         home.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0));
@@ -588,6 +592,12 @@ public final class MainFrame extends JFrame {
         for (MapLayer l : map.layers()) {
             map.removeLayer(l);
         }
+        if (landClassLayer != null) {
+            map.addLayer(landClassLayer);
+        }
+        if (hillshadeLayer != null) {
+            map.addLayer(0, hillshadeLayer);
+        }
         map.addLayer(new RoadsLayer(g, lookup));
         map.addLayer(new TerrainGraphLayer(g, lookup));
         map.addLayer(routesLayer);
@@ -787,9 +797,61 @@ public final class MainFrame extends JFrame {
     private record Replanned(List<PlannedRoute> routes, List<String> dropped) {
     }
 
+    private transient org.robustroute.terrain.ElevationSource demSource;
+    private transient org.robustroute.terrain.ClassSource classSource;
+    private transient MapLayer hillshadeLayer;
+    private transient MapLayer landClassLayer;
+
+    /**
+     * Opens the rasters in the background and shows them as the hillshade and land-class layers under the roads.
+     *
+     * @param dem     elevation raster, or null to keep the current one
+     * @param classes land-class raster (LAS codes), or null to keep the current one
+     */
+    public void showRasters(Path dem, Path classes) {
+        if (dem == null && classes == null) {
+            return;
+        }
+        BackgroundTask.start("Opening terrain rasters", p -> new Object[]{
+            dem == null ? null : org.robustroute.terrain.Rasters.openElevation(dem),
+            classes == null ? null : org.robustroute.terrain.Rasters.openClasses(classes)}, r -> {
+                if (r[0] != null) {
+                    if (hillshadeLayer != null) {
+                        map.removeLayer(hillshadeLayer);
+                        demSource.close();
+                    }
+                    demSource = (org.robustroute.terrain.ElevationSource) r[0];
+                    hillshadeLayer = new org.robustroute.app.gui.layer.HillshadeLayer(demSource);
+                    map.addLayer(0, hillshadeLayer);
+                }
+                if (r[1] != null) {
+                    if (landClassLayer != null) {
+                        map.removeLayer(landClassLayer);
+                        classSource.close();
+                    }
+                    classSource = (org.robustroute.terrain.ClassSource) r[1];
+                    landClassLayer = new org.robustroute.app.gui.layer.LandClassLayer(classSource);
+                    map.addLayer(hillshadeLayer != null ? 1 : 0, landClassLayer);
+                }
+                rebuildLayersMenu();
+            }, null, this, tasks);
+    }
+
+    private void chooseRasters() {
+        JFileChooser fc = new JFileChooser();
+        fc.setDialogTitle("Elevation raster for the hillshade (Cancel to skip)");
+        Path dem = fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
+        fc.setDialogTitle("Land-class raster, LAS codes (Cancel to skip)");
+        Path cls = fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
+        showRasters(dem, cls);
+    }
+
     /** Opens the preprocessing wizard; its result is opened when it finishes. */
     public PreprocessWizard openWizard() {
-        PreprocessWizard w = new PreprocessWizard(this, config, this::openGraph);
+        PreprocessWizard w = new PreprocessWizard(this, config, r -> {
+            openGraph(r.output());
+            showRasters(r.dem().isEmpty() ? null : r.dem().get(0), r.classes().isEmpty() ? null : r.classes().get(0));
+        });
         w.setVisible(true);
         return w;
     }
@@ -808,7 +870,7 @@ public final class MainFrame extends JFrame {
             }
             try {
                 writer.accept(p);
-                tasks.end("Wrote " + p);
+                tasks.message("Wrote " + p);
             } catch (RuntimeException ex) {
                 ErrorDialogs.show(this, "Writing " + p.getFileName(), ex);
             }

@@ -43,7 +43,7 @@ public final class PreprocessWizard extends JDialog {
     private static final long serialVersionUID = 1L;
 
     private final transient ConfigSource config;
-    private final transient Consumer<Path> onDone;
+    private final transient Consumer<Request> onDone;
     private final JTextField osm = new JTextField(30);
     private final JTextField dem = new JTextField(30);
     private final JTextField classes = new JTextField(30);
@@ -58,7 +58,7 @@ public final class PreprocessWizard extends JDialog {
     private final JButton run = new JButton("Run");
     private final JButton close = new JButton("Close");
 
-    public PreprocessWizard(Window owner, ConfigSource config, Consumer<Path> onDone) {
+    public PreprocessWizard(Window owner, ConfigSource config, Consumer<Request> onDone) {
         super(owner, "Preprocess OSM and terrain", ModalityType.MODELESS);
         this.config = config;
         this.onDone = onDone;
@@ -148,8 +148,17 @@ public final class PreprocessWizard extends JDialog {
         return b;
     }
 
-    /** What the form asks for, checked. */
-    record Request(Path osm, List<Path> dem, List<Path> classes, double spacingM, BBox bbox, Path output) {
+    /**
+     * What the form asks for, checked.
+     *
+     * @param osm      the OSM file
+     * @param dem      elevation rasters (empty for none)
+     * @param classes  class rasters (empty: derived from the OSM file)
+     * @param spacingM terrain grid spacing, metres
+     * @param bbox     the area, or null for the whole OSM extent
+     * @param output   the graph file written
+     */
+    public record Request(Path osm, List<Path> dem, List<Path> classes, double spacingM, BBox bbox, Path output) {
     }
 
     /**
@@ -228,7 +237,7 @@ public final class PreprocessWizard extends JDialog {
             return m.report().summary();
         }, text -> {
             summary.setText(text);
-            onDone.accept(r.output());
+            onDone.accept(r);
         }, () -> run.setEnabled(true), this, tasks);
     }
 

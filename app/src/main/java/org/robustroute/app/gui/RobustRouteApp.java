@@ -28,6 +28,23 @@ public final class RobustRouteApp {
         return open(graphFile, ConfigSource.defaults());
     }
 
+    /**
+     * As {@link #open(Path)}, also showing the rasters as hillshade and land-class layers.
+     *
+     * @param dem     elevation raster, or null
+     * @param classes land-class raster (LAS codes), or null
+     */
+    public static MainFrame open(Path graphFile, Path dem, Path classes) {
+        for (Path p : new Path[]{dem, classes}) {
+            if (p != null && !Files.isRegularFile(p)) {
+                throw new DataException("raster " + p + " does not exist: check the path");
+            }
+        }
+        MainFrame f = open(graphFile, ConfigSource.defaults());
+        SwingUtilities.invokeLater(() -> f.showRasters(dem, classes));
+        return f;
+    }
+
     /** As {@link #open(Path)} with the configuration from the given source. */
     public static MainFrame open(Path graphFile, ConfigSource config) {
         if (GraphicsEnvironment.isHeadless()) {

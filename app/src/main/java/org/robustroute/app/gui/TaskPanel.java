@@ -22,6 +22,7 @@ public final class TaskPanel extends JPanel {
     private final JProgressBar bar = new JProgressBar(0, 1000);
     private final JButton cancel = new JButton("Cancel");
     private transient TaskProgress current;
+    private int running;
 
     public TaskPanel() {
         super(new BorderLayout(6, 0));
@@ -47,12 +48,13 @@ public final class TaskPanel extends JPanel {
 
     /** @return true while a task runs */
     public boolean isBusy() {
-        return current != null;
+        return running > 0;
     }
 
     /** Shows a new task and returns the progress it reports to. Call on the event thread. */
     public Progress begin(String what) {
         current = new TaskProgress(what);
+        running++;
         label.setText(what + "...");
         bar.setIndeterminate(true);
         bar.setString("");
@@ -64,9 +66,17 @@ public final class TaskPanel extends JPanel {
 
     /** Hides the task and shows a closing message. Call on the event thread. */
     public void end(String message) {
-        current = null;
-        idle();
+        running = Math.max(0, running - 1);
+        if (running == 0) {
+            current = null;
+            idle();
+        }
         label.setText(message == null ? " " : message);
+    }
+
+    /** Shows a message without touching the running tasks. */
+    public void message(String text) {
+        label.setText(text);
     }
 
     private void idle() {

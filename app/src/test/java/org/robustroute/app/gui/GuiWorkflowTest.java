@@ -398,14 +398,19 @@ class GuiWorkflowTest {
         assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.LINK)).isGreaterThan(0);
         assertThat(java.nio.file.Files.exists(out)).isTrue();
         d.button("wizardClose").click();
+        java.util.List<String> layers = GuiActionRunner.execute(() -> frame.mapView().layers().stream()
+                .map(org.robustroute.app.gui.map.MapLayer::name).toList());
+        assertThat(layers).startsWith("Hillshade", "Land classes", "Roads", "Terrain graph");
+        GuiActionRunner.execute(() -> frame.mapView().zoomHome());
+        GuiTestSupport.screenshot(frame, "12-merged-graph-hillshade-land-classes");
+        window.menuItem("viewMenu").click();
+        window.menuItem("layersMenu").click();
         window.menuItem("layer.Terrain graph").click();
-        GuiActionRunner.execute(() -> frame.mapView().setState(frame.viewState()
-                .centeredOn(50.005, 11.52).zoomAt(1, 0, 0)));
         GuiActionRunner.execute(() -> {
             org.robustroute.app.gui.map.MapViewState s = frame.viewState();
             frame.mapView().setState(org.robustroute.app.gui.map.MapViewState.of(50.005, 11.52, 6, s.width(),
                     s.height()));
         });
-        GuiTestSupport.screenshot(frame, "12-merged-graph-terrain-layer");
+        GuiTestSupport.screenshot(frame, "13-terrain-graph-layer");
     }
 }

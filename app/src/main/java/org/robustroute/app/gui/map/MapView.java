@@ -83,6 +83,13 @@ public final class MapView extends JComponent {
         repaint();
     }
 
+    /** Adds a layer at a position of the paint order (0 = painted first, at the bottom). */
+    public void addLayer(int index, MapLayer layer) {
+        layers.add(Math.max(0, Math.min(index, layers.size())), layer);
+        layer.addChangeListener(this::repaint);
+        repaint();
+    }
+
     /** Removes a layer and its buffered picture. */
     public void removeLayer(MapLayer layer) {
         layers.remove(layer);
