@@ -121,7 +121,8 @@ public final class ConditionsWeighting implements RiskWeighting {
             pSlope[e] = (float) st.pSlope();
             pBearing[e] = (float) st.pBearing();
             pExposure[e] = (float) st.pExposure();
-            risk[e] = st.open() ? riskOf(st.pSlope(), st.pBearing(), st.pExposure()) : Double.POSITIVE_INFINITY;
+            // from the stored (float) probabilities, so that path risk and route index agree exactly
+            risk[e] = st.open() ? riskOf(pSlope[e], pBearing[e], pExposure[e]) : Double.POSITIVE_INFINITY;
             double len = graph.length(e);
             if (len > 0 && st.weight() < Double.POSITIVE_INFINITY) {
                 minPerMetre = Math.min(minPerMetre, st.weight() / len);
