@@ -5,11 +5,12 @@ import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.util.IntList;
 
 /**
- * Finds the edges a roadblock closes: the graph's {@link LocationIndex} lists the edges whose polyline meets the
- * block's bounding box, and the block's exact geometric test decides (the same test that decides whether a piece
+ * Finds the edges a roadblock closes: the graph's {@link LocationIndex} lists candidates (edges within the circle
+ * plus a little slack, or whose polyline meets a polygon's bounding box), and the block's exact geometric test decides (the same test that decides whether a piece
  * of the route touches the block, so the two can never disagree). Immutable, safe to share between threads.
  */
 public final class EdgeLocator {
+    private static final double CIRCLE_SLACK_M = 0.5;
     private final LocationIndex index;
 
     /** @param index the spatial index of the graph the blocks are placed on */
@@ -36,6 +37,16 @@ public final class EdgeLocator {
     public int[] closedEdges(Roadblock block) {
         IntList out = new IntList();
         Graph g = index.graph();
+        if (block instanceof CircleBlock c) {
+            // the index's own circle query is the cheaper prefilter (same local projection); half a metre of slack
+            // so that rounding never drops an edge the exact test keeps
+            for (int e : index.edgesCrossingCircle(c.lat(), c.lon(), c.radiusM() + CIRCLE_SLACK_M)) {
+                if (block.crossesEdge(g, e)) {
+                    out.add(e);
+                }
+            }
+            return out.toArray();
+        }
         index.edgesInBox(block.bounds(), e -> {
             if (block.crossesEdge(g, e)) {
                 out.add(e);

@@ -30,6 +30,12 @@ import org.robustroute.graph.util.IntList;
  * Every node on the old route after the block, and almost every node around it, is clean, so the search stops as
  * soon as it has found its way round the closed edges: its work is the detour, not the whole graph.
  * <p>
+ * <b>Cuts.</b> A block that cuts the destination off would make A* settle everything the start can reach. A
+ * reachability search backwards from the destination pieces in the blocked graph runs in lockstep, one node per A*
+ * step, until the two searches touch. If it runs dry first, the set of nodes that can still reach the destination
+ * is complete and holds no node A* has reached, in particular no source: the block is a cut. When the destination's
+ * side is the larger one, A* exhausts first and reports the cut itself.
+ * <p>
  * Not thread-safe: one instance per thread, work arrays reused between searches with a version stamp.
  */
 final class FastDetourSolver implements DetourSolver {
@@ -43,6 +49,8 @@ final class FastDetourSolver implements DetourSolver {
     private final int[] settled;
     private final int[] cleanStamp;
     private final boolean[] clean;
+    private final int[] backSeen;
+    private final int[] backQueue;
     private final MinHeap heap = new MinHeap();
     private final IntList chain = new IntList();
     private int version;
@@ -58,6 +66,8 @@ final class FastDetourSolver implements DetourSolver {
         settled = new int[n];
         cleanStamp = new int[n];
         clean = new boolean[n];
+        backSeen = new int[n];
+        backQueue = new int[n];
     }
 
     @Override
@@ -76,12 +86,42 @@ final class FastDetourSolver implements DetourSolver {
             }
         }
         int settledCount = 0;
+        int backHead = 0;
+        int backTail = 0;
+        boolean backDone = false;
+        for (int i = 0; i < targets.nodes().length; i++) {
+            int t = targets.nodes()[i];
+            if (targets.costs()[i] < Double.POSITIVE_INFINITY && backSeen[t] != version) {
+                backSeen[t] = version;
+                backQueue[backTail++] = t;
+                backDone |= reached[t] == version;
+            }
+        }
         // a destination piece reached directly; needed when a target's tree path is dirty but its own piece is open
         double best = Double.POSITIVE_INFINITY;
         int bestTarget = -1;
         while (!heap.isEmpty()) {
             if (heap.peekKey() >= best) {
                 break;
+            }
+            if (!backDone) {
+                // one step of a reachability search backwards from the destination in the blocked graph, in lockstep:
+                // when the destination's side is a small pocket (a dead end behind the block) it runs dry long
+                // before A* would have exhausted the start's side, and proves the cut
+                if (backHead == backTail) {
+                    return null;
+                }
+                int y = backQueue[backHead++];
+                for (int i = graph.inEdgesFrom(y), end = graph.inEdgesFromEnd(y); i < end && !backDone; i++) {
+                    int e = graph.inEdge(i);
+                    int v = graph.source(e);
+                    if (backSeen[v] != version && blocked.weight(e) < Double.POSITIVE_INFINITY) {
+                        backSeen[v] = version;
+                        backQueue[backTail++] = v;
+                        // the two searches touch: a way round exists, A* will find the best one
+                        backDone = reached[v] == version;
+                    }
+                }
             }
             int x = heap.pop();
             if (settled[x] == version) {
@@ -115,6 +155,7 @@ final class FastDetourSolver implements DetourSolver {
                 if (gy < weightOf(y) && hy < Double.POSITIVE_INFINITY) {
                     label(y, gy, e);
                     heap.push(gy + hy, y);
+                    backDone |= backSeen[y] == version;
                 }
             }
         }
@@ -149,6 +190,7 @@ final class FastDetourSolver implements DetourSolver {
             java.util.Arrays.fill(reached, 0);
             java.util.Arrays.fill(settled, 0);
             java.util.Arrays.fill(cleanStamp, 0);
+            java.util.Arrays.fill(backSeen, 0);
             version = 1;
         }
     }
