@@ -30,6 +30,7 @@ import org.openstreetmap.osmosis.xml.common.CompressionMethod;
 import org.openstreetmap.osmosis.xml.common.SaxParserFactory;
 import org.openstreetmap.osmosis.xml.v0_6.impl.OsmHandler;
 import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
 import org.robustroute.graph.EdgeAttributes;
 import org.robustroute.graph.EdgeFlags;
 import org.robustroute.graph.EdgeKind;
@@ -98,6 +99,7 @@ public final class OsmRoadReader {
     private long reversibleSkipped;
     private long degenerateDropped;
     private long missingNodeRefs;
+    private long waysWithEdges;
     private OsmFormat format;
 
     /**
@@ -130,7 +132,7 @@ public final class OsmRoadReader {
      *
      * @param file an OSM file
      * @return a builder with the road nodes and edges (not yet reduced to a connected component)
-     * @throws org.robustroute.graph.DataException naming the file and the problem when it cannot be read
+     * @throws DataException naming the file and the problem when it cannot be read
      * @throws Progress.CancelledException when the progress asked to stop
      */
     public GraphBuilder read(Path file) {
@@ -146,12 +148,12 @@ public final class OsmRoadReader {
         // the first pass counted the entities, so the second can report how far it is
         run(file, "reading OSM nodes", this::acceptNode, entities);
         if (nodesRead == 0 && waysRead == 0) {
-            throw new org.robustroute.graph.DataException("OSM file " + file + " holds no OSM nodes or ways (is it"
+            throw new DataException("OSM file " + file + " holds no OSM nodes or ways (is it"
                     + " an OSM extract at all?); give an OpenStreetMap extract of the area.");
         }
         GraphBuilder b = buildEdges();
         if (b.edgeCount() == 0) {
-            throw new org.robustroute.graph.DataException("OSM file " + file + " holds " + waysRead + " ways but no"
+            throw new DataException("OSM file " + file + " holds " + waysRead + " ways but no"
                     + " road a vehicle may drive (highway classes of config/roads.yaml without access=no/private);"
                     + " check that the extract covers roads.");
         }
@@ -173,9 +175,9 @@ public final class OsmRoadReader {
         return nodesRead;
     }
 
-    /** @return number of ways kept as roads */
+    /** @return number of ways kept as roads: drivable, open to motor vehicles, and giving at least one edge */
     public long roadWaysKept() {
-        return ways.size();
+        return waysWithEdges;
     }
 
     /** @return number of {@code oneway=reversible} road ways left out */
@@ -442,6 +444,7 @@ public final class OsmRoadReader {
             }
             seg.clear();
             int known = 0;
+            int edgesBefore = b.edgeCount();
             for (int idx : w.nodes) {
                 if (Double.isNaN(nodeLat[idx])) {
                     missingNodeRefs++;
@@ -466,6 +469,9 @@ public final class OsmRoadReader {
             }
             if (seg.size() >= 2) {
                 emit(b, graphNode, w, seg, a);
+            }
+            if (b.edgeCount() > edgesBefore) {
+                waysWithEdges++;
             }
             if (known < 2 && known < w.nodes.length) {
                 warnings.warn("way " + w.id + " has fewer than two of its nodes in the file and is left out");

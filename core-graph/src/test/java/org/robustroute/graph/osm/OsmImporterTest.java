@@ -56,7 +56,7 @@ class OsmImporterTest {
         ImportResult r = OsmImporter.importFile(fixture("missing-node.osm"), SPEEDS, Progress.NONE);
         String s = r.report().summary();
         assertThat(s).contains("Imported missing-node.osm (OSM XML) in ")
-                .contains("ways read 2, road ways kept 2")
+                .contains("ways read 2, road ways kept 1")
                 .contains("graph: 2 nodes, 2 directed edges")
                 .contains("dropped outside the largest strongly connected component: 2 nodes, 2 edges")
                 .contains("warnings: 4")
