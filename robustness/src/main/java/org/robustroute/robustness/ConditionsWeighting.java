@@ -182,7 +182,8 @@ public final class ConditionsWeighting implements RiskWeighting {
         double iceNeeded = Double.NaN;
         if (water) {
             iceNeeded = GoldIce.requiredThicknessCm(v.massKg(), s.goldAKgPerCm2());
-            double h = w.temperatureC() < 0 ? w.iceThicknessCm() : 0;
+            // the ice thickness is the weather's statement about the lakes (MODELS.md section 7)
+            double h = w.iceThicknessCm();
             pb = SuccessProbability.of(h - iceNeeded, s.iceSigmaCm());
             if (closed == null && !(h >= iceNeeded)) {
                 closed = !explain ? CLOSED : h <= 0 ? "open water" : String.format(java.util.Locale.ROOT,
