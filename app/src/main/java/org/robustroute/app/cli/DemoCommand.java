@@ -16,7 +16,6 @@ import java.util.Map;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
-import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.RoadSpeeds;
@@ -25,11 +24,20 @@ import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.Path.Segment;
-import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
+import org.robustroute.app.report.PenaltyHistogramChart;
+import org.robustroute.app.report.SimulatedRoute;
+import org.robustroute.app.report.SimulationGeoJson;
+import org.robustroute.app.report.SimulationReport;
+import org.robustroute.graph.alt.ParetoRoute;
+import org.robustroute.graph.alt.ParetoRoutes;
+import org.robustroute.robustness.Conditions;
+import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.index.RobustnessIndex;
+import org.robustroute.robustness.sim.RouteSimulation;
 import org.robustroute.robustness.sim.EdgeLocator;
 import org.robustroute.robustness.sim.RoadblockSimulator;
 import org.robustroute.robustness.sim.RouteStatistics;
@@ -52,6 +60,11 @@ public final class DemoCommand implements Callable<Integer> {
     static final String START = "50.0300,11.5700";
     /** Destination south-west of the river (Heinersreuth area), degrees. */
     static final String DESTINATION = "49.9820,11.5000";
+
+    /** The vehicle of the demo (config/vehicles). */
+    static final String VEHICLE = "radar-truck";
+    /** The weathers the demo compares (config/weather): dry ground, then wet ground that closes fields. */
+    static final List<String> WEATHERS = List.of("dry-summer", "after-rain");
 
     @Option(names = "--data", description = "folder with the North Bayreuth files (default: $ROBUSTROUTE_DATA, "
             + "else ../shared/data beside the project)")
@@ -80,45 +93,68 @@ public final class DemoCommand implements Callable<Integer> {
         System.out.println("graph " + graphFile + ":");
         System.out.print(GraphInfo.describe(g));
 
-        Weighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
         LocationIndex index = new LocationIndex(g);
-        Snap from = RouteCommand.snap(index, w, "start", START, rc);
-        Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, rc);
+        SimulationSettings settings = SimulationConfig.load(cs);
+        for (String weather : WEATHERS) {
+            Conditions conditions = Conditions.load(cs, VEHICLE, weather, null);
+            ConditionsWeighting w = new ConditionsWeighting(g, speeds, conditions);
+            planAndSimulate(w, new SimulateCommand.Setup(w, rc, true), cs, index, settings, weather, progress);
+        }
+        paretoFront(new ConditionsWeighting(g, speeds, Conditions.load(cs, VEHICLE, WEATHERS.get(0), null)), index,
+                rc);
+        if (gui) {
+            GuiCommand.openAndWait(graphFile);
+        }
+        return 0;
+    }
 
+    /** Alternatives under one weather, their robustness, a roadblock simulation, and the files of it all. */
+    private void planAndSimulate(ConditionsWeighting w, SimulateCommand.Setup setup, ConfigSource cs,
+                                 LocationIndex index, SimulationSettings settings, String weather,
+                                 ConsoleProgress progress) throws IOException {
+        Snap from = RouteCommand.snap(index, w, "start", START, setup.routing);
+        Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, setup.routing);
         AlternativeSet set = new AlternativeRoutes(w, AlternativeParams.defaults()).find(from, to);
         if (!set.found()) {
-            throw new org.robustroute.graph.DataException("demo: no route across the Roter Main in " + graphFile
-                    + "; delete the file to rebuild it");
+            throw new org.robustroute.graph.DataException("demo: no route across the Roter Main for the "
+                    + VEHICLE + " in " + weather + " weather; check config/ or delete the graph file to rebuild it");
         }
-        System.out.printf(Locale.ROOT, "%nroutes from %s (north-east of the Roter Main) to %s (south-west), %s:%n",
-                START, DESTINATION, w.name());
+        System.out.printf(Locale.ROOT, "%n=== %s, weather %s: routes from %s (north-east of the Roter Main) to %s "
+                + "(south-west) ===%n", VEHICLE, weather, START, DESTINATION);
         List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
         List<String> labels = new ArrayList<>();
         for (int i = 0; i < set.routes().size(); i++) {
             Alternative alt = set.routes().get(i);
             String label = i == 0 ? "fastest" : "alternative " + i;
-            System.out.printf(Locale.ROOT, "%n%s: %s, %s, stretch %.3f, sharing with fastest %.0f %%%n", label,
-                    CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()), alt.stretch(),
-                    100 * alt.sharingWithBest());
+            System.out.printf(Locale.ROOT, "%n%s: %s, %s, stretch %.3f, sharing with fastest %.0f %%, off-road %s%n",
+                    label, CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()),
+                    alt.stretch(), 100 * alt.sharingWithBest(), CliSupport.formatLength(offRoadM(alt.path())));
             System.out.print(RouteDescription.format(alt.path()));
             System.out.println("    crosses the river on: " + bridges(alt.path()));
             paths.add(alt.path());
             labels.add(label);
         }
-
-        SimulationSettings settings = SimulationConfig.load(cs);
-        RoadblockSimulator sim = new RoadblockSimulator(w, new EdgeLocator(index), settings);
-        SimulationRun run = sim.simulate(paths, progress);
+        SimulationRun run = new RoadblockSimulator(w, new EdgeLocator(index), settings).simulate(paths, progress);
         progress.finishLine();
-        System.out.printf(Locale.ROOT, "%nroadblock simulation (%s model):%n", settings.model());
+        List<SimulatedRoute> routes = new ArrayList<>();
         List<Map<String, Object>> figures = new ArrayList<>();
+        System.out.printf(Locale.ROOT, "%nrobustness and roadblocks (%s model, a %.0f m block every %.0f m):%n",
+                settings.model().cliName(), settings.radiusM(), settings.spacingM());
         for (int i = 0; i < paths.size(); i++) {
-            RouteStatistics st = run.routes().get(i).statistics();
-            System.out.printf(Locale.ROOT, "    %-14s %4d blocks: mean %s, P90 %s, worst %s, cut %.0f %%, "
-                            + "re-routability %.2f%n", labels.get(i), st.points(), CliSupport.formatDuration(st.mean()),
-                    CliSupport.formatDuration(st.p90()), CliSupport.formatDuration(st.maxFinite()),
-                    100 * st.cutShare(), st.reroutability());
+            RouteSimulation sim = run.routes().get(i);
+            RobustnessIndex ri = SimulateCommand.index(setup, cs, sim);
+            routes.add(new SimulatedRoute(labels.get(i), sim, ri));
+            RouteStatistics st = sim.statistics();
+            System.out.printf(Locale.ROOT, "    %-14s index %.3f (%s); %d blocks: mean %s, P90 %s, worst %s, "
+                            + "cut %.1f %% of the length%n", labels.get(i), ri.value(), factors(ri), st.points(),
+                    CliSupport.formatDuration(st.mean()), st.p90() == Double.POSITIVE_INFINITY ? "cut"
+                            : CliSupport.formatDuration(st.p90()), CliSupport.formatDuration(st.maxFinite()),
+                    100 * st.cutShare());
+            if (ri.weakest() != null && ri.weakest().value() < 1) {
+                System.out.println("        weakest: " + ri.weakest().name() + " - " + ri.weakest().reason());
+            }
             Map<String, Object> f = new LinkedHashMap<>();
+            f.put("robustness_index", ri.value());
             f.put("penalty_mean_s", st.mean());
             f.put("penalty_p90_s", st.p90());
             f.put("penalty_max_s", st.maxFinite());
@@ -126,14 +162,57 @@ public final class DemoCommand implements Callable<Integer> {
             f.put("reroutability", st.reroutability());
             figures.add(f);
         }
-        Path geojson = out.resolve("routes.geojson");
-        Path gpx = out.resolve("routes.gpx");
-        RouteExports.write(RouteExports.of(paths, labels, figures), geojson, gpx);
-        System.out.println("\nwrote " + geojson + ", " + gpx);
-        if (gui) {
-            GuiCommand.openAndWait(graphFile);
+        Path dir = out.resolve(weather);
+        Files.createDirectories(dir);
+        Map<String, String> about = new LinkedHashMap<>();
+        about.put("graph", out.resolve("north-bayreuth.rrg").toString());
+        about.put("from", START);
+        about.put("to", DESTINATION);
+        about.put("vehicle", VEHICLE);
+        about.put("weather", weather);
+        about.put("penalty_unit", "s");
+        RouteExports.write(RouteExports.of(paths, labels, figures), dir.resolve("routes.geojson"),
+                dir.resolve("routes.gpx"));
+        SimulationReport.write(dir.resolve("report.json"), about, routes, run);
+        SimulationGeoJson.write(dir.resolve("penalties.geojson"), routes, run);
+        PenaltyHistogramChart.write(dir.resolve("histogram.png"), routes, settings.histogramBins());
+        System.out.println("wrote " + dir + "/{routes.geojson, routes.gpx, report.json, penalties.geojson, "
+                + "histogram.png}");
+    }
+
+    /** The supported Pareto front of time against robustness. */
+    private static void paretoFront(ConditionsWeighting w, LocationIndex index, RoutingConfig rc) {
+        Snap from = RouteCommand.snap(index, w, "start", START, rc);
+        Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, rc);
+        List<ParetoRoute> front = new ParetoRoutes(w).front(from, to);
+        System.out.printf(Locale.ROOT, "%n=== time against robustness (%s, %s): %d route(s) on the front ===%n",
+                VEHICLE, WEATHERS.get(0), front.size());
+        for (ParetoRoute r : front) {
+            System.out.printf(Locale.ROOT, "    %-12s %7.1f s, success probability %.4f (lambda %.1f s)%n",
+                    r.kind().name().toLowerCase(Locale.ROOT).replace('_', '-'), r.timeS(), r.probability(),
+                    r.lambda());
         }
-        return 0;
+    }
+
+    private static String factors(RobustnessIndex ri) {
+        StringBuilder sb = new StringBuilder();
+        for (org.robustroute.robustness.index.Factor f : ri.factors()) {
+            if (sb.length() > 0) {
+                sb.append(", ");
+            }
+            sb.append(f.name()).append(' ').append(String.format(Locale.ROOT, "%.3f", f.value()));
+        }
+        return sb.toString();
+    }
+
+    private static double offRoadM(org.robustroute.graph.routing.Path p) {
+        double m = 0;
+        for (Segment s : p.segments()) {
+            if (p.graph().edgeKind(s.edge()).isOffRoad()) {
+                m += s.share() * p.graph().length(s.edge());
+            }
+        }
+        return m;
     }
 
     /** Names of the bridges the route takes, with their OSM way ids. */

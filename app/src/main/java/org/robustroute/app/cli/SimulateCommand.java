@@ -218,7 +218,7 @@ public final class SimulateCommand implements Callable<Integer> {
         return paths;
     }
 
-    private static RobustnessIndex index(Setup setup, ConfigSource cs, RouteSimulation sim) {
+    static RobustnessIndex index(Setup setup, ConfigSource cs, RouteSimulation sim) {
         if (setup.weighting instanceof ConditionsWeighting cw) {
             return RouteRobustness.evaluate(sim.route(), cw).with(sim.rerouteFactor());
         }
@@ -252,7 +252,7 @@ public final class SimulateCommand implements Callable<Integer> {
         final RoutingConfig routing;
         final boolean conditions;
 
-        private Setup(Weighting weighting, RoutingConfig routing, boolean conditions) {
+        Setup(Weighting weighting, RoutingConfig routing, boolean conditions) {
             this.weighting = weighting;
             this.routing = routing;
             this.conditions = conditions;
