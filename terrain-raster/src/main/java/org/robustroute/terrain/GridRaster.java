@@ -1,9 +1,7 @@
 package org.robustroute.terrain;
 
 import java.nio.file.Path;
-import java.util.LinkedHashMap;
 import java.util.Locale;
-import java.util.Map;
 import org.opengis.referencing.operation.MathTransform;
 import org.opengis.referencing.operation.TransformException;
 import org.robustroute.graph.BBox;
@@ -32,7 +30,13 @@ final class GridRaster implements AutoCloseable {
     private final int bw;
     private final int bh;
     private final int blocksAcross;
-    private final LinkedHashMap<Integer, float[]> cache;
+    // block cache: decoded blocks by index, evicting the least recently used beyond maxBlocks
+    private final float[][] blocks;
+    private final long[] lastUse;
+    private final int[] resident;
+    private int residentCount;
+    private final int maxBlocks;
+    private long clock;
     private int lastKey = -1;
     private float[] lastBlock;
     private long pixelsDecoded;
@@ -66,13 +70,15 @@ final class GridRaster implements AutoCloseable {
         this.blocksAcross = (width + bw - 1) / bw;
         long blockBytes = 4L * bw * bh;
         // at least two rows of blocks, so that a row-by-row sweep never thrashes
-        int maxBlocks = (int) Math.max(2L * blocksAcross + 2, cacheBytes / blockBytes);
-        this.cache = new LinkedHashMap<>(16, 0.75f, true) {
-            @Override
-            protected boolean removeEldestEntry(Map.Entry<Integer, float[]> eldest) {
-                return size() > maxBlocks;
-            }
-        };
+        int blocksDown = (height + bh - 1) / bh;
+        long total = (long) blocksAcross * blocksDown;
+        if (total > Integer.MAX_VALUE / 2) {
+            throw new DataException(name + ": too many blocks (" + total + ")");
+        }
+        this.maxBlocks = (int) Math.min(total, Math.max(2L * blocksAcross + 2, cacheBytes / blockBytes));
+        this.blocks = new float[(int) total][];
+        this.lastUse = new long[(int) total];
+        this.resident = new int[maxBlocks + 1];
     }
 
     void setBlockListener(BlockListener l) {
@@ -93,10 +99,11 @@ final class GridRaster implements AutoCloseable {
         if (key == lastKey) {
             b = lastBlock;
         } else {
-            b = cache.get(key);
+            b = blocks[key];
             if (b == null) {
                 b = load(bx, by, key);
             }
+            lastUse[key] = ++clock;
             lastKey = key;
             lastBlock = b;
         }
@@ -127,8 +134,28 @@ final class GridRaster implements AutoCloseable {
                 listener.decoded(this, b, b.length);
             }
         }
-        cache.put(key, b);
+        if (residentCount == maxBlocks) {
+            evictOldest();
+        }
+        blocks[key] = b;
+        resident[residentCount++] = key;
         return b;
+    }
+
+    private void evictOldest() {
+        int oldest = 0;
+        for (int i = 1; i < residentCount; i++) {
+            if (lastUse[resident[i]] < lastUse[resident[oldest]]) {
+                oldest = i;
+            }
+        }
+        int key = resident[oldest];
+        blocks[key] = null;
+        resident[oldest] = resident[--residentCount];
+        if (key == lastKey) {
+            lastKey = -1;
+            lastBlock = null;
+        }
     }
 
     /** @return the value at the pixel holding the continuous pixel coordinate */
@@ -251,7 +278,10 @@ final class GridRaster implements AutoCloseable {
 
     /** Drops every cached block (the raster stays open). */
     void clearCache() {
-        cache.clear();
+        for (int i = 0; i < residentCount; i++) {
+            blocks[resident[i]] = null;
+        }
+        residentCount = 0;
         lastKey = -1;
         lastBlock = null;
     }

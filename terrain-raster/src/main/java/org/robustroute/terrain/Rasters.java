@@ -126,7 +126,12 @@ public final class Rasters {
                     + " float32 heights");
         }
         SisBlockReader reader = SisBlockReader.open(file, info);
+        // SIS reads the georeferencing; pixels of the common layouts are decoded directly (much faster)
+        BlockReader pixels = reader;
         try {
+            if (DirectTiffBlockReader.supports(info) && !Boolean.getBoolean("robustroute.sisPixels")) {
+                pixels = DirectTiffBlockReader.open(file, info);
+            }
             Matrix m = MathTransforms.getMatrix(reader.gridToCrs());
             if (m == null || m.getNumRow() != 3 || m.getNumCol() != 3) {
                 throw new DataException(file + ": its grid-to-CRS transform is not a 2-D affine transform; warp it"
@@ -143,14 +148,19 @@ public final class Rasters {
             MathTransform fromWgs84 = CRS.findOperation(CommonCRS.WGS84.normalizedGeographic(), crs, null)
                     .getMathTransform();
             MathTransform toWgs84 = fromWgs84.inverse();
+            if (pixels != reader) {
+                reader.close();
+            }
             return new GridRaster(file.getFileName().toString(), file, info.width, info.height, g2c, fromWgs84,
-                    toWgs84, info.nodata, reader, cacheBytes);
+                    toWgs84, info.nodata, pixels, cacheBytes);
         } catch (FactoryException | org.opengis.referencing.operation.NoninvertibleTransformException e) {
             reader.close();
+            pixels.close();
             throw new DataException(file + ": its coordinate system cannot be related to WGS 84 ("
                     + e.getMessage() + "); reproject it, for example with `gdalwarp -t_srs EPSG:4326`", e);
         } catch (RuntimeException e) {
             reader.close();
+            pixels.close();
             throw e;
         }
     }

@@ -62,7 +62,8 @@ public final class SyntheticTerrain {
                         double cy = 30 * Math.cos(y / 400);
                         double fy = 4 * Math.sin(y / 53);
                         for (int c = 0; c < w; c++) {
-                            out[r * w + c] = 400 + sx[c] * cy + fx[c] + fy;
+                            // whole sixteenths of a metre: exact in float32, and the file compresses
+                            out[r * w + c] = Math.rint((400 + sx[c] * cy + fx[c] + fy) * 16) / 16;
                         }
                     }
                     pr.update("writing synthetic DEM tiles", ++done[0], blocks);
@@ -70,11 +71,15 @@ public final class SyntheticTerrain {
         done[0] = 0;
         new GeoTiffWriter(size, size, GeoTiffWriter.SampleType.UINT8).georeference(32632, EAST0, NORTH0, pixelM)
                 .tiles(256).deflateLevel(1).write(cls, (x0, y0, w, h, out) -> {
+                    double[] sx = new double[w];
+                    for (int c = 0; c < w; c++) {
+                        sx[c] = Math.sin((x0 + c) * pixelM / 300);
+                    }
                     for (int r = 0; r < h; r++) {
                         double y = (y0 + r) * pixelM;
+                        double cy = Math.cos(y / 400);
                         for (int c = 0; c < w; c++) {
-                            double x = (x0 + c) * pixelM;
-                            out[r * w + c] = classAt(x, y);
+                            out[r * w + c] = classAt((x0 + c) * pixelM, y, sx[c] * cy);
                         }
                     }
                     pr.update("writing synthetic class tiles", ++done[0], blocks);
@@ -122,8 +127,12 @@ public final class SyntheticTerrain {
         }
     }
 
-    /** The class at a position in metres from the raster's upper-left corner (x east, y south). */
-    static int classAt(double x, double y) {
+    /**
+     * The class at a position in metres from the raster's upper-left corner (x east, y south).
+     *
+     * @param hill sin(x / 300) * cos(y / 400), the hill shape (forest where it is high)
+     */
+    static int classAt(double x, double y, double hill) {
         // buildings: 16 m squares on a 250 m lattice, offset from the 1 km road grid
         double bx = (x + 70) % 250;
         double by = (y + 70) % 250;
@@ -135,7 +144,7 @@ public final class SyntheticTerrain {
             return LasClass.WATER;
         }
         // forest where the hills are high
-        if (Math.sin(x / 300) * Math.cos(y / 400) > 0.6) {
+        if (hill > 0.6) {
             return LasClass.HIGH_VEGETATION;
         }
         return (int) (x / 2000) % 2 == 0 ? LasClass.GROUND : LasClass.LOW_VEGETATION;

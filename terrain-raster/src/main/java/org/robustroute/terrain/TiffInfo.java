@@ -40,6 +40,8 @@ final class TiffInfo {
     boolean hasPixelScale;
     boolean hasTransformation;
     boolean hasGeoKeys;
+    java.nio.ByteOrder order = java.nio.ByteOrder.LITTLE_ENDIAN;
+    int planarConfig = 1;
     /** GDAL_NODATA tag value, NaN when absent. */
     double nodata = Double.NaN;
 
@@ -86,6 +88,7 @@ final class TiffInfo {
                     + " raster (.tif) or an SRTM .hgt file");
         }
         ByteOrder order = head.order();
+        this.order = order;
         int magic = head.getShort(2) & 0xFFFF;
         boolean big;
         long ifd;
@@ -120,6 +123,7 @@ final class TiffInfo {
                 case 257 -> height = (int) values(ch, entries, valueAt, type, count, big, order)[0];
                 case 258 -> bitsPerSample = (int) values(ch, entries, valueAt, type, count, big, order)[0];
                 case 259 -> compression = (int) values(ch, entries, valueAt, type, count, big, order)[0];
+                case 284 -> planarConfig = (int) values(ch, entries, valueAt, type, count, big, order)[0];
                 case 277 -> samplesPerPixel = (int) values(ch, entries, valueAt, type, count, big, order)[0];
                 case 278 -> rowsPerStrip = (int) Math.min(Integer.MAX_VALUE,
                         values(ch, entries, valueAt, type, count, big, order)[0]);

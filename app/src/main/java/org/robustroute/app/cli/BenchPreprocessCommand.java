@@ -105,7 +105,8 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
         return 0;
     }
 
-    private record Measured(TerrainMerger.MergeResult result, double seconds, long peakSampled, long poolPeaks) {
+    private record Measured(TerrainMerger.MergeResult result, double seconds, double cpuSeconds, long peakSampled,
+                            long poolPeaks, double load) {
     }
 
     private static Measured measure(java.util.function.Supplier<TerrainMerger.MergeResult> work) {
@@ -127,9 +128,12 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
         }, "heap-sampler");
         sampler.setDaemon(true);
         sampler.start();
+        java.lang.management.ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+        long c0 = threads.getCurrentThreadCpuTime();
         long t0 = System.nanoTime();
         TerrainMerger.MergeResult r = work.get();
         double s = (System.nanoTime() - t0) / 1e9;
+        double cpu = (threads.getCurrentThreadCpuTime() - c0) / 1e9;
         stop[0] = true;
         try {
             sampler.join(1000);
@@ -137,7 +141,8 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
             Thread.currentThread().interrupt();
         }
         long poolPeaks = pools.stream().mapToLong(b -> b.getPeakUsage().getUsed()).sum();
-        return new Measured(r, s, peak[0], poolPeaks);
+        double load = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        return new Measured(r, s, cpu, peak[0], poolPeaks, load);
     }
 
     private void print(String name, int run, Measured m, double importS, double generateS) {
@@ -150,10 +155,12 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
         if (generateS > 0) {
             BenchJson.of("preprocess", "generate_s").with("case", name).with("value", generateS).print();
         }
+        // wall time depends on what else runs on the machine: the thread's CPU time and the load are printed too
         BenchJson.of("preprocess", "terrain_s").with("case", name).with("run", run).with("value", m.seconds())
-                .print();
+                .with("cpu_s", m.cpuSeconds()).with("load_average", m.load()).print();
         BenchJson.of("preprocess", "megapixels_per_s").with("case", name).with("run", run)
                 .with("value", rep.pixelsDecoded() / 1e6 / m.seconds())
+                .with("per_cpu_s", rep.pixelsDecoded() / 1e6 / m.cpuSeconds())
                 .with("megapixels_decoded", rep.pixelsDecoded() / 1e6).print();
         BenchJson.of("preprocess", "peak_heap_mb").with("case", name).with("run", run)
                 .with("value", m.peakSampled() / 1048576.0).with("pool_peaks_sum_mb", m.poolPeaks() / 1048576.0)
