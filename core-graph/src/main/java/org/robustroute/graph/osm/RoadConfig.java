@@ -8,7 +8,6 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.util.EnumMap;
 import java.util.HashMap;
-import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
@@ -81,8 +80,7 @@ public final class RoadConfig {
                     + categories() + ") to a list of OSM surface values");
         }
         Map<String, Surface> byValue = new HashMap<>();
-        for (Iterator<Map.Entry<String, JsonNode>> it = surfaces.fields(); it.hasNext(); ) {
-            Map.Entry<String, JsonNode> e = it.next();
+        for (Map.Entry<String, JsonNode> e : surfaces.properties()) {
             String field = "osm_surfaces." + e.getKey();
             Surface category = category(e.getKey(), where, field);
             if (!e.getValue().isArray()) {
@@ -100,8 +98,7 @@ public final class RoadConfig {
         Map<RoadClass, Surface> classDefault = new EnumMap<>(RoadClass.class);
         JsonNode highways = root.get("highways");
         if (highways != null && highways.isObject()) {
-            for (Iterator<Map.Entry<String, JsonNode>> it = highways.fields(); it.hasNext(); ) {
-                Map.Entry<String, JsonNode> e = it.next();
+            for (Map.Entry<String, JsonNode> e : highways.properties()) {
                 RoadClass c = RoadClass.fromOsm(e.getKey());
                 JsonNode d = e.getValue() == null ? null : e.getValue().get("default_surface");
                 if (c != null && d != null && !d.isNull()) {
@@ -145,8 +142,7 @@ public final class RoadConfig {
                     + " OSM highway class to { speed_kmh: N }");
         }
         Map<RoadClass, Double> byClass = new EnumMap<>(RoadClass.class);
-        for (Iterator<Map.Entry<String, JsonNode>> it = highways.fields(); it.hasNext(); ) {
-            Map.Entry<String, JsonNode> e = it.next();
+        for (Map.Entry<String, JsonNode> e : highways.properties()) {
             String field = "highways." + e.getKey();
             RoadClass c = RoadClass.fromOsm(e.getKey());
             if (c == null) {
@@ -163,8 +159,7 @@ public final class RoadConfig {
                 throw new DataException(where + ": field 'implicit_maxspeed_kmh' must map codes such as DE:urban"
                         + " to a speed in km/h");
             }
-            for (Iterator<Map.Entry<String, JsonNode>> it = implicit.fields(); it.hasNext(); ) {
-                Map.Entry<String, JsonNode> e = it.next();
+            for (Map.Entry<String, JsonNode> e : implicit.properties()) {
                 codes.put(e.getKey(), speed(e.getValue(), where, "implicit_maxspeed_kmh." + e.getKey()));
             }
         }
