@@ -1,9 +1,7 @@
 package org.robustroute.graph.alt;
 
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import org.robustroute.graph.EdgeGeometry;
 import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.Graph;
@@ -27,7 +25,7 @@ final class RouteFootprint {
     private final int stamp;
     /** Partial edges the route covers, in both directions: {edge, from, to} in that edge's direction. */
     private final List<double[]> partial = new ArrayList<>(4);
-    private Set<Long> corridor;
+    private LongHashSet corridor;
     private final Path path;
 
     /**
@@ -127,10 +125,22 @@ final class RouteFootprint {
         double len = (to - from) * graph.length(edge);
         int pieces = Math.max(1, (int) Math.ceil(len / (cellM / 2)));
         int inside = 0;
+        boolean straight = graph.pointCount(edge) == 2;
+        double lat0 = graph.pointLat(edge, 0);
+        double lon0 = graph.pointLon(edge, 0);
+        double dLat = graph.pointLat(edge, 1) - lat0;
+        double dLon = graph.pointLon(edge, 1) - lon0;
         for (int i = 0; i < pieces; i++) {
             double f = from + (to - from) * (i + 0.5) / pieces;
-            double[] pt = EdgeGeometry.pointAt(graph, edge, f);
-            if (corridor.contains(cell(pt[0], pt[1]))) {
+            boolean in;
+            if (straight) {
+                // terrain and link edges are straight: interpolate without measuring the polyline
+                in = corridor.contains(cell(lat0 + f * dLat, lon0 + f * dLon));
+            } else {
+                double[] pt = EdgeGeometry.pointAt(graph, edge, f);
+                in = corridor.contains(cell(pt[0], pt[1]));
+            }
+            if (in) {
                 inside++;
             }
         }
@@ -138,8 +148,8 @@ final class RouteFootprint {
     }
 
     /** Marks every cell within one cell of the route's polyline, sampled at half a cell. */
-    private Set<Long> buildCorridor() {
-        Set<Long> cells = new HashSet<>();
+    private LongHashSet buildCorridor() {
+        LongHashSet cells = new LongHashSet();
         double[][] line = path.polyline();
         double[] lat = line[0];
         double[] lon = line[1];
@@ -157,7 +167,7 @@ final class RouteFootprint {
         return cells;
     }
 
-    private void addAround(Set<Long> cells, double lat, double lon) {
+    private void addAround(LongHashSet cells, double lat, double lon) {
         long cx = cellX(lon);
         long cy = cellY(lat);
         for (long dx = -1; dx <= 1; dx++) {
