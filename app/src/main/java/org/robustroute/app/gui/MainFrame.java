@@ -65,7 +65,7 @@ public final class MainFrame extends JFrame {
     private static final Logger LOG = Logger.getLogger(MainFrame.class.getName());
 
     /** What a plain left click on the map does. */
-    public enum ClickMode { NONE, START, DESTINATION }
+    public enum ClickMode { NONE, START, DESTINATION, THREAT, NO_GO }
 
     private final transient ConfigSource config;
     private final transient Function<Graph, LocationIndex> lookupFactory;
@@ -77,8 +77,8 @@ public final class MainFrame extends JFrame {
     private final TaskPanel tasks = new TaskPanel();
     private final JLabel cursorLabel = new JLabel(" ");
     private final JLabel conditionsLabel = new JLabel(" ");
-    private final JTextField startField = new JTextField(14);
-    private final JTextField destinationField = new JTextField(14);
+    private final JTextField startField = new JTextField(12);
+    private final JTextField destinationField = new JTextField(12);
     private final JToggleButton pickStart = new JToggleButton("Pick");
     private final JToggleButton pickDestination = new JToggleButton("Pick");
     private final JButton generate = new JButton("Generate");
@@ -103,6 +103,12 @@ public final class MainFrame extends JFrame {
     private final HistogramPanel histogram = new HistogramPanel();
     private final JComboBox<String> vehicle = new JComboBox<>();
     private final JButton weatherButton = new JButton("Weather...");
+    private final JToggleButton placeThreat = new JToggleButton("Threat");
+    private final JToggleButton drawNoGo = new JToggleButton("No-go");
+    private final JButton finishNoGo = new JButton("Close");
+    private final JButton clearThreats = new JButton("Clear");
+    private transient org.robustroute.app.gui.layer.ThreatsLayer threatsLayer;
+    private final transient List<LatLon> noGoPoints = new java.util.ArrayList<>();
     private ClickMode clickMode = ClickMode.NONE;
     private int westRow;
 
@@ -139,7 +145,7 @@ public final class MainFrame extends JFrame {
         westScroll.setBorder(null);
         westScroll.setMinimumSize(new Dimension(340, 200));
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, westScroll, map);
-        split.setDividerLocation(430);
+        split.setDividerLocation(470);
         getContentPane().add(split, BorderLayout.CENTER);
         getContentPane().add(status, BorderLayout.SOUTH);
         installMapMouse();
@@ -165,6 +171,8 @@ public final class MainFrame extends JFrame {
 
     private void buildLayers() {
         routesLayer = new RoutesLayer(model);
+        threatsLayer = new org.robustroute.app.gui.layer.ThreatsLayer(() -> conditions() == null ? null
+                : conditions().threats());
         markersLayer = new MarkersLayer(model);
     }
 
@@ -218,6 +226,34 @@ public final class MainFrame extends JFrame {
         vehicle.addActionListener(e -> chooseVehicle((String) vehicle.getSelectedItem()));
         weatherButton.addActionListener(e -> editWeather());
         addRow(new JLabel("Vehicle"), vehicle, weatherButton);
+        placeThreat.setName("placeThreat");
+        drawNoGo.setName("drawNoGo");
+        finishNoGo.setName("finishNoGo");
+        clearThreats.setName("clearThreats");
+        placeThreat.setToolTipText("Then click the map where the observer or radar is");
+        drawNoGo.setToolTipText("Then click the corners of the area; Close area when done");
+        placeThreat.addActionListener(e -> setClickMode(placeThreat.isSelected() ? ClickMode.THREAT : ClickMode.NONE));
+        drawNoGo.addActionListener(e -> {
+            noGoPoints.clear();
+            threatsLayer.setDrawing(noGoPoints);
+            setClickMode(drawNoGo.isSelected() ? ClickMode.NO_GO : ClickMode.NONE);
+        });
+        finishNoGo.addActionListener(e -> finishNoGo());
+        clearThreats.addActionListener(e -> {
+            if (conditions() != null) {
+                setConditions(conditions().withThreats(org.robustroute.robustness.exposure.Threats.NONE));
+            }
+        });
+        JPanel threatRow = new JPanel(new java.awt.GridLayout(1, 4, 4, 0));
+        threatRow.add(placeThreat);
+        threatRow.add(drawNoGo);
+        threatRow.add(finishNoGo);
+        threatRow.add(clearThreats);
+        boolean hasConditions = weightings instanceof ConditionsWeightingFactory;
+        for (JComponent c : new JComponent[]{placeThreat, drawNoGo, finishNoGo, clearThreats}) {
+            c.setEnabled(hasConditions);
+        }
+        addFull(threatRow);
         addFull(generate);
         routeTable.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         routeTable.setRowHeight(22);
@@ -424,6 +460,8 @@ public final class MainFrame extends JFrame {
     public void setClickMode(ClickMode m) {
         clickMode = m;
         pickStart.setSelected(m == ClickMode.START);
+        placeThreat.setSelected(m == ClickMode.THREAT);
+        drawNoGo.setSelected(m == ClickMode.NO_GO);
         pickDestination.setSelected(m == ClickMode.DESTINATION);
         map.setCursor(java.awt.Cursor.getPredefinedCursor(m == ClickMode.NONE ? java.awt.Cursor.DEFAULT_CURSOR
                 : java.awt.Cursor.CROSSHAIR_CURSOR));
@@ -442,8 +480,54 @@ public final class MainFrame extends JFrame {
                 model.setDestination(p);
                 setClickMode(ClickMode.NONE);
             }
+            case THREAT -> {
+                setClickMode(ClickMode.NONE);
+                placeThreatAt(p);
+            }
+            case NO_GO -> {
+                noGoPoints.add(p);
+                threatsLayer.setDrawing(noGoPoints);
+            }
             default -> showSampleAt(e.getPoint());
         }
+    }
+
+    private void placeThreatAt(LatLon p) {
+        org.robustroute.robustness.Conditions c = conditions();
+        if (c == null) {
+            return;
+        }
+        ThreatDialog d = new ThreatDialog(this, p, c.settings().threatHeightM());
+        d.setVisible(true);
+        if (d.result() != null) {
+            List<org.robustroute.robustness.exposure.PointThreat> pts = new java.util.ArrayList<>(c.threats().points());
+            pts.add(d.result());
+            setConditions(c.withThreats(new org.robustroute.robustness.exposure.Threats(pts, c.threats().zones(),
+                    "drawn in the GUI")));
+        }
+    }
+
+    private void finishNoGo() {
+        org.robustroute.robustness.Conditions c = conditions();
+        if (c == null) {
+            return;
+        }
+        if (noGoPoints.size() < 3) {
+            ErrorDialogs.advise(this, "No-go area", "An area needs at least three corners: press No-go area and "
+                    + "click them on the map first.");
+            return;
+        }
+        double[] lats = noGoPoints.stream().mapToDouble(LatLon::lat).toArray();
+        double[] lons = noGoPoints.stream().mapToDouble(LatLon::lon).toArray();
+        List<org.robustroute.robustness.exposure.ThreatZone> zones = new java.util.ArrayList<>(c.threats().zones());
+        zones.add(new org.robustroute.robustness.exposure.ThreatZone("no-go " + (zones.size() + 1),
+                org.robustroute.robustness.exposure.ThreatZone.Mode.NO_GO, 0,
+                java.util.Collections.singletonList(new double[][]{lats, lons})));
+        noGoPoints.clear();
+        threatsLayer.setDrawing(noGoPoints);
+        setClickMode(ClickMode.NONE);
+        setConditions(c.withThreats(new org.robustroute.robustness.exposure.Threats(c.threats().points(), zones,
+                "drawn in the GUI")));
     }
 
     /** Switches the route colours to penalty colours and back. */
@@ -601,6 +685,7 @@ public final class MainFrame extends JFrame {
         map.addLayer(new RoadsLayer(g, lookup));
         map.addLayer(new TerrainGraphLayer(g, lookup));
         map.addLayer(routesLayer);
+        map.addLayer(threatsLayer);
         map.addLayer(markersLayer);
         rebuildLayersMenu();
         model.setGraph(g, lookup, name);
@@ -626,6 +711,8 @@ public final class MainFrame extends JFrame {
         generate.setEnabled(false);
         BackgroundTask.start("Generating routes", p -> planner.generate(s, d, p), routes -> {
             model.setRoutes(routes);
+            setPenaltyMode(false);
+            simulationPanel.begin(List.of());
             if (!routes.isEmpty()) {
                 routeTable.setRowSelectionInterval(0, 0);
             }
@@ -756,6 +843,7 @@ public final class MainFrame extends JFrame {
         }
         weightings = cf.with(c);
         updateConditionsLabel();
+        threatsLayer.refresh();
         model.conditionsChanged();
         replan();
     }

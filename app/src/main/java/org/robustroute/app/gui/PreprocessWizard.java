@@ -237,6 +237,7 @@ public final class PreprocessWizard extends JDialog {
             return m.report().summary();
         }, text -> {
             summary.setText(text);
+            summary.setCaretPosition(0);
             onDone.accept(r);
         }, () -> run.setEnabled(true), this, tasks);
     }

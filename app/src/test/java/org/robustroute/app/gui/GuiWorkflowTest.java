@@ -59,6 +59,11 @@ class GuiWorkflowTest {
                 RoadConfig.load(GuiTestSupport.config()), Progress.NONE).graph();
         graphFile = tmp.resolve("north-bayreuth.rrg");
         GraphFile.write(graph, graphFile);
+        try (java.util.stream.Stream<Path> old = java.nio.file.Files.list(GuiTestSupport.screenshotDir())) {
+            for (Path f : old.filter(f -> f.toString().endsWith(".png")).toList()) {
+                java.nio.file.Files.delete(f);  // only this run's pictures stay
+            }
+        }
         FailOnThreadViolationRepaintManager.install();
         prefs = Preferences.userRoot().node("org/robustroute/gui-test-" + System.nanoTime());
         robot = BasicRobot.robotWithNewAwtHierarchy();
@@ -354,6 +359,52 @@ class GuiWorkflowTest {
 
     @Test
     @Order(12)
+    void aNoGoAreaDrawnAcrossARouteReplansItAroundTheAreaAndAPointThreatIsPlaced() {
+        window.button("generate").click();
+        awaitIdle(60_000);
+        window.table("routeTable").selectRows(0);
+        PlannedRoute before = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        double[][] line = before.path().polyline();
+        int k = line[0].length * 3 / 10;
+        double lat = line[0][k];
+        double lon = line[1][k];
+        double dLat = 0.0027;
+        double dLon = 0.0042;
+        window.toggleButton("drawNoGo").click();
+        clickMap(new LatLon(lat - dLat, lon - dLon));
+        clickMap(new LatLon(lat - dLat, lon + dLon));
+        clickMap(new LatLon(lat + dLat, lon + dLon));
+        clickMap(new LatLon(lat + dLat, lon - dLon));
+        window.button("finishNoGo").click();
+        awaitIdle(60_000);
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().zones())).hasSize(1);
+        PlannedRoute after = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        assertThat(after.label()).isEqualTo("A");
+        assertThat(after.timeS()).isGreaterThan(before.timeS());
+        double[][] nl = after.path().polyline();
+        org.robustroute.robustness.exposure.ThreatZone zone =
+                GuiActionRunner.execute(() -> frame.conditions().threats().zones().get(0));
+        for (int i = 0; i < nl[0].length; i++) {
+            assertThat(zone.contains(nl[0][i], nl[1][i])).as("route point " + i + " inside the no-go area").isFalse();
+        }
+        // a point threat: the dialog checks its fields
+        window.toggleButton("placeThreat").click();
+        clickMap(new LatLon(line[0][line[0].length * 7 / 10], line[1][line[0].length * 7 / 10]));
+        org.assertj.swing.fixture.DialogFixture td = window.dialog("threatDialog");
+        td.comboBox("threatKind").selectItem(org.robustroute.robustness.exposure.ThreatKind.RADAR.toString());
+        td.textBox("threatRange").deleteText().enterText("far");
+        td.button("threatOk").click();
+        td.label("threatError").requireText("range 'far' is not a number");
+        td.textBox("threatRange").deleteText().enterText("800");
+        td.button("threatOk").click();
+        awaitIdle(60_000);
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().points())).hasSize(1)
+                .allMatch(t -> t.rangeM() == 800);
+        GuiTestSupport.screenshot(frame, "11-no-go-area-and-threat");
+    }
+
+    @Test
+    @Order(13)
     void exportsWriteRoutesAsGeoJsonAndGpxAndTheHistogramAsPng() throws Exception {
         Path geo = tmp.resolve("routes.geojson");
         Path gpx = tmp.resolve("routes.gpx");
@@ -373,7 +424,7 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(13)
+    @Order(14)
     void wizardBuildsTheMergedNorthBayreuthGraphAndOpensIt() {
         PreprocessWizard wizard = GuiActionRunner.execute(() -> frame.openWizard());
         org.assertj.swing.fixture.DialogFixture d = new org.assertj.swing.fixture.DialogFixture(robot, wizard);
@@ -392,7 +443,7 @@ class GuiWorkflowTest {
         GuiTestSupport.await("the wizard to finish", 180_000, () -> !wizard.taskPanel().isBusy());
         awaitIdle(120_000);
         assertThat(GuiActionRunner.execute(wizard::summaryText)).isNotBlank();
-        GuiTestSupport.screenshot(wizard, "11-wizard-done");
+        GuiTestSupport.screenshot(wizard, "12-wizard-done");
         Graph merged = GuiActionRunner.execute(() -> frame.model().graph());
         assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.TERRAIN)).isGreaterThan(1000);
         assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.LINK)).isGreaterThan(0);
@@ -402,7 +453,7 @@ class GuiWorkflowTest {
                 .map(org.robustroute.app.gui.map.MapLayer::name).toList());
         assertThat(layers).startsWith("Hillshade", "Land classes", "Roads", "Terrain graph");
         GuiActionRunner.execute(() -> frame.mapView().zoomHome());
-        GuiTestSupport.screenshot(frame, "12-merged-graph-hillshade-land-classes");
+        GuiTestSupport.screenshot(frame, "13-merged-graph-hillshade-land-classes");
         window.menuItem("viewMenu").click();
         window.menuItem("layersMenu").click();
         window.menuItem("layer.Terrain graph").click();
@@ -411,6 +462,6 @@ class GuiWorkflowTest {
             frame.mapView().setState(org.robustroute.app.gui.map.MapViewState.of(50.005, 11.52, 6, s.width(),
                     s.height()));
         });
-        GuiTestSupport.screenshot(frame, "13-terrain-graph-layer");
+        GuiTestSupport.screenshot(frame, "14-terrain-graph-layer");
     }
 }

@@ -14,7 +14,7 @@ import org.robustroute.app.gui.map.MapViewState;
 /**
  * The listed routes in their colours. When a route is selected the others are dimmed and it is drawn on top.
  * In penalty mode each simulated route is coloured piece by piece by the penalty of the nearest sample
- * ({@link PenaltyColours}); routes without a simulation stay in their own colour, dimmed.
+ * ({@link PenaltyColours}); routes without a simulation stay in their own colour.
  */
 public final class RoutesLayer extends AbstractMapLayer {
     private final PlanningModel model;
@@ -70,7 +70,7 @@ public final class RoutesLayer extends AbstractMapLayer {
         }
         g.setStroke(new BasicStroke(width, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         Color c = r.colour();
-        g.setColor(dim || penaltyMode ? new Color(c.getRed(), c.getGreen(), c.getBlue(), 80) : c);
+        g.setColor(dim ? new Color(c.getRed(), c.getGreen(), c.getBlue(), 80) : c);
         g.draw(path);
     }
 
