@@ -36,9 +36,9 @@ class ConditionsWeightingTest {
     private static final RoadSpeeds SPEEDS = new RoadSpeeds(Map.of(RoadClass.TERTIARY, 50.0,
             RoadClass.RESIDENTIAL, 30.0), Map.of());
 
-    private final Conditions dry = Conditions.load(TestConfig.source(), "radar-truck", "dry-summer", null);
-    private final Conditions rain = Conditions.load(TestConfig.source(), "radar-truck", "after-rain", null);
-    private final Conditions frozen = Conditions.load(TestConfig.source(), "radar-truck", "frozen", null);
+    private static final Conditions dry = Conditions.load(TestConfig.source(), "radar-truck", "dry-summer", null);
+    private static final Conditions rain = Conditions.load(TestConfig.source(), "radar-truck", "after-rain", null);
+    private static final Conditions frozen = Conditions.load(TestConfig.source(), "radar-truck", "frozen", null);
 
     private static int node(GraphBuilder b, double northM, double eastM) {
         return b.addNode(LAT0 + northM / GeoMath.metresPerDegreeLat(), LON0 + eastM / GeoMath.metresPerDegreeLon(LAT0),
