@@ -59,9 +59,9 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         }
         Path file = graph;
         if (osm != null) {
-            OsmImporter.importFile(osm, speeds, org.robustroute.graph.Progress.NONE);   // warm-up
+            OsmImporter.importFile(osm, cs, org.robustroute.graph.Progress.NONE);   // warm-up
             long t0 = System.nanoTime();
-            Graph imported = OsmImporter.importFile(osm, speeds, org.robustroute.graph.Progress.NONE).graph();
+            Graph imported = OsmImporter.importFile(osm, cs, org.robustroute.graph.Progress.NONE).graph();
             double importS = (System.nanoTime() - t0) / 1e9;
             BenchJson.of("routing", "import_s").with("file", osm.getFileName().toString()).with("value", importS)
                     .print();

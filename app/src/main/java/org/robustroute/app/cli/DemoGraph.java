@@ -51,7 +51,7 @@ final class DemoGraph {
                 System.err.println("cannot reuse " + graphFile + " (" + e.getMessage() + "); rebuilding");
             }
         }
-        ImportResult roads = OsmImporter.importFile(osm, speeds, progress);
+        ImportResult roads = OsmImporter.importFile(osm, cs, progress);
         progress.finishLine();
         System.err.println(roads.report().summary());
         TerrainMerger.MergeResult merged = TerrainPreprocessor.run(roads.graph(), osm, List.of(dem), List.of(classes),

@@ -5,7 +5,6 @@ import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.osm.OsmImporter;
-import org.robustroute.graph.osm.RoadConfig;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
@@ -26,7 +25,7 @@ public final class ImportCommand implements Callable<Integer> {
     public Integer call() {
         ConsoleProgress progress = new ConsoleProgress(System.err);
         ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
-        org.robustroute.graph.osm.ImportResult result = OsmImporter.importFile(osm, RoadConfig.load(cs), progress);
+        org.robustroute.graph.osm.ImportResult result = OsmImporter.importFile(osm, cs, progress);
         GraphFile.write(result.graph(), out, progress);
         progress.finishLine();
         System.out.println(result.report().summary());
