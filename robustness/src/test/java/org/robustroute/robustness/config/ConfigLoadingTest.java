@@ -234,4 +234,39 @@ class ConfigLoadingTest {
         assertThatThrownBy(() -> WeatherLoader.load(TestConfig.source(), p.toString()))
                 .hasMessageStartingWith(p + ": not valid YAML at line");
     }
+
+    @Test
+    void weatherMayChooseTheContinuousWetnessModel() throws IOException {
+        Path p = write("w.yaml", "season_moisture_pct: 20\nrain_24h_mm: 4\ntemperature_c: 10\n"
+                + "wetness_model: continuous\n");
+        assertThat(WeatherLoader.load(TestConfig.source(), p.toString()).wetnessModel())
+                .isEqualTo(Wetness.Model.CONTINUOUS);
+        Path bad = write("b.yaml", "season_moisture_pct: 20\nrain_24h_mm: 4\ntemperature_c: 10\n"
+                + "wetness_model: soggy\n");
+        assertThatThrownBy(() -> WeatherLoader.load(TestConfig.source(), bad.toString()))
+                .hasMessage(bad + ": field 'wetness_model' is 'soggy'; allowed values: threshold, continuous");
+    }
+
+    @Test
+    void mellgrenPressureModelFromConfig() throws IOException {
+        String text = Files.readString(TestConfig.root().resolve("config/vehicles/radar-truck.yaml"))
+                .replace("pressure_model: pca ", "pressure_model: mellgren ");
+        Vehicle v = VehicleLoader.load(TestConfig.source(), write("m.yaml", text).toString());
+        // 24517 N per wheel / (0.55 m * 0.37 m) = 120.47 kPa over the tyre width
+        assertThat(v.contactPressure().pressureKpa()).isCloseTo(120.47, within(0.01));
+        assertThat(v.contactPressure().widthM()).isEqualTo(0.37);
+    }
+
+    @Test
+    void combinationMethodComesFromConfig() throws IOException {
+        String text = Files.readString(TestConfig.root().resolve("config/robustness.yaml"))
+                .replace("method: geometric_mean", "method: minimum");
+        ConfigSource src = overriding("robustness.yaml", text);
+        assertThat(ModelSettings.load(src).combination().method()).isEqualTo(CombinationMethod.MINIMUM);
+        String bad = text.replace("method: minimum", "method: average");
+        Files.writeString(tmp.resolve("robustness.yaml"), bad);
+        assertThatThrownBy(() -> ModelSettings.load(src))
+                .hasMessage(tmp.resolve("robustness.yaml") + ": field 'combination.method' is 'average'; allowed"
+                        + " values: product, geometric_mean, minimum");
+    }
 }
