@@ -10,6 +10,7 @@ import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.GroundFriction;
 import org.robustroute.robustness.Vehicle;
 import org.robustroute.robustness.Weather;
+import org.robustroute.robustness.model.BearingCapacity;
 import org.robustroute.robustness.model.ContactPressure;
 import org.robustroute.robustness.model.FrictionSurface;
 import org.robustroute.robustness.model.GoldIce;
@@ -87,14 +88,17 @@ public final class TrafficabilityCommand implements Callable<Integer> {
             System.out.printf(Locale.ROOT, "%nsoil %s: now %.1f %% moisture%s, q_f %.0f kPa, P %.3f -> %s%n",
                     soil.name(), now.moisturePct(), now.frozen() ? " (frozen)" : "", now.qfKpa(),
                     now.probability(), now.probability() >= c.settings().minEdgeProbability() ? "open" : "closed");
-            System.out.printf(Locale.ROOT, "%8s %8s %7s %10s %10s %7s%n", "w %", "c kPa", "phi", "q_f kPa",
-                    "sigma kPa", "P");
+            System.out.printf(Locale.ROOT, "%8s %8s %7s %10s %10s %7s %9s%n", "w %", "c kPa", "phi", "q_f kPa",
+                    "sigma kPa", "P", "sink m");
             double lastOpen = Double.NaN;
             double firstClosedAfterOpen = Double.NaN;
             for (double m = 0; m <= maxMoisture + 1e-9; m += step) {
                 BearingAssessment a = bm.assessAt(soil, m, w);
-                System.out.printf(Locale.ROOT, "%8.1f %8.1f %7.2f %10.0f %10.0f %7.3f%n", m, a.cohesionKpa(),
-                        a.phiDeg(), a.qfKpa(), a.sigmaKpa(), a.probability());
+                // sinkage of eq. 3.10, a diagnostic only
+                double sink = BearingCapacity.sinkageM(cp.pressureKpa(), a.cohesionKpa(), a.phiDeg(), cp.widthM(),
+                        soil.unitWeightKnM3());
+                System.out.printf(Locale.ROOT, "%8.1f %8.1f %7.2f %10.0f %10.0f %7.3f %9.3f%n", m, a.cohesionKpa(),
+                        a.phiDeg(), a.qfKpa(), a.sigmaKpa(), a.probability(), sink);
                 if (a.probability() > 0) {
                     lastOpen = m;
                 } else if (!Double.isNaN(lastOpen) && Double.isNaN(firstClosedAfterOpen)) {
