@@ -50,8 +50,8 @@ final class BlockEvaluator {
             along = 0;
         }
         Detour d = solver.solve(ctx, sources, targets, blocked);
-        if (d == null) {
-            return new BlockVerdict(closed, true, Double.POSITIVE_INFINITY, true, along, null, 0);
+        if (!d.found()) {
+            return new BlockVerdict(closed, true, Double.POSITIVE_INFINITY, true, along, null, d.settled());
         }
         double penalty = Math.max(0, prefix + d.cost() - ctx.routeCost);
         List<Path.Segment> segs = new ArrayList<>();

@@ -10,7 +10,7 @@ interface DetourSolver {
      * @param sources where the search may start, with costs under this block
      * @param targets where it may end, with costs under this block
      * @param blocked the weighting with the block's edges closed
-     * @return the detour, or null when no target can be reached
+     * @return the detour, or {@link Detour#unreachable} when no target can be reached
      */
     Detour solve(RouteContext route, SearchEndpoints sources, SearchEndpoints targets, BlockedWeighting blocked);
 }

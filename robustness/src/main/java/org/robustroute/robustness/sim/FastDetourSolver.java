@@ -109,7 +109,7 @@ final class FastDetourSolver implements DetourSolver {
                 // when the destination's side is a small pocket (a dead end behind the block) it runs dry long
                 // before A* would have exhausted the start's side, and proves the cut
                 if (backHead == backTail) {
-                    return null;
+                    return Detour.unreachable(settledCount);
                 }
                 int y = backQueue[backHead++];
                 for (int i = graph.inEdgesFrom(y), end = graph.inEdgesFromEnd(y); i < end && !backDone; i++) {
@@ -160,7 +160,7 @@ final class FastDetourSolver implements DetourSolver {
             }
         }
         if (bestTarget < 0) {
-            return null;
+            return Detour.unreachable(settledCount);
         }
         int[] edges = edgesTo(targets.nodes()[bestTarget]);
         return new Detour(best, edges, lastSourceIndex, bestTarget, settledCount);

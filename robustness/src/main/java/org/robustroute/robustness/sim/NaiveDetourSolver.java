@@ -29,7 +29,7 @@ final class NaiveDetourSolver implements DetourSolver {
                 targets.costs()));
         current.blocked = null;
         if (!r.found() || !(r.weight() < Double.POSITIVE_INFINITY)) {
-            return null;
+            return Detour.unreachable(r.visited());
         }
         return new Detour(r.weight(), r.edges(), r.sourceIndex(), r.targetIndex(), r.visited());
     }
