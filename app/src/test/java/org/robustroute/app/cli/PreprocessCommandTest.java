@@ -1,0 +1,139 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.robustroute.graph.EdgeKind;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.GraphFile;
+import org.robustroute.graph.NodeKind;
+import org.robustroute.terrain.GeoTiffWriter;
+import picocli.CommandLine;
+
+/** {@code robustroute preprocess} end to end on a tiny OSM file and generated rasters. */
+class PreprocessCommandTest {
+    @TempDir
+    Path dir;
+
+    private Path osm() throws Exception {
+        String xml = "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6'>\n"
+                + "<node id='1' version='1' lat='50.0010' lon='11.5010'/>\n"
+                + "<node id='2' version='1' lat='50.0010' lon='11.5050'/>\n"
+                + "<node id='3' version='1' lat='50.0030' lon='11.5050'/>\n"
+                + "<node id='4' version='1' lat='50.0020' lon='11.5020'/>\n"
+                + "<node id='5' version='1' lat='50.0020' lon='11.5024'/>\n"
+                + "<node id='6' version='1' lat='50.0024' lon='11.5024'/>\n"
+                + "<node id='7' version='1' lat='50.0024' lon='11.5020'/>\n"
+                + "<way id='10' version='1'><nd ref='1'/><nd ref='2'/><nd ref='3'/>"
+                + "<tag k='highway' v='residential'/></way>\n"
+                + "<way id='11' version='1'><nd ref='4'/><nd ref='5'/><nd ref='6'/><nd ref='7'/><nd ref='4'/>"
+                + "<tag k='building' v='yes'/></way>\n"
+                + "</osm>\n";
+        Path f = dir.resolve("tiny.osm");
+        Files.writeString(f, xml);
+        return f;
+    }
+
+    private Path dem() {
+        int w = 60;
+        int h = 50;
+        double[] v = new double[w * h];
+        for (int i = 0; i < v.length; i++) {
+            v[i] = 300 + (i % w);
+        }
+        Path f = dir.resolve("dem.tif");
+        new GeoTiffWriter(w, h, GeoTiffWriter.SampleType.INT16).georeference(4326, 11.499, 50.004, 0.0001)
+                .nodata(-32768).write(f, v);
+        return f;
+    }
+
+    private Path classes() {
+        int w = 60;
+        int h = 50;
+        double[] v = new double[w * h];
+        java.util.Arrays.fill(v, 2);
+        Path f = dir.resolve("classes.tif");
+        new GeoTiffWriter(w, h, GeoTiffWriter.SampleType.UINT8).georeference(4326, 11.499, 50.004, 0.0001)
+                .write(f, v);
+        return f;
+    }
+
+    private record Run(int code, String out, String err) {
+    }
+
+    private Run run(String... args) {
+        PrintStream oldOut = System.out;
+        PrintStream oldErr = System.err;
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        try {
+            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
+            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
+            CommandLine cl = RobustRouteCommand.commandLine();
+            cl.setErr(new PrintWriter(System.err, true));
+            int code = cl.execute(args);
+            System.err.flush();
+            return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+        } finally {
+            System.setOut(oldOut);
+            System.setErr(oldErr);
+        }
+    }
+
+    @Test
+    void preprocessWritesAMergedGraphWithTerrainAndLinks() throws Exception {
+        Path out = dir.resolve("merged.rrg");
+        Run r = run("preprocess", "--osm", osm().toString(), "--dem", dem().toString(), "--classes",
+                classes().toString(), "--spacing", "25", "--bbox", "11.5000,50.0000,11.5060,50.0035", "--out",
+                out.toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("terrain nodes").contains("link edges").contains("wrote " + out);
+        assertThat(r.err()).contains("terrain rows");
+        Graph g = GraphFile.read(out);
+        assertThat(g.countNodes(NodeKind.TERRAIN)).isGreaterThan(200);
+        assertThat(g.countEdges(EdgeKind.LINK)).isPositive();
+        assertThat(g.countEdges(EdgeKind.TERRAIN)).isPositive();
+        assertThat(g.metadata()).containsEntry("terrain.spacing_m", "25");
+    }
+
+    @Test
+    void classesFromOsmKeepTerrainOutOfTheBuilding() throws Exception {
+        Path out = dir.resolve("derived.rrg");
+        Run r = run("preprocess", "--osm", osm().toString(), "--dem", dem().toString(), "--classes-from-osm",
+                "--class-pixel", "4", "--spacing", "10", "--bbox", "11.5000,50.0000,11.5060,50.0035", "--out",
+                out.toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("impassable class 6");
+        Graph g = GraphFile.read(out);
+        for (int n = 0; n < g.nodeCount(); n++) {
+            boolean inBuilding = g.lat(n) > 50.00203 && g.lat(n) < 50.00237 && g.lon(n) > 11.50203
+                    && g.lon(n) < 11.50237;
+            assertThat(inBuilding && g.nodeKind(n) == NodeKind.TERRAIN).as("terrain node in the building").isFalse();
+        }
+        assertThat(g.metadata().get("terrain.classes.files")).isEqualTo("classes derived from tiny.osm");
+    }
+
+    @Test
+    void missingClassesAndBadRastersGiveOneLineErrors() throws Exception {
+        Path out = dir.resolve("x.rrg");
+        Run none = run("preprocess", "--osm", osm().toString(), "--out", out.toString());
+        assertThat(none.code()).isEqualTo(2);
+        assertThat(none.err()).contains("error: give land classes: --classes FILE... or --classes-from-osm")
+                .doesNotContain("Exception");
+        Path plain = dir.resolve("plain.tif");
+        new GeoTiffWriter(10, 10, GeoTiffWriter.SampleType.FLOAT32).withoutGeoreference()
+                .write(plain, new double[100]);
+        Run bad = run("preprocess", "--osm", osm().toString(), "--dem", plain.toString(), "--classes",
+                classes().toString(), "--out", out.toString());
+        assertThat(bad.code()).isEqualTo(2);
+        assertThat(bad.err()).contains("error: " + plain + " has no georeferencing").doesNotContain("\tat ");
+        assertThat(Files.exists(out)).isFalse();
+    }
+}
