@@ -215,7 +215,8 @@ public final class ConfigNode {
         return out;
     }
 
-    static String range(double min, double max, String unit) {
+    /** @return {@code min .. max unit} for messages */
+    public static String range(double min, double max, String unit) {
         String u = unit == null || unit.isEmpty() ? "" : " " + unit;
         if (max == Double.MAX_VALUE || max == Double.POSITIVE_INFINITY) {
             return "at least " + fmt(min) + u;
@@ -223,7 +224,8 @@ public final class ConfigNode {
         return fmt(min) + " .. " + fmt(max) + u;
     }
 
-    static String fmt(double d) {
+    /** @return the number without a trailing {@code .0} for messages */
+    public static String fmt(double d) {
         if (d == Math.rint(d) && Math.abs(d) < 1e15) {
             return Long.toString((long) d);
         }

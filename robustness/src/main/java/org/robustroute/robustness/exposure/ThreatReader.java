@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.robustroute.graph.DataException;
+import org.robustroute.robustness.config.ConfigNode;
 
 /**
  * Reads threats from a GeoJSON FeatureCollection. Points carry {@code kind} (eye-linear, eye-exponential,
@@ -157,14 +158,14 @@ public final class ThreatReader {
         JsonNode v = props.get(key);
         if (v == null || v.isNull()) {
             if (Double.isNaN(dflt)) {
-                throw new DataException(at + ": missing property '" + key + "' (" + min + " .. " + max + " " + unit
+                throw new DataException(at + ": missing property '" + key + "' (" + ConfigNode.range(min, max, unit)
                         + ")");
             }
             return dflt;
         }
         if (!v.isNumber() || !(v.asDouble() >= min && v.asDouble() <= max)) {
-            throw new DataException(at + ": property '" + key + "' is " + v + ", outside the allowed range " + min
-                    + " .. " + max + " " + unit);
+            throw new DataException(at + ": property '" + key + "' is " + v + ", outside the allowed range "
+                    + ConfigNode.range(min, max, unit));
         }
         return v.asDouble();
     }

@@ -52,14 +52,14 @@ class ThreatReaderTest {
     @Test
     void negativeRangeIsRefused() {
         assertThatThrownBy(() -> parse(point("\"kind\":\"radar\",\"range_m\":-5,\"rate_per_min\":0.5")))
-                .hasMessage("t.geojson: feature 0 (Point): property 'range_m' is -5, outside the allowed range 1.0"
-                        + " .. 100000.0 m");
+                .hasMessage("t.geojson: feature 0 (Point): property 'range_m' is -5, outside the allowed range 1"
+                        + " .. 100000 m");
     }
 
     @Test
     void missingRateIsRefused() {
         assertThatThrownBy(() -> parse(point("\"kind\":\"radar\",\"range_m\":500")))
-                .hasMessage("t.geojson: feature 0 (Point): missing property 'rate_per_min' (0.0 .. 1000.0 per"
+                .hasMessage("t.geojson: feature 0 (Point): missing property 'rate_per_min' (0 .. 1000 per"
                         + " minute)");
     }
 
