@@ -363,9 +363,21 @@ public final class MainFrame extends JFrame {
         JMenuItem png = new JMenuItem("Histogram as PNG...");
         png.setName("exportHistogram");
         png.addActionListener(e -> chooseAndExport("png", this::exportHistogram));
+        JMenuItem penalties = new JMenuItem("Penalties as GeoJSON...");
+        penalties.setName("exportPenalties");
+        penalties.addActionListener(e -> chooseAndExport("geojson", this::exportPenalties));
+        JMenuItem report = new JMenuItem("Report as JSON...");
+        report.setName("exportReport");
+        report.addActionListener(e -> chooseAndExport("json", this::exportReport));
+        JMenuItem csv = new JMenuItem("Report as CSV...");
+        csv.setName("exportCsv");
+        csv.addActionListener(e -> chooseAndExport("csv", this::exportCsv));
         export.add(geojson);
         export.add(gpx);
+        export.add(penalties);
         export.add(png);
+        export.add(report);
+        export.add(csv);
         file.add(export);
         file.addSeparator();
         JMenuItem exit = new JMenuItem("Exit");
@@ -567,20 +579,11 @@ public final class MainFrame extends JFrame {
                         best.penaltyS(), best.penaltyS() / 60, best.detourLats().length)));
     }
 
-    /** Adds the simulation's re-routability (MODELS.md section 9) to the route's robustness index. */
-    private static PlannedRoute withReroutability(PlannedRoute r) {
-        if (r.robustness() == null || r.robustness().source() == null || r.simulation().source() == null) {
-            return r;
-        }
-        org.robustroute.robustness.sim.RouteStatistics st = r.simulation().source().statistics();
-        String reason = String.format(Locale.ROOT, "%.0f %% of the route has a detour beyond the tolerance or is cut",
-                100 * st.beyondToleranceShare());
-        return r.withRobustness(RobustnessView.of(r.robustness().source().with(
-                org.robustroute.robustness.index.Factor.withoutPlace("reroute", st.reroutability(), reason))));
-    }
-
     /** Pixels within which a click hits a simulated sample point. */
     public static final int SAMPLE_HIT_PX = 10;
+
+    /** The last simulation run, for the report; it belongs to the routes listed when it finished. */
+    private transient org.robustroute.robustness.sim.SimulationRun lastRun;
 
     private void simulate() {
         List<PlannedRoute> routes = model.routes();
@@ -596,17 +599,15 @@ public final class MainFrame extends JFrame {
         simulationPanel.begin(routes.stream().map(PlannedRoute::label).toList());
         simulate.setEnabled(false);
         simulate.setText("Simulating...");
+        double[] expected = routes.stream().mapToDouble(r -> settings.isRandom() ? settings.randomPoints()
+                : r.lengthM() / settings.spacingM() + 1).toArray();
         BackgroundTask.start("Simulating roadblocks", p -> {
             org.robustroute.robustness.sim.RoadblockSimulator sim = new org.robustroute.robustness.sim
                     .RoadblockSimulator(planner.weighting(), new org.robustroute.robustness.sim.EdgeLocator(index),
                     settings);
-            List<SimulationView> out = new java.util.ArrayList<>();
-            for (int i = 0; i < routes.size(); i++) {
-                p.checkCancelled();
-                out.add(SimulationView.of(sim.simulate(routes.get(i).path(), simulationPanel.progressFor(i, p))));
-            }
-            return out;
-        }, views -> {
+            return sim.simulate(routes.stream().map(PlannedRoute::path).toList(),
+                    simulationPanel.runProgress(expected, p));
+        }, run -> {
             if (model.routes() != routes) {
                 ErrorDialogs.advise(this, "Simulate", "The routes changed while the simulation ran; its results "
                         + "were dropped. Press Simulate again.");
@@ -614,9 +615,14 @@ public final class MainFrame extends JFrame {
             }
             List<PlannedRoute> done = new java.util.ArrayList<>();
             for (int i = 0; i < routes.size(); i++) {
-                PlannedRoute r = routes.get(i).withSimulation(views.get(i));
-                done.add(withReroutability(r));
+                org.robustroute.robustness.sim.RouteSimulation rs = run.routes().get(i);
+                PlannedRoute r = routes.get(i).withSimulation(SimulationView.of(rs));
+                if (r.robustness() != null && r.robustness().source() != null) {
+                    r = r.withRobustness(RobustnessView.of(r.robustness().source().with(rs.rerouteFactor())));
+                }
+                done.add(r);
             }
+            lastRun = run;
             model.setRoutes(done);
             setPenaltyMode(true);
         }, () -> {
@@ -995,6 +1001,47 @@ public final class MainFrame extends JFrame {
     /** Writes the listed routes as GPX tracks (io module's writer). */
     public void exportGpx(Path file) {
         org.robustroute.app.export.GpxWriter.write(exportRoutes(), "RobustRoute " + model.graphName(), file);
+    }
+
+    /** @return the report writers' view of the listed routes, checked to belong to the last simulation run */
+    private List<org.robustroute.app.report.SimulatedRoute> simulatedRoutes() {
+        List<PlannedRoute> routes = model.routes();
+        boolean current = lastRun != null && lastRun.routes().size() == routes.size();
+        for (int i = 0; current && i < routes.size(); i++) {
+            SimulationView v = routes.get(i).simulation();
+            current = v != null && !routes.get(i).stale() && v.source() == lastRun.routes().get(i);
+        }
+        if (!current) {
+            throw new org.robustroute.graph.DataException("the listed routes have no current simulation: press "
+                    + "Simulate all routes first");
+        }
+        List<org.robustroute.app.report.SimulatedRoute> out = new java.util.ArrayList<>();
+        for (PlannedRoute r : routes) {
+            out.add(new org.robustroute.app.report.SimulatedRoute(r.label(), r.simulation().source(),
+                    r.robustness() == null ? null : r.robustness().source()));
+        }
+        return out;
+    }
+
+    /** Writes the simulation report as JSON (the report module's writer). */
+    public void exportReport(Path file) {
+        java.util.Map<String, String> about = new java.util.LinkedHashMap<>();
+        about.put("graph", String.valueOf(model.graphName()));
+        about.put("conditions", weightings.describe());
+        about.put("start", model.start() == null ? "" : model.start().format());
+        about.put("destination", model.destination() == null ? "" : model.destination().format());
+        org.robustroute.app.report.SimulationReport.write(file, about, simulatedRoutes(), lastRun);
+    }
+
+    /** Writes the sample points with their penalties and the detours as GeoJSON (the report module's writer). */
+    public void exportPenalties(Path file) {
+        org.robustroute.app.report.SimulationGeoJson.write(file, simulatedRoutes(), lastRun);
+    }
+
+    /** Writes one CSV row per simulated roadblock. */
+    public void exportCsv(Path file) {
+        simulatedRoutes();
+        SimulationCsv.write(model.routes(), file);
     }
 
     /** Writes the selected route's histogram as a PNG. */

@@ -65,37 +65,53 @@ public final class SimulationPanel extends JPanel {
     }
 
     /**
-     * @param outer the task's progress: its cancel flag stops this route too
-     * @return the progress for route i; safe to call from the worker thread
+     * The progress of one simulation run over all routes, which the simulator reports as sample points done out of
+     * all points of the run, route after route. Each row shows its route's share: the run's points are split in
+     * proportion to the expected point count of each route (route length over the sample spacing), and a row's
+     * time left is the time until the run reaches the end of that route at the rate so far.
+     *
+     * @param expectedPoints expected sample points per route, in run order
+     * @param outer          the task's progress: it gets every update and its cancel flag stops the run
+     * @return the progress to hand to the simulator; safe to call from worker threads
      */
-    public Progress progressFor(int i, Progress outer) {
+    public Progress runProgress(double[] expectedPoints, Progress outer) {
+        double sum = 0;
+        double[] cum = new double[expectedPoints.length + 1];
+        for (int i = 0; i < expectedPoints.length; i++) {
+            sum += Math.max(1, expectedPoints[i]);
+            cum[i + 1] = sum;
+        }
+        double total = sum;
         long start = System.nanoTime();
         return new Progress() {
             volatile long last;
 
             @Override
-            public void update(String stage, long done, long total) {
+            public void update(String stage, long done, long all) {
+                outer.update(stage, done, all);
                 long now = System.nanoTime();
-                if (now - last < 50_000_000L && done < total) {
+                if (all <= 0 || !stage.startsWith("simulating") && done < all) {
+                    return;  // preparing routes: the rows wait
+                }
+                if (now - last < 50_000_000L && done < all) {
                     return;
                 }
                 last = now;
                 double elapsed = (now - start) / 1e9;
+                double rate = done / Math.max(1e-9, elapsed);
                 SwingUtilities.invokeLater(() -> {
-                    if (i >= bars.size()) {
-                        return;
-                    }
-                    JProgressBar bar = bars.get(i);
-                    if (total > 0) {
-                        bar.setValue((int) Math.min(1000, 1000 * done / total));
-                        bar.setString(done >= total ? "done" : done + " / " + total);
-                        lefts.get(i).setText(done >= total ? TaskPanel.formatDuration(elapsed) + " taken"
-                                : done > 0 ? TaskPanel.formatDuration(elapsed * (total - done) / done) + " left" : "");
-                    } else {
-                        bar.setString(stage);
+                    for (int i = 0; i < bars.size() && i + 1 < cum.length; i++) {
+                        double from = cum[i] / total * all;
+                        double to = cum[i + 1] / total * all;
+                        double local = Math.max(0, Math.min(to - from, done - from)) / Math.max(1e-9, to - from);
+                        boolean finished = done >= all || done >= to;
+                        bars.get(i).setValue((int) Math.round(1000 * (finished ? 1 : local)));
+                        bars.get(i).setString(finished ? "done" : String.format(java.util.Locale.ROOT, "%.0f %%",
+                                100 * local));
+                        lefts.get(i).setText(finished ? "ready" : done > 0
+                                ? TaskPanel.formatDuration((to - done) / rate) + " left" : "");
                     }
                 });
-                outer.update("route " + (i + 1) + ": " + stage, done, total);
             }
 
             @Override

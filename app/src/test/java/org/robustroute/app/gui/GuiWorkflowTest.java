@@ -122,6 +122,24 @@ class GuiWorkflowTest {
     }
 
     @Test
+    @Order(0)
+    void aDamagedGraphFileIsReportedInADialogThatNamesTheFile() throws Exception {
+        Path bad = tmp.resolve("damaged.rrg");
+        java.nio.file.Files.writeString(bad, "this is not a graph");
+        GuiActionRunner.execute(() -> frame.openGraph(bad));
+        org.assertj.swing.fixture.JOptionPaneFixture pane = org.assertj.swing.finder.JOptionPaneFinder
+                .findOptionPane().withTimeout(30_000).using(robot);
+        pane.requireErrorMessage();
+        assertThat(pane.target().getMessage().toString()).contains("Opening damaged.rrg failed")
+                .contains(bad.toString());
+        GuiTestSupport.screenshot(javax.swing.SwingUtilities.getWindowAncestor(pane.target()), "00-error-dialog");
+        pane.okButton().click();
+        awaitIdle(10_000);
+        assertThat(GuiActionRunner.execute(() -> frame.model().graph())).isNull();
+        assertThat(new RecentFiles(prefs).list()).isEmpty();
+    }
+
+    @Test
     @Order(1)
     void openingAGraphFileShowsItsRoadsAndRemembersIt() {
         GuiActionRunner.execute(() -> frame.openGraph(graphFile));
@@ -133,6 +151,26 @@ class GuiWorkflowTest {
                 .isTrue();
         window.table("routeTable").requireRowCount(0);
         GuiTestSupport.screenshot(frame, "01-graph-opened");
+        // keys, wheel and drag move the view through the view state
+        double scale = GuiActionRunner.execute(() -> frame.viewState().scale());
+        robot.click(frame.mapView(), new Point(300, 300), MouseButton.RIGHT_BUTTON, 1);
+        robot.pressAndReleaseKey(java.awt.event.KeyEvent.VK_PLUS);
+        robot.waitForIdle();
+        assertThat(GuiActionRunner.execute(() -> frame.viewState().scale()))
+                .isCloseTo(scale / org.robustroute.app.gui.map.MapMover.ZOOM_STEP, within(1e-9));
+        robot.pressAndReleaseKey(java.awt.event.KeyEvent.VK_MINUS);
+        robot.waitForIdle();
+        assertThat(GuiActionRunner.execute(() -> frame.viewState().scale())).isCloseTo(scale, within(1e-9));
+        LatLon under = GuiActionRunner.execute(() -> frame.viewState().toLatLon(300, 300));
+        robot.pressMouse(frame.mapView(), new Point(300, 300), MouseButton.LEFT_BUTTON);
+        robot.moveMouse(frame.mapView(), new Point(330, 310));
+        robot.moveMouse(frame.mapView(), new Point(360, 320));
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+        robot.waitForIdle();
+        Point2D.Double moved = GuiActionRunner.execute(() -> frame.viewState().toScreen(under.lat(), under.lon()));
+        assertThat(moved.x).isCloseTo(360, within(1.0));
+        assertThat(moved.y).isCloseTo(320, within(1.0));
+        GuiActionRunner.execute(() -> frame.mapView().zoomHome());
     }
 
     @Test
@@ -196,7 +234,7 @@ class GuiWorkflowTest {
             assertThat(r.simulation()).as("simulation of route " + r.label()).isNotNull();
             assertThat(r.simulation().samples()).hasSizeGreaterThan(10);
             assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().progressText(k))).isEqualTo("done");
-            assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().timeLeftText(k))).endsWith(" taken");
+            assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().timeLeftText(k))).isEqualTo("ready");
         }
         window.checkBox("penaltyToggle").requireSelected();
         assertThat(window.table("routeTable").valueAt(org.assertj.swing.data.TableCell.row(0).column(5)))
@@ -414,6 +452,26 @@ class GuiWorkflowTest {
             frame.exportGpx(gpx);
             frame.exportHistogram(png);
         });
+        // the report needs a current simulation: the no-go area made the last one stale
+        assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> GuiActionRunner.execute(() ->
+                frame.exportReport(tmp.resolve("stale.json"))))).hasMessageContaining("press Simulate all routes");
+        window.button("simulate").click();
+        awaitIdle(120_000);
+        Path report = tmp.resolve("report.json");
+        Path csv = tmp.resolve("report.csv");
+        Path penalties = tmp.resolve("penalties.geojson");
+        GuiActionRunner.execute(() -> {
+            frame.exportReport(report);
+            frame.exportCsv(csv);
+            frame.exportPenalties(penalties);
+        });
+        assertThat(java.nio.file.Files.readString(report)).contains("\"label\"").contains("\"A\"");
+        java.util.List<String> rows = java.nio.file.Files.readAllLines(csv);
+        assertThat(rows.get(0)).isEqualTo(SimulationCsv.HEADER);
+        int samples = GuiActionRunner.execute(() -> frame.model().routes().stream()
+                .mapToInt(r -> r.simulation().samples().size()).sum());
+        assertThat(rows).hasSize(samples + 1);
+        assertThat(java.nio.file.Files.readString(penalties)).contains("FeatureCollection");
         int n = GuiActionRunner.execute(() -> frame.model().routes().size());
         String json = java.nio.file.Files.readString(geo);
         assertThat(json).contains("\"FeatureCollection\"").contains("\"A\"");

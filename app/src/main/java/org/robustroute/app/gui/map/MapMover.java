@@ -39,7 +39,7 @@ public final class MapMover extends MouseAdapter {
         view.addMouseListener(m);
         view.addMouseMotionListener(m);
         view.addMouseWheelListener(m);
-        InputMap im = view.getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW);
+        InputMap im = view.getInputMap(JComponent.WHEN_FOCUSED);  // typing "-" in a text field must not zoom
         bind(view, im, "zoomIn", () -> m.zoomCentre(ZOOM_STEP), KeyEvent.VK_PLUS, KeyEvent.VK_ADD, KeyEvent.VK_EQUALS);
         bind(view, im, "zoomOut", () -> m.zoomCentre(1 / ZOOM_STEP), KeyEvent.VK_MINUS, KeyEvent.VK_SUBTRACT);
         bind(view, im, "panLeft", () -> view.setState(view.state().panBy(KEY_PAN_PX, 0)), KeyEvent.VK_LEFT);
