@@ -43,9 +43,20 @@ public final class SyntheticTerrain {
      * @param pixelM pixel size, metres
      */
     public static Result write(Path dir, int size, double pixelM, Progress progress) {
+        return write(dir, size, pixelM, progress, false);
+    }
+
+    /**
+     * As {@link #write(Path, int, double, Progress)}; with {@code reuse}, rasters of the right size already in
+     * the folder (from an earlier run with the same size and pixel) are kept instead of written again.
+     */
+    public static Result write(Path dir, int size, double pixelM, Progress progress, boolean reuse) {
         Progress pr = progress == null ? Progress.NONE : progress;
         Path dem = dir.resolve("synthetic-dem.tif");
         Path cls = dir.resolve("synthetic-classes.tif");
+        if (reuse && sized(dem, size) && sized(cls, size)) {
+            return finish(dem, cls, size, pixelM);
+        }
         long blocks = (long) Math.ceil(size / 256.0) * (long) Math.ceil(size / 256.0);
         long[] done = {0};
         new GeoTiffWriter(size, size, GeoTiffWriter.SampleType.FLOAT32).georeference(32632, EAST0, NORTH0, pixelM)
@@ -84,6 +95,22 @@ public final class SyntheticTerrain {
                     }
                     pr.update("writing synthetic class tiles", ++done[0], blocks);
                 });
+        return finish(dem, cls, size, pixelM);
+    }
+
+    private static boolean sized(Path f, int size) {
+        if (!java.nio.file.Files.isRegularFile(f)) {
+            return false;
+        }
+        try {
+            TiffInfo t = TiffInfo.read(f);
+            return t.width == size && t.height == size;
+        } catch (RuntimeException e) {
+            return false;
+        }
+    }
+
+    private static Result finish(Path dem, Path cls, int size, double pixelM) {
         double extent = size * pixelM;
         try {
             MathTransform toGeo = CRS.findOperation(CRS.forCode("EPSG:32632"), CommonCRS.WGS84.normalizedGeographic(),

@@ -58,6 +58,9 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
     @Option(names = "--tmp", description = "folder for the generated rasters (default: a new temporary folder, deleted after)")
     Path tmp;
 
+    @Option(names = "--reuse", description = "keep generated rasters of the right size found in --tmp")
+    boolean reuse;
+
     @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
     Path config;
 
@@ -86,7 +89,7 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
             try {
                 long t0 = System.nanoTime();
                 ConsoleProgress progress = new ConsoleProgress(System.err);
-                SyntheticTerrain.Result syn = SyntheticTerrain.write(dir, size, pixel, progress);
+                SyntheticTerrain.Result syn = SyntheticTerrain.write(dir, size, pixel, progress, reuse);
                 progress.finishLine();
                 double genS = (System.nanoTime() - t0) / 1e9;
                 TerrainParams p = params.withBbox(syn.area());
