@@ -35,7 +35,8 @@ public final class BenchSimulateCommand implements Callable<Integer> {
             + "terrain graph")
     Path graph;
 
-    @Option(names = "--from", defaultValue = "50.0400,11.6000", description = "start LAT,LON (default ${DEFAULT-VALUE})")
+    @Option(names = "--from", defaultValue = "50.0400,11.6000",
+            description = "start LAT,LON (default ${DEFAULT-VALUE})")
     String from;
 
     @Option(names = "--to", defaultValue = "49.9750,11.4900", description = "destination LAT,LON (default "

@@ -80,7 +80,8 @@ public final class SimulateCommand implements Callable<Integer> {
         @Option(names = "--random", required = true, description = "N random (Monte Carlo) sample points per route")
         int points;
 
-        @Option(names = "--seed", defaultValue = "1", description = "seed of the random points (default ${DEFAULT-VALUE})")
+        @Option(names = "--seed", defaultValue = "1",
+                description = "seed of the random points (default ${DEFAULT-VALUE})")
         long seed;
     }
 

@@ -6,8 +6,9 @@ import org.robustroute.graph.util.IntList;
 
 /**
  * Finds the edges a roadblock closes: the graph's {@link LocationIndex} lists candidates (edges within the circle
- * plus a little slack, or whose polyline meets a polygon's bounding box), and the block's exact geometric test decides (the same test that decides whether a piece
- * of the route touches the block, so the two can never disagree). Immutable, safe to share between threads.
+ * plus a little slack, or whose polyline meets a polygon's bounding box), and the block's exact geometric test
+ * decides (the same test that decides whether a piece of the route touches the block, so the two can never
+ * disagree). Immutable, safe to share between threads.
  */
 public final class EdgeLocator {
     private static final double CIRCLE_SLACK_M = 0.5;

@@ -23,9 +23,9 @@ import org.robustroute.graph.util.IntList;
  * <li>D' &gt;= f(x): let Q be an optimal blocked route. The search also records, as in plain A*, the best
  * cost {@code best} of a settled target plus its piece, and stops when the smallest key reaches it. Had every node
  * of Q been settled, best = D' would be known and x could only be popped with f(x) &lt; best = D' &lt;= f(x), a
- * contradiction. So Q has a first unsettled node y whose predecessor on Q is settled with its final label, hence y is in the heap with
- * g(y) = d'(s,y) and key f(y) = d'(s,y) + h(y) &lt;= d'(s,y) + d'(y,t) = D'. A* pops the smallest key, so
- * f(x) &lt;= f(y) &lt;= D'.</li>
+ * contradiction. So Q has a first unsettled node y whose predecessor on Q is settled with its final label, hence y
+ * is in the heap with g(y) = d'(s,y) and key f(y) = d'(s,y) + h(y) &lt;= d'(s,y) + d'(y,t) = D'. A* pops the
+ * smallest key, so f(x) &lt;= f(y) &lt;= D'.</li>
  * </ul>
  * Every node on the old route after the block, and almost every node around it, is clean, so the search stops as
  * soon as it has found its way round the closed edges: its work is the detour, not the whole graph.

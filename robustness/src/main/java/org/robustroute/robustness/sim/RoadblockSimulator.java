@@ -22,8 +22,8 @@ import org.robustroute.graph.routing.Path;
  * <p>
  * Results do not depend on the number of threads: every block is evaluated by the same deterministic code and
  * stored at its own index. Progress reports sample points done out of all points of the run, in one stage, so the
- * listener's rate gives the time left (the console and the GUI show it); a cancel is noticed between blocks and inside long searches, and ends the call with
- * {@link Progress.CancelledException}.
+ * listener's rate gives the time left (the console and the GUI show it); a cancel is noticed between blocks and
+ * inside long searches, and ends the call with {@link Progress.CancelledException}.
  * <p>
  * The simulation uses whatever weighting it is given, so with a conditions-aware weighting (vehicle, weather) the
  * detours obey the same conditions as the routing. Routes must have been planned on the same graph; their cost is
