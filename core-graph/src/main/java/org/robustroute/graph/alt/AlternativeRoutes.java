@@ -423,6 +423,22 @@ public final class AlternativeRoutes {
         if (pStart <= a + tol && pEnd >= b - tol) {
             return true;  // a piece of one shortest path tree path is a shortest path
         }
+        // a piece of the window that is no shortest path fails the whole window: first test the small piece
+        // over the two edges at v (a few dozen nodes to search), which rejects most kinks of grid-like terrain
+        int pe = search.fwd.parent[cand.via];
+        int be = search.bwd.parent[cand.via];
+        if (pe >= 0 && be >= 0) {
+            double small = Math.max(weighting.weight(pe), weighting.weight(be)) * (1 + 1e-6);
+            if (small < 0.5 * half && !isShortest(p, Math.max(0, xv - small), Math.min(p.weight(), xv + small),
+                    tol, searches)) {
+                return false;
+            }
+        }
+        return isShortest(p, a, b, tol, searches);
+    }
+
+    /** @return true when the route's piece between the costs a and b from its start is a shortest path */
+    private boolean isShortest(Path p, double a, double b, double tol, int[] searches) {
         Snap sa = pointAt(p, a);
         Snap sb = pointAt(p, b);
         searches[0]++;
