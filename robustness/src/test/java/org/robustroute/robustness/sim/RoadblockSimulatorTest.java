@@ -30,7 +30,8 @@ import org.robustroute.graph.routing.Path;
  * </pre>
  * Lengths are nominal (the fixture places nodes with a spherical metre, about 0.3 % off the geodesic one), so
  * expected penalties are checked to 0.5 %. The route A-B-E-G-H-T: a block on A-B has the parallel street A-D-E as a
- * cheap way round; a block on the near bridge sends the vehicle over the far bridge; a block on the spur cuts the destination off.
+ * cheap way round; a block on the near bridge sends the vehicle over the far bridge; a block on the spur cuts the
+ * destination off.
  */
 class RoadblockSimulatorTest {
     private static final double V50 = 50 / 3.6;
