@@ -66,39 +66,46 @@ public final class RoadblockSimulator {
      */
     public SimulationRun simulate(List<Path> routes, Progress progress) {
         int threads = settings.effectiveThreads();
-        List<RouteContext> contexts = new ArrayList<>();
-        List<List<SamplePoint>> samples = new ArrayList<>();
-        long total = 0;
-        for (int i = 0; i < routes.size(); i++) {
-            progress.checkCancelled();
-            progress.update("preparing route " + (i + 1) + " of " + routes.size(), i, routes.size());
-            RouteContext ctx = new RouteContext(routes.get(i), weighting, settings.method() == DetourMethod.FAST);
-            List<SamplePoint> pts = settings.isRandom()
-                    ? Sampler.random(ctx, settings.randomPoints(), settings.seed())
-                    : Sampler.equidistant(ctx, settings.spacingM());
-            contexts.add(ctx);
-            samples.add(pts);
-            total += pts.size();
-        }
         ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
             Thread t = new Thread(r, "roadblock-simulation");
             t.setDaemon(true);
             return t;
         });
-        DetourSolver[] solvers = new DetourSolver[threads];
-        Counter counter = new Counter(total);
-        List<RouteSimulation> out = new ArrayList<>();
         try {
-            // one stage over all routes, so a listener's rate and time-left estimate span the whole run
-            String stage = "simulating roadblocks" + (contexts.size() > 1 ? " on " + contexts.size() + " routes" : "");
-            for (int i = 0; i < contexts.size(); i++) {
-                out.add(simulateRoute(contexts.get(i), samples.get(i), pool, solvers, stage, counter, progress));
+            progress.update("preparing routes", 0, routes.size());
+            // each route's backward tree is one full search: one route per thread
+            RouteContext[] contexts = new RouteContext[routes.size()];
+            AtomicInteger prepared = new AtomicInteger();
+            parallelFor(pool, threads, routes.size(), (worker, i) -> {
+                contexts[i] = new RouteContext(routes.get(i), weighting, settings.method() == DetourMethod.FAST);
+                progress.update("preparing routes", prepared.incrementAndGet(),
+                        routes.size());
+            }, progress);
+            List<List<SamplePoint>> samples = new ArrayList<>();
+            long total = 0;
+            for (RouteContext ctx : contexts) {
+                List<SamplePoint> pts = settings.isRandom()
+                        ? Sampler.random(ctx, settings.randomPoints(), settings.seed())
+                        : Sampler.equidistant(ctx, settings.spacingM());
+                samples.add(pts);
+                total += pts.size();
             }
+            DetourSolver[] solvers = new DetourSolver[threads];
+            for (int w = 0; w < threads; w++) {
+                solvers[w] = newSolver(progress);
+            }
+            Counter counter = new Counter(total);
+            // one stage over all routes, so a listener's rate and time-left estimate span the whole run
+            String stage = "simulating roadblocks" + (contexts.length > 1 ? " on " + contexts.length + " routes" : "");
+            List<RouteSimulation> out = new ArrayList<>();
+            for (int i = 0; i < contexts.length; i++) {
+                out.add(simulateRoute(contexts[i], samples.get(i), pool, solvers, stage, counter, progress));
+            }
+            progress.update("roadblock simulation done", total, total);
+            return new SimulationRun(out);
         } finally {
             pool.shutdownNow();
         }
-        progress.update("roadblock simulation done", total, total);
-        return new SimulationRun(out);
     }
 
     /**
@@ -120,33 +127,61 @@ public final class RoadblockSimulator {
                                           DetourSolver[] solvers, String stage, Counter counter, Progress progress) {
         int n = points.size();
         int[][] closed = new int[n][];
-        for (int k = 0; k < n; k++) {
+        parallelFor(pool, solvers.length, n, (worker, k) -> {
             SamplePoint p = points.get(k);
             closed[k] = locator.closedEdges(new CircleBlock(p.lat(), p.lon(), settings.radiusM()));
-        }
+        }, progress);
         List<int[]> units = units(ctx, closed);
         BlockVerdict[] verdicts = new BlockVerdict[units.size()];
+        parallelFor(pool, solvers.length, units.size(), (worker, u) -> {
+            int first = units.get(u)[0];
+            SamplePoint p = points.get(first);
+            Roadblock block = new CircleBlock(p.lat(), p.lon(), settings.radiusM());
+            verdicts[u] = BlockEvaluator.evaluate(ctx, block, closed[first], settings.model(), solvers[worker]);
+            counter.report(stage, units.get(u)[1] - first + 1, progress);
+        }, progress);
+        List<SampleResult> results = new ArrayList<>(n);
+        for (int u = 0; u < units.size(); u++) {
+            for (int k = units.get(u)[0]; k <= units.get(u)[1]; k++) {
+                BlockVerdict v = verdicts[u];
+                if (k != units.get(u)[0]) {
+                    v = new BlockVerdict(closed[k], v.affected(), v.penalty(), v.cut(), v.rerouteAlongM(), v.detour(),
+                            0);
+                }
+                results.add(new SampleResult(points.get(k), v));
+            }
+        }
+        RouteStatistics stats = RouteStatistics.of(results, settings.toleranceS(), settings.histogramBins(),
+                settings.isRandom() ? settings.confidenceZ() : Double.NaN);
+        return new RouteSimulation(ctx, results, stretches(results), stats, settings);
+    }
+
+    /** A task over an index, told which worker (0 .. threads-1) runs it so it can use that worker's solver. */
+    @FunctionalInterface
+    private interface IndexTask {
+        void run(int worker, int index);
+    }
+
+    /**
+     * Runs the task for every index 0 .. n-1 on the pool, each worker pulling the next index, and waits. Results go
+     * to the index's own slot, so they do not depend on the number of threads or on scheduling. A cancel is checked
+     * before every index; the first failure stops the other workers and is rethrown.
+     */
+    private static void parallelFor(ExecutorService pool, int threads, int n, IndexTask task, Progress progress) {
         AtomicInteger next = new AtomicInteger();
         AtomicBoolean stop = new AtomicBoolean();
         List<Future<?>> futures = new ArrayList<>();
-        for (int w = 0; w < solvers.length; w++) {
-            if (solvers[w] == null) {
-                solvers[w] = newSolver(progress);
-            }
-            DetourSolver solver = solvers[w];
+        for (int w = 0; w < Math.min(threads, Math.max(1, n)); w++) {
+            int worker = w;
             futures.add(pool.submit(() -> {
                 try {
                     while (!stop.get()) {
                         progress.checkCancelled();
-                        int u = next.getAndIncrement();
-                        if (u >= verdicts.length) {
+                        int i = next.getAndIncrement();
+                        if (i >= n) {
                             return;
                         }
-                        int first = units.get(u)[0];
-                        SamplePoint p = points.get(first);
-                        Roadblock block = new CircleBlock(p.lat(), p.lon(), settings.radiusM());
-                        verdicts[u] = BlockEvaluator.evaluate(ctx, block, closed[first], settings.model(), solver);
-                        counter.report(stage, units.get(u)[1] - first + 1, progress);
+                        task.run(worker, i);
                     }
                 } catch (RuntimeException | Error e) {
                     stop.set(true);
@@ -173,20 +208,6 @@ public final class RoadblockSimulator {
                 throw new IllegalStateException(c);
             }
         }
-        List<SampleResult> results = new ArrayList<>(n);
-        for (int u = 0; u < units.size(); u++) {
-            for (int k = units.get(u)[0]; k <= units.get(u)[1]; k++) {
-                BlockVerdict v = verdicts[u];
-                if (k != units.get(u)[0]) {
-                    v = new BlockVerdict(closed[k], v.affected(), v.penalty(), v.cut(), v.rerouteAlongM(), v.detour(),
-                            0);
-                }
-                results.add(new SampleResult(points.get(k), v));
-            }
-        }
-        RouteStatistics stats = RouteStatistics.of(results, settings.toleranceS(), settings.histogramBins(),
-                settings.isRandom() ? settings.confidenceZ() : Double.NaN);
-        return new RouteSimulation(ctx, results, stretches(results), stats, settings);
     }
 
     /**

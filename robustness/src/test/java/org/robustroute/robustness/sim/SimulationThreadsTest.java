@@ -55,7 +55,7 @@ class SimulationThreadsTest {
         RouteSimulation sim = new RoadblockSimulator(w, new EdgeLocator(index),
                 SimTestGraphs.settings(20, 30, PenaltyModel.DISCOVERED, DetourMethod.FAST, 3)).simulate(route, p);
         assertThat(last.get()).isEqualTo(sim.samples().size());
-        assertThat(stages).contains("preparing route 1 of 1", "simulating roadblocks", "roadblock simulation done");
+        assertThat(stages).contains("preparing routes", "simulating roadblocks", "roadblock simulation done");
     }
 
     @Test
