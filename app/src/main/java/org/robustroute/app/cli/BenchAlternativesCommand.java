@@ -39,7 +39,8 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
     @Option(names = "--graph", required = true, description = "graph file (.rrg)")
     Path graph;
 
-    @Option(names = "--pairs", defaultValue = "1000", description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
+    @Option(names = "--pairs", defaultValue = "1000",
+            description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
     int pairs;
 
     @Option(names = "--seed", defaultValue = "42", description = "seed of the random pairs (default ${DEFAULT-VALUE})")
@@ -56,6 +57,9 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
             + AlternativeParams.DEFAULT_MAX_SHARE + ")")
     Double maxShare;
 
+    @Option(names = "--ranking", description = "candidate order for both settings: PLATEAU (default) or COST")
+    AlternativeParams.Ranking ranking;
+
     @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
     Path config;
 
@@ -63,6 +67,22 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
     public Integer call() {
         if (pairs < 1) {
             throw new DataException("--pairs must be at least 1, got " + pairs);
+        }
+        AlternativeParams ours = AlternativeParams.defaults();
+        try {
+            if (maxStretch != null) {
+                ours = ours.withMaxStretch(maxStretch);
+            }
+            if (maxShare != null) {
+                ours = ours.withMaxShare(maxShare);
+            }
+        } catch (IllegalArgumentException e) {
+            throw new DataException("--max-stretch / --max-share: " + e.getMessage());
+        }
+        AlternativeParams gh = AlternativeParams.graphHopper();
+        if (ranking != null) {
+            ours = ours.withRanking(ranking);
+            gh = gh.withRanking(ranking);
         }
         ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
         RoadSpeeds speeds = RoadConfig.load(cs);
@@ -98,16 +118,9 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
                 .with("median", biMedian).with("p90", biP90)
                 .with("settled_nodes_mean", found == 0 ? 0.0 : (double) biSettled / found).print();
 
-        AlternativeParams ours = AlternativeParams.defaults();
-        if (maxStretch != null) {
-            ours = ours.withMaxStretch(maxStretch);
-        }
-        if (maxShare != null) {
-            ours = ours.withMaxShare(maxShare);
-        }
         String oursName = maxStretch == null && maxShare == null ? "defaults" : "custom";
         run(oursName, ours, w, queries, routable, biMedian, biP90);
-        run("graphhopper", AlternativeParams.graphHopper(), w, queries, routable, biMedian, biP90);
+        run("graphhopper", gh, w, queries, routable, biMedian, biP90);
         return 0;
     }
 
@@ -170,7 +183,8 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         }
         double median = BenchJson.quantile(ms, 0.5);
         double p90 = BenchJson.quantile(ms, 0.9);
-        BenchJson.of("alternatives", "success").with("setting", name).with("max_stretch", params.maxStretch())
+        BenchJson.of("alternatives", "success").with("setting", name).with("ranking", params.ranking().name())
+                .with("max_stretch", params.maxStretch())
                 .with("max_share", params.maxShare()).with("max_routes", params.maxRoutes()).with("routable", found)
                 .with("share_with_1_alternative", found == 0 ? 0.0 : (double) withOne / found)
                 .with("share_with_2_alternatives", found == 0 ? 0.0 : (double) withTwo / found).print();

@@ -20,10 +20,14 @@ package org.robustroute.graph.alt;
  *                               most (500); a cheap pre-filter on cost and sharing comes first, so this bounds
  *                               the query time on huge search spaces without ever admitting a bad route
  * @param requireLocalOptimality true to reject candidates failing the T-test; false only flags them (true)
+ * @param maxLocalSearches       point-to-point searches the T-tests may run per query (40); a candidate whose
+ *                               T-test would need a search beyond this is not accepted. On roads a query needs
+ *                               about one; on terrain grids, whose many small detours fail the test, this bounds the
+ *                               query time at the price of fewer alternatives
  */
 public record AlternativeParams(double maxStretch, double maxShare, double localOptimality, int maxRoutes,
                                 double corridorCellM, Ranking ranking, int maxCandidateChecks,
-                                boolean requireLocalOptimality) {
+                                boolean requireLocalOptimality, int maxLocalSearches) {
 
     /** Default c, dimensionless. */
     public static final double DEFAULT_MAX_STRETCH = 1.4;
@@ -37,6 +41,8 @@ public record AlternativeParams(double maxStretch, double maxShare, double local
     public static final double DEFAULT_CORRIDOR_CELL_M = 40;
     /** Default number of fully checked candidates per query. */
     public static final int DEFAULT_MAX_CANDIDATE_CHECKS = 500;
+    /** Default number of T-test searches per query. */
+    public static final int DEFAULT_MAX_LOCAL_SEARCHES = 40;
 
     /** The order in which candidate via nodes are checked. */
     public enum Ranking {
@@ -76,12 +82,24 @@ public record AlternativeParams(double maxStretch, double maxShare, double local
         if (maxCandidateChecks < 1) {
             throw new IllegalArgumentException("max candidate checks must be at least 1, got " + maxCandidateChecks);
         }
+        if (maxLocalSearches < 0) {
+            throw new IllegalArgumentException("max local searches must be at least 0, got " + maxLocalSearches);
+        }
+    }
+
+    /** The parameters without a T-test search cap of their own ({@link #DEFAULT_MAX_LOCAL_SEARCHES}). */
+    public AlternativeParams(double maxStretch, double maxShare, double localOptimality, int maxRoutes,
+                             double corridorCellM, Ranking ranking, int maxCandidateChecks,
+                             boolean requireLocalOptimality) {
+        this(maxStretch, maxShare, localOptimality, maxRoutes, corridorCellM, ranking, maxCandidateChecks,
+                requireLocalOptimality, DEFAULT_MAX_LOCAL_SEARCHES);
     }
 
     /** @return the documented defaults */
     public static AlternativeParams defaults() {
         return new AlternativeParams(DEFAULT_MAX_STRETCH, DEFAULT_MAX_SHARE, DEFAULT_LOCAL_OPTIMALITY,
-                DEFAULT_MAX_ROUTES, DEFAULT_CORRIDOR_CELL_M, Ranking.PLATEAU, DEFAULT_MAX_CANDIDATE_CHECKS, true);
+                DEFAULT_MAX_ROUTES, DEFAULT_CORRIDOR_CELL_M, Ranking.PLATEAU, DEFAULT_MAX_CANDIDATE_CHECKS, true,
+                DEFAULT_MAX_LOCAL_SEARCHES);
     }
 
     /** @return the defaults with GraphHopper's limits: stretch 1.25, share 0.6, 3 paths */
@@ -91,41 +109,46 @@ public record AlternativeParams(double maxStretch, double maxShare, double local
 
     public AlternativeParams withMaxStretch(double c) {
         return new AlternativeParams(c, maxShare, localOptimality, maxRoutes, corridorCellM, ranking,
-                maxCandidateChecks, requireLocalOptimality);
+                maxCandidateChecks, requireLocalOptimality, maxLocalSearches);
     }
 
     public AlternativeParams withMaxShare(double gamma) {
         return new AlternativeParams(maxStretch, gamma, localOptimality, maxRoutes, corridorCellM, ranking,
-                maxCandidateChecks, requireLocalOptimality);
+                maxCandidateChecks, requireLocalOptimality, maxLocalSearches);
     }
 
     public AlternativeParams withLocalOptimality(double alpha) {
         return new AlternativeParams(maxStretch, maxShare, alpha, maxRoutes, corridorCellM, ranking,
-                maxCandidateChecks, requireLocalOptimality);
+                maxCandidateChecks, requireLocalOptimality, maxLocalSearches);
     }
 
     public AlternativeParams withMaxRoutes(int k) {
         return new AlternativeParams(maxStretch, maxShare, localOptimality, k, corridorCellM, ranking,
-                maxCandidateChecks, requireLocalOptimality);
+                maxCandidateChecks, requireLocalOptimality, maxLocalSearches);
     }
 
     public AlternativeParams withCorridorCellM(double metres) {
         return new AlternativeParams(maxStretch, maxShare, localOptimality, maxRoutes, metres, ranking,
-                maxCandidateChecks, requireLocalOptimality);
+                maxCandidateChecks, requireLocalOptimality, maxLocalSearches);
     }
 
     public AlternativeParams withRanking(Ranking r) {
         return new AlternativeParams(maxStretch, maxShare, localOptimality, maxRoutes, corridorCellM, r,
-                maxCandidateChecks, requireLocalOptimality);
+                maxCandidateChecks, requireLocalOptimality, maxLocalSearches);
     }
 
     public AlternativeParams withMaxCandidateChecks(int n) {
         return new AlternativeParams(maxStretch, maxShare, localOptimality, maxRoutes, corridorCellM, ranking, n,
-                requireLocalOptimality);
+                requireLocalOptimality, maxLocalSearches);
     }
 
     public AlternativeParams withRequireLocalOptimality(boolean required) {
         return new AlternativeParams(maxStretch, maxShare, localOptimality, maxRoutes, corridorCellM, ranking,
-                maxCandidateChecks, required);
+                maxCandidateChecks, required, maxLocalSearches);
+    }
+
+    public AlternativeParams withMaxLocalSearches(int n) {
+        return new AlternativeParams(maxStretch, maxShare, localOptimality, maxRoutes, corridorCellM, ranking,
+                maxCandidateChecks, requireLocalOptimality, n);
     }
 }

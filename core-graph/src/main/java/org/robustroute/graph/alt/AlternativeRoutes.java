@@ -53,6 +53,8 @@ public final class AlternativeRoutes {
     private final IntList candEnd = new IntList();
     private final DoubleList candPlateau = new DoubleList();
     private final MinHeap candHeap = new MinHeap();
+    /** Length of the current query's best route, metres. */
+    private double bestLengthM;
     private float[][] dpForward = new float[0][];
     private float[][] dpBackward = new float[0][];
 
@@ -135,12 +137,12 @@ public final class AlternativeRoutes {
             }
             int ci = candHeap.pop();
             Candidate cand = new Candidate(candVia.get(ci), candStart.get(ci), candEnd.get(ci), candPlateau.get(ci));
-            // pre-filter: tree sharing is exact up to rounding (floats), so allow a metre
+            // pre-filter: tree sharing equals the route's sharing up to float rounding, allowed for generously
             boolean tooShared = false;
             for (Accepted a : accepted) {
                 if (a.slot >= 0) {
                     double dp = dpForward[a.slot][cand.via] + dpBackward[a.slot][cand.via];
-                    if (dp > gamma * a.footprint.lengthM() + 1) {
+                    if (dp > gamma * a.footprint.lengthM() + 1 + 1e-4 * a.footprint.lengthM()) {
                         tooShared = true;
                         break;
                     }
@@ -166,9 +168,11 @@ public final class AlternativeRoutes {
                 shared++;
                 continue;
             }
-            int[] searches = new int[1];
-            boolean ok = passesTTest(p, cand, d, searches);
-            localSearches += searches[0];
+            int[] searches = {localSearches};
+            Boolean tested = passesTTest(p, cand, d, searches);
+            localSearches = searches[0];
+            // null: deciding would need a search beyond the cap, so the route is not shown to be locally optimal
+            boolean ok = tested != null && tested;
             if (!ok && params.requireLocalOptimality()) {
                 local++;
                 continue;
@@ -279,11 +283,6 @@ public final class AlternativeRoutes {
         return new RouteFootprint(p, params.corridorCellM(), edgeMarks[slot], markStamp);
     }
 
-    private double bestLengthM;
-
-    private double lengthOfBest() {
-        return bestLengthM;
-    }
 
     /** An edge u-&gt;w on both trees: the forward tree enters w by it and the backward tree leaves u by it. */
     private boolean isPlateauEdge(int e) {
@@ -407,9 +406,9 @@ public final class AlternativeRoutes {
 
     /**
      * The T-test: the piece of cost alpha * d centred on the via node (clipped to the route) must be a shortest
-     * path between its end points.
+     * path between its end points. @return null when deciding would exceed the query's search cap
      */
-    private boolean passesTTest(Path p, Candidate cand, double d, int[] searches) {
+    private Boolean passesTTest(Path p, Candidate cand, double d, int[] searches) {
         double half = params.localOptimality() * d / 2;
         double xv = search.fwd.weight[cand.via];
         double a = Math.max(0, xv - half);
@@ -427,11 +426,17 @@ public final class AlternativeRoutes {
         // over the two edges at v (a few dozen nodes to search), which rejects most kinks of grid-like terrain
         int pe = search.fwd.parent[cand.via];
         int be = search.bwd.parent[cand.via];
+        if (searches[0] >= params.maxLocalSearches()) {
+            return null;
+        }
         if (pe >= 0 && be >= 0) {
             double small = Math.max(weighting.weight(pe), weighting.weight(be)) * (1 + 1e-6);
             if (small < 0.5 * half && !isShortest(p, Math.max(0, xv - small), Math.min(p.weight(), xv + small),
                     tol, searches)) {
                 return false;
+            }
+            if (searches[0] >= params.maxLocalSearches()) {
+                return null;
             }
         }
         return isShortest(p, a, b, tol, searches);

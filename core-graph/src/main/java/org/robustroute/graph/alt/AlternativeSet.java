@@ -11,7 +11,7 @@ import java.util.List;
  * @param checked          candidates that got the full check
  * @param rejectedLoop     candidates rejected because they pass a node or a piece of road twice
  * @param rejectedSharing  candidates rejected for sharing too much with an accepted route
- * @param rejectedLocal    candidates rejected by the T-test
+ * @param rejectedLocal    candidates rejected by the T-test, or left undecided beyond the T-test search cap
  * @param settledNodes     nodes settled by the two-way search (both directions)
  * @param localSearches    point-to-point searches run by T-tests
  */
