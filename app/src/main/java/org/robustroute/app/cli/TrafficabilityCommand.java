@@ -36,11 +36,11 @@ public final class TrafficabilityCommand implements Callable<Integer> {
     @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
     Path config;
 
-    @Option(names = "--moisture-step", defaultValue = "2", description = "moisture step of the soil tables, % "
+    @Option(names = "--moisture-step", defaultValue = "2", description = "moisture step of the soil tables, %% "
             + "(default ${DEFAULT-VALUE})")
     double step;
 
-    @Option(names = "--moisture-max", defaultValue = "50", description = "largest moisture of the soil tables, % "
+    @Option(names = "--moisture-max", defaultValue = "50", description = "largest moisture of the soil tables, %% "
             + "(default ${DEFAULT-VALUE})")
     double maxMoisture;
 
