@@ -1,0 +1,64 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code robustroute bench alternatives} on North Bayreuth, and its errors. */
+class BenchAlternativesCommandTest {
+    @TempDir
+    static Path dir;
+    static Path graph;
+
+    @BeforeAll
+    static void importNorthBayreuth() {
+        assertThat(CommandLineTest.OSM).as("the North Bayreuth data set must lie in ../shared/data").exists();
+        graph = dir.resolve("nb.rrg");
+        CommandLineTest.Run r = CommandLineTest.run("import", "--osm", CommandLineTest.OSM.toString(), "--out",
+                graph.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+    }
+
+    @Test
+    void printsSuccessQualityAndTimeForBothSettings() {
+        CommandLineTest.Run r = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+                "--pairs", "30", "--seed", "7");
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("\"metric\":\"bidijkstra_query_ms\"")
+                .contains("\"metric\":\"success\",\"setting\":\"defaults\",\"ranking\":\"PLATEAU\","
+                        + "\"max_stretch\":1.4000")
+                .contains("\"metric\":\"success\",\"setting\":\"graphhopper\",\"ranking\":\"PLATEAU\","
+                        + "\"max_stretch\":1.2500")
+                .contains("\"ratio_to_bidijkstra_median\"")
+                .doesNotContain("\"inadmissible\":1").contains("\"inadmissible\":0");
+    }
+
+    @Test
+    void customLimitsAreNamedAndBadOnesRefused() {
+        CommandLineTest.Run ok = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+                "--pairs", "5", "--max-stretch", "1.6", "--max-share", "0.5");
+        assertThat(ok.exit()).as(ok.err()).isZero();
+        assertThat(ok.out()).contains("\"setting\":\"custom\",\"ranking\":\"PLATEAU\",\"max_stretch\":1.6000,"
+                + "\"max_share\":0.5000");
+        CommandLineTest.Run bad = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+                "--max-stretch", "0.9");
+        assertThat(bad.exit()).isNotZero();
+        assertThat(bad.err()).contains("--max-stretch / --max-share: max stretch must be a finite number >= 1")
+                .contains("0.9").doesNotContain("Exception");
+    }
+
+    @Test
+    void malformedPairsFileNamesTheLine() throws IOException {
+        Path csv = dir.resolve("pairs.csv");
+        Files.writeString(csv, "id,lat1,lon1,lat2,lon2\n1,50.03,11.56,49.98,11.49\n2,50.03,11.56\n");
+        CommandLineTest.Run r = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+                "--pairs-file", csv.toString());
+        assertThat(r.exit()).isNotZero();
+        assertThat(r.err()).contains(csv + " line 3: expected id,lat1,lon1,lat2,lon2");
+    }
+}
