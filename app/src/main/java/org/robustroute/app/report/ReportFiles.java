@@ -39,6 +39,7 @@ final class ReportFiles {
         Path tmp = null;
         try {
             tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
+            shareLikeTarget(tmp, abs);
             try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(tmp))) {
                 body.write(out);
             }
@@ -58,6 +59,21 @@ final class ReportFiles {
                     // the write failure is what the user needs to see
                 }
             }
+        }
+    }
+
+    /**
+     * Temporary files are created readable by the owner only; a report is an ordinary file, so it gets the
+     * permissions of the file it replaces, or rw-r--r-- when new.
+     */
+    private static void shareLikeTarget(Path tmp, Path target) {
+        try {
+            java.util.Set<java.nio.file.attribute.PosixFilePermission> perms = Files.exists(target)
+                    ? Files.getPosixFilePermissions(target)
+                    : java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--");
+            Files.setPosixFilePermissions(tmp, perms);
+        } catch (UnsupportedOperationException | IOException e) {
+            // not a POSIX file system: keep what it gives
         }
     }
 }

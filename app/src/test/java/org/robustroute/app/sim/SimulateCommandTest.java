@@ -190,6 +190,24 @@ class SimulateCommandTest {
     }
 
     @Test
+    void weatherAndVehicleSelectTheConditionsModel() throws IOException {
+        Path report = dir.resolve("wet.json");
+        Run r = simulate("--weather", "after-rain", "--vehicle", "radar-truck", "--out", report.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        JsonNode root = JSON.readTree(report.toFile());
+        assertThat(root.get("weighting").asText()).isNotEqualTo("fastest");
+        JsonNode factors = root.get("routes").get(0).get("robustness_index").get("factors");
+        List<String> names = new ArrayList<>();
+        factors.forEach(f -> names.add(f.get("name").asText()));
+        assertThat(names).contains("slope", "bearing", "reroute");
+        assertThat(Files.getPosixFilePermissions(report)).contains(
+                java.nio.file.attribute.PosixFilePermission.OTHERS_READ);
+        Run bad = simulate("--weather", "monsoon", "--out", report.toString());
+        assertThat(bad.exit()).isEqualTo(2);
+        assertThat(bad.err()).startsWith("error: ").contains("monsoon");
+    }
+
+    @Test
     void randomSamplingReportsTheMeanWithAConfidenceInterval() throws IOException {
         Path report = dir.resolve("random.json");
         Run r = simulate("--random", "300", "--seed", "7", "--model", "known", "--out", report.toString());
