@@ -7,6 +7,9 @@ import java.util.SplittableRandom;
 
 /** Places sample points along a route: equidistant, or random and seeded (Monte Carlo). */
 final class Sampler {
+    /** More points than this on one route is a mistake (a spacing in km taken for metres), not a simulation. */
+    static final int MAX_POINTS = 1_000_000;
+
     private Sampler() {
     }
 
@@ -16,7 +19,13 @@ final class Sampler {
      */
     static List<SamplePoint> equidistant(RouteContext ctx, double spacingM) {
         double length = ctx.lengthM;
-        int n = Math.max(1, (int) Math.ceil(length / spacingM - 1e-9));
+        double count = Math.ceil(length / spacingM - 1e-9);
+        if (count > MAX_POINTS) {
+            throw new IllegalArgumentException(String.format(java.util.Locale.ROOT,
+                    "a spacing of %s m gives %.0f sample points on a %.0f m route, more than %d; use a larger spacing",
+                    spacingM, count, length, MAX_POINTS));
+        }
+        int n = Math.max(1, (int) count);
         List<SamplePoint> out = new ArrayList<>(n);
         for (int k = 0; k < n; k++) {
             double from = k * spacingM;
@@ -34,6 +43,10 @@ final class Sampler {
      */
     static List<SamplePoint> random(RouteContext ctx, int count, long seed) {
         double length = ctx.lengthM;
+        if (count > MAX_POINTS) {
+            throw new IllegalArgumentException(count + " random sample points per route are more than " + MAX_POINTS
+                    + "; use fewer");
+        }
         SplittableRandom rnd = new SplittableRandom(seed);
         double[] along = new double[count];
         for (int i = 0; i < count; i++) {

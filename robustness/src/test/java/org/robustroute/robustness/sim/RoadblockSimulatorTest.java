@@ -245,6 +245,14 @@ class RoadblockSimulatorTest {
     }
 
     @Test
+    void absurdSamplingIsRefusedWithTheReason() {
+        RoadblockSimulator tiny = new RoadblockSimulator(weighting, new EdgeLocator(index),
+                SimTestGraphs.settings(0.001, 30, PenaltyModel.KNOWN, DetourMethod.FAST, 1));
+        assertThatThrownBy(() -> tiny.simulate(route, Progress.NONE)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageStartingWith("a spacing of 0.001 m gives ").hasMessageEndingWith("; use a larger spacing");
+    }
+
+    @Test
     void routeOnAnotherGraphIsRefused() {
         Graph other = SimTestGraphs.randomGrid(3, 4, 100);
         RoadblockSimulator sim = new RoadblockSimulator(SimTestGraphs.weighting(other), new EdgeLocator(other),
