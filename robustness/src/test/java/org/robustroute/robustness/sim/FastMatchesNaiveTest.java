@@ -42,6 +42,31 @@ class FastMatchesNaiveTest {
         assertSame(f.samples(), n.samples());
     }
 
+    @Property(tries = 30)
+    void fastEqualsNaiveOnRoutesThroughViaPointsThatSplitEdges(@ForAll @LongRange(min = 1, max = 1_000_000) long seed,
+                                                               @ForAll PenaltyModel model) {
+        Graph g = SimTestGraphs.randomGrid(seed, 9, 110);
+        Weighting w = SimTestGraphs.weighting(g);
+        LocationIndex index = new LocationIndex(g);
+        Random rnd = new Random(seed);
+        List<org.robustroute.graph.routing.Snap> points = List.of(index.snap(lat(rnd), lon(rnd)),
+                index.snap(lat(rnd), lon(rnd)), index.snap(lat(rnd), lon(rnd)));
+        Path route = new org.robustroute.graph.routing.Router(w, org.robustroute.graph.routing.AlgorithmKind.DIJKSTRA)
+                .routeVia(points);
+        if (route == null || route.isEmpty()) {
+            return;
+        }
+        EdgeLocator locator = new EdgeLocator(index);
+        SimulationSettings s = SimTestGraphs.settings(19, 30, model, DetourMethod.FAST, 2).withMergeRuns(false);
+        RouteSimulation fast = new RoadblockSimulator(w, locator, s).simulate(route, Progress.NONE);
+        RouteSimulation naive = new RoadblockSimulator(w, locator, s.withMethod(DetourMethod.NAIVE))
+                .simulate(route, Progress.NONE);
+        RouteSimulation merged = new RoadblockSimulator(w, locator, s.withMergeRuns(true))
+                .simulate(route, Progress.NONE);
+        assertSame(fast.samples(), naive.samples());
+        assertSame(merged.samples(), fast.samples());
+    }
+
     @Property(tries = 40)
     void discoveredIsNeverCheaperThanKnownForTheSameBlock(@ForAll @LongRange(min = 1, max = 1_000_000) long seed,
                                                          @ForAll @IntRange(min = 5, max = 80) int radiusM) {
