@@ -193,6 +193,14 @@ final class GridRaster implements AutoCloseable {
         return top + (bottom - top) * fy;
     }
 
+    /**
+     * @return true when the coordinate lies between pixel centres, so bilinear interpolation has all four
+     * neighbours (on the outer half-pixel rim another raster may interpolate better)
+     */
+    boolean containsInterior(double col, double row) {
+        return col >= 0 && row >= 0 && col <= width - 1 && row <= height - 1;
+    }
+
     /** @return true when the continuous pixel coordinate lies on the raster */
     boolean containsPixel(double col, double row) {
         return col >= -0.5 && row >= -0.5 && col < width - 0.5 && row < height - 0.5;

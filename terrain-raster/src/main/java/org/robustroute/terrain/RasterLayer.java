@@ -66,18 +66,31 @@ public abstract class RasterLayer implements AutoCloseable {
         return n;
     }
 
-    /** @return index of the first raster whose pixels cover the position, or -1 */
+    /**
+     * @return index of the first raster that covers the position between pixel centres, else of the first whose
+     * pixels cover it at all (outer half-pixel rim), or -1; its pixel coordinates are left in {@code pixelOut}
+     */
     int rasterAt(double lon, double lat, double[] pixelOut) {
+        int rim = -1;
+        double rimCol = 0;
+        double rimRow = 0;
         for (int i = 0; i < rasters.size(); i++) {
             pixelOut[0] = lon;
             pixelOut[1] = lat;
             GridRaster r = rasters.get(i);
             r.toPixel(pixelOut, 1);
-            if (r.containsPixel(pixelOut[0], pixelOut[1])) {
+            if (r.containsInterior(pixelOut[0], pixelOut[1])) {
                 return i;
             }
+            if (rim < 0 && r.containsPixel(pixelOut[0], pixelOut[1])) {
+                rim = i;
+                rimCol = pixelOut[0];
+                rimRow = pixelOut[1];
+            }
         }
-        return -1;
+        pixelOut[0] = rimCol;
+        pixelOut[1] = rimRow;
+        return rim;
     }
 
     /** @return a description of the extent for messages */

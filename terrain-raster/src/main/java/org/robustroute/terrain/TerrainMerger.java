@@ -342,24 +342,31 @@ public final class TerrainMerger {
         }
     }
 
-    /** Finds, for each position, the first raster of the layer that covers it and its pixel coordinates there. */
+    /**
+     * Finds, for each position, the first raster of the layer that covers it between pixel centres (else on its
+     * outer half-pixel rim) and the pixel coordinates there.
+     */
     private static void locate(RasterLayer layer, double[] lonLat, int n, int[] idx, double[] px) {
         Arrays.fill(idx, 0, n, -1);
+        boolean[] interior = new boolean[n];
         for (int r = 0; r < layer.rasters.size(); r++) {
             GridRaster raster = layer.rasters.get(r);
             double[] tmp = Arrays.copyOf(lonLat, 2 * n);
             raster.toPixel(tmp, n);
             boolean all = true;
             for (int i = 0; i < n; i++) {
-                if (idx[i] < 0) {
-                    if (raster.containsPixel(tmp[2 * i], tmp[2 * i + 1])) {
-                        idx[i] = r;
-                        px[2 * i] = tmp[2 * i];
-                        px[2 * i + 1] = tmp[2 * i + 1];
-                    } else {
-                        all = false;
-                    }
+                if (interior[i]) {
+                    continue;
                 }
+                double c = tmp[2 * i];
+                double row = tmp[2 * i + 1];
+                if (raster.containsInterior(c, row) || idx[i] < 0 && raster.containsPixel(c, row)) {
+                    idx[i] = r;
+                    px[2 * i] = c;
+                    px[2 * i + 1] = row;
+                    interior[i] = raster.containsInterior(c, row);
+                }
+                all &= interior[i];
             }
             if (all) {
                 return;

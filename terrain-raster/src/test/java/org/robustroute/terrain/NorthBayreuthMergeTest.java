@@ -159,6 +159,40 @@ class NorthBayreuthMergeTest {
         assertThat(link).isTrue();
     }
 
+    @Test
+    void twoSrtmTilesAcrossFiftyNorthGiveTheSameGraphAsTheGeoTiffCutFromThem() {
+        // the study box straddles 50 N, the border between N49E011 and N50E011: nodes there take heights from
+        // either tile and edges across it are sampled in both
+        try (ElevationSource hgt = Rasters.openElevation(TestData.shared("N49E011.hgt.zip"),
+                TestData.shared("N50E011.hgt.zip"));
+             ClassSource cls = Rasters.openClasses(TestData.shared("north-bayreuth_landclass_las.tif"))) {
+            Graph g = TerrainMerger.merge(roads, hgt, cls, TerrainParams.load(ConfigSource.defaults()).withBbox(BOX),
+                    Progress.NONE).graph();
+            assertThat(g.nodeCount()).isEqualTo(merged.nodeCount());
+            assertThat(g.edgeCount()).isEqualTo(merged.edgeCount());
+            int south = 0;
+            int north = 0;
+            for (int n = 0; n < g.nodeCount(); n++) {
+                assertThat(g.lat(n)).isEqualTo(merged.lat(n));
+                assertThat(g.elevation(n)).as("node %d at %f, %f", n, g.lat(n), g.lon(n))
+                        .isCloseTo(merged.elevation(n), org.assertj.core.api.Assertions.within(0.01f));
+                if (g.nodeKind(n) == NodeKind.TERRAIN) {
+                    south += g.lat(n) < 50 ? 1 : 0;
+                    north += g.lat(n) > 50 ? 1 : 0;
+                }
+            }
+            assertThat(south).isGreaterThan(10_000);
+            assertThat(north).isGreaterThan(10_000);
+            for (int e = 0; e < g.edgeCount(); e++) {
+                assertThat(g.target(e)).isEqualTo(merged.target(e));
+                // the rise along the edge agrees to float precision of the heights (short links included)
+                assertThat((g.grade(e) - merged.grade(e)) * g.length(e)).as("rise along edge %d", e)
+                        .isCloseTo(0, org.assertj.core.api.Assertions.within(0.02));
+            }
+            assertThat(g.metadata().get("terrain.dem.files")).isEqualTo("N49E011.hgt.zip,N50E011.hgt.zip");
+        }
+    }
+
     /** Cost = length; off-road edges only when allowed, never over water. */
     static Weighting lengthWeighting(Graph g, boolean offRoad) {
         return new Weighting() {
