@@ -234,6 +234,29 @@ class TerrainMergerTest {
         }
     }
 
+    @Test
+    void tiltedPlaneGivesGradeAlongAndCrossSlopeAcross() {
+        // heights rise 0.2 m per metre northwards: N-S edges have grade +-0.2, E-W edges cross-slope 0.2
+        Path tilted = TestRasters.wgs84(dir, "tilted.tif", GeoTiffWriter.SampleType.FLOAT32, BOX, PIX, -32768,
+                (lo, la) -> 100 + 0.2 * (la - BOX.minLat()) * KY);
+        try (ElevationSource e = Rasters.openElevation(tilted); ClassSource c = Rasters.openClasses(classes)) {
+            Graph g = TerrainMerger.merge(roads(), e, c, params(), Progress.NONE).graph();
+            int a = node(g, 8, 10);
+            int ns = g.findEdge(a, node(g, 8, 11));
+            int ew = g.findEdge(a, node(g, 9, 10));
+            int diag = g.findEdge(a, node(g, 9, 11));
+            assertThat(g.grade(ns)).isCloseTo(0.2f, within(0.002f));
+            assertThat(g.crossSlope(ns)).isCloseTo(0f, within(0.002f));
+            assertThat(g.grade(ew)).isCloseTo(0f, within(0.002f));
+            assertThat(g.crossSlope(ew)).isCloseTo(0.2f, within(0.002f));
+            // 45 degrees: rise 0.2 * 20 m over 28.3 m, and the same share across
+            assertThat(g.grade(diag)).isCloseTo((float) (0.2 / Math.sqrt(2)), within(0.002f));
+            assertThat(g.crossSlope(diag)).isCloseTo((float) (0.2 / Math.sqrt(2)), within(0.002f));
+            assertThat(g.grade(g.findEdge(node(g, 9, 11), a))).isCloseTo((float) (-0.2 / Math.sqrt(2)),
+                    within(0.002f));
+        }
+    }
+
     static Set<String> nodeSet(Graph g) {
         Set<String> out = new TreeSet<>();
         for (int n = 0; n < g.nodeCount(); n++) {
