@@ -393,14 +393,14 @@ public final class TerrainMerger {
                 }
                 double dx = o[0] * s;
                 double dy = o[1] * s;
-                double len = Math.hypot(dx, dy);
+                double len = Math.sqrt(dx * dx + dy * dy);
                 if (!validate(cIdx[a], cPx[a], cPy[a], cIdx[b], cPx[b], cPy[b],
                         dIdx[a], dPx[a], dPy[a], dIdx[b], dPx[b], dPy[b],
                         gridLon(i), gridLat(j), gridLon(ni), gridLat(nj), dx / len, dy / len)) {
                     rejectedEdges.merge(reason, 1L, Long::sum);
                     continue;
                 }
-                double metres = GeoMath.distance(gridLat(j), gridLon(i), gridLat(nj), gridLon(ni));
+                double metres = shortDistance(gridLat(j), gridLon(i), gridLat(nj), gridLon(ni));
                 addPair(nodeId[a], nodeId[b], elev[a], elev[b], metres, EdgeKind.TERRAIN);
                 terrainEdges += 2;
             }
@@ -421,6 +421,27 @@ public final class TerrainMerger {
         builder.addEdge(a, b, attr, null);
         attr.grade = -grade;
         builder.addEdge(b, a, attr, null);
+    }
+
+    /** WGS84 semi-major axis, metres, and first eccentricity squared. */
+    private static final double WGS84_A = 6_378_137.0;
+    private static final double WGS84_E2 = 6.69437999014e-3;
+
+    /**
+     * Ellipsoidal distance of a short segment (up to a few hundred metres), metres: the local meridian radius
+     * M = a(1 - e^2) / W^3 and prime-vertical radius N = a / W, W = sqrt(1 - e^2 sin^2 phi), at the mid
+     * latitude; it agrees with the geodesic to well below a millimetre at grid spacings, at a fraction of the cost.
+     */
+    static double shortDistance(double lat1, double lon1, double lat2, double lon2) {
+        double phi = Math.toRadians((lat1 + lat2) / 2);
+        double sin = Math.sin(phi);
+        double w2 = 1 - WGS84_E2 * sin * sin;
+        double w = Math.sqrt(w2);
+        double n = WGS84_A / w;
+        double m = WGS84_A * (1 - WGS84_E2) / (w2 * w);
+        double dy = m * Math.toRadians(lat2 - lat1);
+        double dx = n * Math.cos(phi) * Math.toRadians(lon2 - lon1);
+        return Math.sqrt(dx * dx + dy * dy);
     }
 
     // ---------------------------------------------------------------- segment validation
@@ -697,7 +718,7 @@ public final class TerrainMerger {
                     rejectedLinks.merge(reason, 1L, Long::sum);
                     continue;
                 }
-                double metres = Math.max(0.01, GeoMath.distance(lat, lon, gridLat(gj), gridLon(gi)));
+                double metres = Math.max(0.01, shortDistance(lat, lon, gridLat(gj), gridLon(gi)));
                 addPair(n, nodeId[g], zRoad, elev[g], metres, EdgeKind.LINK);
                 linkEdges += 2;
                 made++;
