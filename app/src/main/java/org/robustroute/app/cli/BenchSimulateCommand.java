@@ -30,6 +30,7 @@ import picocli.CommandLine.Option;
         description = "Benchmark the roadblock simulation: fast exact method vs one Dijkstra per point; threads.")
 public final class BenchSimulateCommand implements Callable<Integer> {
     private static final String BENCH = "simulate";
+    private static final int WARM_UP_RUNS = 3;
 
     @Option(names = "--graph", required = true, description = "graph file (.rrg), ideally the merged road + "
             + "terrain graph")
@@ -125,12 +126,18 @@ public final class BenchSimulateCommand implements Callable<Integer> {
     private record Timed(double seconds, RouteSimulation sim) {
     }
 
-    /** @return the best of the repeated runs (after one warm-up run when asked) */
+    /**
+     * @return the best of the repeated runs, after warm-up runs when asked (the naive method runs for tens of seconds
+     * and warms itself up; it gets at most two timed runs)
+     */
     private Timed time(SimulateCommand.Setup setup, EdgeLocator locator, org.robustroute.graph.routing.Path route,
                        SimulationSettings s, boolean warmUp) {
         RoadblockSimulator sim = new RoadblockSimulator(setup.weighting, locator, s);
         if (warmUp) {
-            sim.simulate(List.of(route), Progress.NONE);
+            // the fast runs take a fraction of a second: several passes before the JIT has compiled the search
+            for (int i = 0; i < WARM_UP_RUNS; i++) {
+                sim.simulate(List.of(route), Progress.NONE);
+            }
         }
         double best = Double.POSITIVE_INFINITY;
         RouteSimulation last = null;
