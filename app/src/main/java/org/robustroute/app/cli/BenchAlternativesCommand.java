@@ -93,69 +93,95 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         BenchJson.of("alternatives", "graph").with("nodes", g.nodeCount()).with("edges", g.edgeCount())
                 .with("pairs", queries.size()).with("seed", seed).print();
 
+        String oursName = maxStretch == null && maxShare == null ? "defaults" : "custom";
         Router router = new Router(w, AlgorithmKind.BIDIJKSTRA);
+        Stats[] settings = {new Stats(oursName, new AlternativeRoutes(w, ours), queries.size()),
+                new Stats("graphhopper", new AlternativeRoutes(w, gh), queries.size())};
         int warm = Math.min(200, queries.size());
         for (int i = 0; i < warm; i++) {
             router.route(queries.get(i)[0], queries.get(i)[1]);
+            for (Stats st : settings) {
+                st.alt.find(queries.get(i)[0], queries.get(i)[1]);
+            }
         }
+        // the three queries of a pair run back to back, in rotating order, so that they meet the same machine load
         double[] biMs = new double[queries.size()];
-        boolean[] routable = new boolean[queries.size()];
         long biSettled = 0;
-        for (int i = 0; i < queries.size(); i++) {
-            long t0 = System.nanoTime();
-            org.robustroute.graph.routing.Path p = router.route(queries.get(i)[0], queries.get(i)[1]);
-            biMs[i] = (System.nanoTime() - t0) / 1e6;
-            routable[i] = p != null;
-            biSettled += p != null ? p.visitedNodes() : 0;
-        }
         int found = 0;
-        for (boolean b : routable) {
-            found += b ? 1 : 0;
+        for (int i = 0; i < queries.size(); i++) {
+            Snap a = queries.get(i)[0];
+            Snap b = queries.get(i)[1];
+            boolean routable = false;
+            for (int k = 0; k < 3; k++) {
+                int which = (i + k) % 3;
+                if (which == 0) {
+                    long t0 = System.nanoTime();
+                    org.robustroute.graph.routing.Path p = router.route(a, b);
+                    biMs[i] = (System.nanoTime() - t0) / 1e6;
+                    routable = p != null;
+                    biSettled += p != null ? p.visitedNodes() : 0;
+                } else {
+                    Stats st = settings[which - 1];
+                    long t0 = System.nanoTime();
+                    AlternativeSet set = st.alt.find(a, b);
+                    st.ms[i] = (System.nanoTime() - t0) / 1e6;
+                    st.add(i, set);
+                }
+            }
+            found += routable ? 1 : 0;
+            for (Stats st : settings) {
+                if (st.reachable[i] != routable) {
+                    throw new IllegalStateException("pair " + i + ": alternatives and bidirectional Dijkstra "
+                            + "disagree on reachability");
+                }
+            }
         }
         double biMedian = BenchJson.quantile(biMs, 0.5);
         double biP90 = BenchJson.quantile(biMs, 0.9);
         BenchJson.of("alternatives", "bidijkstra_query_ms").with("pairs", queries.size()).with("routable", found)
                 .with("median", biMedian).with("p90", biP90)
                 .with("settled_nodes_mean", found == 0 ? 0.0 : (double) biSettled / found).print();
-
-        String oursName = maxStretch == null && maxShare == null ? "defaults" : "custom";
-        run(oursName, ours, w, queries, routable, biMedian, biP90);
-        run("graphhopper", gh, w, queries, routable, biMedian, biP90);
+        for (Stats st : settings) {
+            st.print(biMedian, biP90);
+        }
         return 0;
     }
 
-    private void run(String name, AlternativeParams params, FastestWeighting w, List<Snap[]> queries,
-                     boolean[] routable, double biMedian, double biP90) {
-        AlternativeRoutes alt = new AlternativeRoutes(w, params);
-        for (int i = 0; i < Math.min(200, queries.size()); i++) {
-            alt.find(queries.get(i)[0], queries.get(i)[1]);
+    /** Figures of one setting, summed over the pairs. */
+    private static final class Stats {
+        final String name;
+        final AlternativeRoutes alt;
+        final AlternativeParams params;
+        final double[] ms;
+        final boolean[] reachable;
+        int found;
+        int withOne;
+        int withTwo;
+        int routes;
+        int inadmissible;
+        double stretchSum;
+        double shareSum;
+        double maxSeenStretch;
+        long settled;
+        long localSearches;
+        long candidates;
+        long checked;
+        long loops;
+        long sharing;
+        long local;
+
+        Stats(String name, AlternativeRoutes alt, int pairs) {
+            this.name = name;
+            this.alt = alt;
+            this.params = alt.params();
+            this.ms = new double[pairs];
+            this.reachable = new boolean[pairs];
         }
-        double[] ms = new double[queries.size()];
-        int withOne = 0;
-        int withTwo = 0;
-        int routes = 0;
-        int inadmissible = 0;
-        double stretchSum = 0;
-        double shareSum = 0;
-        double maxSeenStretch = 0;
-        long settled = 0;
-        long localSearches = 0;
-        long checked = 0;
-        long loops = 0;
-        long sharing = 0;
-        long local = 0;
-        long candidates = 0;
-        int found = 0;
-        for (int i = 0; i < queries.size(); i++) {
-            long t0 = System.nanoTime();
-            AlternativeSet set = alt.find(queries.get(i)[0], queries.get(i)[1]);
-            ms[i] = (System.nanoTime() - t0) / 1e6;
-            if (set.found() != routable[i]) {
-                throw new IllegalStateException("pair " + i + ": alternatives and bidirectional Dijkstra disagree "
-                        + "on reachability");
-            }
+
+        void add(int i, AlternativeSet set) {
+            reachable[i] = set.found();
             if (!set.found()) {
-                continue;
+                return;
             }
             found++;
             settled += set.settledNodes();
@@ -181,26 +207,28 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
                 }
             }
         }
-        double median = BenchJson.quantile(ms, 0.5);
-        double p90 = BenchJson.quantile(ms, 0.9);
-        BenchJson.of("alternatives", "success").with("setting", name).with("ranking", params.ranking().name())
-                .with("max_stretch", params.maxStretch())
-                .with("max_share", params.maxShare()).with("max_routes", params.maxRoutes()).with("routable", found)
-                .with("share_with_1_alternative", found == 0 ? 0.0 : (double) withOne / found)
-                .with("share_with_2_alternatives", found == 0 ? 0.0 : (double) withTwo / found).print();
-        BenchJson.of("alternatives", "quality").with("setting", name).with("alternatives", routes)
-                .with("mean_stretch", routes == 0 ? Double.NaN : stretchSum / routes)
-                .with("max_stretch_seen", maxSeenStretch)
-                .with("mean_sharing_with_best", routes == 0 ? Double.NaN : shareSum / routes)
-                .with("inadmissible", inadmissible).print();
-        BenchJson.of("alternatives", "query_ms").with("setting", name).with("median", median).with("p90", p90)
-                .with("ratio_to_bidijkstra_median", median / biMedian).with("ratio_to_bidijkstra_p90", p90 / biP90)
-                .with("settled_nodes_mean", found == 0 ? 0.0 : (double) settled / found)
-                .with("t_test_searches_mean", found == 0 ? 0.0 : (double) localSearches / found).print();
-        double n = Math.max(1, found);
-        BenchJson.of("alternatives", "candidates").with("setting", name).with("candidates_mean", candidates / n)
-                .with("fully_checked_mean", checked / n).with("rejected_loop_mean", loops / n)
-                .with("rejected_sharing_mean", sharing / n).with("rejected_t_test_mean", local / n).print();
+
+        void print(double biMedian, double biP90) {
+            double median = BenchJson.quantile(ms, 0.5);
+            double p90 = BenchJson.quantile(ms, 0.9);
+            double n = Math.max(1, found);
+            BenchJson.of("alternatives", "success").with("setting", name).with("ranking", params.ranking().name())
+                    .with("max_stretch", params.maxStretch()).with("max_share", params.maxShare())
+                    .with("max_routes", params.maxRoutes()).with("routable", found)
+                    .with("share_with_1_alternative", withOne / n).with("share_with_2_alternatives", withTwo / n)
+                    .print();
+            BenchJson.of("alternatives", "quality").with("setting", name).with("alternatives", routes)
+                    .with("mean_stretch", routes == 0 ? Double.NaN : stretchSum / routes)
+                    .with("max_stretch_seen", maxSeenStretch)
+                    .with("mean_sharing_with_best", routes == 0 ? Double.NaN : shareSum / routes)
+                    .with("inadmissible", inadmissible).print();
+            BenchJson.of("alternatives", "query_ms").with("setting", name).with("median", median).with("p90", p90)
+                    .with("ratio_to_bidijkstra_median", median / biMedian).with("ratio_to_bidijkstra_p90", p90 / biP90)
+                    .with("settled_nodes_mean", settled / n).with("t_test_searches_mean", localSearches / n).print();
+            BenchJson.of("alternatives", "candidates").with("setting", name).with("candidates_mean", candidates / n)
+                    .with("fully_checked_mean", checked / n).with("rejected_loop_mean", loops / n)
+                    .with("rejected_sharing_mean", sharing / n).with("rejected_t_test_mean", local / n).print();
+        }
     }
 
     /** Random node pairs, as snaps at the source end of an outgoing edge of each node. */

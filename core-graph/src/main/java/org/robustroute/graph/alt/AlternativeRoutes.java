@@ -55,6 +55,8 @@ public final class AlternativeRoutes {
     private final MinHeap candHeap = new MinHeap();
     /** Length of the current query's best route, metres. */
     private double bestLengthM;
+    /** Candidates of the current query dropped while collecting, for sharing too much with the best route. */
+    private int sharedWithBest;
     private float[][] dpForward = new float[0][];
     private float[][] dpBackward = new float[0][];
 
@@ -127,7 +129,7 @@ public final class AlternativeRoutes {
         int candidateCount = candidates(optVia, d);
         int checked = 0;
         int loops = 0;
-        int shared = 0;
+        int shared = sharedWithBest;
         int local = 0;
         int localSearches = 0;
         double gamma = params.maxShare();
@@ -137,12 +139,12 @@ public final class AlternativeRoutes {
             }
             int ci = candHeap.pop();
             Candidate cand = new Candidate(candVia.get(ci), candStart.get(ci), candEnd.get(ci), candPlateau.get(ci));
-            // pre-filter: tree sharing equals the route's sharing up to float rounding, allowed for generously
+            // pre-filter by the tree sharing with every accepted route (the best one was done when collecting)
             boolean tooShared = false;
             for (Accepted a : accepted) {
-                if (a.slot >= 0) {
+                if (a.slot > 0) {
                     double dp = dpForward[a.slot][cand.via] + dpBackward[a.slot][cand.via];
-                    if (dp > gamma * a.footprint.lengthM() + 1 + 1e-4 * a.footprint.lengthM()) {
+                    if (dp > sharingLimitM(a.footprint.lengthM())) {
                         tooShared = true;
                         break;
                     }
@@ -209,6 +211,9 @@ public final class AlternativeRoutes {
         candHeap.clear();
         IntList order = f.order;
         double optLen = Math.max(1e-9, bestLengthM);
+        double tooMuch = sharingLimitM(bestLengthM);
+        sharedWithBest = 0;
+        int plateaus = 0;
         for (int i = 0; i < order.size(); i++) {
             int v = order.get(i);
             if (!search.isCandidate(v)) {
@@ -231,6 +236,7 @@ public final class AlternativeRoutes {
             if (isOpt) {
                 continue;
             }
+            plateaus++;
             double w0 = f.weight[v];
             double w1 = f.weight[end];
             int via = v;
@@ -247,9 +253,13 @@ public final class AlternativeRoutes {
             }
             double cost = f.weight[v] + b.weight[v];
             double plateau = w1 - w0;
+            double sharedM = dpForward[0][via] + dpBackward[0][via];
+            if (sharedM > tooMuch) {
+                sharedWithBest++;   // the best route is always accepted: this candidate never can be
+                continue;
+            }
             double rank = cost;
             if (params.ranking() == AlternativeParams.Ranking.PLATEAU) {
-                double sharedM = dpForward[0][via] + dpBackward[0][via];
                 rank = 2 * cost + d * Math.min(1, sharedM / optLen) - plateau;
             }
             candHeap.push(rank, candVia.size());
@@ -258,7 +268,13 @@ public final class AlternativeRoutes {
             candEnd.add(end);
             candPlateau.add(plateau);
         }
-        return candVia.size();
+        return plateaus;
+    }
+
+    /** @return metres of tree sharing with a route of the given length above which a candidate is surely rejected */
+    private double sharingLimitM(double routeLengthM) {
+        // tree sharing equals the route's sharing up to float rounding, allowed for generously
+        return params.maxShare() * routeLengthM + 1 + 1e-4 * routeLengthM;
     }
 
     private void nextMarkStamp() {
@@ -319,6 +335,12 @@ public final class AlternativeRoutes {
         IntList order = side.order;
         for (int i = 0; i < order.size(); i++) {
             int v = order.get(i);
+            if (!search.isCandidate(v)) {
+                // only candidates are looked up, and their tree ancestors are candidates; 0 keeps the value a lower
+                // bound should rounding ever drop an ancestor
+                dp[v] = 0;
+                continue;
+            }
             int p = side.parent[v];
             float value;
             if (p < 0) {

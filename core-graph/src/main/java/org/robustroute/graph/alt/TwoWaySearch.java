@@ -32,8 +32,8 @@ final class TwoWaySearch {
     static final class Side {
         final double[] weight;
         final int[] parent;
-        private final int[] reached;
-        private final int[] settled;
+        /** 2 * version when reached in this query, 2 * version + 1 when settled; one array for fewer cache misses. */
+        private final int[] state;
         private int version;
         final MinHeap heap = new MinHeap();
         /** Settled nodes in settle order (parents before children). */
@@ -46,16 +46,14 @@ final class TwoWaySearch {
         Side(int n, boolean backward) {
             weight = new double[n];
             parent = new int[n];
-            reached = new int[n];
-            settled = new int[n];
+            state = new int[n];
             this.backward = backward;
         }
 
         void reset() {
             version++;
-            if (version == Integer.MAX_VALUE) {
-                Arrays.fill(reached, 0);
-                Arrays.fill(settled, 0);
+            if (version >= Integer.MAX_VALUE / 2 - 1) {
+                Arrays.fill(state, 0);
                 version = 1;
             }
             heap.clear();
@@ -65,15 +63,19 @@ final class TwoWaySearch {
         }
 
         double weightOf(int node) {
-            return reached[node] == version ? weight[node] : Double.POSITIVE_INFINITY;
+            return state[node] >= 2 * version ? weight[node] : Double.POSITIVE_INFINITY;
         }
 
         boolean isSettled(int node) {
-            return settled[node] == version;
+            return state[node] == 2 * version + 1;
+        }
+
+        void settle(int node) {
+            state[node] = 2 * version + 1;
         }
 
         void label(int node, double w, int p) {
-            reached[node] = version;
+            state[node] = 2 * version;
             weight[node] = w;
             parent[node] = p;
         }
@@ -185,7 +187,7 @@ final class TwoWaySearch {
                 return;
             }
         }
-        s.settled[u] = s.version;
+        s.settle(u);
         s.order.add(u);
         boolean backward = s.isBackward();
         int from = backward ? graph.inEdgesFrom(u) : graph.edgesFrom(u);
@@ -204,10 +206,13 @@ final class TwoWaySearch {
             if (dv < s.weightOf(v)) {
                 s.label(v, dv, e);
                 s.heap.push(dv, v);
-                double total = dv + other.weightOf(v);
-                if (total < best) {
-                    best = total;
-                    meet = v;
+                if (!prune) {
+                    // still looking for d(s,t); once it is known no meeting can be better
+                    double total = dv + other.weightOf(v);
+                    if (total < best) {
+                        best = total;
+                        meet = v;
+                    }
                 }
             }
         }
