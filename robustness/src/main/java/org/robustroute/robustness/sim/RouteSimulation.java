@@ -5,6 +5,9 @@ import org.robustroute.graph.routing.Path;
 
 /** The roadblock simulation of one route: every sample point's verdict, the merged stretches and the statistics. */
 public final class RouteSimulation {
+    /** Name of the re-routability factor in the robustness index and in {@code config/robustness.yaml}. */
+    public static final String REROUTE = "reroute";
+
     private final RouteContext context;
     private final List<SampleResult> samples;
     private final List<Stretch> stretches;
@@ -96,7 +99,4 @@ public final class RouteSimulation {
         return new org.robustroute.robustness.index.Factor(REROUTE, value, worst.point().lat(), worst.point().lon(),
                 edge, reason + where);
     }
-
-    /** Name of the re-routability factor in the robustness index and in {@code config/robustness.yaml}. */
-    public static final String REROUTE = "reroute";
 }

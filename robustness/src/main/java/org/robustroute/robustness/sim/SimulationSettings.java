@@ -49,41 +49,49 @@ public record SimulationSettings(double spacingM, int randomPoints, long seed, d
         return randomPoints > 0;
     }
 
+    /** @return a copy with equidistant points {@code metres} apart (random sampling off) */
     public SimulationSettings withSpacing(double metres) {
         return new SimulationSettings(metres, 0, seed, radiusM, toleranceS, model, threads, mergeRuns, histogramBins,
                 confidenceZ, method);
     }
 
+    /** @return a copy with {@code points} random points per route from the seed (0 points: equidistant) */
     public SimulationSettings withRandom(int points, long newSeed) {
         return new SimulationSettings(spacingM, points, newSeed, radiusM, toleranceS, model, threads, mergeRuns,
                 histogramBins, confidenceZ, method);
     }
 
+    /** @return a copy with another block radius, metres */
     public SimulationSettings withRadius(double metres) {
         return new SimulationSettings(spacingM, randomPoints, seed, metres, toleranceS, model, threads, mergeRuns,
                 histogramBins, confidenceZ, method);
     }
 
+    /** @return a copy with another re-routability tolerance, seconds */
     public SimulationSettings withTolerance(double seconds) {
         return new SimulationSettings(spacingM, randomPoints, seed, radiusM, seconds, model, threads, mergeRuns,
                 histogramBins, confidenceZ, method);
     }
 
+    /** @return a copy with another penalty model */
     public SimulationSettings withModel(PenaltyModel m) {
         return new SimulationSettings(spacingM, randomPoints, seed, radiusM, toleranceS, m, threads, mergeRuns,
                 histogramBins, confidenceZ, method);
     }
 
+    /** @return a copy with {@code n} worker threads (0: one per processor) */
     public SimulationSettings withThreads(int n) {
         return new SimulationSettings(spacingM, randomPoints, seed, radiusM, toleranceS, model, n, mergeRuns,
                 histogramBins, confidenceZ, method);
     }
 
+    /** @return a copy that searches equal consecutive blocks once ({@code true}) or every point ({@code false}) */
     public SimulationSettings withMergeRuns(boolean merge) {
         return new SimulationSettings(spacingM, randomPoints, seed, radiusM, toleranceS, model, threads, merge,
                 histogramBins, confidenceZ, method);
     }
 
+    /** @return a copy with another detour search method */
     public SimulationSettings withMethod(DetourMethod m) {
         return new SimulationSettings(spacingM, randomPoints, seed, radiusM, toleranceS, model, threads, mergeRuns,
                 histogramBins, confidenceZ, m);

@@ -205,6 +205,19 @@ class RoadblockSimulatorTest {
     }
 
     @Test
+    void rerouteFactorIsTheReroutabilityPlacedAtTheWorstBlock() {
+        RouteSimulation sim = simulator(PenaltyModel.DISCOVERED, DetourMethod.FAST, 1).simulate(route, Progress.NONE);
+        org.robustroute.robustness.index.Factor f = sim.rerouteFactor();
+        assertThat(f.name()).isEqualTo("reroute");
+        assertThat(f.value()).isEqualTo(sim.statistics().reroutability());
+        // the worst blocks are cuts; the first along the route is at junction E, the north bank's only way to
+        // either bridge (the spur to T is cut too, later)
+        assertThat(f.reason()).contains("re-routable within 15 min").endsWith("a block here cuts the route");
+        assertThat(f.lon()).isCloseTo(lon(500), within(2 * SimTestGraphs.DLON));
+        assertThat(f.lat()).isBetween(lat(270), lat(330));
+    }
+
+    @Test
     void coloursAreNormalisedByTheWorstFinitePenaltyOfAllRoutes() {
         Path other = SimTestGraphs.route(weighting, index, lat(400), lon(0), lat(0), lon(2000));
         SimulationRun run = simulator(PenaltyModel.DISCOVERED, DetourMethod.FAST, 2)
