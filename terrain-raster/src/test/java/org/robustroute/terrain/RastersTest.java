@@ -192,6 +192,10 @@ class RastersTest {
         assertThatThrownBy(() -> Rasters.openElevation(f)).isInstanceOf(DataException.class)
                 .hasMessageContaining(f.toString()).hasMessageContaining("1000 bytes")
                 .hasMessageContaining("truncated or not an SRTM tile");
+        Path zip = dir.resolve("N49E012.hgt.zip");
+        Files.writeString(zip, "this is no zip");
+        assertThatThrownBy(() -> Rasters.openElevation(zip)).isInstanceOf(DataException.class)
+                .hasMessageContaining(zip.toString()).hasMessageContaining("contains no .hgt file");
         Path bad = dir.resolve("heights.hgt");
         Files.write(bad, new byte[1201 * 1201 * 2]);
         assertThatThrownBy(() -> Rasters.openElevation(bad)).isInstanceOf(DataException.class)
