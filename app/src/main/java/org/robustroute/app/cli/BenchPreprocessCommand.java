@@ -109,7 +109,7 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
     }
 
     private record Measured(TerrainMerger.MergeResult result, double seconds, double cpuSeconds, long peakSampled,
-                            long poolPeaks, double load) {
+                            long poolPeaks, double load, long retained) {
     }
 
     private static Measured measure(java.util.function.Supplier<TerrainMerger.MergeResult> work) {
@@ -145,7 +145,10 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
         }
         long poolPeaks = pools.stream().mapToLong(b -> b.getPeakUsage().getUsed()).sum();
         double load = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
-        return new Measured(r, s, cpu, peak[0], poolPeaks, load);
+        // what stays live afterwards: the merged graph (the rasters are closed)
+        System.gc();
+        long retained = ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed();
+        return new Measured(r, s, cpu, peak[0], poolPeaks, load, retained);
     }
 
     private void print(String name, int run, Measured m, double importS, double generateS) {
@@ -167,7 +170,8 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
                 .with("megapixels_decoded", rep.pixelsDecoded() / 1e6).print();
         BenchJson.of("preprocess", "peak_heap_mb").with("case", name).with("run", run)
                 .with("value", m.peakSampled() / 1048576.0).with("pool_peaks_sum_mb", m.poolPeaks() / 1048576.0)
-                .with("max_heap_mb", maxHeap / 1048576.0).print();
+                .with("max_heap_mb", maxHeap / 1048576.0).with("retained_after_gc_mb", m.retained() / 1048576.0)
+                .print();
         BenchJson.of("preprocess", "nodes").with("case", name).with("run", run).with("value", g.nodeCount())
                 .with("terrain_nodes", rep.terrainNodes()).with("road_nodes", rep.roadNodes()).print();
         BenchJson.of("preprocess", "edges").with("case", name).with("run", run).with("value", g.edgeCount())
