@@ -599,6 +599,7 @@ public final class MainFrame extends JFrame {
         simulationPanel.begin(routes.stream().map(PlannedRoute::label).toList());
         simulate.setEnabled(false);
         simulate.setText("Simulating...");
+        java.util.concurrent.atomic.AtomicBoolean applied = new java.util.concurrent.atomic.AtomicBoolean();
         double[] expected = routes.stream().mapToDouble(r -> settings.isRandom() ? settings.randomPoints()
                 : r.lengthM() / settings.spacingM() + 1).toArray();
         BackgroundTask.start("Simulating roadblocks", p -> {
@@ -623,12 +624,13 @@ public final class MainFrame extends JFrame {
                 done.add(r);
             }
             lastRun = run;
+            applied.set(true);
             model.setRoutes(done);
             setPenaltyMode(true);
         }, () -> {
             simulate.setEnabled(true);
             simulate.setText("Simulate all routes");
-            if (model.routes().stream().anyMatch(r -> r.simulation() == null)) {
+            if (!applied.get()) {
                 simulationPanel.cancelled();
             }
         }, this, tasks);

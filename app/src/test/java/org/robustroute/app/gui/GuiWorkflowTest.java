@@ -47,6 +47,7 @@ class GuiWorkflowTest {
     static Path tmp;
     static Path graphFile;
     static Graph graph;
+    static Path config;
 
     Robot robot;
     FrameFixture window;
@@ -64,12 +65,26 @@ class GuiWorkflowTest {
                 java.nio.file.Files.delete(f);  // only this run's pictures stay
             }
         }
+        // a copy of the project's config/, so that a test can change a setting the window reads at run time
+        config = tmp.resolve("config");
+        Path src = GuiTestSupport.root().resolve("config");
+        try (java.util.stream.Stream<Path> files = java.nio.file.Files.walk(src)) {
+            for (Path f : files.toList()) {
+                Path to = config.resolve(src.relativize(f).toString());
+                if (java.nio.file.Files.isDirectory(f)) {
+                    java.nio.file.Files.createDirectories(to);
+                } else {
+                    java.nio.file.Files.copy(f, to);
+                }
+            }
+        }
         FailOnThreadViolationRepaintManager.install();
         prefs = Preferences.userRoot().node("org/robustroute/gui-test-" + System.nanoTime());
         robot = BasicRobot.robotWithNewAwtHierarchy();
         frame = GuiActionRunner.execute(() -> {
             RobustRouteApp.installLookAndFeel();
-            return new MainFrame(GuiTestSupport.config(), LocationIndex::new, new RecentFiles(prefs));
+            return new MainFrame(new org.robustroute.graph.ConfigSource(config), LocationIndex::new,
+                    new RecentFiles(prefs));
         });
         window = new FrameFixture(robot, frame);
         window.show(new java.awt.Dimension(1400, 900));
@@ -133,7 +148,8 @@ class GuiWorkflowTest {
         assertThat(pane.target().getMessage().toString()).contains("Opening damaged.rrg failed")
                 .contains(bad.toString());
         GuiTestSupport.screenshot(javax.swing.SwingUtilities.getWindowAncestor(pane.target()), "00-error-dialog");
-        pane.okButton().click();
+        javax.swing.JButton ok = pane.okButton().target();
+        GuiActionRunner.execute(() -> ok.doClick());  // robot clicks on a dialog need a focus Xvfb may not give
         awaitIdle(10_000);
         assertThat(GuiActionRunner.execute(() -> frame.model().graph())).isNull();
         assertThat(new RecentFiles(prefs).list()).isEmpty();
@@ -443,6 +459,32 @@ class GuiWorkflowTest {
 
     @Test
     @Order(13)
+    void aRunningSimulationShowsOnTheButtonAndCancelStopsItKeepingTheOldResults() throws Exception {
+        Path simYaml = config.resolve("simulation.yaml");
+        String original = java.nio.file.Files.readString(simYaml);
+        // a block every metre, each searched on its own: the run takes long enough to be cancelled by hand
+        java.nio.file.Files.writeString(simYaml, original.replaceFirst("(?m)^spacing_m: *\\d+", "spacing_m: 1")
+                .replaceFirst("(?m)^merge_runs: *true", "merge_runs: false"));
+        try {
+            java.util.List<PlannedRoute> before = GuiActionRunner.execute(() -> frame.model().routes());
+            window.button("simulate").click();
+            window.button("simulate").requireDisabled().requireText("Simulating...");
+            window.button("taskCancel").requireVisible().click();
+            awaitIdle(60_000);
+            window.button("simulate").requireEnabled().requireText("Simulate all routes");
+            assertThat(window.label("taskLabel").text()).isEqualTo("Simulating roadblocks: cancelled");
+            int last = before.size() - 1;
+            // the routes are simulated in turn: the last one cannot have finished
+            assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().progressText(last)))
+                    .isEqualTo("cancelled");
+            assertThat(GuiActionRunner.execute(() -> frame.model().routes())).isSameAs(before);
+        } finally {
+            java.nio.file.Files.writeString(simYaml, original);
+        }
+    }
+
+    @Test
+    @Order(14)
     void exportsWriteRoutesAsGeoJsonAndGpxAndTheHistogramAsPng() throws Exception {
         Path geo = tmp.resolve("routes.geojson");
         Path gpx = tmp.resolve("routes.gpx");
@@ -482,7 +524,7 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(14)
+    @Order(15)
     void wizardBuildsTheMergedNorthBayreuthGraphAndOpensIt() {
         PreprocessWizard wizard = GuiActionRunner.execute(() -> frame.openWizard());
         org.assertj.swing.fixture.DialogFixture d = new org.assertj.swing.fixture.DialogFixture(robot, wizard);
