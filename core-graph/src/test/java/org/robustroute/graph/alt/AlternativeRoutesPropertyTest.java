@@ -59,6 +59,43 @@ class AlternativeRoutesPropertyTest {
         }
     }
 
+    /** The same with snapped ends: several roots per side, each with the cost of its partial edge. */
+    @Test
+    void prunedSearchFromSnappedEndsMatchesMultiRootTrees() {
+        for (long seed = 1; seed <= 20; seed++) {
+            Graph g = TestGraphs.random(seed, 100, 3);
+            FastestWeighting w = TestGraphs.fastest(g);
+            TwoWaySearch search = new TwoWaySearch(w);
+            Random r = new Random(seed);
+            for (int q = 0; q < 15; q++) {
+                RouteEnds ends = RouteEnds.of(w, new Snap(r.nextInt(g.edgeCount()), r.nextDouble(), 0, 0, 0, 0, 0),
+                        new Snap(r.nextInt(g.edgeCount()), r.nextDouble(), 0, 0, 0, 0, 0));
+                ShortestPathTree f = new ShortestPathTree(w, false, ends.sourceNodes, ends.sourceCosts,
+                        Double.POSITIVE_INFINITY);
+                ShortestPathTree b = new ShortestPathTree(w, true, ends.targetNodes, ends.targetCosts,
+                        Double.POSITIVE_INFINITY);
+                double d = Double.POSITIVE_INFINITY;
+                for (int v = 0; v < g.nodeCount(); v++) {
+                    d = Math.min(d, f.weight(v) + b.weight(v));
+                }
+                double c = 1.4;
+                search.run(ends, c, Double.POSITIVE_INFINITY);
+                if (Double.isInfinite(d)) {
+                    assertThat(search.best()).isInfinite();
+                    continue;
+                }
+                assertThat(search.best()).isCloseTo(d, within(1e-9));
+                for (int v = 0; v < g.nodeCount(); v++) {
+                    if (f.weight(v) + b.weight(v) <= c * d * (1 - 1e-12)) {
+                        assertThat(search.isCandidate(v)).as("seed %d q %d node %d", seed, q, v).isTrue();
+                        assertThat(search.fwd.weight[v]).isCloseTo(f.weight(v), within(1e-9));
+                        assertThat(search.bwd.weight[v]).isCloseTo(b.weight(v), within(1e-9));
+                    }
+                }
+            }
+        }
+    }
+
     @ParameterizedTest
     @EnumSource(AlternativeParams.Ranking.class)
     void everyRouteSatisfiesTheStretchSharingLoopAndLocalOptimalityItClaims(AlternativeParams.Ranking ranking) {
