@@ -168,6 +168,32 @@ public final class OsmLandcover {
      * @return the classes, in memory
      */
     public ClassSource derive(Path osm, BBox area, double pixel, Progress progress) {
+        Canvas c = burn(osm, area, pixel, progress);
+        return Rasters.classesInMemory("classes derived from " + osm.getFileName(), c.codes, c.width, c.height,
+                c.west, c.north, c.px, c.py);
+    }
+
+    /**
+     * As {@link #derive}, but writes the classes to a GeoTIFF (EPSG:4326, uint8, tiled, Deflate) and returns
+     * the classes read back from that file, so that the graph's metadata names the file and its checksum.
+     *
+     * @param tif the GeoTIFF to write (replaced atomically)
+     */
+    public ClassSource deriveAndWrite(Path osm, BBox area, double pixel, Path tif, Progress progress) {
+        Canvas c = burn(osm, area, pixel, progress);
+        new GeoTiffWriter(c.width, c.height, GeoTiffWriter.SampleType.UINT8)
+                .georeference(4326, c.west, c.north, c.px, c.py).tiles(256)
+                .write(tif, (x0, y0, w, h, out) -> {
+                    for (int y = 0; y < h; y++) {
+                        for (int x = 0; x < w; x++) {
+                            out[y * w + x] = c.codes[(y0 + y) * c.width + x0 + x] & 0xFF;
+                        }
+                    }
+                });
+        return Rasters.openClasses(tif);
+    }
+
+    private Canvas burn(Path osm, BBox area, double pixel, Progress progress) {
         if (area == null || area.isEmpty()) {
             throw new DataException("no area to derive land classes for");
         }
@@ -201,8 +227,7 @@ public final class OsmLandcover {
                 }
             }
         }
-        return Rasters.classesInMemory("classes derived from " + osm.getFileName(), c.codes, c.width, c.height,
-                area.minLon(), area.maxLat(), pxLon, pxLat);
+        return c;
     }
 
     // ---------------------------------------------------------------- reading

@@ -30,6 +30,16 @@ public final class TerrainPreprocessor {
     public static TerrainMerger.MergeResult run(Graph roads, Path osm, List<Path> demFiles, List<Path> classFiles,
                                                 TerrainParams params, double classPixelM, ConfigSource config,
                                                 Progress progress) {
+        return run(roads, osm, demFiles, classFiles, params, classPixelM, null, config, progress);
+    }
+
+    /**
+     * As {@link #run(Graph, Path, List, List, TerrainParams, double, ConfigSource, Progress)}; classes derived
+     * from OSM are also written to {@code writeClasses} (a GeoTIFF) when it is not null.
+     */
+    public static TerrainMerger.MergeResult run(Graph roads, Path osm, List<Path> demFiles, List<Path> classFiles,
+                                                TerrainParams params, double classPixelM, Path writeClasses,
+                                                ConfigSource config, Progress progress) {
         long cache = params.cacheBytes();
         ElevationSource dem = demFiles.isEmpty() ? null : Rasters.openElevation(cache, demFiles.toArray(Path[]::new));
         ClassSource classes = null;
@@ -50,7 +60,8 @@ public final class TerrainPreprocessor {
                     }
                 }
                 double px = Double.isNaN(classPixelM) ? lc.pixelM() : classPixelM;
-                classes = lc.derive(osm, area, px, progress);
+                classes = writeClasses == null ? lc.derive(osm, area, px, progress)
+                        : lc.deriveAndWrite(osm, area, px, writeClasses, progress);
             } else {
                 classes = Rasters.openClasses(cache, classFiles.toArray(Path[]::new));
             }

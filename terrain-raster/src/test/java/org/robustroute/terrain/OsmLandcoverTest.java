@@ -62,6 +62,31 @@ class OsmLandcoverTest {
     }
 
     @Test
+    void derivedClassesWrittenToGeoTiffReadBackTheSame() throws Exception {
+        OsmLandcover lc = OsmLandcover.load(ConfigSource.defaults());
+        BBox box = new BBox(11.52, 50.00, 11.54, 50.015);
+        Path tif = dir.resolve("derived.tif");
+        try (ClassSource mem = lc.derive(TestData.shared("north-bayreuth.osm.pbf"), box, 15, Progress.NONE);
+             ClassSource file = lc.deriveAndWrite(TestData.shared("north-bayreuth.osm.pbf"), box, 15, tif,
+                     Progress.NONE)) {
+            assertThat(file.files()).containsExactly(tif);
+            java.awt.image.Raster jdk = RastersTest.readWithImageIo(tif);
+            GridRaster m = mem.rasters.get(0);
+            assertThat(jdk.getWidth()).isEqualTo(m.width);
+            for (int r = 0; r < m.height; r++) {
+                for (int c = 0; c < m.width; c++) {
+                    assertThat(jdk.getSample(c, r, 0)).isEqualTo((int) m.value(c, r));
+                }
+            }
+            for (double lat = box.minLat() + 0.0001; lat < box.maxLat(); lat += 0.0007) {
+                for (double lon = box.minLon() + 0.0001; lon < box.maxLon(); lon += 0.0009) {
+                    assertThat(file.classAt(lon, lat)).isEqualTo(mem.classAt(lon, lat));
+                }
+            }
+        }
+    }
+
+    @Test
     void derivedNorthBayreuthClassesAgreeWithTheShippedRaster() {
         OsmLandcover lc = OsmLandcover.load(ConfigSource.defaults());
         try (ClassSource mine = lc.derive(TestData.shared("north-bayreuth.osm.pbf"), NB, 20, Progress.NONE);

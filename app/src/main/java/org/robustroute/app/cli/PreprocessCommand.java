@@ -38,6 +38,9 @@ public final class PreprocessCommand implements Callable<Integer> {
     @Option(names = "--class-pixel", description = "pixel size of classes derived from OSM, metres (default: landcover.yaml)")
     Double classPixel;
 
+    @Option(names = "--write-classes", description = "with --classes-from-osm: also write the derived classes as a GeoTIFF")
+    Path writeClasses;
+
     @Option(names = "--spacing", description = "terrain grid spacing, metres (default: config/terrain.yaml)")
     Double spacing;
 
@@ -60,6 +63,9 @@ public final class PreprocessCommand implements Callable<Integer> {
                     ? "give land classes: --classes FILE... or --classes-from-osm"
                     : "give either --classes FILE... or --classes-from-osm, not both");
         }
+        if (writeClasses != null && !classesFromOsm) {
+            throw new DataException("--write-classes needs --classes-from-osm (it writes the classes derived from OSM)");
+        }
         ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
         TerrainParams params = TerrainParams.load(cs);
         if (spacing != null) {
@@ -76,7 +82,7 @@ public final class PreprocessCommand implements Callable<Integer> {
         ImportResult imported = OsmImporter.importFile(osm, RoadConfig.load(cs), progress);
         progress.finishLine();
         TerrainMerger.MergeResult merged = TerrainPreprocessor.run(imported.graph(), osm, dem, classes, params,
-                classPixel == null ? Double.NaN : classPixel, cs, progress);
+                classPixel == null ? Double.NaN : classPixel, writeClasses, cs, progress);
         progress.finishLine();
         Graph g = merged.graph();
         GraphFile.write(g, out, progress);
@@ -84,6 +90,9 @@ public final class PreprocessCommand implements Callable<Integer> {
         System.out.print(merged.report().summary());
         System.out.printf(java.util.Locale.ROOT, "graph: %,d nodes, %,d edges; total %.1f s%n", g.nodeCount(),
                 g.edgeCount(), (System.nanoTime() - t0) / 1e9);
+        if (writeClasses != null) {
+            System.out.println("wrote " + writeClasses);
+        }
         System.out.println("wrote " + out);
         return 0;
     }

@@ -121,6 +121,24 @@ class PreprocessCommandTest {
     }
 
     @Test
+    void derivedClassesCanBeWrittenAsAGeoTiffThatTheGraphNames() throws Exception {
+        Path out = dir.resolve("written.rrg");
+        Path tif = dir.resolve("tiny-classes.tif");
+        Run r = run("preprocess", "--osm", osm().toString(), "--classes-from-osm", "--write-classes", tif.toString(),
+                "--class-pixel", "4", "--spacing", "10", "--bbox", "11.5000,50.0000,11.5060,50.0035", "--out",
+                out.toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("wrote " + tif);
+        Graph g = GraphFile.read(out);
+        assertThat(g.metadata()).containsEntry("terrain.classes.files", "tiny-classes.tif");
+        assertThat(g.metadata().get("terrain.classes.sha256")).hasSize(64);
+        Run bad = run("preprocess", "--osm", osm().toString(), "--classes", classes().toString(), "--write-classes",
+                tif.toString(), "--out", out.toString());
+        assertThat(bad.code()).isEqualTo(2);
+        assertThat(bad.err()).contains("--write-classes needs --classes-from-osm");
+    }
+
+    @Test
     void missingClassesAndBadRastersGiveOneLineErrors() throws Exception {
         Path out = dir.resolve("x.rrg");
         Run none = run("preprocess", "--osm", osm().toString(), "--out", out.toString());
