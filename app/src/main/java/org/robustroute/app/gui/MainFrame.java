@@ -764,20 +764,28 @@ public final class MainFrame extends JFrame {
         RoutePlanner planner = planner();
         int index = editedIndex;
         saveEdit.setEnabled(false);
-        BackgroundTask.start("Routing through " + cps.size() + " checkpoints", p -> planner.route(cps), path -> {
+        BackgroundTask.start("Routing through " + cps.size() + " checkpoints", p -> {
+            org.robustroute.graph.routing.Path path = planner.route(cps);
+            return new Routed(path, planner.robustness(path));
+        }, routed -> {
             editor.stop();
+            org.robustroute.graph.routing.Path path = routed.path;
             if (index >= 0 && index < model.routes().size()) {
                 PlannedRoute old = model.routes().get(index);
-                model.setRoute(index, old.withPath(cps, path, null));
+                model.setRoute(index, old.withPath(cps, path, routed.robustness));
             } else {
                 List<PlannedRoute> l = new java.util.ArrayList<>(model.routes());
                 int n = l.size();
-                l.add(new PlannedRoute(RouteColours.label(n), RouteColours.colour(n), cps, path, null, null, false));
+                l.add(new PlannedRoute(RouteColours.label(n), RouteColours.colour(n), cps, path, routed.robustness,
+                        null, false));
                 model.setRoutes(l);
                 routeTable.setRowSelectionInterval(n, n);
             }
             editedIndex = -1;
         }, this::editorChanged, this, tasks);
+    }
+
+    private record Routed(org.robustroute.graph.routing.Path path, RobustnessView robustness) {
     }
 
     private void editorChanged() {

@@ -105,6 +105,8 @@ public final class WeatherDialog extends JDialog {
         JLabel err = new JLabel(" ");
         err.setName("weather." + key + ".error");
         err.setForeground(new Color(0xB00020));
+        // room for the longest message, so that the dialog does not squeeze the labels when one appears
+        err.setPreferredSize(new java.awt.Dimension(300, err.getPreferredSize().height));
         fields.put(key, f);
         errors.put(key, err);
         setters.put(key, set);

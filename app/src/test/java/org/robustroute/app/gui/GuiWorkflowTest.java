@@ -326,6 +326,7 @@ class GuiWorkflowTest {
         assertThat(after.checkpoints()).hasSize(cps.size()).contains(moved);
         assertThat(after.lengthM()).isGreaterThan(before.lengthM() + 100);
         assertThat(after.simulation()).as("an edited route needs a new simulation").isNull();
+        assertThat(after.robustness()).as("robustness index of the edited route").isNotNull();
         assertThat(GuiActionRunner.execute(() -> frame.routeEditor().isActive())).isFalse();
         GuiTestSupport.screenshot(frame, "08-route-edited");
     }
