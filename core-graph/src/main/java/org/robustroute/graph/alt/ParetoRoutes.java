@@ -18,7 +18,7 @@ import org.robustroute.graph.routing.Snap;
  * minimising time + lambda * risk is either on the segment A-B (then no supported point lies between them) or
  * strictly below it, a new point that splits the segment. Each step is one point-to-point search. Ties are
  * broken lexicographically (the fastest minimises time, then risk; the most robust risk, then time), so no route
- * returned is dominated by another.
+ * returned is dominated by another. Not thread-safe (it counts its searches); use one per thread.
  */
 public final class ParetoRoutes {
     /** Default most routes returned, fastest and most robust included. */
