@@ -1091,6 +1091,8 @@ public final class MainFrame extends JFrame {
         }
         if (c == PlanningModel.Change.GRAPH) {
             simulationPanel.begin(List.of());
+            setPenaltyMode(false);
+            lastRun = null;
         }
         if (c == PlanningModel.Change.ROUTES || c == PlanningModel.Change.GRAPH) {
             int sel = model.selectedIndex();

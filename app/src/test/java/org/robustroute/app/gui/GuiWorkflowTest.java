@@ -564,5 +564,15 @@ class GuiWorkflowTest {
                     s.height()));
         });
         GuiTestSupport.screenshot(frame, "14-terrain-graph-layer");
+        // plan on the merged graph: the routes may now leave the roads
+        window.textBox("startField").deleteText().enterText(START.format() + "\n");
+        window.textBox("destinationField").deleteText().enterText(DESTINATION.format() + "\n");
+        window.button("generate").click();
+        awaitIdle(120_000);
+        assertThat(window.table("routeTable").rowCount()).isGreaterThanOrEqualTo(1);
+        window.checkBox("penaltyToggle").requireNotSelected();
+        GuiActionRunner.execute(() -> frame.mapView().layers().stream()
+                .filter(l -> l.name().equals("Terrain graph")).forEach(l -> l.setVisible(false)));
+        GuiTestSupport.screenshot(frame, "15-routes-on-merged-graph");
     }
 }
