@@ -67,6 +67,21 @@ public final class RouteCommand implements Callable<Integer> {
             + "(default 0.6)")
     Double maxShare;
 
+    @Option(names = "--vehicle", description = "vehicle: a name of config/vehicles/ or a YAML file; with --weather or "
+            + "--threats, routes use the conditions and print their robustness index (default radar-truck)")
+    String vehicle;
+
+    @Option(names = "--weather", description = "weather: a preset of config/weather/ (dry-summer, after-rain, frozen) "
+            + "or a YAML file (default dry-summer)")
+    String weather;
+
+    @Option(names = "--threats", description = "threats as GeoJSON: points (kind, range_m, rate_per_min) and no-go or "
+            + "penalty polygons")
+    Path threats;
+
+    /** The conditions weighting when --vehicle, --weather or --threats is given, else null. */
+    private org.robustroute.robustness.ConditionsWeighting conditions;
+
     @Override
     public Integer call() {
         Graph g = CliSupport.loadGraph(graph);
@@ -98,6 +113,7 @@ public final class RouteCommand implements Callable<Integer> {
         System.out.printf(Locale.ROOT, "route (%s, %s): %s, %s, %d nodes settled%n", w.name(), kind.cliName(),
                 CliSupport.formatLength(p.lengthM()), CliSupport.formatDuration(p.timeS()), p.visitedNodes());
         System.out.print(RouteDescription.format(p));
+        System.out.print(RouteConditions.describe(conditions, p));
         RouteExports.write(List.of(p), List.of("route"), geojson, gpx);
         return 0;
     }
@@ -125,12 +141,14 @@ public final class RouteCommand implements Callable<Integer> {
                     label, CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()),
                     alt.stretch(), 100 * alt.sharingWithBest(), alt.locallyOptimal() ? "yes" : "no");
             System.out.print(RouteDescription.format(alt.path()));
+            System.out.print(RouteConditions.describe(conditions, alt.path()));
             paths.add(alt.path());
             labels.add(label);
             java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
             f.put("stretch", alt.stretch());
             f.put("sharing_with_best", alt.sharingWithBest());
             f.put("locally_optimal", alt.locallyOptimal());
+            RouteConditions.addFigures(conditions, alt.path(), f);
             figures.add(f);
         }
         System.out.printf(Locale.ROOT, "%d alternative(s) within stretch %.2f and sharing %.2f%n",
@@ -140,6 +158,10 @@ public final class RouteCommand implements Callable<Integer> {
 
     private Weighting weighting(Graph g, ConfigSource cs, RoutingConfig rc) {
         Weighting time = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
+        if (RouteConditions.requested(vehicle, weather, threats)) {
+            conditions = RouteConditions.weighting(g, cs, RoadConfig.load(cs), vehicle, weather, threats);
+            time = conditions;
+        }
         return switch (weighting.toLowerCase(Locale.ROOT)) {
             case "fastest" -> time;
             case "shortest" -> new ShortestWeighting(time);

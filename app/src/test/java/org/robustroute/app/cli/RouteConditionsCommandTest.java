@@ -1,0 +1,71 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code route --vehicle --weather --threats} on a merged North Bayreuth graph (part of the study area). */
+class RouteConditionsCommandTest {
+    static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
+    static final Path DATA = ROOT.resolve("../shared/data").normalize();
+    // the two points of ConditionsNorthBayreuthTest: the dry route cuts across fields
+    static final String FROM = "50.00682,11.55284";
+    static final String TO = "50.01682,11.52331";
+
+    @TempDir
+    static Path dir;
+    static Path graph;
+
+    @BeforeAll
+    static void preprocessPartOfNorthBayreuth() {
+        assertThat(DATA.resolve("north-bayreuth.osm.pbf")).as("the North Bayreuth data set must lie in %s", DATA)
+                .exists();
+        graph = dir.resolve("nb-part.rrg");
+        TrafficabilityCommandTest.Run r = TrafficabilityCommandTest.run("preprocess",
+                "--osm", DATA.resolve("north-bayreuth.osm.pbf").toString(),
+                "--dem", DATA.resolve("north-bayreuth_srtm3_dem.tif").toString(),
+                "--classes", DATA.resolve("north-bayreuth_landclass_las.tif").toString(),
+                "--bbox", "11.52,49.99,11.56,50.02", "--out", graph.toString(),
+                "--config", ROOT.resolve("config").toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+    }
+
+    private static TrafficabilityCommandTest.Run route(String... extra) {
+        String[] base = {"route", "--graph", graph.toString(), "--from", FROM, "--to", TO, "--config",
+                ROOT.resolve("config").toString()};
+        String[] args = new String[base.length + extra.length];
+        System.arraycopy(base, 0, args, 0, base.length);
+        System.arraycopy(extra, 0, args, base.length, extra.length);
+        return TrafficabilityCommandTest.run(args);
+    }
+
+    @Test
+    void weatherChangesTheRouteAndItsIndex() {
+        TrafficabilityCommandTest.Run dry = route("--weather", "dry-summer");
+        TrafficabilityCommandTest.Run wet = route("--weather", "after-rain");
+        assertThat(dry.exit()).as(dry.err()).isZero();
+        assertThat(wet.exit()).as(wet.err()).isZero();
+        assertThat(dry.out()).contains("conditions(radar-truck, dry-summer)").contains("robustness index 0.9")
+                .contains("bearing").contains("slope").contains("exposure");
+        assertThat(wet.out()).contains("conditions(radar-truck, after-rain)").contains("robustness index");
+        assertThat(dry.out()).isNotEqualTo(wet.out());
+    }
+
+    @Test
+    void threatsAndVehicleByFile() {
+        TrafficabilityCommandTest.Run r = route("--vehicle", ROOT.resolve("config/vehicles/tracked-carrier.yaml")
+                .toString(), "--threats", ROOT.resolve("testdata/threats/north-bayreuth-threats.geojson").toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("conditions(tracked-carrier, dry-summer)").contains("exposure");
+    }
+
+    @Test
+    void badThreatFileIsOneLine() {
+        TrafficabilityCommandTest.Run r = route("--threats", dir.resolve("missing.geojson").toString());
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err().strip()).isEqualTo("error: threat file " + dir.resolve("missing.geojson") + " not found");
+    }
+}
