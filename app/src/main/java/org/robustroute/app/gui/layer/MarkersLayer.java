@@ -63,7 +63,7 @@ public final class MarkersLayer extends AbstractMapLayer {
             }
             double x = s.screenX(smp.lon());
             double y = s.screenY(smp.lat());
-            g.setColor(PenaltyColours.of(smp.penaltyS()));
+            g.setColor(PenaltyColours.of(smp.penaltyS(), PenaltyColours.worstFinite(model.routes())));
             g.fill(new Ellipse2D.Double(x - 7, y - 7, 14, 14));
             g.setColor(Color.BLACK);
             g.setStroke(new BasicStroke(2f));

@@ -42,17 +42,19 @@ public final class RoutesLayer extends AbstractMapLayer {
     public void paint(Graphics2D g, MapViewState s) {
         List<PlannedRoute> routes = model.routes();
         int sel = model.selectedIndex();
+        double worst = PenaltyColours.worstFinite(routes);
         for (int i = 0; i < routes.size(); i++) {
             if (i != sel) {
-                paintRoute(g, s, routes.get(i), sel >= 0, false);
+                paintRoute(g, s, routes.get(i), sel >= 0, false, worst);
             }
         }
         if (sel >= 0 && sel < routes.size()) {
-            paintRoute(g, s, routes.get(sel), false, true);
+            paintRoute(g, s, routes.get(sel), false, true, worst);
         }
     }
 
-    private void paintRoute(Graphics2D g, MapViewState s, PlannedRoute r, boolean dim, boolean selected) {
+    private void paintRoute(Graphics2D g, MapViewState s, PlannedRoute r, boolean dim, boolean selected,
+                            double worstS) {
         double[][] pl = r.path().polyline();
         if (pl[0].length < 2) {
             return;
@@ -65,7 +67,7 @@ public final class RoutesLayer extends AbstractMapLayer {
         g.draw(path);
         SimulationView sim = r.simulation();
         if (penaltyMode && sim != null && !sim.samples().isEmpty()) {
-            paintPenalties(g, s, pl, sim, width, dim);
+            paintPenalties(g, s, pl, sim, width, dim, worstS);
             return;
         }
         g.setStroke(new BasicStroke(width, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
@@ -75,7 +77,7 @@ public final class RoutesLayer extends AbstractMapLayer {
     }
 
     private static void paintPenalties(Graphics2D g, MapViewState s, double[][] pl, SimulationView sim,
-                                       float width, boolean dim) {
+                                       float width, boolean dim, double worstS) {
         List<SimulationView.Sample> samples = sim.samples();
         int k = 0;
         g.setStroke(new BasicStroke(width, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
@@ -87,7 +89,7 @@ public final class RoutesLayer extends AbstractMapLayer {
                     <= dist2(samples.get(k), midLat, midLon)) {
                 k++;
             }
-            Color c = PenaltyColours.of(samples.get(k).penaltyS());
+            Color c = PenaltyColours.of(samples.get(k).penaltyS(), worstS);
             g.setColor(dim ? new Color(c.getRed(), c.getGreen(), c.getBlue(), 90) : c);
             g.draw(new java.awt.geom.Line2D.Double(s.screenX(pl[1][i - 1]), s.screenY(pl[0][i - 1]),
                     s.screenX(pl[1][i]), s.screenY(pl[0][i])));
