@@ -15,6 +15,8 @@ import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
+import org.robustroute.graph.alt.ParetoRoute;
+import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
@@ -79,6 +81,11 @@ public final class RouteCommand implements Callable<Integer> {
             + "penalty polygons")
     Path threats;
 
+    @Option(names = "--pareto", description = "print the supported Pareto front of time against robustness: the "
+            + "fastest, the most robust and the distinct trade-offs (needs the vehicle and weather model; without "
+            + "--vehicle/--weather the defaults radar-truck and dry-summer are used)")
+    boolean pareto;
+
     /** The conditions weighting when --vehicle, --weather or --threats is given, else null. */
     private org.robustroute.robustness.ConditionsWeighting conditions;
 
@@ -96,6 +103,14 @@ public final class RouteCommand implements Callable<Integer> {
             points.add(snap(index, w, "--via", v, rc));
         }
         points.add(snap(index, w, "--to", to, rc));
+        if (pareto) {
+            if (!via.isEmpty() || alternatives > 0) {
+                throw new DataException("--pareto cannot be combined with --via or --alternatives: the front is "
+                        + "searched between a start and a destination");
+            }
+            printPareto(points.get(0), points.get(1));
+            return 0;
+        }
         if (alternatives > 0) {
             if (!via.isEmpty()) {
                 throw new DataException("--alternatives and --via cannot be combined: alternatives are searched "
@@ -116,6 +131,39 @@ public final class RouteCommand implements Callable<Integer> {
         System.out.print(RouteConditions.describe(conditions, p));
         RouteExports.write(List.of(p), List.of("route"), geojson, gpx);
         return 0;
+    }
+
+    private void printPareto(Snap a, Snap b) {
+        List<ParetoRoute> front = new ParetoRoutes(conditions).front(a, b);
+        if (front.isEmpty()) {
+            throw new DataException("no route from " + from + " to " + to + " in " + graph
+                    + " for this vehicle and weather");
+        }
+        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        List<String> labels = new ArrayList<>();
+        List<java.util.Map<String, Object>> figures = new ArrayList<>();
+        int tradeOff = 0;
+        for (ParetoRoute r : front) {
+            String label = switch (r.kind()) {
+                case FASTEST -> "fastest";
+                case MOST_ROBUST -> "most robust";
+                case TRADE_OFF -> "trade-off " + (++tradeOff);
+            };
+            System.out.printf(Locale.ROOT, "%s: %s, %s (%.1f s), success probability %.4f, lambda %.1f s%n", label,
+                    CliSupport.formatLength(r.path().lengthM()), CliSupport.formatDuration(r.timeS()), r.timeS(),
+                    r.probability(), r.lambda());
+            System.out.print(RouteDescription.format(r.path()));
+            System.out.print(RouteConditions.describe(conditions, r.path()));
+            paths.add(r.path());
+            labels.add(label);
+            java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
+            f.put("success_probability", r.probability());
+            f.put("lambda_s", r.lambda());
+            RouteConditions.addFigures(conditions, r.path(), f);
+            figures.add(f);
+        }
+        System.out.printf(Locale.ROOT, "%d route(s) on the time vs robustness front%n", front.size());
+        RouteExports.write(RouteExports.of(paths, labels, figures), geojson, gpx);
     }
 
     private void printAlternatives(Weighting w, Snap a, Snap b) {
@@ -158,7 +206,7 @@ public final class RouteCommand implements Callable<Integer> {
 
     private Weighting weighting(Graph g, ConfigSource cs, RoutingConfig rc) {
         Weighting time = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        if (RouteConditions.requested(vehicle, weather, threats)) {
+        if (pareto || RouteConditions.requested(vehicle, weather, threats)) {
             conditions = RouteConditions.weighting(g, cs, RoadConfig.load(cs), vehicle, weather, threats);
             time = conditions;
         }

@@ -108,6 +108,19 @@ class CommandLineTest {
     }
 
     @Test
+    void paretoFrontStartsWithTheFastestRouteAndNeedsNoViaPoints() {
+        Run r = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to", DemoCommand.DESTINATION,
+                "--pareto", "--weather", "after-rain");
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).startsWith("fastest: ").contains("route(s) on the time vs robustness front")
+                .contains("success probability");
+        Run withVia = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+                DemoCommand.DESTINATION, "--pareto", "--via", "50.0,11.58");
+        assertThat(withVia.exit()).isEqualTo(2);
+        assertThat(withVia.err()).contains("--pareto cannot be combined with --via or --alternatives");
+    }
+
+    @Test
     void missingGraphFileIsOneLineWithWhatToDo() {
         Run r = run("info", "--graph", dir.resolve("nope.rrg").toString());
         assertThat(r.exit()).isEqualTo(2);
