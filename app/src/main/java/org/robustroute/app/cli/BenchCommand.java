@@ -12,6 +12,7 @@ import picocli.CommandLine.Command;
                 BenchRoutingCommand.class,
                 BenchPreprocessCommand.class,
                 BenchAlternativesCommand.class,
+                BenchWeightingCommand.class,
                 BenchSimulateCommand.class,
         })
 public final class BenchCommand implements Runnable {
