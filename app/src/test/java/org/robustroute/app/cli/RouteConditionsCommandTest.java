@@ -68,4 +68,19 @@ class RouteConditionsCommandTest {
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err().strip()).isEqualTo("error: threat file " + dir.resolve("missing.geojson") + " not found");
     }
+
+    @Test
+    void benchWeightingPrintsOneJsonLinePerFigure() {
+        TrafficabilityCommandTest.Run r = TrafficabilityCommandTest.run("bench", "weighting", "--graph",
+                graph.toString(), "--rounds", "1", "--weather", "dry-summer", "after-rain", "--threats",
+                ROOT.resolve("testdata/threats/north-bayreuth-threats.geojson").toString(), "--config",
+                ROOT.resolve("config").toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        String[] lines = r.out().strip().split("\\R");
+        assertThat(lines).hasSize(4);
+        assertThat(lines[0]).startsWith("{\"bench\":\"weighting\",\"metric\":\"build_ms\",\"value\":")
+                .contains("\"weather\":\"dry-summer\"");
+        assertThat(lines[2]).contains("build_with_threats_ms");
+        assertThat(lines[3]).contains("weight_read_ns");
+    }
 }
