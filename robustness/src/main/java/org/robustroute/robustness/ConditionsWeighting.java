@@ -163,11 +163,13 @@ public final class ConditionsWeighting implements RiskWeighting {
                 * SuccessProbability.of(Math.toDegrees(tip - phi), sigma);
 
         String closed = null;
+        boolean impassable = false;
         double v0;
         if (offRoad || water) {
             int cls = water ? LasClass.WATER : landClass;
             v0 = v.offRoadSpeedKmh() / 3.6 * v.speedFactor(cls);
-            if (!v.passable(cls)) {
+            impassable = !v.passable(cls);
+            if (impassable) {
                 closed = explain ? "land class " + cls + " is impassable for " + v.name() : CLOSED;
             }
         } else {
@@ -216,6 +218,12 @@ public final class ConditionsWeighting implements RiskWeighting {
         if (closed == null && exposure.noGo(e)) {
             closed = "inside a no-go zone";
         }
+        // ground the vehicle cannot cross at all fails the bearing factor, and a no-go zone the exposure factor,
+        // so that the index of a route scored under other conditions shows them
+        if (impassable) {
+            pb = 0;
+        }
+        boolean noGo = exposure.noGo(e);
         double speed = closed == null ? SlopeSpeed.speed(v0, theta, climbMax) : 0;
         double len = graph.length(e);
         double t = closed == null && speed > 0 ? len / speed : (len == 0 && closed == null ? 0
@@ -223,7 +231,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         if (closed == null && t == Double.POSITIVE_INFINITY) {
             closed = "speed 0";
         }
-        double pe = 1;
+        double pe = noGo ? 0 : 1;
         if (closed == null && exposure.hazardMetres(e) > 0) {
             pe = Math.exp(-exposure.hazardMetres(e) / speed);
         }

@@ -39,6 +39,8 @@ class ConditionsWeightingTest {
     private static final Conditions dry = Conditions.load(TestConfig.source(), "radar-truck", "dry-summer", null);
     private static final Conditions rain = Conditions.load(TestConfig.source(), "radar-truck", "after-rain", null);
     private static final Conditions frozen = Conditions.load(TestConfig.source(), "radar-truck", "frozen", null);
+    private static final Conditions DRY_TRACKED = Conditions.load(TestConfig.source(), "tracked-carrier",
+            "dry-summer", null);
 
     private static int node(GraphBuilder b, double northM, double eastM) {
         return b.addNode(LAT0 + northM / GeoMath.metresPerDegreeLat(), LON0 + eastM / GeoMath.metresPerDegreeLon(LAT0),
@@ -337,5 +339,35 @@ class ConditionsWeightingTest {
         assertThat(b.graph()).isSameAs(a.graph());
         assertThat(a.name()).isEqualTo("conditions(radar-truck, dry-summer)");
         assertThat(b.name()).isEqualTo("conditions(radar-truck, after-rain)");
+    }
+
+    @Test
+    void routeThroughImpassableGroundScoresZero() {
+        // the tracked carrier's route through forest (class 5) scored for the truck: bearing 0 with the reason
+        Graph g = single(terrain(1000, 5, 0));
+        Conditions tracked = DRY_TRACKED;
+        ConditionsWeighting wTracked = weighting(g, tracked);
+        ConditionsWeighting wTruck = weighting(g, dry);
+        Path p = Path.ofEdges(wTracked, new int[]{0}, 0);
+        assertThat(RouteRobustness.evaluate(p, wTracked).value()).isGreaterThan(0.99);
+        Factor b = RouteRobustness.evaluate(p, wTruck).factor(ConditionsWeighting.BEARING);
+        assertThat(b.value()).isZero();
+        assertThat(b.reason()).contains("closed: land class 5 is impassable for radar-truck");
+    }
+
+    @Test
+    void routeThroughANoGoZoneHasZeroExposureFactor() {
+        double d = 100 / GeoMath.metresPerDegreeLon(LAT0);
+        double s = LAT0 + 200 / GeoMath.metresPerDegreeLat();
+        double n = LAT0 + 400 / GeoMath.metresPerDegreeLat();
+        List<double[][]> rings = new java.util.ArrayList<>();
+        rings.add(new double[][]{{s, s, n, n, s}, {LON0 - d, LON0 + d, LON0 + d, LON0 - d, LON0 - d}});
+        Threats nogo = new Threats(List.of(), List.of(new ThreatZone("z", ThreatZone.Mode.NO_GO, 0, rings)), "t");
+        Graph g = single(road(1000));
+        Path p = Path.ofEdges(weighting(g, dry), new int[]{0}, 0);
+        Factor x = RouteRobustness.evaluate(p, weighting(g, dry.withThreats(nogo)))
+                .factor(ConditionsWeighting.EXPOSURE);
+        assertThat(x.value()).isZero();
+        assertThat(x.reason()).startsWith("weakest P 0.0000, closed: inside a no-go zone");
     }
 }
