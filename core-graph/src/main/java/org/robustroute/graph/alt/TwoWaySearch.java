@@ -17,11 +17,13 @@ import org.robustroute.graph.util.IntList;
  * {@link org.robustroute.graph.routing.ShortestPathTree}s (the tests compare them); the searches cover the
  * ellipse of candidates plus a disc of radius bound/2 around each end instead of two discs of radius c * d.
  * <p>
- * Work arrays are kept between queries and reset by a version stamp; not thread-safe.
+ * Work arrays are kept between queries and reset by a version stamp; edge costs are read from the weighting once, at
+ * construction (weightings are immutable). Not thread-safe.
  */
 final class TwoWaySearch {
     private final Graph graph;
-    private final Weighting weighting;
+    /** Edge costs read once from the (immutable) weighting: one memory access per relaxed edge instead of several. */
+    private final double[] edgeWeight;
     final Side fwd;
     final Side bwd;
     private double best;
@@ -94,8 +96,11 @@ final class TwoWaySearch {
     }
 
     TwoWaySearch(Weighting weighting) {
-        this.weighting = weighting;
         this.graph = weighting.graph();
+        this.edgeWeight = new double[graph.edgeCount()];
+        for (int e = 0; e < edgeWeight.length; e++) {
+            edgeWeight[e] = weighting.weight(e);
+        }
         fwd = new Side(graph.nodeCount(), false);
         bwd = new Side(graph.nodeCount(), true);
     }
@@ -198,7 +203,7 @@ final class TwoWaySearch {
             if (s.isSettled(v)) {
                 continue;
             }
-            double w = weighting.weight(e);
+            double w = edgeWeight[e];
             if (w == Double.POSITIVE_INFINITY) {
                 continue;
             }
