@@ -25,5 +25,4 @@ exposure:
   line_of_sight_step_m: 30          # terrain check step between threat and vehicle, m (about the DEM spacing)
   edge_sample_step_m: 25            # largest distance between exposure samples along an edge, m
 
-reroute:
-  tolerance_min: 15                 # a roadblock detour within this counts as re-routable, minutes
+# The re-routability factor's tolerance lives with the roadblock simulation: config/simulation.yaml tolerance_min.

@@ -30,14 +30,13 @@ import org.robustroute.robustness.model.Wetness;
  * @param targetHeightM            height of the vehicle for line of sight, metres
  * @param lineOfSightStepM         step of the terrain check between threat and vehicle, metres
  * @param edgeSampleStepM          largest distance between exposure samples along an edge, metres
- * @param rerouteToleranceS        tolerance of the reroute factor, seconds
  */
 public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog soils, double goldAKgPerCm2,
                             double iceSigmaCm, double slopeSigmaDeg, double bearingMoistureDeltaPct,
                             double bearingTemperatureDeltaC, double bearingMinRelativeSigma,
                             CombinationRule combination, double minEdgeProbability, boolean bearingOnUnpavedRoads,
                             double threatHeightM, double targetHeightM, double lineOfSightStepM,
-                            double edgeSampleStepM, double rerouteToleranceS) {
+                            double edgeSampleStepM) {
 
     /** @return the settings of the config source, every file validated */
     public static ModelSettings load(ConfigSource source) {
@@ -71,7 +70,7 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
         double iceSigma = ice.number("thickness_sigma_cm", 0.1, 100, "cm");
 
         ConfigNode r = ConfigFiles.open(source, "robustness.yaml");
-        r.allowOnly("sigma", "combination", "edges", "exposure", "reroute");
+        r.allowOnly("sigma", "combination", "edges", "exposure");
         ConfigNode sg = r.child("sigma");
         sg.allowOnly("slope_deg", "bearing_moisture_delta_pct", "bearing_temperature_delta_c",
                 "bearing_min_relative");
@@ -91,8 +90,6 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
         e.allowOnly("min_success_probability", "bearing_on_unpaved_roads");
         ConfigNode x = r.child("exposure");
         x.allowOnly("threat_height_m", "target_height_m", "line_of_sight_step_m", "edge_sample_step_m");
-        ConfigNode rr = r.child("reroute");
-        rr.allowOnly("tolerance_min");
         return new ModelSettings(new FrictionTable(mu), wetness, soils, goldA, iceSigma,
                 sg.number("slope_deg", 0.01, 20, "degrees"),
                 sg.number("bearing_moisture_delta_pct", 0, 50, "%"),
@@ -104,7 +101,6 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
                 x.number("threat_height_m", 0, 1000, "m"),
                 x.number("target_height_m", 0, 100, "m"),
                 x.number("line_of_sight_step_m", 1, 1000, "m"),
-                x.number("edge_sample_step_m", 1, 1000, "m"),
-                rr.number("tolerance_min", 0, 10_000, "min") * 60);
+                x.number("edge_sample_step_m", 1, 1000, "m"));
     }
 }

@@ -100,7 +100,6 @@ class ConfigLoadingTest {
         assertThat(s.combination().method()).isEqualTo(CombinationMethod.GEOMETRIC_MEAN);
         assertThat(s.combination().weight("reroute")).isEqualTo(1);
         assertThat(s.goldAKgPerCm2()).isEqualTo(3.5);
-        assertThat(s.rerouteToleranceS()).isEqualTo(900);
         assertThat(s.soils().soilFor(2).name()).isEqualTo("black-soil");
         assertThat(s.soils().soils()).containsKeys("black-soil", "red-soil", "gypseous-soil");
     }
