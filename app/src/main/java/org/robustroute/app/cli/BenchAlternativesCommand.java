@@ -15,6 +15,7 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.alt.Alternative;
+import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
@@ -68,7 +69,8 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         if (pairs < 1) {
             throw new DataException("--pairs must be at least 1, got " + pairs);
         }
-        AlternativeParams ours = AlternativeParams.defaults();
+        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        AlternativeParams ours = AlternativeConfig.load(cs);
         try {
             if (maxStretch != null) {
                 ours = ours.withMaxStretch(maxStretch);
@@ -84,7 +86,6 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
             ours = ours.withRanking(ranking);
             gh = gh.withRanking(ranking);
         }
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
         RoadSpeeds speeds = RoadConfig.load(cs);
         RoutingConfig rc = RoutingConfig.load(cs);
         Graph g = CliSupport.loadGraph(graph);

@@ -25,7 +25,7 @@ import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.Path.Segment;
 import org.robustroute.graph.alt.Alternative;
-import org.robustroute.graph.alt.AlternativeParams;
+import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
 import org.robustroute.app.report.PenaltyHistogramChart;
@@ -114,7 +114,7 @@ public final class DemoCommand implements Callable<Integer> {
                                  ConsoleProgress progress) throws IOException {
         Snap from = RouteCommand.snap(index, w, "start", START, setup.routing);
         Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, setup.routing);
-        AlternativeSet set = new AlternativeRoutes(w, AlternativeParams.defaults()).find(from, to);
+        AlternativeSet set = new AlternativeRoutes(w, AlternativeConfig.load(cs)).find(from, to);
         if (!set.found()) {
             throw new org.robustroute.graph.DataException("demo: no route across the Roter Main for the "
                     + VEHICLE + " in " + weather + " weather; check config/ or delete the graph file to rebuild it");

@@ -12,6 +12,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.ShortestWeighting;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
+import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
@@ -116,7 +117,7 @@ public final class RouteCommand implements Callable<Integer> {
                 throw new DataException("--alternatives and --via cannot be combined: alternatives are searched "
                         + "between a start and a destination");
             }
-            printAlternatives(w, points.get(0), points.get(1));
+            printAlternatives(w, cs, points.get(0), points.get(1));
             return 0;
         }
         Router router = new Router(w, kind);
@@ -166,8 +167,8 @@ public final class RouteCommand implements Callable<Integer> {
         RouteExports.write(RouteExports.of(paths, labels, figures), geojson, gpx);
     }
 
-    private void printAlternatives(Weighting w, Snap a, Snap b) {
-        AlternativeParams params = AlternativeParams.defaults().withMaxRoutes(alternatives + 1);
+    private void printAlternatives(Weighting w, ConfigSource configSource, Snap a, Snap b) {
+        AlternativeParams params = AlternativeConfig.load(configSource).withMaxRoutes(alternatives + 1);
         if (maxStretch != null) {
             params = params.withMaxStretch(maxStretch);
         }

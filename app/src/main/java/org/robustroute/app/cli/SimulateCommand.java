@@ -17,7 +17,7 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
-import org.robustroute.graph.alt.AlternativeParams;
+import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
 import org.robustroute.graph.index.LocationIndex;
@@ -128,7 +128,7 @@ public final class SimulateCommand implements Callable<Integer> {
         Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
         Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
         List<String> labels = new ArrayList<>();
-        List<org.robustroute.graph.routing.Path> paths = routes(setup, a, b, labels);
+        List<org.robustroute.graph.routing.Path> paths = routes(setup, cs, a, b, labels);
         ConsoleProgress progress = new ConsoleProgress(System.err);
         SimulationRun run = new RoadblockSimulator(setup.weighting, new EdgeLocator(index), s)
                 .simulate(paths, progress);
@@ -188,11 +188,12 @@ public final class SimulateCommand implements Callable<Integer> {
         return s;
     }
 
-    private List<org.robustroute.graph.routing.Path> routes(Setup setup, Snap a, Snap b, List<String> labels) {
+    private List<org.robustroute.graph.routing.Path> routes(Setup setup, ConfigSource cs, Snap a, Snap b,
+                                                            List<String> labels) {
         List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
         if (alternatives > 0) {
             AlternativeSet set = new AlternativeRoutes(setup.weighting,
-                    AlternativeParams.defaults().withMaxRoutes(alternatives + 1)).find(a, b);
+                    AlternativeConfig.load(cs).withMaxRoutes(alternatives + 1)).find(a, b);
             if (set.found()) {
                 for (int i = 0; i < set.routes().size(); i++) {
                     Alternative alt = set.routes().get(i);

@@ -1068,7 +1068,7 @@ public final class MainFrame extends JFrame {
     RoutePlanner planner() {
         RoutingConfig rc = RoutingConfig.load(config);
         return new RoutePlanner(model.graph(), model.lookup(), weightings.create(model.graph()), rc.algorithm(),
-                rc.snapMaxDistanceM());
+                rc.snapMaxDistanceM()).withAlternativeParams(org.robustroute.graph.alt.AlternativeConfig.load(config));
     }
 
     private void zoomToRoutes() {
