@@ -1,13 +1,8 @@
 package org.robustroute.app.cli;
 
-import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import java.util.Random;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
@@ -19,7 +14,6 @@ import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
-import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.Router;
@@ -90,7 +84,7 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         RoutingConfig rc = RoutingConfig.load(cs);
         Graph g = CliSupport.loadGraph(graph);
         FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        List<Snap[]> queries = pairsFile != null ? readPairs(w, rc) : randomPairs(g);
+        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(g, pairs, seed, graph);
         BenchJson.of("alternatives", "graph").with("nodes", g.nodeCount()).with("edges", g.edgeCount())
                 .with("pairs", queries.size()).with("seed", seed).print();
 
@@ -230,52 +224,5 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
                     .with("fully_checked_mean", checked / n).with("rejected_loop_mean", loops / n)
                     .with("rejected_sharing_mean", sharing / n).with("rejected_t_test_mean", local / n).print();
         }
-    }
-
-    /** Random node pairs, as snaps at the source end of an outgoing edge of each node. */
-    private List<Snap[]> randomPairs(Graph g) {
-        Random r = new Random(seed);
-        List<Snap[]> out = new ArrayList<>();
-        int tries = 0;
-        while (out.size() < pairs) {
-            if (++tries > 100 * pairs + 1000) {
-                throw new DataException("graph " + graph + " has too few nodes with outgoing edges for random pairs");
-            }
-            int a = r.nextInt(g.nodeCount());
-            int b = r.nextInt(g.nodeCount());
-            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)) {
-                continue;
-            }
-            out.add(new Snap[]{Snap.atSource(g, g.edgesFrom(a)), Snap.atSource(g, g.edgesFrom(b))});
-        }
-        return out;
-    }
-
-    private List<Snap[]> readPairs(FastestWeighting w, RoutingConfig rc) {
-        LocationIndex index = new LocationIndex(w.graph());
-        List<Snap[]> out = new ArrayList<>();
-        List<String> lines;
-        try {
-            lines = Files.readAllLines(pairsFile);
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot read pairs file " + pairsFile + ": " + e.getMessage(), e);
-        }
-        for (int i = 0; i < lines.size(); i++) {
-            String line = lines.get(i).trim();
-            if (line.isEmpty() || (i == 0 && line.startsWith("id"))) {
-                continue;
-            }
-            String[] f = line.split(",");
-            if (f.length != 5) {
-                throw new DataException(pairsFile + " line " + (i + 1) + ": expected id,lat1,lon1,lat2,lon2");
-            }
-            String where = pairsFile + " line " + (i + 1);
-            out.add(new Snap[]{RouteCommand.snap(index, w, where, f[1] + "," + f[2], rc),
-                    RouteCommand.snap(index, w, where, f[3] + "," + f[4], rc)});
-        }
-        if (out.isEmpty()) {
-            throw new DataException(pairsFile + " holds no pairs; expected lines id,lat1,lon1,lat2,lon2");
-        }
-        return out;
     }
 }

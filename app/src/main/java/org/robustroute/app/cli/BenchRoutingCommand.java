@@ -1,12 +1,9 @@
 package org.robustroute.app.cli;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
-import java.util.Random;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
@@ -14,7 +11,6 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.RoadSpeeds;
-import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
@@ -87,7 +83,7 @@ public final class BenchRoutingCommand implements Callable<Integer> {
                 BenchJson.quantile(loadMs, 0.5)).print();
 
         FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        List<Snap[]> queries = pairsFile != null ? readPairs(g, w, rc) : randomPairs(g);
+        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(g, pairs, seed, graph);
         for (AlgorithmKind kind : AlgorithmKind.values()) {
             Router router = new Router(w, kind);
             for (int i = 0; i < Math.min(200, queries.size()); i++) {      // JIT warm-up
@@ -113,45 +109,5 @@ public final class BenchRoutingCommand implements Callable<Integer> {
                     .with("value", found == 0 ? 0.0 : (double) settled / found).print();
         }
         return 0;
-    }
-
-    /** Random node pairs, as snaps at the source end of an outgoing edge of each node. */
-    private List<Snap[]> randomPairs(Graph g) {
-        Random r = new Random(seed);
-        List<Snap[]> out = new ArrayList<>();
-        while (out.size() < pairs) {
-            int a = r.nextInt(g.nodeCount());
-            int b = r.nextInt(g.nodeCount());
-            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)) {
-                continue;
-            }
-            out.add(new Snap[]{Snap.atSource(g, g.edgesFrom(a)), Snap.atSource(g, g.edgesFrom(b))});
-        }
-        return out;
-    }
-
-    private List<Snap[]> readPairs(Graph g, FastestWeighting w, RoutingConfig rc) {
-        LocationIndex index = new LocationIndex(g);
-        List<Snap[]> out = new ArrayList<>();
-        List<String> lines;
-        try {
-            lines = Files.readAllLines(pairsFile);
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot read pairs file " + pairsFile + ": " + e.getMessage(), e);
-        }
-        for (int i = 0; i < lines.size(); i++) {
-            String line = lines.get(i).trim();
-            if (line.isEmpty() || (i == 0 && line.startsWith("id"))) {
-                continue;
-            }
-            String[] f = line.split(",");
-            if (f.length != 5) {
-                throw new DataException(pairsFile + " line " + (i + 1) + ": expected id,lat1,lon1,lat2,lon2");
-            }
-            String where = pairsFile + " line " + (i + 1);
-            out.add(new Snap[]{RouteCommand.snap(index, w, where, f[1] + "," + f[2], rc),
-                    RouteCommand.snap(index, w, where, f[3] + "," + f[4], rc)});
-        }
-        return out;
     }
 }

@@ -1,0 +1,73 @@
+package org.robustroute.app.cli;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.routing.RoutingConfig;
+import org.robustroute.graph.routing.Snap;
+
+/**
+ * The origin-destination pairs of the routing benchmarks: seeded random nodes, or the points of a CSV file with
+ * columns {@code id,lat1,lon1,lat2,lon2} so that runs and other engines can be compared on the same queries.
+ */
+final class BenchPairs {
+    private BenchPairs() {
+    }
+
+    /** @return {@code count} random node pairs, as snaps at the source end of an outgoing edge of each node */
+    static List<Snap[]> random(Graph g, int count, long seed, Path graphFile) {
+        Random r = new Random(seed);
+        List<Snap[]> out = new ArrayList<>();
+        int tries = 0;
+        while (out.size() < count) {
+            if (++tries > 100 * count + 1000) {
+                throw new DataException("graph " + graphFile + " has too few nodes with outgoing edges for random "
+                        + "pairs");
+            }
+            int a = r.nextInt(g.nodeCount());
+            int b = r.nextInt(g.nodeCount());
+            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)) {
+                continue;
+            }
+            out.add(new Snap[]{Snap.atSource(g, g.edgesFrom(a)), Snap.atSource(g, g.edgesFrom(b))});
+        }
+        return out;
+    }
+
+    /** @return the pairs of the CSV file, snapped to edges the weighting allows */
+    static List<Snap[]> read(Path pairsFile, Weighting w, RoutingConfig rc) {
+        LocationIndex index = new LocationIndex(w.graph());
+        List<Snap[]> out = new ArrayList<>();
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(pairsFile);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read pairs file " + pairsFile + ": " + e.getMessage(), e);
+        }
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i).trim();
+            if (line.isEmpty() || (i == 0 && line.startsWith("id"))) {
+                continue;
+            }
+            String[] f = line.split(",");
+            String where = pairsFile + " line " + (i + 1);
+            if (f.length != 5) {
+                throw new DataException(where + ": expected id,lat1,lon1,lat2,lon2");
+            }
+            out.add(new Snap[]{RouteCommand.snap(index, w, where, f[1] + "," + f[2], rc),
+                    RouteCommand.snap(index, w, where, f[3] + "," + f[4], rc)});
+        }
+        if (out.isEmpty()) {
+            throw new DataException(pairsFile + " holds no pairs; expected lines id,lat1,lon1,lat2,lon2");
+        }
+        return out;
+    }
+}
