@@ -449,6 +449,13 @@ class GuiWorkflowTest {
         td.comboBox("threatKind").selectItem(org.robustroute.robustness.exposure.ThreatKind.RADAR.toString());
         td.textBox("threatRange").deleteText().enterText("far");
         td.button("threatOk").click();
+        // the dialog validates on the event thread after the click: wait for its message rather than race it
+        org.assertj.swing.timing.Pause.pause(new org.assertj.swing.timing.Condition("threat error shown") {
+            @Override
+            public boolean test() {
+                return GuiActionRunner.execute(() -> !td.label("threatError").target().getText().isBlank());
+            }
+        }, 10_000);
         td.label("threatError").requireText("range 'far' is not a number");
         td.textBox("threatRange").deleteText().enterText("800");
         td.button("threatOk").click();
