@@ -57,7 +57,7 @@ class RouteConditionsCommandTest {
     @Test
     void threatsAndVehicleByFile() {
         TrafficabilityCommandTest.Run r = route("--vehicle", ROOT.resolve("config/vehicles/tracked-carrier.yaml")
-                .toString(), "--threats", ROOT.resolve("testdata/threats/north-bayreuth-threats.geojson").toString());
+                .toString(), "--threats", ROOT.resolve("testdata/threats/bayreuth-study-area-threats.geojson").toString());
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("conditions(tracked-carrier, dry-summer)").contains("exposure");
     }
@@ -73,7 +73,7 @@ class RouteConditionsCommandTest {
     void benchWeightingPrintsOneJsonLinePerFigure() {
         TrafficabilityCommandTest.Run r = TrafficabilityCommandTest.run("bench", "weighting", "--graph",
                 graph.toString(), "--rounds", "1", "--weather", "dry-summer", "after-rain", "--threats",
-                ROOT.resolve("testdata/threats/north-bayreuth-threats.geojson").toString(), "--config",
+                ROOT.resolve("testdata/threats/bayreuth-study-area-threats.geojson").toString(), "--config",
                 ROOT.resolve("config").toString());
         assertThat(r.exit()).as(r.err()).isZero();
         String[] lines = r.out().strip().split("\\R");

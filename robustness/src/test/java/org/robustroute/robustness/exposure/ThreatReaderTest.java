@@ -24,7 +24,7 @@ class ThreatReaderTest {
 
     @Test
     void readsTheSampleThreatFile() {
-        Threats t = reader.read(TestConfig.root().resolve("testdata/threats/north-bayreuth-threats.geojson"));
+        Threats t = reader.read(TestConfig.root().resolve("testdata/threats/bayreuth-study-area-threats.geojson"));
         assertThat(t.points()).hasSize(3);
         assertThat(t.points()).extracting(PointThreat::kind).contains(ThreatKind.RADAR, ThreatKind.EYE_LINEAR);
         assertThat(t.zones()).extracting(ThreatZone::mode).containsExactly(ThreatZone.Mode.NO_GO,
