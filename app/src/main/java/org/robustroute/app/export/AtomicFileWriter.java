@@ -16,11 +16,11 @@ import org.robustroute.graph.DataException;
  * Writes a file through a temporary file in the same directory that is forced to disk and then moved into place
  * atomically, so readers never see a half-written file and a failed write leaves the old file as it was.
  */
-final class AtomicFileWriter {
+public final class AtomicFileWriter {
     private static final int BUFFER_BYTES = 1 << 16;
 
-    /** Writes the content to the stream; the stream is closed by the caller. */
-    interface Body {
+    /** Writes the content to the stream; closing it is allowed and only flushes. */
+    public interface Body {
         void write(OutputStream out) throws IOException;
     }
 
@@ -31,7 +31,7 @@ final class AtomicFileWriter {
      * @param what what the file is, for messages, for example "GeoJSON file"
      * @throws DataException naming the file when it cannot be written; nothing is left behind then
      */
-    static void write(Path target, String what, Body body) {
+    public static void write(Path target, String what, Body body) {
         Path abs = target.toAbsolutePath();
         Path dir = abs.getParent();
         if (dir == null || !Files.isDirectory(dir)) {
@@ -53,7 +53,18 @@ final class AtomicFileWriter {
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE,
                     StandardOpenOption.TRUNCATE_EXISTING)) {
                 OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), BUFFER_BYTES);
-                body.write(out);
+                // writers such as Jackson's close the stream they are given; the channel must stay open for force
+                body.write(new java.io.FilterOutputStream(out) {
+                    @Override
+                    public void write(byte[] b, int off, int len) throws IOException {
+                        out.write(b, off, len);
+                    }
+
+                    @Override
+                    public void close() throws IOException {
+                        flush();
+                    }
+                });
                 out.flush();
                 ch.force(true);
             }

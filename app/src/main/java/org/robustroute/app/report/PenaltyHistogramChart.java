@@ -1,5 +1,6 @@
 package org.robustroute.app.report;
 
+import org.robustroute.app.export.AtomicFileWriter;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
@@ -59,6 +60,6 @@ public final class PenaltyHistogramChart {
     /** Writes the chart as PNG atomically. */
     public static void write(Path out, List<SimulatedRoute> routes, int bins) {
         JFreeChart chart = chart(routes, bins);
-        ReportFiles.write(out, "histogram image", o -> ChartUtils.writeChartAsPNG(o, chart, WIDTH, HEIGHT));
+        AtomicFileWriter.write(out, "histogram image", o -> ChartUtils.writeChartAsPNG(o, chart, WIDTH, HEIGHT));
     }
 }

@@ -1,5 +1,6 @@
 package org.robustroute.app.report;
 
+import org.robustroute.app.export.AtomicFileWriter;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -69,7 +70,7 @@ public final class SimulationGeoJson {
     /** Writes the GeoJSON atomically. */
     public static void write(Path out, List<SimulatedRoute> routes, SimulationRun run) {
         ObjectNode root = toJson(routes, run);
-        ReportFiles.write(out, "GeoJSON file", o -> JSON.writeValue(o, root));
+        AtomicFileWriter.write(out, "GeoJSON file", o -> JSON.writeValue(o, root));
     }
 
     private static ObjectNode feature(ArrayNode features, double[][] line) {

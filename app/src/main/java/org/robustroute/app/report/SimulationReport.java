@@ -1,5 +1,6 @@
 package org.robustroute.app.report;
 
+import org.robustroute.app.export.AtomicFileWriter;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -65,7 +66,7 @@ public final class SimulationReport {
     /** Writes the report atomically. */
     public static void write(Path out, Map<String, String> about, List<SimulatedRoute> routes, SimulationRun run) {
         ObjectNode root = toJson(about, routes, run);
-        ReportFiles.write(out, "simulation report", o -> JSON.writeValue(o, root));
+        AtomicFileWriter.write(out, "simulation report", o -> JSON.writeValue(o, root));
     }
 
     private static ObjectNode route(SimulatedRoute r, SimulationRun run) {
