@@ -103,7 +103,7 @@ public final class DemoCommand implements Callable<Integer> {
         paretoFront(new ConditionsWeighting(g, speeds, Conditions.load(cs, VEHICLE, WEATHERS.get(0), null)), index,
                 rc);
         if (gui) {
-            GuiCommand.openAndWait(graphFile);
+            GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES));
         }
         return 0;
     }
