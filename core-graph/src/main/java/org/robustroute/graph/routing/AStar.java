@@ -105,6 +105,15 @@ public class AStar implements RoutingAlgorithm {
 
     /** @return the geodesic lower bound to the nearest of the targets, in weighting units */
     public Heuristic geodesicHeuristic(int[] targets) {
+        return geodesicBound(weighting, targets);
+    }
+
+    /**
+     * @return a consistent lower bound of the cost between a node and the nearest of the given nodes, in either
+     * direction: the spherical lower bound of the geodesic distance times the weighting's minimum cost per metre
+     */
+    static Heuristic geodesicBound(Weighting weighting, int[] targets) {
+        Graph graph = weighting.graph();
         double k = weighting.minWeightPerMetre();
         if (k <= 0) {
             return n -> 0;

@@ -5,7 +5,7 @@ import org.robustroute.graph.Weighting;
 
 /** The point-to-point algorithms a user can choose. All give the same optimal cost. */
 public enum AlgorithmKind {
-    DIJKSTRA, BIDIJKSTRA, ASTAR;
+    DIJKSTRA, BIDIJKSTRA, ASTAR, BIASTAR;
 
     /** @return a new instance of the algorithm over the weighting */
     public RoutingAlgorithm create(Weighting w) {
@@ -13,6 +13,7 @@ public enum AlgorithmKind {
             case DIJKSTRA -> new Dijkstra(w);
             case BIDIJKSTRA -> new BidirectionalDijkstra(w);
             case ASTAR -> new AStar(w);
+            case BIASTAR -> new BidirectionalAStar(w);
         };
     }
 
@@ -28,6 +29,6 @@ public enum AlgorithmKind {
                 return k;
             }
         }
-        throw new IllegalArgumentException("unknown algorithm '" + name + "'; use dijkstra, bidijkstra or astar");
+        throw new IllegalArgumentException("unknown algorithm '" + name + "'; use dijkstra, bidijkstra, astar or biastar");
     }
 }
