@@ -11,13 +11,15 @@ import org.robustroute.graph.util.IntList;
  * chord between unit vectors (a metric, never longer than the arc) times the cost per metre
  * (Ikeda et al. 1994; Goldberg and Harrelson 2005). Both searches then work on the same non-negative reduced
  * costs c(u,v) + p(v) - p(u), so the plain bidirectional stopping rule applies: stop when the forward key
- * d_f + p and the backward key d_b - p at the queue heads add up to the best meeting cost.
+ * d_f + p and the backward key d_b - p at the queue heads add up to the best meeting cost. With the zero
+ * potential this is {@link BidirectionalDijkstra}.
  */
-public final class BidirectionalAStar implements RoutingAlgorithm {
+public class BidirectionalAStar implements RoutingAlgorithm {
     private final Graph graph;
     private final Weighting weighting;
     private final SearchSpace fwd;
     private final SearchSpace bwd;
+    private final boolean withPotential;
     private Heuristic rawPotential;
     // unit vectors of the nodes: the chord between two of them is a cheap metric lower bound of the arc
     private final double[] ux;
@@ -29,11 +31,17 @@ public final class BidirectionalAStar implements RoutingAlgorithm {
     private int stamp;
 
     public BidirectionalAStar(Weighting weighting) {
+        this(weighting, true);
+    }
+
+    /** @param withPotential false for the zero potential (plain bidirectional Dijkstra) */
+    BidirectionalAStar(Weighting weighting, boolean withPotential) {
         this.weighting = weighting;
+        this.withPotential = withPotential;
         this.graph = weighting.graph();
         this.fwd = new SearchSpace(graph.nodeCount());
         this.bwd = new SearchSpace(graph.nodeCount());
-        int n = graph.nodeCount();
+        int n = withPotential ? graph.nodeCount() : 0;
         ux = new double[n];
         uy = new double[n];
         uz = new double[n];
@@ -47,8 +55,8 @@ public final class BidirectionalAStar implements RoutingAlgorithm {
         // chord <= arc on the sphere, and the sphere's arc times 0.993 <= the ellipsoid's geodesic (GeoMath)
         chordToWeight = GeoMath.distanceLowerBound(0, 0, 0, 1) / GeoMath.haversine(0, 0, 0, 1)
                 * GeoMath.MEAN_RADIUS_M * weighting.minWeightPerMetre();
-        this.potentialCache = new double[graph.nodeCount()];
-        this.potentialStamp = new int[graph.nodeCount()];
+        this.potentialCache = new double[n];
+        this.potentialStamp = new int[n];
     }
 
     /** @return a consistent lower bound of the cost between the node and the nearest of the others */
@@ -64,6 +72,9 @@ public final class BidirectionalAStar implements RoutingAlgorithm {
     }
 
     private double potential(int node) {
+        if (rawPotential == null) {
+            return 0;
+        }
         if (potentialStamp[node] != stamp) {
             potentialStamp[node] = stamp;
             potentialCache[node] = rawPotential.estimate(node);
@@ -77,7 +88,7 @@ public final class BidirectionalAStar implements RoutingAlgorithm {
         bwd.reset();
         int[] targets = ends.targetNodes();
         int[] sources = ends.sourceNodes();
-        rawPotential = n -> (chordBound(n, targets) - chordBound(n, sources)) / 2;
+        rawPotential = !withPotential ? null : n -> (chordBound(n, targets) - chordBound(n, sources)) / 2;
         if (++stamp == Integer.MAX_VALUE) {
             java.util.Arrays.fill(potentialStamp, 0);
             stamp = 1;
