@@ -19,14 +19,14 @@ class BenchAlternativesCommandTest {
     static void importNorthBayreuth() {
         assertThat(CommandLineTest.OSM).as("the North Bayreuth data set must lie in ../shared/data").exists();
         graph = dir.resolve("nb.rrg");
-        CommandLineTest.Run r = CommandLineTest.run("import", "--osm", CommandLineTest.OSM.toString(), "--out",
+        CliRun.Run r = CommandLineTest.run("import", "--osm", CommandLineTest.OSM.toString(), "--out",
                 graph.toString());
         assertThat(r.exit()).as(r.err()).isZero();
     }
 
     @Test
     void printsSuccessQualityAndTimeForBothSettings() {
-        CommandLineTest.Run r = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+        CliRun.Run r = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
                 "--pairs", "30", "--seed", "7");
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("\"metric\":\"bidijkstra_query_ms\"")
@@ -40,12 +40,12 @@ class BenchAlternativesCommandTest {
 
     @Test
     void customLimitsAreNamedAndBadOnesRefused() {
-        CommandLineTest.Run ok = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+        CliRun.Run ok = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
                 "--pairs", "5", "--max-stretch", "1.6", "--max-share", "0.5");
         assertThat(ok.exit()).as(ok.err()).isZero();
         assertThat(ok.out()).contains("\"setting\":\"custom\",\"ranking\":\"PLATEAU\",\"max_stretch\":1.6000,"
                 + "\"max_share\":0.5000");
-        CommandLineTest.Run bad = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+        CliRun.Run bad = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
                 "--max-stretch", "0.9");
         assertThat(bad.exit()).isNotZero();
         assertThat(bad.err()).contains("--max-stretch / --max-share: max stretch must be a finite number >= 1")
@@ -56,7 +56,7 @@ class BenchAlternativesCommandTest {
     void malformedPairsFileNamesTheLine() throws IOException {
         Path csv = dir.resolve("pairs.csv");
         Files.writeString(csv, "id,lat1,lon1,lat2,lon2\n1,50.03,11.56,49.98,11.49\n2,50.03,11.56\n");
-        CommandLineTest.Run r = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
+        CliRun.Run r = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
                 "--pairs-file", csv.toString());
         assertThat(r.exit()).isNotZero();
         assertThat(r.err()).contains(csv + " line 3: expected id,lat1,lon1,lat2,lon2");

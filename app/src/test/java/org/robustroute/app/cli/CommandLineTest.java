@@ -2,10 +2,7 @@ package org.robustroute.app.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.BeforeAll;
@@ -22,41 +19,23 @@ class CommandLineTest {
     static Path dir;
     static Path graph;
 
-    /** What a command printed and returned. */
-    record Run(int exit, String out, String err) {
-    }
 
-    static synchronized Run run(String... args) {
-        PrintStream oldOut = System.out;
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        try {
-            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
-            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-            picocli.CommandLine cl = RobustRouteCommand.commandLine();
-            cl.setErr(new java.io.PrintWriter(System.err, true));
-            cl.setOut(new java.io.PrintWriter(System.out, true));
-            int exit = cl.execute(args);
-            return new Run(exit, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
-        } finally {
-            System.setOut(oldOut);
-            System.setErr(oldErr);
-        }
+    static CliRun.Run run(String... args) {
+        return CliRun.run(args);
     }
 
     @BeforeAll
     static void importNorthBayreuth() {
         assertThat(OSM).as("the North Bayreuth data set must lie in ../shared/data").exists();
         graph = dir.resolve("nb.rrg");
-        Run r = run("import", "--osm", OSM.toString(), "--out", graph.toString());
+        CliRun.Run r = run("import", "--osm", OSM.toString(), "--out", graph.toString());
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("2344 nodes").contains("wrote");
     }
 
     @Test
     void infoPrintsCountsBoxAndSourceChecksum() {
-        Run r = run("info", "--graph", graph.toString());
+        CliRun.Run r = run("info", "--graph", graph.toString());
         assertThat(r.exit()).isZero();
         assertThat(r.out()).contains("nodes: 2344 (road 2344, terrain 0)")
                 .contains("source.osm.sha256 = ff9ef030cd5d2eeef466496e93668599024399721aa847a1bb2f9fd010439391");
@@ -66,7 +45,7 @@ class CommandLineTest {
     void routeAcrossTheRoterMainTakesACarBridgeAndWritesGeoJsonAndGpx() throws IOException {
         Path gj = dir.resolve("r.geojson");
         Path gpx = dir.resolve("r.gpx");
-        Run r = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to", DemoCommand.DESTINATION,
+        CliRun.Run r = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to", DemoCommand.DESTINATION,
                 "--geojson", gj.toString(), "--gpx", gpx.toString());
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("(bridge)").contains("KU 18");
@@ -75,10 +54,10 @@ class CommandLineTest {
     }
 
     @Test
-    void allThreeAlgorithmsPrintTheSameRoute() {
+    void everyAlgorithmPrintsTheSameRoute() {
         String first = null;
         for (String alg : new String[]{"dijkstra", "bidijkstra", "astar", "biastar"}) {
-            Run r = run("route", "--graph", graph.toString(), "--from", "50.04,11.59", "--to", "49.975,11.49",
+            CliRun.Run r = run("route", "--graph", graph.toString(), "--from", "50.04,11.59", "--to", "49.975,11.49",
                     "--algorithm", alg);
             assertThat(r.exit()).as(r.err()).isZero();
             String body = r.out().substring(r.out().indexOf(':'));      // drop "route (fastest, NAME)"
@@ -92,9 +71,9 @@ class CommandLineTest {
 
     @Test
     void viaPointMakesTheRouteLonger() {
-        Run direct = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+        CliRun.Run direct = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
                 DemoCommand.DESTINATION, "--weighting", "shortest");
-        Run via = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+        CliRun.Run via = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
                 DemoCommand.DESTINATION, "--via", "50.0,11.58", "--weighting", "shortest");
         assertThat(direct.exit()).isZero();
         assertThat(via.exit()).isZero();
@@ -109,12 +88,12 @@ class CommandLineTest {
 
     @Test
     void paretoFrontStartsWithTheFastestRouteAndNeedsNoViaPoints() {
-        Run r = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to", DemoCommand.DESTINATION,
+        CliRun.Run r = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to", DemoCommand.DESTINATION,
                 "--pareto", "--weather", "after-rain");
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).startsWith("fastest: ").contains("route(s) on the time vs robustness front")
                 .contains("success probability");
-        Run withVia = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+        CliRun.Run withVia = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
                 DemoCommand.DESTINATION, "--pareto", "--via", "50.0,11.58");
         assertThat(withVia.exit()).isEqualTo(2);
         assertThat(withVia.err()).contains("--pareto cannot be combined with --via or --alternatives");
@@ -122,7 +101,7 @@ class CommandLineTest {
 
     @Test
     void missingGraphFileIsOneLineWithWhatToDo() {
-        Run r = run("info", "--graph", dir.resolve("nope.rrg").toString());
+        CliRun.Run r = run("info", "--graph", dir.resolve("nope.rrg").toString());
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err().trim()).isEqualTo("error: graph file " + dir.resolve("nope.rrg")
                 + " does not exist; build one with 'robustroute import' or 'robustroute preprocess'");
@@ -130,17 +109,17 @@ class CommandLineTest {
 
     @Test
     void malformedCoordinatesNameTheOption() {
-        Run r = run("route", "--graph", graph.toString(), "--from", "50.03;11.57", "--to", "49.98,11.50");
+        CliRun.Run r = run("route", "--graph", graph.toString(), "--from", "50.03;11.57", "--to", "49.98,11.50");
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err().trim()).isEqualTo(
                 "error: --from '50.03;11.57' must be LAT,LON in degrees, for example 50.03,11.56");
-        Run swapped = run("route", "--graph", graph.toString(), "--from", "95.0,11.57", "--to", "49.98,11.50");
+        CliRun.Run swapped = run("route", "--graph", graph.toString(), "--from", "95.0,11.57", "--to", "49.98,11.50");
         assertThat(swapped.err()).contains("latitude must be in -90..90");
     }
 
     @Test
     void pointFarFromEveryRoadIsRefused() {
-        Run r = run("route", "--graph", graph.toString(), "--from", "50.03,11.57", "--to", "48.0,11.0");
+        CliRun.Run r = run("route", "--graph", graph.toString(), "--from", "50.03,11.57", "--to", "48.0,11.0");
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err()).startsWith("error: --to 48.0,11.0 is farther than 1000 m from every usable edge");
         assertThat(r.err()).doesNotContain("Exception");
@@ -149,7 +128,7 @@ class CommandLineTest {
     @Test
     void exportOfABoxHoldsOnlyThatPartWithTravelTimes() throws IOException {
         Path gj = dir.resolve("part.geojson");
-        Run r = run("export", "--graph", graph.toString(), "--geojson", gj.toString(), "--bbox",
+        CliRun.Run r = run("export", "--graph", graph.toString(), "--geojson", gj.toString(), "--bbox",
                 "11.55,50.00,11.57,50.02");
         assertThat(r.exit()).as(r.err()).isZero();
         com.fasterxml.jackson.databind.JsonNode root = new com.fasterxml.jackson.databind.ObjectMapper()
@@ -169,7 +148,7 @@ class CommandLineTest {
 
     @Test
     void badBboxIsExplained() {
-        Run r = run("export", "--graph", graph.toString(), "--geojson", dir.resolve("x.geojson").toString(),
+        CliRun.Run r = run("export", "--graph", graph.toString(), "--geojson", dir.resolve("x.geojson").toString(),
                 "--bbox", "11.57,50.0,11.55");
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err().trim()).isEqualTo(
@@ -179,7 +158,7 @@ class CommandLineTest {
 
     @Test
     void demoWithoutDataSaysWhereItLooked() {
-        Run r = run("demo", "--data", dir.resolve("empty").toString(), "--out", dir.resolve("d").toString());
+        CliRun.Run r = run("demo", "--data", dir.resolve("empty").toString(), "--out", dir.resolve("d").toString());
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err()).contains("the North Bayreuth data set was not found; looked in [" + dir.resolve("empty"))
                 .contains("Pass --data DIR or set ROBUSTROUTE_DATA");

@@ -2,10 +2,6 @@ package org.robustroute.app.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.io.PrintWriter;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
@@ -15,7 +11,6 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.terrain.GeoTiffWriter;
-import picocli.CommandLine;
 
 /** {@code robustroute preprocess} end to end on a tiny OSM file and generated rasters. */
 class PreprocessCommandTest {
@@ -65,35 +60,18 @@ class PreprocessCommandTest {
         return f;
     }
 
-    private record Run(int code, String out, String err) {
-    }
 
-    private Run run(String... args) {
-        PrintStream oldOut = System.out;
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        try {
-            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
-            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-            CommandLine cl = RobustRouteCommand.commandLine();
-            cl.setErr(new PrintWriter(System.err, true));
-            int code = cl.execute(args);
-            System.err.flush();
-            return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
-        } finally {
-            System.setOut(oldOut);
-            System.setErr(oldErr);
-        }
+    static CliRun.Run run(String... args) {
+        return CliRun.run(args);
     }
 
     @Test
     void preprocessWritesAMergedGraphWithTerrainAndLinks() throws Exception {
         Path out = dir.resolve("merged.rrg");
-        Run r = run("preprocess", "--osm", osm().toString(), "--dem", dem().toString(), "--classes",
+        CliRun.Run r = run("preprocess", "--osm", osm().toString(), "--dem", dem().toString(), "--classes",
                 classes().toString(), "--spacing", "25", "--bbox", "11.5000,50.0000,11.5060,50.0035", "--out",
                 out.toString());
-        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("terrain nodes").contains("link edges").contains("wrote " + out);
         assertThat(r.err()).contains("terrain rows");
         Graph g = GraphFile.read(out);
@@ -106,10 +84,10 @@ class PreprocessCommandTest {
     @Test
     void classesFromOsmKeepTerrainOutOfTheBuilding() throws Exception {
         Path out = dir.resolve("derived.rrg");
-        Run r = run("preprocess", "--osm", osm().toString(), "--dem", dem().toString(), "--classes-from-osm",
+        CliRun.Run r = run("preprocess", "--osm", osm().toString(), "--dem", dem().toString(), "--classes-from-osm",
                 "--class-pixel", "4", "--spacing", "10", "--bbox", "11.5000,50.0000,11.5060,50.0035", "--out",
                 out.toString());
-        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("impassable class 6");
         Graph g = GraphFile.read(out);
         for (int n = 0; n < g.nodeCount(); n++) {
@@ -124,33 +102,33 @@ class PreprocessCommandTest {
     void derivedClassesCanBeWrittenAsAGeoTiffThatTheGraphNames() throws Exception {
         Path out = dir.resolve("written.rrg");
         Path tif = dir.resolve("tiny-classes.tif");
-        Run r = run("preprocess", "--osm", osm().toString(), "--classes-from-osm", "--write-classes", tif.toString(),
+        CliRun.Run r = run("preprocess", "--osm", osm().toString(), "--classes-from-osm", "--write-classes", tif.toString(),
                 "--class-pixel", "4", "--spacing", "10", "--bbox", "11.5000,50.0000,11.5060,50.0035", "--out",
                 out.toString());
-        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("wrote " + tif);
         Graph g = GraphFile.read(out);
         assertThat(g.metadata()).containsEntry("terrain.classes.files", "tiny-classes.tif");
         assertThat(g.metadata().get("terrain.classes.sha256")).hasSize(64);
-        Run bad = run("preprocess", "--osm", osm().toString(), "--classes", classes().toString(), "--write-classes",
+        CliRun.Run bad = run("preprocess", "--osm", osm().toString(), "--classes", classes().toString(), "--write-classes",
                 tif.toString(), "--out", out.toString());
-        assertThat(bad.code()).isEqualTo(2);
+        assertThat(bad.exit()).isEqualTo(2);
         assertThat(bad.err()).contains("--write-classes needs --classes-from-osm");
     }
 
     @Test
     void missingClassesAndBadRastersGiveOneLineErrors() throws Exception {
         Path out = dir.resolve("x.rrg");
-        Run none = run("preprocess", "--osm", osm().toString(), "--out", out.toString());
-        assertThat(none.code()).isEqualTo(2);
+        CliRun.Run none = run("preprocess", "--osm", osm().toString(), "--out", out.toString());
+        assertThat(none.exit()).isEqualTo(2);
         assertThat(none.err()).contains("error: give land classes: --classes FILE... or --classes-from-osm")
                 .doesNotContain("Exception");
         Path plain = dir.resolve("plain.tif");
         new GeoTiffWriter(10, 10, GeoTiffWriter.SampleType.FLOAT32).withoutGeoreference()
                 .write(plain, new double[100]);
-        Run bad = run("preprocess", "--osm", osm().toString(), "--dem", plain.toString(), "--classes",
+        CliRun.Run bad = run("preprocess", "--osm", osm().toString(), "--dem", plain.toString(), "--classes",
                 classes().toString(), "--out", out.toString());
-        assertThat(bad.code()).isEqualTo(2);
+        assertThat(bad.exit()).isEqualTo(2);
         assertThat(bad.err()).contains("error: " + plain + " has no georeferencing").doesNotContain("\tat ");
         assertThat(Files.exists(out)).isFalse();
     }

@@ -24,7 +24,7 @@ class RouteConditionsCommandTest {
         assertThat(DATA.resolve("north-bayreuth.osm.pbf")).as("the North Bayreuth data set must lie in %s", DATA)
                 .exists();
         graph = dir.resolve("nb-part.rrg");
-        TrafficabilityCommandTest.Run r = TrafficabilityCommandTest.run("preprocess",
+        CliRun.Run r = TrafficabilityCommandTest.run("preprocess",
                 "--osm", DATA.resolve("north-bayreuth.osm.pbf").toString(),
                 "--dem", DATA.resolve("north-bayreuth_srtm3_dem.tif").toString(),
                 "--classes", DATA.resolve("north-bayreuth_landclass_las.tif").toString(),
@@ -33,7 +33,7 @@ class RouteConditionsCommandTest {
         assertThat(r.exit()).as(r.err()).isZero();
     }
 
-    private static TrafficabilityCommandTest.Run route(String... extra) {
+    private static CliRun.Run route(String... extra) {
         String[] base = {"route", "--graph", graph.toString(), "--from", FROM, "--to", TO, "--config",
                 ROOT.resolve("config").toString()};
         String[] args = new String[base.length + extra.length];
@@ -44,8 +44,8 @@ class RouteConditionsCommandTest {
 
     @Test
     void weatherChangesTheRouteAndItsIndex() {
-        TrafficabilityCommandTest.Run dry = route("--weather", "dry-summer");
-        TrafficabilityCommandTest.Run wet = route("--weather", "after-rain");
+        CliRun.Run dry = route("--weather", "dry-summer");
+        CliRun.Run wet = route("--weather", "after-rain");
         assertThat(dry.exit()).as(dry.err()).isZero();
         assertThat(wet.exit()).as(wet.err()).isZero();
         assertThat(dry.out()).contains("conditions(radar-truck, dry-summer)").contains("robustness index 0.9")
@@ -56,7 +56,7 @@ class RouteConditionsCommandTest {
 
     @Test
     void threatsAndVehicleByFile() {
-        TrafficabilityCommandTest.Run r = route("--vehicle", ROOT.resolve("config/vehicles/tracked-carrier.yaml")
+        CliRun.Run r = route("--vehicle", ROOT.resolve("config/vehicles/tracked-carrier.yaml")
                 .toString(), "--threats", ROOT.resolve("testdata/threats/bayreuth-study-area-threats.geojson").toString());
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("conditions(tracked-carrier, dry-summer)").contains("exposure");
@@ -64,14 +64,14 @@ class RouteConditionsCommandTest {
 
     @Test
     void badThreatFileIsOneLine() {
-        TrafficabilityCommandTest.Run r = route("--threats", dir.resolve("missing.geojson").toString());
+        CliRun.Run r = route("--threats", dir.resolve("missing.geojson").toString());
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err().strip()).isEqualTo("error: threat file " + dir.resolve("missing.geojson") + " not found");
     }
 
     @Test
     void benchWeightingPrintsOneJsonLinePerFigure() {
-        TrafficabilityCommandTest.Run r = TrafficabilityCommandTest.run("bench", "weighting", "--graph",
+        CliRun.Run r = TrafficabilityCommandTest.run("bench", "weighting", "--graph",
                 graph.toString(), "--rounds", "1", "--weather", "dry-summer", "after-rain", "--threats",
                 ROOT.resolve("testdata/threats/bayreuth-study-area-threats.geojson").toString(), "--config",
                 ROOT.resolve("config").toString());

@@ -2,9 +2,6 @@ package org.robustroute.app.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
@@ -13,26 +10,9 @@ import org.junit.jupiter.api.io.TempDir;
 class TrafficabilityCommandTest {
     static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
 
-    record Run(int exit, String out, String err) {
-    }
 
-    static synchronized Run run(String... args) {
-        PrintStream oldOut = System.out;
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        try {
-            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
-            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-            picocli.CommandLine cl = RobustRouteCommand.commandLine();
-            cl.setErr(new java.io.PrintWriter(System.err, true));
-            cl.setOut(new java.io.PrintWriter(System.out, true));
-            int exit = cl.execute(args);
-            return new Run(exit, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
-        } finally {
-            System.setOut(oldOut);
-            System.setErr(oldErr);
-        }
+    static CliRun.Run run(String... args) {
+        return CliRun.run(args);
     }
 
     private static String config() {
@@ -41,7 +21,7 @@ class TrafficabilityCommandTest {
 
     @Test
     void defaultTruckInDrySummer() {
-        Run r = run("trafficability", "--config", config());
+        CliRun.Run r = run("trafficability", "--config", config());
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("vehicle radar-truck: wheeled, 15000 kg, ground pressure 401.7 kPa")
                 .contains("tipping angle 40.8 deg, ice needed 65.5 cm")
@@ -55,7 +35,7 @@ class TrafficabilityCommandTest {
 
     @Test
     void frozenWeatherShowsSnowOffRoadAndFrozenGround() {
-        Run r = run("trafficability", "--config", config(), "--weather", "frozen", "--vehicle", "tracked-carrier");
+        CliRun.Run r = run("trafficability", "--config", config(), "--weather", "frozen", "--vehicle", "tracked-carrier");
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("vehicle tracked-carrier: tracked, 12300 kg, ground pressure 59.4 kPa")
                 .contains("ground frozen")
@@ -67,7 +47,7 @@ class TrafficabilityCommandTest {
     void badWeatherFileIsOneLineWithoutStackTrace(@TempDir Path tmp) throws Exception {
         Path w = tmp.resolve("w.yaml");
         Files.writeString(w, "season_moisture_pct: 20\nrain_24h_mm: -2\ntemperature_c: 5\n");
-        Run r = run("trafficability", "--config", config(), "--weather", w.toString());
+        CliRun.Run r = run("trafficability", "--config", config(), "--weather", w.toString());
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err().strip()).isEqualTo("error: " + w + ": field 'rain_24h_mm' is -2, outside the allowed"
                 + " range 0 .. 500 mm");
@@ -75,7 +55,7 @@ class TrafficabilityCommandTest {
 
     @Test
     void unknownVehicleIsNamed() {
-        Run r = run("trafficability", "--config", config(), "--vehicle", "hovercraft");
+        CliRun.Run r = run("trafficability", "--config", config(), "--vehicle", "hovercraft");
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err()).startsWith("error: unknown vehicle 'hovercraft'").doesNotContain("Exception");
     }

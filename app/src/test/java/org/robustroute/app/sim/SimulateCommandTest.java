@@ -1,14 +1,13 @@
 package org.robustroute.app.sim;
 
+import org.robustroute.app.cli.CliRun;
+
 import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -17,7 +16,6 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.robustroute.app.cli.RobustRouteCommand;
 import org.robustroute.graph.EdgeAttributes;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.GraphFile;
@@ -51,33 +49,16 @@ class SimulateCommandTest {
     static Path dir;
     static Path graph;
 
-    record Run(int exit, String out, String err) {
-    }
 
     static String ll(double x, double y) {
         return (LAT0 + y * DLAT) + "," + (LON0 + x * DLON);
     }
 
-    static synchronized Run run(String... args) {
-        PrintStream oldOut = System.out;
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        try {
-            System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
-            System.setErr(new PrintStream(err, true, StandardCharsets.UTF_8));
-            picocli.CommandLine cl = RobustRouteCommand.commandLine();
-            cl.setErr(new java.io.PrintWriter(System.err, true));
-            cl.setOut(new java.io.PrintWriter(System.out, true));
-            int exit = cl.execute(args);
-            return new Run(exit, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
-        } finally {
-            System.setOut(oldOut);
-            System.setErr(oldErr);
-        }
+    static CliRun.Run run(String... args) {
+        return CliRun.run(args);
     }
 
-    static Run simulate(String... extra) {
+    static CliRun.Run simulate(String... extra) {
         List<String> args = new ArrayList<>(List.of("simulate", "--graph", graph.toString(), "--from", FROM, "--to", TO,
                 "--config", ROOT.resolve("config").toString()));
         args.addAll(List.of(extra));
@@ -119,7 +100,7 @@ class SimulateCommandTest {
         Path report = dir.resolve("report.json");
         Path geo = dir.resolve("sim.geojson");
         Path png = dir.resolve("hist.png");
-        Run r = simulate("--out", report.toString(), "--geojson", geo.toString(), "--histogram", png.toString(),
+        CliRun.Run r = simulate("--out", report.toString(), "--geojson", geo.toString(), "--histogram", png.toString(),
                 "--threads", "2");
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("roadblock simulation: discovered model, radius 30 m, a point every 50 m")
@@ -192,7 +173,7 @@ class SimulateCommandTest {
     @Test
     void weatherAndVehicleSelectTheConditionsModel() throws IOException {
         Path report = dir.resolve("wet.json");
-        Run r = simulate("--weather", "after-rain", "--vehicle", "radar-truck", "--out", report.toString());
+        CliRun.Run r = simulate("--weather", "after-rain", "--vehicle", "radar-truck", "--out", report.toString());
         assertThat(r.exit()).as(r.err()).isZero();
         JsonNode root = JSON.readTree(report.toFile());
         assertThat(root.get("weighting").asText()).isNotEqualTo("fastest");
@@ -202,7 +183,7 @@ class SimulateCommandTest {
         assertThat(names).contains("slope", "bearing", "reroute");
         assertThat(Files.getPosixFilePermissions(report)).contains(
                 java.nio.file.attribute.PosixFilePermission.OTHERS_READ);
-        Run bad = simulate("--weather", "monsoon", "--out", report.toString());
+        CliRun.Run bad = simulate("--weather", "monsoon", "--out", report.toString());
         assertThat(bad.exit()).isEqualTo(2);
         assertThat(bad.err()).startsWith("error: ").contains("monsoon");
     }
@@ -210,7 +191,7 @@ class SimulateCommandTest {
     @Test
     void randomSamplingReportsTheMeanWithAConfidenceInterval() throws IOException {
         Path report = dir.resolve("random.json");
-        Run r = simulate("--random", "300", "--seed", "7", "--model", "known", "--out", report.toString());
+        CliRun.Run r = simulate("--random", "300", "--seed", "7", "--model", "known", "--out", report.toString());
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(r.out()).contains("300 random points per route (seed 7)").contains("mean penalty 95 % CI: ");
         JsonNode root = JSON.readTree(report.toFile());
@@ -242,25 +223,25 @@ class SimulateCommandTest {
 
     @Test
     void badOptionsGiveOneLineErrors() {
-        Run model = simulate("--out", dir.resolve("x.json").toString(), "--model", "psychic");
+        CliRun.Run model = simulate("--out", dir.resolve("x.json").toString(), "--model", "psychic");
         assertThat(model.exit()).isEqualTo(2);
         assertThat(model.err().strip()).isEqualTo("error: unknown penalty model 'psychic'; use discovered or known");
-        Run both = simulate("--out", dir.resolve("x.json").toString(), "--spacing", "20", "--random", "10");
+        CliRun.Run both = simulate("--out", dir.resolve("x.json").toString(), "--spacing", "20", "--random", "10");
         assertThat(both.exit()).isEqualTo(2);
         assertThat(both.err()).contains("mutually exclusive");
         Path missing = dir.resolve("no-such-dir").resolve("r.json");
-        Run out = simulate("--out", missing.toString());
+        CliRun.Run out = simulate("--out", missing.toString());
         assertThat(out.exit()).isEqualTo(2);
         assertThat(out.err()).contains("error: simulation report " + missing + ": cannot write it, directory ")
                 .contains("does not exist");
-        Run radius = simulate("--out", dir.resolve("x.json").toString(), "--radius", "-3");
+        CliRun.Run radius = simulate("--out", dir.resolve("x.json").toString(), "--radius", "-3");
         assertThat(radius.err().strip()).isEqualTo(
                 "error: simulation radius -3.0 m is not allowed; use a distance >= 0");
     }
 
     @Test
     void benchSimulatePrintsJsonLinesAndTheMethodsAgree() {
-        Run r = run("bench", "simulate", "--graph", graph.toString(), "--from", FROM, "--to", TO, "--repeat", "1",
+        CliRun.Run r = run("bench", "simulate", "--graph", graph.toString(), "--from", FROM, "--to", TO, "--repeat", "1",
                 "--config", ROOT.resolve("config").toString());
         assertThat(r.exit()).as(r.err()).isZero();
         List<String> lines = r.out().lines().toList();
