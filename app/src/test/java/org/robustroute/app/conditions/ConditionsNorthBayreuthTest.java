@@ -1,22 +1,16 @@
 package org.robustroute.app.conditions;
 
+import org.robustroute.app.NeudrossenfeldGraph;
+
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
-import org.robustroute.graph.BBox;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.EdgeKind;
-import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.Graph;
-import org.robustroute.graph.NodeKind;
-import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadSpeeds;
-import org.robustroute.graph.osm.OsmImporter;
-import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.Path.Segment;
 import org.robustroute.graph.routing.Router;
@@ -25,20 +19,14 @@ import org.robustroute.robustness.ConditionsWeighting;
 import org.robustroute.robustness.index.Factor;
 import org.robustroute.robustness.index.RobustnessIndex;
 import org.robustroute.robustness.index.RouteRobustness;
-import org.robustroute.terrain.TerrainParams;
-import org.robustroute.terrain.TerrainPreprocessor;
 
 /**
  * Weather changes routes on the real merged road + terrain graph of North Bayreuth (a 2.9 km x 3.3 km part
  * of the study area east of Neudrossenfeld, 20 m terrain grid from the SRTM DEM and the LAS class raster).
  */
 class ConditionsNorthBayreuthTest {
-    static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
-    static final Path DATA = ROOT.resolve("../shared/data").normalize();
-    static final BBox AREA = BBox.parse("11.52,49.99,11.56,50.02");
-    // two road points found on this graph whose dry fastest route cuts across fields
-    static final double[] FROM = {50.00682, 11.55284};
-    static final double[] TO = {50.01682, 11.52331};
+    static final double[] FROM = NeudrossenfeldGraph.FROM;
+    static final double[] TO = NeudrossenfeldGraph.TO;
 
     static Graph graph;
     static RoadSpeeds speeds;
@@ -46,35 +34,14 @@ class ConditionsNorthBayreuthTest {
 
     @BeforeAll
     static void buildMergedGraph() {
-        Path osm = DATA.resolve("north-bayreuth.osm.pbf");
-        Path dem = DATA.resolve("north-bayreuth_srtm3_dem.tif");
-        Path las = DATA.resolve("north-bayreuth_landclass_las.tif");
-        for (Path p : List.of(osm, dem, las)) {
-            assertThat(Files.isRegularFile(p)).as("North Bayreuth data file missing: %s", p).isTrue();
-        }
-        config = new ConfigSource(ROOT.resolve("config"));
-        speeds = RoadConfig.load(config);
-        Graph roads = OsmImporter.importFile(osm, speeds, Progress.NONE).graph();
-        TerrainParams params = TerrainParams.load(config).withBbox(AREA);
-        graph = TerrainPreprocessor.run(roads, osm, List.of(dem), List.of(las), params, Double.NaN, config,
-                Progress.NONE).graph();
+        NeudrossenfeldGraph fixture = NeudrossenfeldGraph.get();
+        graph = fixture.graph;
+        speeds = fixture.speeds;
+        config = fixture.config;
     }
 
     private static int nearestRoadNode(double[] ll) {
-        int best = -1;
-        double bestD = Double.MAX_VALUE;
-        for (int n = 0; n < graph.nodeCount(); n++) {
-            if (graph.nodeKind(n) != NodeKind.ROAD) {
-                continue;
-            }
-            double d = GeoMath.haversine(ll[0], ll[1], graph.lat(n), graph.lon(n));
-            if (d < bestD) {
-                bestD = d;
-                best = n;
-            }
-        }
-        assertThat(bestD).as("road node near %s,%s", ll[0], ll[1]).isLessThan(50);
-        return best;
+        return NeudrossenfeldGraph.get().nearestRoadNode(ll);
     }
 
     private static double offRoadMetres(org.robustroute.graph.routing.Path p) {
@@ -126,7 +93,7 @@ class ConditionsNorthBayreuthTest {
         assertThat(iWet.weakest().name()).isEqualTo(ConditionsWeighting.BEARING);
         assertThat(bearing.value()).isZero();
         assertThat(graph.edgeKind(bearing.edge())).isNotEqualTo(EdgeKind.ROAD);
-        assertThat(AREA.contains(bearing.lat(), bearing.lon())).isTrue();
+        assertThat(NeudrossenfeldGraph.AREA.contains(bearing.lat(), bearing.lon())).isTrue();
         assertThat(bearing.reason()).contains("soil does not carry the vehicle").contains("black-soil");
         System.out.printf(java.util.Locale.ROOT, "dry: %.0f s, %.0f m off-road, %s%nafter rain: %.0f s%n"
                         + "dry route after rain: %s%n", pDry.timeS(), offRoadMetres(pDry), iDry.describe(),

@@ -1,35 +1,29 @@
 package org.robustroute.app.sim;
 
+import org.robustroute.app.NeudrossenfeldGraph;
+
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
-import org.robustroute.graph.BBox;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.index.LocationIndex;
-import org.robustroute.graph.osm.OsmImporter;
-import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.Path.Segment;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
 import org.robustroute.robustness.sim.BlockVerdict;
-import org.robustroute.robustness.sim.DetourMethod;
 import org.robustroute.robustness.sim.EdgeLocator;
 import org.robustroute.robustness.sim.RoadblockSimulator;
 import org.robustroute.robustness.sim.RouteSimulation;
 import org.robustroute.robustness.sim.SimulationConfig;
 import org.robustroute.robustness.sim.SimulationSettings;
-import org.robustroute.terrain.TerrainParams;
-import org.robustroute.terrain.TerrainPreprocessor;
 
 /**
  * The study's Fig. 4.4 against Fig. 4.5 on the real merged road + terrain graph of North Bayreuth (a 2.9 km x
@@ -37,11 +31,8 @@ import org.robustroute.terrain.TerrainPreprocessor;
  * after rain the soil no longer carries the truck, the fields close and the same blocks cost more.
  */
 class WeatherRoadblockSimulationTest {
-    static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
-    static final Path DATA = ROOT.resolve("../shared/data").normalize();
-    static final BBox AREA = BBox.parse("11.52,49.99,11.56,50.02");
-    static final double[] FROM = {50.00682, 11.55284};
-    static final double[] TO = {50.01682, 11.52331};
+    static final double[] FROM = NeudrossenfeldGraph.FROM;
+    static final double[] TO = NeudrossenfeldGraph.TO;
 
     static Graph graph;
     static RoadSpeeds speeds;
@@ -49,35 +40,14 @@ class WeatherRoadblockSimulationTest {
 
     @BeforeAll
     static void buildMergedGraph() {
-        Path osm = DATA.resolve("north-bayreuth.osm.pbf");
-        Path dem = DATA.resolve("north-bayreuth_srtm3_dem.tif");
-        Path las = DATA.resolve("north-bayreuth_landclass_las.tif");
-        for (Path p : List.of(osm, dem, las)) {
-            assertThat(Files.isRegularFile(p)).as("North Bayreuth data file missing: %s", p).isTrue();
-        }
-        config = new ConfigSource(ROOT.resolve("config"));
-        speeds = RoadConfig.load(config);
-        Graph roads = OsmImporter.importFile(osm, speeds, Progress.NONE).graph();
-        TerrainParams params = TerrainParams.load(config).withBbox(AREA);
-        graph = TerrainPreprocessor.run(roads, osm, List.of(dem), List.of(las), params, Double.NaN, config,
-                Progress.NONE).graph();
+        NeudrossenfeldGraph fixture = NeudrossenfeldGraph.get();
+        graph = fixture.graph;
+        speeds = fixture.speeds;
+        config = fixture.config;
     }
 
     private static int nearestRoadNode(double[] ll) {
-        int best = -1;
-        double bestD = Double.MAX_VALUE;
-        for (int n = 0; n < graph.nodeCount(); n++) {
-            if (graph.nodeKind(n) != org.robustroute.graph.NodeKind.ROAD) {
-                continue;
-            }
-            double d = org.robustroute.graph.GeoMath.haversine(ll[0], ll[1], graph.lat(n), graph.lon(n));
-            if (d < bestD) {
-                bestD = d;
-                best = n;
-            }
-        }
-        assertThat(bestD).as("road node near %s,%s", ll[0], ll[1]).isLessThan(50);
-        return best;
+        return NeudrossenfeldGraph.get().nearestRoadNode(ll);
     }
 
     private static boolean crossesOpenGround(org.robustroute.graph.routing.Path p) {
