@@ -592,7 +592,7 @@ public final class MainFrame extends JFrame {
                     + "listed routes.");
             return;
         }
-        RoutePlanner planner = planner();
+        java.util.function.Supplier<RoutePlanner> planner = planner();
         org.robustroute.graph.index.LocationIndex index = model.lookup();
         org.robustroute.robustness.sim.SimulationSettings settings =
                 org.robustroute.robustness.sim.SimulationConfig.load(config);
@@ -604,7 +604,7 @@ public final class MainFrame extends JFrame {
                 : r.lengthM() / settings.spacingM() + 1).toArray();
         BackgroundTask.start("Simulating roadblocks", p -> {
             org.robustroute.robustness.sim.RoadblockSimulator sim = new org.robustroute.robustness.sim
-                    .RoadblockSimulator(planner.weighting(), new org.robustroute.robustness.sim.EdgeLocator(index),
+                    .RoadblockSimulator(planner.get().weighting(), new org.robustroute.robustness.sim.EdgeLocator(index),
                     settings);
             return sim.simulate(routes.stream().map(PlannedRoute::path).toList(),
                     simulationPanel.runProgress(expected, p));
@@ -713,11 +713,11 @@ public final class MainFrame extends JFrame {
                     + "map, or type latitude, longitude and press Enter.");
             return;
         }
-        RoutePlanner planner = planner();
+        java.util.function.Supplier<RoutePlanner> planner = planner();
         LatLon s = model.start();
         LatLon d = model.destination();
         generate.setEnabled(false);
-        BackgroundTask.start("Generating routes", p -> planner.generate(s, d, p), routes -> {
+        BackgroundTask.start("Generating routes", p -> planner.get().generate(s, d, p), routes -> {
             model.setRoutes(routes);
             setPenaltyMode(false);
             simulationPanel.begin(List.of());
@@ -761,10 +761,11 @@ public final class MainFrame extends JFrame {
                     + "more, or Cancel.");
             return;
         }
-        RoutePlanner planner = planner();
+        java.util.function.Supplier<RoutePlanner> plannerFactory = planner();
         int index = editedIndex;
         saveEdit.setEnabled(false);
         BackgroundTask.start("Routing through " + cps.size() + " checkpoints", p -> {
+            RoutePlanner planner = plannerFactory.get();
             org.robustroute.graph.routing.Path path = planner.route(cps);
             return new Routed(path, planner.robustness(path));
         }, routed -> {
@@ -871,8 +872,9 @@ public final class MainFrame extends JFrame {
         }
         model.markSimulationsStale();
         List<PlannedRoute> staleRoutes = model.routes();
-        RoutePlanner planner = planner();
+        java.util.function.Supplier<RoutePlanner> plannerFactory = planner();
         BackgroundTask.start("Re-planning under new conditions", p -> {
+            RoutePlanner planner = plannerFactory.get();
             List<PlannedRoute> out = new java.util.ArrayList<>();
             List<String> dropped = new java.util.ArrayList<>();
             for (int i = 0; i < staleRoutes.size(); i++) {
@@ -1064,11 +1066,23 @@ public final class MainFrame extends JFrame {
         }
     }
 
-    /** @return a planner over the current graph and conditions */
-    RoutePlanner planner() {
-        RoutingConfig rc = RoutingConfig.load(config);
-        return new RoutePlanner(model.graph(), model.lookup(), weightings.create(model.graph()), rc.algorithm(),
-                rc.snapMaxDistanceM()).withAlternativeParams(org.robustroute.graph.alt.AlternativeConfig.load(config));
+    /**
+     * Captures the current graph and conditions on the event thread; the planner itself is built by the background
+     * task that calls {@code get()}, since building a conditions weighting fills arrays over every edge (up to a
+     * second on the merged graph) and reads config files.
+     *
+     * @return a supplier of a planner over the current graph and conditions
+     */
+    java.util.function.Supplier<RoutePlanner> planner() {
+        Graph g = model.graph();
+        org.robustroute.graph.index.LocationIndex lookup = model.lookup();
+        WeightingFactory factory = weightings;
+        ConfigSource cs = config;
+        return () -> {
+            RoutingConfig rc = RoutingConfig.load(cs);
+            return new RoutePlanner(g, lookup, factory.create(g), rc.algorithm(), rc.snapMaxDistanceM())
+                    .withAlternativeParams(org.robustroute.graph.alt.AlternativeConfig.load(cs));
+        };
     }
 
     private void zoomToRoutes() {
