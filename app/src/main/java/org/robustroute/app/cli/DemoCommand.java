@@ -95,13 +95,14 @@ public final class DemoCommand implements Callable<Integer> {
 
         LocationIndex index = new LocationIndex(g);
         SimulationSettings settings = SimulationConfig.load(cs);
+        ConditionsWeighting dry = null;
         for (String weather : WEATHERS) {
             Conditions conditions = Conditions.load(cs, VEHICLE, weather, null);
             ConditionsWeighting w = new ConditionsWeighting(g, speeds, conditions);
+            dry = dry == null ? w : dry;
             planAndSimulate(w, new SimulateCommand.Setup(w, rc, true), cs, index, settings, weather, progress);
         }
-        paretoFront(new ConditionsWeighting(g, speeds, Conditions.load(cs, VEHICLE, WEATHERS.get(0), null)), index,
-                rc);
+        paretoFront(dry, index, rc);
         if (gui) {
             GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES));
         }

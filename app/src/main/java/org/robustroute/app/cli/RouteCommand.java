@@ -21,7 +21,6 @@ import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path.Segment;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
@@ -228,14 +227,5 @@ public final class RouteCommand implements Callable<Integer> {
                     + w.graph().bounds() + ")");
         }
         return s;
-    }
-
-    static boolean usesBridge(org.robustroute.graph.routing.Path p) {
-        for (Segment s : p.segments()) {
-            if (p.graph().hasFlag(s.edge(), org.robustroute.graph.EdgeFlags.BRIDGE)) {
-                return true;
-            }
-        }
-        return false;
     }
 }
