@@ -18,7 +18,7 @@ import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.Surface;
 import org.robustroute.graph.routing.Dijkstra;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.robustness.config.VehicleLoader;
 import org.robustroute.robustness.config.WeatherLoader;
@@ -106,7 +106,7 @@ class ConditionsWeightingTest {
         return b.build();
     }
 
-    private static boolean usesTerrain(Path p) {
+    private static boolean usesTerrain(EdgePath p) {
         return Arrays.stream(p.edges()).anyMatch(e -> p.graph().edgeKind(e) == EdgeKind.TERRAIN);
     }
 
@@ -115,8 +115,8 @@ class ConditionsWeightingTest {
         Graph g = shortcutGraph();
         ConditionsWeighting wDry = weighting(g, dry);
         ConditionsWeighting wRain = weighting(g, rain);
-        Path pDry = new Router(wDry, new Dijkstra(wDry)).route(0, 3);
-        Path pRain = new Router(wRain, new Dijkstra(wRain)).route(0, 3);
+        EdgePath pDry = new Router(wDry, new Dijkstra(wDry)).route(0, 3);
+        EdgePath pRain = new Router(wRain, new Dijkstra(wRain)).route(0, 3);
         assertThat(usesTerrain(pDry)).isTrue();
         assertThat(pDry.timeS()).isCloseTo(72, within(1e-9));
         assertThat(usesTerrain(pRain)).isFalse();
@@ -348,7 +348,7 @@ class ConditionsWeightingTest {
         Conditions tracked = DRY_TRACKED;
         ConditionsWeighting wTracked = weighting(g, tracked);
         ConditionsWeighting wTruck = weighting(g, dry);
-        Path p = Path.ofEdges(wTracked, new int[]{0}, 0);
+        EdgePath p = EdgePath.ofEdges(wTracked, new int[]{0}, 0);
         assertThat(RouteRobustness.evaluate(p, wTracked).value()).isGreaterThan(0.99);
         Factor b = RouteRobustness.evaluate(p, wTruck).factor(ConditionsWeighting.BEARING);
         assertThat(b.value()).isZero();
@@ -364,7 +364,7 @@ class ConditionsWeightingTest {
         rings.add(new double[][]{{s, s, n, n, s}, {LON0 - d, LON0 + d, LON0 + d, LON0 - d, LON0 - d}});
         Threats nogo = new Threats(List.of(), List.of(new ThreatZone("z", ThreatZone.Mode.NO_GO, 0, rings)), "t");
         Graph g = single(road(1000));
-        Path p = Path.ofEdges(weighting(g, dry), new int[]{0}, 0);
+        EdgePath p = EdgePath.ofEdges(weighting(g, dry), new int[]{0}, 0);
         Factor x = RouteRobustness.evaluate(p, weighting(g, dry.withThreats(nogo)))
                 .factor(ConditionsWeighting.EXPOSURE);
         assertThat(x.value()).isZero();

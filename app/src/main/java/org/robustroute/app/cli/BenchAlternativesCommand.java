@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.nio.file.Path;
+import org.robustroute.graph.routing.EdgePath;
 import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -111,7 +112,7 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
                 int which = (i + k) % 3;
                 if (which == 0) {
                     long t0 = System.nanoTime();
-                    org.robustroute.graph.routing.Path p = router.route(a, b);
+                    EdgePath p = router.route(a, b);
                     biMs[i] = (System.nanoTime() - t0) / 1e6;
                     routable = p != null;
                     biSettled += p != null ? p.visitedNodes() : 0;

@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.io.IOException;
+import org.robustroute.graph.routing.EdgePath;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -94,7 +95,7 @@ public final class BenchRoutingCommand implements Callable<Integer> {
             int found = 0;
             for (int i = 0; i < queries.size(); i++) {
                 long t0 = System.nanoTime();
-                org.robustroute.graph.routing.Path p = router.route(queries.get(i)[0], queries.get(i)[1]);
+                EdgePath p = router.route(queries.get(i)[0], queries.get(i)[1]);
                 ms[i] = (System.nanoTime() - t0) / 1e6;
                 if (p != null) {
                     settled += p.visitedNodes();

@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.nio.file.Path;
+import org.robustroute.graph.routing.EdgePath;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
@@ -80,7 +81,7 @@ public final class BenchSimulateCommand implements Callable<Integer> {
         LocationIndex index = new LocationIndex(g);
         Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
         Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
-        org.robustroute.graph.routing.Path route = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
+        EdgePath route = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
         if (route == null || route.isEmpty()) {
             throw new org.robustroute.graph.DataException("no route from " + from + " to " + to + " in " + graph);
         }
@@ -130,7 +131,7 @@ public final class BenchSimulateCommand implements Callable<Integer> {
      * @return the best of the repeated runs, after warm-up runs when asked (the naive method runs for tens of seconds
      * and warms itself up; it gets at most two timed runs)
      */
-    private Timed time(SimulateCommand.Setup setup, EdgeLocator locator, org.robustroute.graph.routing.Path route,
+    private Timed time(SimulateCommand.Setup setup, EdgeLocator locator, EdgePath route,
                        SimulationSettings s, boolean warmUp) {
         RoadblockSimulator sim = new RoadblockSimulator(setup.weighting, locator, s);
         if (warmUp) {

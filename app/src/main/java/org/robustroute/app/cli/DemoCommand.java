@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.io.IOException;
+import org.robustroute.graph.routing.EdgePath;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
@@ -23,7 +24,7 @@ import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
-import org.robustroute.graph.routing.Path.Segment;
+import org.robustroute.graph.routing.EdgePath.Segment;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeRoutes;
@@ -122,7 +123,7 @@ public final class DemoCommand implements Callable<Integer> {
         }
         System.out.printf(Locale.ROOT, "%n=== %s, weather %s: routes from %s (north-east of the Roter Main) to %s "
                 + "(south-west) ===%n", VEHICLE, weather, START, DESTINATION);
-        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        List<EdgePath> paths = new ArrayList<>();
         List<String> labels = new ArrayList<>();
         for (int i = 0; i < set.routes().size(); i++) {
             Alternative alt = set.routes().get(i);
@@ -206,7 +207,7 @@ public final class DemoCommand implements Callable<Integer> {
         return sb.toString();
     }
 
-    private static double offRoadM(org.robustroute.graph.routing.Path p) {
+    private static double offRoadM(EdgePath p) {
         double m = 0;
         for (Segment s : p.segments()) {
             if (p.graph().edgeKind(s.edge()).isOffRoad()) {
@@ -217,7 +218,7 @@ public final class DemoCommand implements Callable<Integer> {
     }
 
     /** Names of the bridges the route takes, with their OSM way ids. */
-    static String bridges(org.robustroute.graph.routing.Path p) {
+    static String bridges(EdgePath p) {
         java.util.LinkedHashSet<String> names = new java.util.LinkedHashSet<>();
         for (Segment s : p.segments()) {
             if (p.graph().hasFlag(s.edge(), org.robustroute.graph.EdgeFlags.BRIDGE)) {

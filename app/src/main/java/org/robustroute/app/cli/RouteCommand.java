@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.nio.file.Path;
+import org.robustroute.graph.routing.EdgePath;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -120,7 +121,7 @@ public final class RouteCommand implements Callable<Integer> {
             return 0;
         }
         Router router = new Router(w, kind);
-        org.robustroute.graph.routing.Path p = router.routeVia(points);
+        EdgePath p = router.routeVia(points);
         if (p == null) {
             throw new DataException("no route from " + from + " to " + to + (via.isEmpty() ? "" : " via " + via)
                     + " in " + graph + ": the points lie in parts of the graph that do not connect");
@@ -139,7 +140,7 @@ public final class RouteCommand implements Callable<Integer> {
             throw new DataException("no route from " + from + " to " + to + " in " + graph
                     + " for this vehicle and weather");
         }
-        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        List<EdgePath> paths = new ArrayList<>();
         List<String> labels = new ArrayList<>();
         List<java.util.Map<String, Object>> figures = new ArrayList<>();
         int tradeOff = 0;
@@ -179,7 +180,7 @@ public final class RouteCommand implements Callable<Integer> {
             throw new DataException("no route from " + from + " to " + to + " in " + graph
                     + ": the points lie in parts of the graph that do not connect");
         }
-        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        List<EdgePath> paths = new ArrayList<>();
         List<String> labels = new ArrayList<>();
         List<java.util.Map<String, Object>> figures = new ArrayList<>();
         for (int i = 0; i < set.routes().size(); i++) {

@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.nio.file.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.RoadSpeeds;
@@ -35,7 +36,7 @@ final class RouteConditions {
      * @param cw the conditions weighting the route was found with, or null
      * @return the robustness index of the route with its factors, or an empty string without conditions
      */
-    static String describe(ConditionsWeighting cw, org.robustroute.graph.routing.Path p) {
+    static String describe(ConditionsWeighting cw, EdgePath p) {
         if (cw == null) {
             return "";
         }
@@ -43,7 +44,7 @@ final class RouteConditions {
     }
 
     /** Adds the robustness index and each factor to the export figures of a route (nothing without conditions). */
-    static void addFigures(ConditionsWeighting cw, org.robustroute.graph.routing.Path p,
+    static void addFigures(ConditionsWeighting cw, EdgePath p,
                            java.util.Map<String, Object> figures) {
         if (cw == null) {
             return;

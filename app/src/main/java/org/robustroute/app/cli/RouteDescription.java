@@ -5,7 +5,7 @@ import java.util.List;
 import java.util.Locale;
 import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.Graph;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /** The roads a route takes, as consecutive stretches of one name with their lengths. */
 public final class RouteDescription {
@@ -24,13 +24,13 @@ public final class RouteDescription {
     }
 
     /** @return the stretches of the path in travel order */
-    public static List<Stretch> of(Path path) {
+    public static List<Stretch> of(EdgePath path) {
         Graph g = path.graph();
         List<Stretch> out = new ArrayList<>();
         String current = null;
         double len = 0;
         boolean bridge = false;
-        for (Path.Segment s : path.segments()) {
+        for (EdgePath.Segment s : path.segments()) {
             int e = s.edge();
             String name = label(g, e);
             if (current != null && !current.equals(name)) {
@@ -57,7 +57,7 @@ public final class RouteDescription {
     }
 
     /** @return one line per stretch, indented, for the console */
-    public static String format(Path path) {
+    public static String format(EdgePath path) {
         StringBuilder sb = new StringBuilder();
         for (Stretch s : of(path)) {
             sb.append(String.format(Locale.ROOT, "    %-48s %10s%s%n", s.name(), CliSupport.formatLength(s.lengthM()),

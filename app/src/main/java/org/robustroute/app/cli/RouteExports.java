@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.nio.file.Path;
+import org.robustroute.graph.routing.EdgePath;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -18,7 +19,7 @@ final class RouteExports {
     }
 
     /** @return the routes with labels, colours and their time and length as figures */
-    static List<ExportRoute> of(List<org.robustroute.graph.routing.Path> paths, List<String> labels,
+    static List<ExportRoute> of(List<EdgePath> paths, List<String> labels,
                                 List<Map<String, Object>> extra) {
         List<ExportRoute> out = new ArrayList<>();
         for (int i = 0; i < paths.size(); i++) {
@@ -34,7 +35,7 @@ final class RouteExports {
     }
 
     /** Writes whichever of the two files is not null. */
-    static void write(List<org.robustroute.graph.routing.Path> paths, List<String> labels, Path geojson, Path gpx) {
+    static void write(List<EdgePath> paths, List<String> labels, Path geojson, Path gpx) {
         write(of(paths, labels, null), geojson, gpx);
     }
 

@@ -1,6 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.nio.file.Path;
+import org.robustroute.graph.routing.EdgePath;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -128,7 +129,7 @@ public final class SimulateCommand implements Callable<Integer> {
         Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
         Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
         List<String> labels = new ArrayList<>();
-        List<org.robustroute.graph.routing.Path> paths = routes(setup, cs, a, b, labels);
+        List<EdgePath> paths = routes(setup, cs, a, b, labels);
         ConsoleProgress progress = new ConsoleProgress(System.err);
         SimulationRun run = new RoadblockSimulator(setup.weighting, new EdgeLocator(index), s)
                 .simulate(paths, progress);
@@ -188,9 +189,9 @@ public final class SimulateCommand implements Callable<Integer> {
         return s;
     }
 
-    private List<org.robustroute.graph.routing.Path> routes(Setup setup, ConfigSource cs, Snap a, Snap b,
+    private List<EdgePath> routes(Setup setup, ConfigSource cs, Snap a, Snap b,
                                                             List<String> labels) {
-        List<org.robustroute.graph.routing.Path> paths = new ArrayList<>();
+        List<EdgePath> paths = new ArrayList<>();
         if (alternatives > 0) {
             AlternativeSet set = new AlternativeRoutes(setup.weighting,
                     AlternativeConfig.load(cs).withMaxRoutes(alternatives + 1)).find(a, b);
@@ -202,7 +203,7 @@ public final class SimulateCommand implements Callable<Integer> {
                 }
             }
         } else {
-            org.robustroute.graph.routing.Path p = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
+            EdgePath p = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
             if (p != null) {
                 paths.add(p);
                 labels.add("best");

@@ -3,11 +3,11 @@ package org.robustroute.app.export;
 import org.robustroute.graph.EdgeGeometry;
 import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.Graph;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.util.DoubleList;
 
 /**
- * The points of a route's polyline (the same as {@link Path#polyline()}) with an elevation for each, metres:
+ * The points of a route's polyline (the same as {@link EdgePath#polyline()}) with an elevation for each, metres:
  * interpolated by length along the edge between its two end nodes' elevations, NaN where either is unknown.
  */
 final class RoutePoints {
@@ -21,13 +21,13 @@ final class RoutePoints {
         this.ele = ele;
     }
 
-    static RoutePoints of(Path path) {
+    static RoutePoints of(EdgePath path) {
         Graph g = path.graph();
         DoubleList lats = new DoubleList();
         DoubleList lons = new DoubleList();
         DoubleList fractions = new DoubleList();
         DoubleList eles = new DoubleList();
-        for (Path.Segment s : path.segments()) {
+        for (EdgePath.Segment s : path.segments()) {
             boolean skipFirst = lats.size() > 0;
             int before = lats.size();
             EdgeGeometry.appendPart(g, s.edge(), s.from(), s.to(), skipFirst, lats, lons);

@@ -1,6 +1,7 @@
 package org.robustroute.app.gui;
 
 import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.routing.EdgePath;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Component;
@@ -766,11 +767,11 @@ public final class MainFrame extends JFrame {
         saveEdit.setEnabled(false);
         BackgroundTask.start("Routing through " + cps.size() + " checkpoints", p -> {
             RoutePlanner planner = plannerFactory.get();
-            org.robustroute.graph.routing.Path path = planner.route(cps);
+            EdgePath path = planner.route(cps);
             return new Routed(path, planner.robustness(path));
         }, routed -> {
             editor.stop();
-            org.robustroute.graph.routing.Path path = routed.path;
+            EdgePath path = routed.path;
             if (index >= 0 && index < model.routes().size()) {
                 PlannedRoute old = model.routes().get(index);
                 model.setRoute(index, old.withPath(cps, path, routed.robustness));
@@ -786,7 +787,7 @@ public final class MainFrame extends JFrame {
         }, this::editorChanged, this, tasks);
     }
 
-    private record Routed(org.robustroute.graph.routing.Path path, RobustnessView robustness) {
+    private record Routed(EdgePath path, RobustnessView robustness) {
     }
 
     private void editorChanged() {
@@ -881,7 +882,7 @@ public final class MainFrame extends JFrame {
                 p.update("route " + staleRoutes.get(i).label(), i, staleRoutes.size());
                 PlannedRoute r = staleRoutes.get(i);
                 try {
-                    org.robustroute.graph.routing.Path path = planner.route(r.checkpoints());
+                    EdgePath path = planner.route(r.checkpoints());
                     out.add(r.replanned(path, planner.robustness(path)));
                 } catch (org.robustroute.graph.DataException e) {
                     dropped.add(r.label() + " (" + e.getMessage() + ")");

@@ -3,7 +3,7 @@ package org.robustroute.app.gui;
 import java.awt.Color;
 import java.util.List;
 import org.robustroute.app.gui.map.LatLon;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * One route shown in the route list: its label and colour, the checkpoints it was computed through (start,
@@ -17,7 +17,7 @@ import org.robustroute.graph.routing.Path;
  * @param simulation  roadblock simulation of the path, or null when not simulated
  * @param stale       true when the simulation belongs to older conditions and must be run again
  */
-public record PlannedRoute(String label, Color colour, List<LatLon> checkpoints, Path path,
+public record PlannedRoute(String label, Color colour, List<LatLon> checkpoints, EdgePath path,
                            RobustnessView robustness, SimulationView simulation, boolean stale) {
 
     public PlannedRoute {
@@ -25,12 +25,12 @@ public record PlannedRoute(String label, Color colour, List<LatLon> checkpoints,
     }
 
     /** @return the route with another path through new checkpoints, simulation dropped */
-    public PlannedRoute withPath(List<LatLon> newCheckpoints, Path newPath, RobustnessView newRobustness) {
+    public PlannedRoute withPath(List<LatLon> newCheckpoints, EdgePath newPath, RobustnessView newRobustness) {
         return new PlannedRoute(label, colour, newCheckpoints, newPath, newRobustness, null, false);
     }
 
     /** @return the route re-planned under new conditions; an old simulation is kept but marked stale */
-    public PlannedRoute replanned(Path newPath, RobustnessView newRobustness) {
+    public PlannedRoute replanned(EdgePath newPath, RobustnessView newRobustness) {
         return new PlannedRoute(label, colour, checkpoints, newPath, newRobustness, simulation, simulation != null);
     }
 

@@ -16,7 +16,7 @@ import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 
@@ -78,7 +78,7 @@ public final class RoutePlanner {
      * @return the fastest path through the checkpoints in order
      * @throws DataException when a leg has no path, naming the leg
      */
-    public Path route(List<LatLon> checkpoints) {
+    public EdgePath route(List<LatLon> checkpoints) {
         if (checkpoints.size() < 2) {
             throw new DataException("a route needs at least a start and a destination; place both first");
         }
@@ -88,7 +88,7 @@ public final class RoutePlanner {
             snaps.add(snap(checkpoints.get(i), role));
         }
         Router router = new Router(weighting, algorithm);
-        List<Path> legs = router.routeLegs(snaps);
+        List<EdgePath> legs = router.routeLegs(snaps);
         if (legs == null) {
             for (int i = 1; i < snaps.size(); i++) {
                 if (router.route(snaps.get(i - 1), snaps.get(i)) == null) {
@@ -99,11 +99,11 @@ public final class RoutePlanner {
             }
             throw new DataException("no path through the checkpoints under the current conditions");
         }
-        return Path.concat(weighting, legs);
+        return EdgePath.concat(weighting, legs);
     }
 
     /** @return the robustness index of the path under the planner's conditions, or null for plain weightings */
-    public RobustnessView robustness(Path path) {
+    public RobustnessView robustness(EdgePath path) {
         if (weighting instanceof ConditionsWeighting cw) {
             return RobustnessView.of(RouteRobustness.evaluate(path, cw));
         }

@@ -8,7 +8,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import org.robustroute.graph.routing.Path.Segment;
+import org.robustroute.graph.routing.EdgePath.Segment;
 import org.robustroute.robustness.index.Factor;
 import org.robustroute.robustness.sim.BlockVerdict;
 import org.robustroute.robustness.sim.Histogram;

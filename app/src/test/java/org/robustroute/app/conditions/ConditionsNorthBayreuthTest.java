@@ -1,6 +1,7 @@
 package org.robustroute.app.conditions;
 
 import org.robustroute.app.NeudrossenfeldGraph;
+import org.robustroute.graph.routing.EdgePath;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -12,7 +13,7 @@ import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path.Segment;
+import org.robustroute.graph.routing.EdgePath.Segment;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
@@ -44,7 +45,7 @@ class ConditionsNorthBayreuthTest {
         return NeudrossenfeldGraph.get().nearestRoadNode(ll);
     }
 
-    private static double offRoadMetres(org.robustroute.graph.routing.Path p) {
+    private static double offRoadMetres(EdgePath p) {
         double m = 0;
         for (Segment s : p.segments()) {
             if (graph.edgeKind(s.edge()) != EdgeKind.ROAD) {
@@ -62,8 +63,8 @@ class ConditionsNorthBayreuthTest {
                 null));
         int s = nearestRoadNode(FROM);
         int t = nearestRoadNode(TO);
-        org.robustroute.graph.routing.Path pDry = new Router(dry, AlgorithmKind.ASTAR).route(s, t);
-        org.robustroute.graph.routing.Path pWet = new Router(wet, AlgorithmKind.ASTAR).route(s, t);
+        EdgePath pDry = new Router(dry, AlgorithmKind.ASTAR).route(s, t);
+        EdgePath pWet = new Router(wet, AlgorithmKind.ASTAR).route(s, t);
         assertThat(pDry).isNotNull();
         assertThat(pWet).isNotNull();
 

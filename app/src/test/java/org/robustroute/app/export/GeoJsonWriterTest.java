@@ -21,7 +21,7 @@ import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 class GeoJsonWriterTest {
     private static final ObjectMapper JSON = new ObjectMapper();
@@ -150,13 +150,13 @@ class GeoJsonWriterTest {
         int e01 = g.findEdge(0, 1);
         int e12 = g.findEdge(1, 2);
         // starts a quarter along 0->1, ends half way along 1->2
-        Path mid = Path.of(w, List.of(new Path.Segment(e01, 0.25, 1), new Path.Segment(e12, 0, 0.5)), 7);
+        EdgePath mid = EdgePath.of(w, List.of(new EdgePath.Segment(e01, 0.25, 1), new EdgePath.Segment(e12, 0, 0.5)), 7);
         Map<String, Object> figures = new LinkedHashMap<>();
         figures.put("robustness_index", 0.83);
         figures.put("penalties_s", new double[]{1.5, Double.POSITIVE_INFINITY});
         figures.put("cut", Boolean.FALSE);
         figures.put("nested", Map.of("p90_s", 12));
-        Path whole = Path.ofEdges(w, new int[]{e01, e12}, 3);
+        EdgePath whole = EdgePath.ofEdges(w, new int[]{e01, e12}, 3);
         java.nio.file.Path out = dir.resolve("routes.geojson");
         GeoJsonWriter.writeRoutes(List.of(new ExportRoute(mid, "fastest", "#e41a1c", figures),
                 ExportRoute.of(whole, "whole")), out);
@@ -195,7 +195,7 @@ class GeoJsonWriterTest {
     @Test
     void emptyRouteHasNullGeometry() throws IOException {
         Graph g = ExportFixtures.graph();
-        Path empty = Path.of(ExportFixtures.tenMetresPerSecondNoTerrain(g), List.of(), 0);
+        EdgePath empty = EdgePath.of(ExportFixtures.tenMetresPerSecondNoTerrain(g), List.of(), 0);
         java.nio.file.Path out = dir.resolve("empty.geojson");
         GeoJsonWriter.writeRoutes(List.of(ExportRoute.of(empty, "here")), out);
         JsonNode f = JSON.readTree(out.toFile()).get("features").get(0);

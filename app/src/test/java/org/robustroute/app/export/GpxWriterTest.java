@@ -13,7 +13,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.NodeList;
@@ -37,8 +37,8 @@ class GpxWriterTest {
         int e01 = g.findEdge(0, 1);
         int e12 = g.findEdge(1, 2);
         int e23 = g.findEdge(2, 3);
-        Path first = Path.of(w, List.of(new Path.Segment(e01, 0.25, 1), new Path.Segment(e12, 0, 1)), 0);
-        Path toTerrain = Path.ofEdges(w, new int[]{e12, e23}, 0);
+        EdgePath first = EdgePath.of(w, List.of(new EdgePath.Segment(e01, 0.25, 1), new EdgePath.Segment(e12, 0, 1)), 0);
+        EdgePath toTerrain = EdgePath.ofEdges(w, new int[]{e12, e23}, 0);
         java.nio.file.Path out = dir.resolve("routes.gpx");
         GpxWriter.write(List.of(ExportRoute.of(first, ExportFixtures.TRICKY_NAME), ExportRoute.of(toTerrain, null)),
                 "North <Bayreuth> & more", out);
@@ -86,7 +86,7 @@ class GpxWriterTest {
     @Test
     void writingIntoMissingDirectoryFailsClearlyAndLeavesNothing() throws Exception {
         Graph g = ExportFixtures.graph();
-        Path p = Path.ofEdges(ExportFixtures.tenMetresPerSecondNoTerrain(g), new int[]{g.findEdge(0, 1)}, 0);
+        EdgePath p = EdgePath.ofEdges(ExportFixtures.tenMetresPerSecondNoTerrain(g), new int[]{g.findEdge(0, 1)}, 0);
         java.nio.file.Path out = dir.resolve("nope/r.gpx");
         assertThatThrownBy(() -> GpxWriter.write(List.of(ExportRoute.of(p, "a")), null, out))
                 .isInstanceOf(DataException.class)

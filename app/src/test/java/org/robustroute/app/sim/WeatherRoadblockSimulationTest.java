@@ -1,6 +1,7 @@
 package org.robustroute.app.sim;
 
 import org.robustroute.app.NeudrossenfeldGraph;
+import org.robustroute.graph.routing.EdgePath;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -14,7 +15,7 @@ import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path.Segment;
+import org.robustroute.graph.routing.EdgePath.Segment;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
@@ -50,7 +51,7 @@ class WeatherRoadblockSimulationTest {
         return NeudrossenfeldGraph.get().nearestRoadNode(ll);
     }
 
-    private static boolean crossesOpenGround(org.robustroute.graph.routing.Path p) {
+    private static boolean crossesOpenGround(EdgePath p) {
         for (Segment s : p.segments()) {
             if (graph.edgeKind(s.edge()) == EdgeKind.TERRAIN) {
                 return true;
@@ -67,7 +68,7 @@ class WeatherRoadblockSimulationTest {
                 null));
         LocationIndex index = new LocationIndex(graph);
         // the route that works in both weathers: the after-rain route keeps to the roads
-        org.robustroute.graph.routing.Path route = new Router(wet, AlgorithmKind.ASTAR).route(nearestRoadNode(FROM),
+        EdgePath route = new Router(wet, AlgorithmKind.ASTAR).route(nearestRoadNode(FROM),
                 nearestRoadNode(TO));
         assertThat(route).isNotNull();
         assertThat(crossesOpenGround(route)).isFalse();

@@ -1,6 +1,6 @@
 package org.robustroute.graph.alt;
 
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * One route of an {@link AlternativeSet}: the best route first, then the admissible alternatives.
@@ -14,7 +14,7 @@ import org.robustroute.graph.routing.Path;
  * @param plateauWeight   cost of the plateau through the via node: the stretch of the route that both search trees
  *                        agree on (weighting units, seconds for time weightings); for the best route its cost
  */
-public record Alternative(Path path, int viaNode, double stretch, double sharingWithBest, boolean locallyOptimal,
+public record Alternative(EdgePath path, int viaNode, double stretch, double sharingWithBest, boolean locallyOptimal,
                           double plateauWeight) {
 
     /** @return travel time, seconds */

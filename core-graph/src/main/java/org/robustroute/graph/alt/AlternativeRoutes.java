@@ -7,7 +7,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.routing.BidirectionalDijkstra;
 import org.robustroute.graph.routing.MinHeap;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 import org.robustroute.graph.util.DoubleList;
@@ -108,10 +108,10 @@ public final class AlternativeRoutes {
         if (!(d < Double.POSITIVE_INFINITY)) {
             return new AlternativeSet(List.of(), 0, 0, 0, 0, 0, search.settledCount(), 0);
         }
-        Path optPath;
+        EdgePath optPath;
         int optVia;
         if (ends.directCost <= searchBest) {
-            optPath = Path.of(weighting, ends.direct, search.settledCount());
+            optPath = EdgePath.of(weighting, ends.direct, search.settledCount());
             optVia = -1;
         } else {
             optVia = search.meet();
@@ -155,7 +155,7 @@ public final class AlternativeRoutes {
                 continue;
             }
             checked++;
-            Path p = extract(ends, cand.via);
+            EdgePath p = extract(ends, cand.via);
             if (hasLoop(p)) {
                 loops++;
                 continue;
@@ -289,7 +289,7 @@ public final class AlternativeRoutes {
         }
     }
 
-    private RouteFootprint footprint(Path p, int slot) {
+    private RouteFootprint footprint(EdgePath p, int slot) {
         if (edgeMarks.length <= slot) {
             edgeMarks = Arrays.copyOf(edgeMarks, slot + 1);
         }
@@ -326,10 +326,10 @@ public final class AlternativeRoutes {
         fill(search.bwd, ends.targetSegments, fp, dpBackward[slot]);
     }
 
-    private void fill(TwoWaySearch.Side side, Path.Segment[] rootSegments, RouteFootprint fp, float[] dp) {
+    private void fill(TwoWaySearch.Side side, EdgePath.Segment[] rootSegments, RouteFootprint fp, float[] dp) {
         float[] rootShare = new float[rootSegments.length];
         for (int i = 0; i < rootSegments.length; i++) {
-            Path.Segment s = rootSegments[i];
+            EdgePath.Segment s = rootSegments[i];
             rootShare[i] = s == null ? 0 : (float) fp.sharedM(s.edge(), s.from(), s.to());
         }
         IntList order = side.order;
@@ -354,7 +354,7 @@ public final class AlternativeRoutes {
     }
 
     /** @return the route through v: start segment, forward tree path, backward tree path, end segment */
-    private Path extract(RouteEnds ends, int v) {
+    private EdgePath extract(RouteEnds ends, int v) {
         TwoWaySearch.Side f = search.fwd;
         TwoWaySearch.Side b = search.bwd;
         IntList fEdges = new IntList();
@@ -365,30 +365,30 @@ public final class AlternativeRoutes {
             x = graph.source(p);
             p = f.parent[x];
         }
-        List<Path.Segment> segs = new ArrayList<>();
-        Path.Segment first = ends.sourceSegments[-1 - p];
+        List<EdgePath.Segment> segs = new ArrayList<>();
+        EdgePath.Segment first = ends.sourceSegments[-1 - p];
         if (first != null) {
             segs.add(first);
         }
         for (int i = fEdges.size() - 1; i >= 0; i--) {
-            segs.add(new Path.Segment(fEdges.get(i), 0, 1));
+            segs.add(new EdgePath.Segment(fEdges.get(i), 0, 1));
         }
         x = v;
         p = b.parent[x];
         while (p >= 0) {
-            segs.add(new Path.Segment(p, 0, 1));
+            segs.add(new EdgePath.Segment(p, 0, 1));
             x = graph.target(p);
             p = b.parent[x];
         }
-        Path.Segment last = ends.targetSegments[-1 - p];
+        EdgePath.Segment last = ends.targetSegments[-1 - p];
         if (last != null) {
             segs.add(last);
         }
-        return Path.of(weighting, segs, search.settledCount());
+        return EdgePath.of(weighting, segs, search.settledCount());
     }
 
     /** @return true when the route passes a node twice or covers a piece of an edge (either way) twice */
-    boolean hasLoop(Path p) {
+    boolean hasLoop(EdgePath p) {
         stamp++;
         if (stamp == Integer.MAX_VALUE) {
             Arrays.fill(nodeStamp, 0);
@@ -401,16 +401,16 @@ public final class AlternativeRoutes {
             nodeStamp[n] = stamp;
         }
         // whole edges driven twice repeat a node; only partial end pieces can overlap another piece unseen
-        List<Path.Segment> segs = p.segments();
+        List<EdgePath.Segment> segs = p.segments();
         for (int i = 0; i < segs.size(); i++) {
-            Path.Segment s = segs.get(i);
+            EdgePath.Segment s = segs.get(i);
             if (s.from() <= 0 && s.to() >= 1) {
                 continue;
             }
             int e = s.edge();
             int r = graph.reverseEdge(e);
             for (int j = 0; j < segs.size(); j++) {
-                Path.Segment o = segs.get(j);
+                EdgePath.Segment o = segs.get(j);
                 if (j == i || (o.edge() != e && o.edge() != r)) {
                     continue;
                 }
@@ -430,7 +430,7 @@ public final class AlternativeRoutes {
      * The T-test: the piece of cost alpha * d centred on the via node (clipped to the route) must be a shortest
      * path between its end points. @return null when deciding would exceed the query's search cap
      */
-    private Boolean passesTTest(Path p, Candidate cand, double d, int[] searches) {
+    private Boolean passesTTest(EdgePath p, Candidate cand, double d, int[] searches) {
         double half = params.localOptimality() * d / 2;
         double xv = search.fwd.weight[cand.via];
         double a = Math.max(0, xv - half);
@@ -465,20 +465,20 @@ public final class AlternativeRoutes {
     }
 
     /** @return true when the route's piece between the costs a and b from its start is a shortest path */
-    private boolean isShortest(Path p, double a, double b, double tol, int[] searches) {
+    private boolean isShortest(EdgePath p, double a, double b, double tol, int[] searches) {
         Snap sa = pointAt(p, a);
         Snap sb = pointAt(p, b);
         searches[0]++;
-        Path shortest = localRouter.route(sa, sb);
+        EdgePath shortest = localRouter.route(sa, sb);
         return shortest != null && shortest.weight() >= (b - a) - tol - 1e-7 * (b - a);
     }
 
     /** @return the point of the route at the given cost from its start, as a snap for the router */
-    private Snap pointAt(Path p, double cost) {
+    private Snap pointAt(EdgePath p, double cost) {
         double acc = 0;
-        List<Path.Segment> segs = p.segments();
+        List<EdgePath.Segment> segs = p.segments();
         for (int i = 0; i < segs.size(); i++) {
-            Path.Segment s = segs.get(i);
+            EdgePath.Segment s = segs.get(i);
             double w = weighting.weight(s.edge());
             double sw = s.share() * w;
             if (acc + sw >= cost || i == segs.size() - 1) {

@@ -5,7 +5,7 @@ import java.util.Collections;
 import java.util.List;
 import java.util.function.BiFunction;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 
@@ -17,10 +17,10 @@ import org.robustroute.graph.routing.Snap;
  */
 public final class CheckpointRoute {
     private final Weighting weighting;
-    private final BiFunction<Snap, Snap, Path> legRouter;
+    private final BiFunction<Snap, Snap, EdgePath> legRouter;
     private final List<Snap> points;
     /** legs.get(i) runs from points.get(i) to points.get(i + 1); null when there is no path. */
-    private final List<Path> legs;
+    private final List<EdgePath> legs;
     private int legSearches;
 
     /**
@@ -36,7 +36,7 @@ public final class CheckpointRoute {
      * @param legRouter the cheapest path between two points, or null when there is none
      * @param points    start, checkpoints in order, destination: at least two points
      */
-    public CheckpointRoute(Weighting weighting, BiFunction<Snap, Snap, Path> legRouter, List<Snap> points) {
+    public CheckpointRoute(Weighting weighting, BiFunction<Snap, Snap, EdgePath> legRouter, List<Snap> points) {
         if (points == null || points.size() < 2) {
             throw new IllegalArgumentException("a route needs at least a start and a destination, got "
                     + (points == null ? 0 : points.size()) + " point(s)");
@@ -58,7 +58,7 @@ public final class CheckpointRoute {
         this.legSearches = o.legSearches;
     }
 
-    private Path search(Snap a, Snap b) {
+    private EdgePath search(Snap a, Snap b) {
         legSearches++;
         return legRouter.apply(a, b);
     }
@@ -74,7 +74,7 @@ public final class CheckpointRoute {
     }
 
     /** @return the legs in order, a null entry where a leg has no path (unmodifiable) */
-    public List<Path> legs() {
+    public List<EdgePath> legs() {
         return Collections.unmodifiableList(legs);
     }
 
@@ -84,8 +84,8 @@ public final class CheckpointRoute {
     }
 
     /** @return the legs joined, or null when a leg has no path */
-    public Path route() {
-        return isComplete() ? Path.concat(weighting, legs) : null;
+    public EdgePath route() {
+        return isComplete() ? EdgePath.concat(weighting, legs) : null;
     }
 
     /** @return leg searches run since construction (construction included), to show what an edit cost */

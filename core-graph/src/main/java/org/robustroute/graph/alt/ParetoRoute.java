@@ -1,6 +1,6 @@
 package org.robustroute.graph.alt;
 
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * One route of the supported time vs robustness front.
@@ -12,7 +12,7 @@ import org.robustroute.graph.routing.Path;
  * @param lambda the trade-off weight, seconds per unit of risk, of the cost time + lambda * risk the route
  *               minimises (0 for the fastest, +Infinity for the most robust)
  */
-public record ParetoRoute(Path path, Kind kind, double timeS, double risk, double lambda) {
+public record ParetoRoute(EdgePath path, Kind kind, double timeS, double risk, double lambda) {
 
     /** Where the route sits on the front. */
     public enum Kind { FASTEST, TRADE_OFF, MOST_ROBUST }

@@ -5,7 +5,7 @@ import java.util.Comparator;
 import java.util.List;
 import org.robustroute.graph.RiskWeighting;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 
@@ -116,19 +116,19 @@ public final class ParetoRoutes {
         return 1e-9 * Math.max(1, Math.abs(x));
     }
 
-    private record Point(Path path, double time, double risk, double lambda) {
+    private record Point(EdgePath path, double time, double risk, double lambda) {
     }
 
     private Point solve(Snap from, Snap to, double timeFactor, double riskFactor, double lambda) {
         searches++;
         TradeOffWeighting w = new TradeOffWeighting(weighting, timeFactor, riskFactor);
-        Path p = new Router(w, AlgorithmKind.BIDIJKSTRA).route(from, to);
+        EdgePath p = new Router(w, AlgorithmKind.BIDIJKSTRA).route(from, to);
         if (p == null) {
             return null;
         }
-        Path timed = Path.of(weighting, p.segments(), p.visitedNodes());
+        EdgePath timed = EdgePath.of(weighting, p.segments(), p.visitedNodes());
         double risk = 0;
-        for (Path.Segment s : p.segments()) {
+        for (EdgePath.Segment s : p.segments()) {
             risk += s.share() * weighting.risk(s.edge());
         }
         return new Point(timed, timed.weight(), risk, lambda);

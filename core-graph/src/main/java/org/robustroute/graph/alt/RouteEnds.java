@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Snap;
 
 /**
@@ -16,27 +16,27 @@ final class RouteEnds {
     final int[] sourceNodes;
     final double[] sourceCosts;
     /** Partial segment from the start point to each source node, null when the start is the node itself. */
-    final Path.Segment[] sourceSegments;
+    final EdgePath.Segment[] sourceSegments;
     final int[] targetNodes;
     final double[] targetCosts;
     /** Partial segment from each target node to the destination point, null when the node is the destination. */
-    final Path.Segment[] targetSegments;
+    final EdgePath.Segment[] targetSegments;
     /** The route along a single edge when both points lie on it in travel order, else null. */
-    final List<Path.Segment> direct;
+    final List<EdgePath.Segment> direct;
     final double directCost;
 
-    private RouteEnds(List<Root> src, List<Root> dst, List<Path.Segment> direct, double directCost) {
+    private RouteEnds(List<Root> src, List<Root> dst, List<EdgePath.Segment> direct, double directCost) {
         sourceNodes = src.stream().mapToInt(Root::node).toArray();
         sourceCosts = src.stream().mapToDouble(Root::cost).toArray();
-        sourceSegments = src.stream().map(Root::segment).toArray(Path.Segment[]::new);
+        sourceSegments = src.stream().map(Root::segment).toArray(EdgePath.Segment[]::new);
         targetNodes = dst.stream().mapToInt(Root::node).toArray();
         targetCosts = dst.stream().mapToDouble(Root::cost).toArray();
-        targetSegments = dst.stream().map(Root::segment).toArray(Path.Segment[]::new);
+        targetSegments = dst.stream().map(Root::segment).toArray(EdgePath.Segment[]::new);
         this.direct = direct;
         this.directCost = directCost;
     }
 
-    private record Root(int node, double cost, Path.Segment segment) {
+    private record Root(int node, double cost, EdgePath.Segment segment) {
     }
 
     static RouteEnds of(int from, int to) {
@@ -53,20 +53,20 @@ final class RouteEnds {
         double fa = a.fraction();
         double fb = b.fraction();
         List<Root> src = new ArrayList<>();
-        addRoot(src, g.target(ea), (1 - fa) * w.weight(ea), new Path.Segment(ea, fa, 1));
+        addRoot(src, g.target(ea), (1 - fa) * w.weight(ea), new EdgePath.Segment(ea, fa, 1));
         if (eaRev >= 0) {
-            addRoot(src, g.target(eaRev), fa * w.weight(eaRev), new Path.Segment(eaRev, 1 - fa, 1));
+            addRoot(src, g.target(eaRev), fa * w.weight(eaRev), new EdgePath.Segment(eaRev, 1 - fa, 1));
         } else if (fa <= 0) {
             addRoot(src, g.source(ea), 0, null);
         }
         List<Root> dst = new ArrayList<>();
-        addRoot(dst, g.source(eb), fb * w.weight(eb), new Path.Segment(eb, 0, fb));
+        addRoot(dst, g.source(eb), fb * w.weight(eb), new EdgePath.Segment(eb, 0, fb));
         if (ebRev >= 0) {
-            addRoot(dst, g.source(ebRev), (1 - fb) * w.weight(ebRev), new Path.Segment(ebRev, 0, 1 - fb));
+            addRoot(dst, g.source(ebRev), (1 - fb) * w.weight(ebRev), new EdgePath.Segment(ebRev, 0, 1 - fb));
         } else if (fb >= 1) {
             addRoot(dst, g.target(eb), 0, null);
         }
-        List<Path.Segment> direct = null;
+        List<EdgePath.Segment> direct = null;
         double directCost = Double.POSITIVE_INFINITY;
         for (int e : new int[]{ea, eaRev}) {
             if (e < 0 || !(w.weight(e) < Double.POSITIVE_INFINITY)) {
@@ -84,13 +84,13 @@ final class RouteEnds {
             double cost = (to - from) * w.weight(e);
             if (to >= from && cost < directCost) {
                 directCost = cost;
-                direct = to > from ? List.of(new Path.Segment(e, from, to)) : List.of();
+                direct = to > from ? List.of(new EdgePath.Segment(e, from, to)) : List.of();
             }
         }
         return new RouteEnds(src, dst, direct, directCost);
     }
 
-    private static void addRoot(List<Root> roots, int node, double cost, Path.Segment seg) {
+    private static void addRoot(List<Root> roots, int node, double cost, EdgePath.Segment seg) {
         if (!(cost < Double.POSITIVE_INFINITY)) {
             return;
         }

@@ -5,7 +5,7 @@ import java.util.List;
 import org.robustroute.graph.EdgeGeometry;
 import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.Graph;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * Where a route runs, for measuring how much of another route it repeats, by length. Road pieces are compared by
@@ -26,13 +26,13 @@ final class RouteFootprint {
     /** Partial edges the route covers, in both directions: {edge, from, to} in that edge's direction. */
     private final List<double[]> partial = new ArrayList<>(4);
     private LongHashSet corridor;
-    private final Path path;
+    private final EdgePath path;
 
     /**
      * @param marks an array of one int per edge, shared between footprints that never live at the same time with
      *              the same stamp (the caller hands out fresh stamps)
      */
-    RouteFootprint(Path path, double cellM, int[] marks, int stamp) {
+    RouteFootprint(EdgePath path, double cellM, int[] marks, int stamp) {
         this.path = path;
         this.graph = path.graph();
         this.cellM = cellM;
@@ -40,7 +40,7 @@ final class RouteFootprint {
         this.lengthM = path.lengthM();
         this.marks = marks;
         this.stamp = stamp;
-        for (Path.Segment s : path.segments()) {
+        for (EdgePath.Segment s : path.segments()) {
             int e = s.edge();
             int r = graph.reverseEdge(e);
             if (s.from() <= 0 && s.to() >= 1) {
@@ -58,7 +58,7 @@ final class RouteFootprint {
     }
 
     /** A footprint with its own marks, for one-off comparisons. */
-    RouteFootprint(Path path, double cellM) {
+    RouteFootprint(EdgePath path, double cellM) {
         this(path, cellM, new int[path.graph().edgeCount()], 1);
     }
 
@@ -77,7 +77,7 @@ final class RouteFootprint {
         return lengthM;
     }
 
-    Path path() {
+    EdgePath path() {
         return path;
     }
 
@@ -105,16 +105,16 @@ final class RouteFootprint {
     }
 
     /** @return metres of route {@code p} that this route also covers (by road identity and off-road corridor) */
-    double sharedM(Path p) {
+    double sharedM(EdgePath p) {
         double shared = 0;
-        for (Path.Segment s : p.segments()) {
+        for (EdgePath.Segment s : p.segments()) {
             shared += sharedM(s.edge(), s.from(), s.to());
         }
         return shared;
     }
 
     /** @return the fraction of this route's length that {@code p} repeats, 0..1 */
-    double shareOf(Path p) {
+    double shareOf(EdgePath p) {
         return lengthM > 0 ? Math.min(1, sharedM(p) / lengthM) : 1;
     }
 

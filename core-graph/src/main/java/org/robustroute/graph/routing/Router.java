@@ -27,7 +27,7 @@ public final class Router {
     }
 
     /** @return the fastest (cheapest) path from a to b, or null when b cannot be reached from a */
-    public Path route(Snap a, Snap b) {
+    public EdgePath route(Snap a, Snap b) {
         Graph g = weighting.graph();
         int ea = a.edge();
         int eaRev = g.reverseEdge(ea);
@@ -36,7 +36,7 @@ public final class Router {
         double fa = a.fraction();
         double fb = b.fraction();
 
-        Path direct = directOnSameEdge(ea, fa, eb, fb, ebRev);
+        EdgePath direct = directOnSameEdge(ea, fa, eb, fb, ebRev);
         if (direct == null && eaRev >= 0) {
             direct = directOnSameEdge(eaRev, 1 - fa, eb, fb, ebRev);
         }
@@ -56,26 +56,26 @@ public final class Router {
         if (direct != null && direct.weight() <= r.weight()) {
             return direct;
         }
-        List<Path.Segment> segs = new ArrayList<>();
+        List<EdgePath.Segment> segs = new ArrayList<>();
         if (r.sourceIndex() == 0) {
-            segs.add(new Path.Segment(ea, fa, 1));
+            segs.add(new EdgePath.Segment(ea, fa, 1));
         } else if (eaRev >= 0) {
-            segs.add(new Path.Segment(eaRev, 1 - fa, 1));
+            segs.add(new EdgePath.Segment(eaRev, 1 - fa, 1));
         }
         for (int e : r.edges()) {
-            segs.add(new Path.Segment(e, 0, 1));
+            segs.add(new EdgePath.Segment(e, 0, 1));
         }
         if (r.targetIndex() == 0) {
-            segs.add(new Path.Segment(eb, 0, fb));
+            segs.add(new EdgePath.Segment(eb, 0, fb));
         } else if (ebRev >= 0) {
-            segs.add(new Path.Segment(ebRev, 0, 1 - fb));
+            segs.add(new EdgePath.Segment(ebRev, 0, 1 - fb));
         }
         segs.removeIf(s -> s.share() <= 0);
-        return Path.of(weighting, segs, r.visited());
+        return EdgePath.of(weighting, segs, r.visited());
     }
 
     /** A path along one edge when both points lie on it in travel order, else null. */
-    private Path directOnSameEdge(int edge, double from, int eb, double fb, int ebRev) {
+    private EdgePath directOnSameEdge(int edge, double from, int eb, double fb, int ebRev) {
         double to;
         if (edge == eb) {
             to = fb;
@@ -87,30 +87,30 @@ public final class Router {
         if (to < from || weighting.weight(edge) == Double.POSITIVE_INFINITY) {
             return null;
         }
-        List<Path.Segment> segs = new ArrayList<>();
+        List<EdgePath.Segment> segs = new ArrayList<>();
         if (to > from) {
-            segs.add(new Path.Segment(edge, from, to));
+            segs.add(new EdgePath.Segment(edge, from, to));
         }
-        return Path.of(weighting, segs, 0);
+        return EdgePath.of(weighting, segs, 0);
     }
 
     /**
      * @param points start, via points in order, destination (at least two)
      * @return the legs joined, or null when a leg has no path
      */
-    public Path routeVia(List<Snap> points) {
-        List<Path> legs = routeLegs(points);
-        return legs == null ? null : Path.concat(weighting, legs);
+    public EdgePath routeVia(List<Snap> points) {
+        List<EdgePath> legs = routeLegs(points);
+        return legs == null ? null : EdgePath.concat(weighting, legs);
     }
 
     /** @return one path per consecutive pair of points, or null when a leg has no path */
-    public List<Path> routeLegs(List<Snap> points) {
+    public List<EdgePath> routeLegs(List<Snap> points) {
         if (points.size() < 2) {
             throw new IllegalArgumentException("a route needs at least a start and a destination");
         }
-        List<Path> legs = new ArrayList<>();
+        List<EdgePath> legs = new ArrayList<>();
         for (int i = 1; i < points.size(); i++) {
-            Path leg = route(points.get(i - 1), points.get(i));
+            EdgePath leg = route(points.get(i - 1), points.get(i));
             if (leg == null) {
                 return null;
             }
@@ -120,8 +120,8 @@ public final class Router {
     }
 
     /** @return the cheapest node-to-node path, or null when unreachable */
-    public Path route(int from, int to) {
+    public EdgePath route(int from, int to) {
         SearchResult r = algorithm.search(from, to);
-        return r.found() ? Path.ofEdges(weighting, r.edges(), r.visited()) : null;
+        return r.found() ? EdgePath.ofEdges(weighting, r.edges(), r.visited()) : null;
     }
 }

@@ -16,7 +16,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.ShortestPathTree;
 import org.robustroute.graph.routing.Snap;
@@ -127,14 +127,14 @@ class AlternativeRoutesPropertyTest {
                 }
                 List<Alternative> routes = set.routes();
                 for (int i = 0; i < routes.size(); i++) {
-                    Path p = routes.get(i).path();
+                    EdgePath p = routes.get(i).path();
                     assertStartsAndEnds(g, p, s, t, ctx);
                     assertThat(routes.get(i).stretch()).as(ctx).isCloseTo(p.weight() / ref, within(1e-9));
                     assertThat(p.weight()).as(ctx).isLessThanOrEqualTo(params.maxStretch() * ref * (1 + 1e-9));
                     int[] nodes = p.nodes();
                     assertThat(Arrays.stream(nodes).distinct().count()).as(ctx + " loop").isEqualTo(nodes.length);
                     for (int j = 0; j < i; j++) {
-                        Path q2 = routes.get(j).path();
+                        EdgePath q2 = routes.get(j).path();
                         assertThat(sharedM(g, p, q2) / q2.lengthM()).as(ctx + " share")
                                 .isLessThanOrEqualTo(params.maxShare() + 1e-9);
                     }
@@ -164,7 +164,7 @@ class AlternativeRoutesPropertyTest {
                 Snap a = new Snap(r.nextInt(g.edgeCount()), r.nextDouble(), 0, 0, 0, 0, 0);
                 Snap b = q % 5 == 0 ? new Snap(a.edge(), r.nextDouble(), 0, 0, 0, 0, 0)
                         : new Snap(r.nextInt(g.edgeCount()), r.nextDouble(), 0, 0, 0, 0, 0);
-                Path best = router.route(a, b);
+                EdgePath best = router.route(a, b);
                 AlternativeSet set = alt.find(a, b);
                 if (best == null) {
                     assertThat(set.found()).isFalse();
@@ -179,7 +179,7 @@ class AlternativeRoutesPropertyTest {
         }
     }
 
-    private static void assertStartsAndEnds(Graph g, Path p, int s, int t, String ctx) {
+    private static void assertStartsAndEnds(Graph g, EdgePath p, int s, int t, String ctx) {
         if (s == t) {
             return;
         }
@@ -192,7 +192,7 @@ class AlternativeRoutesPropertyTest {
     }
 
     /** Metres of p on roads (either direction) that q also drives; whole edges only (node-to-node queries). */
-    private static double sharedM(Graph g, Path p, Path q) {
+    private static double sharedM(Graph g, EdgePath p, EdgePath q) {
         Set<Long> roads = new HashSet<>();
         for (int e : q.edges()) {
             roads.add(road(g, e));
@@ -213,9 +213,9 @@ class AlternativeRoutesPropertyTest {
     }
 
     /** The stretch of cost T around the via node, clipped to the route, is no longer than a shortest path. */
-    private static void assertLocallyOptimal(Weighting w, Router check, Path p, int via, double window, String ctx) {
+    private static void assertLocallyOptimal(Weighting w, Router check, EdgePath p, int via, double window, String ctx) {
         double xv = 0;
-        for (Path.Segment s : p.segments()) {
+        for (EdgePath.Segment s : p.segments()) {
             if (w.graph().source(s.edge()) == via) {
                 break;
             }
@@ -226,20 +226,20 @@ class AlternativeRoutesPropertyTest {
         if (b - a < 1e-9) {
             return;
         }
-        Path shortest = check.route(pointAt(w, p, a), pointAt(w, p, b));
+        EdgePath shortest = check.route(pointAt(w, p, a), pointAt(w, p, b));
         assertThat(shortest.weight()).as(ctx + " T-test").isGreaterThanOrEqualTo((b - a) * (1 - 1e-6) - 1e-6);
     }
 
-    private static Snap pointAt(Weighting w, Path p, double cost) {
+    private static Snap pointAt(Weighting w, EdgePath p, double cost) {
         double acc = 0;
-        for (Path.Segment s : p.segments()) {
+        for (EdgePath.Segment s : p.segments()) {
             double we = w.weight(s.edge());
             if (acc + we >= cost) {
                 return new Snap(s.edge(), Math.min(1, Math.max(0, (cost - acc) / we)), 0, 0, 0, 0, 0);
             }
             acc += we;
         }
-        Path.Segment last = p.segments().get(p.segments().size() - 1);
+        EdgePath.Segment last = p.segments().get(p.segments().size() - 1);
         return new Snap(last.edge(), 1, 0, 0, 0, 0, 0);
     }
 

@@ -16,7 +16,7 @@ import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 
@@ -110,16 +110,16 @@ class AlternativeRoutesTest {
         Snap to = new Snap(g.findEdge(n[3], n[2]), 0.6, 0, 0, 0, 0, 0);
         // the alternative costs 1.65 times the best: it drives back 30 % of the first edge and on 60 % of the last
         AlternativeSet set = new AlternativeRoutes(w, AlternativeParams.defaults().withMaxStretch(2)).find(from, to);
-        Path best = new Router(w, AlgorithmKind.DIJKSTRA).route(from, to);
+        EdgePath best = new Router(w, AlgorithmKind.DIJKSTRA).route(from, to);
         assertThat(set.best().weight()).isCloseTo(best.weight(), within(1e-9));
         assertThat(set.routes()).hasSize(2);
-        Path alt = set.routes().get(1).path();
+        EdgePath alt = set.routes().get(1).path();
         // the alternative drives back to s along the start edge, then takes the bottom road
-        assertThat(alt.segments().get(0)).isEqualTo(new Path.Segment(g.reverseEdge(from.edge()), 0.7, 1));
+        assertThat(alt.segments().get(0)).isEqualTo(new EdgePath.Segment(g.reverseEdge(from.edge()), 0.7, 1));
         assertThat(alt.nodes()).containsExactly(n[0], n[4], n[5], n[3]);
-        Path.Segment last = alt.segments().get(alt.segments().size() - 1);
+        EdgePath.Segment last = alt.segments().get(alt.segments().size() - 1);
         // and reaches the destination from t, over 60 % of the edge t -> 2
-        assertThat(last).isEqualTo(new Path.Segment(to.edge(), 0, 0.6));
+        assertThat(last).isEqualTo(new EdgePath.Segment(to.edge(), 0, 0.6));
     }
 
     /*

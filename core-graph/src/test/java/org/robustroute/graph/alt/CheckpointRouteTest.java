@@ -13,7 +13,7 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 
@@ -45,12 +45,12 @@ class CheckpointRouteTest {
 
     /** The legs must be those a fresh route through the same points would compute. */
     void assertLegsAreFresh() {
-        List<Path> fresh = router.routeLegs(route.points());
+        List<EdgePath> fresh = router.routeLegs(route.points());
         List<Snap> pts = route.points();
         assertThat(route.legs()).hasSize(pts.size() - 1);
         for (int i = 0; i < pts.size() - 1; i++) {
-            Path expected = router.route(pts.get(i), pts.get(i + 1));
-            Path leg = route.legs().get(i);
+            EdgePath expected = router.route(pts.get(i), pts.get(i + 1));
+            EdgePath leg = route.legs().get(i);
             if (expected == null) {
                 assertThat(leg).isNull();
             } else {
@@ -74,8 +74,8 @@ class CheckpointRouteTest {
     @Test
     void addingACheckpointSearchesOnlyItsTwoLegs() {
         Snap p = snap();
-        Path unaffected0 = route.legs().get(0);
-        Path unaffected2 = route.legs().get(2);
+        EdgePath unaffected0 = route.legs().get(0);
+        EdgePath unaffected2 = route.legs().get(2);
         searched.clear();
         route.add(2, p);
         assertThat(searched).hasSize(2);
@@ -98,7 +98,7 @@ class CheckpointRouteTest {
 
     @Test
     void movingACheckpointSearchesOnlyTheLegsTouchingIt() {
-        Path unaffected = route.legs().get(2);
+        EdgePath unaffected = route.legs().get(2);
         searched.clear();
         route.move(1, snap());
         assertThat(searched).hasSize(2);
@@ -112,7 +112,7 @@ class CheckpointRouteTest {
 
     @Test
     void deletingACheckpointJoinsItsLegsWithOneSearch() {
-        Path unaffected = route.legs().get(2);
+        EdgePath unaffected = route.legs().get(2);
         searched.clear();
         route.remove(1);
         assertThat(searched).hasSize(1);

@@ -13,7 +13,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.TestGraphs;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /** Sharing is measured by length: road pieces by identity and fraction, off-road pieces by corridor. */
 class RouteFootprintTest {
@@ -29,15 +29,15 @@ class RouteFootprintTest {
         int e01 = g.findEdge(n[0], n[1]);
         int e12 = g.findEdge(n[1], n[2]);
         int e23 = g.findEdge(n[2], n[3]);
-        Path q = Path.of(w, List.of(new Path.Segment(e01, 0.5, 1), new Path.Segment(e12, 0, 1)), 0);
+        EdgePath q = EdgePath.of(w, List.of(new EdgePath.Segment(e01, 0.5, 1), new EdgePath.Segment(e12, 0, 1)), 0);
         RouteFootprint fp = new RouteFootprint(q, 40);
         // p drives back over 2 -> 1 (all of it shared) and 1 -> 0 down to a quarter (half of e01's length shared)
-        Path p = Path.of(w, List.of(new Path.Segment(e23, 0, 1), new Path.Segment(g.reverseEdge(e23), 0, 1),
-                new Path.Segment(g.reverseEdge(e12), 0, 1), new Path.Segment(g.reverseEdge(e01), 0, 0.75)), 0);
+        EdgePath p = EdgePath.of(w, List.of(new EdgePath.Segment(e23, 0, 1), new EdgePath.Segment(g.reverseEdge(e23), 0, 1),
+                new EdgePath.Segment(g.reverseEdge(e12), 0, 1), new EdgePath.Segment(g.reverseEdge(e01), 0, 0.75)), 0);
         double expected = g.length(e12) + 0.5 * g.length(e01);
         assertThat(fp.sharedM(p)).isCloseTo(expected, within(1e-6));
         assertThat(fp.shareOf(p)).isCloseTo(Math.min(1, expected / q.lengthM()), within(1e-9));
-        assertThat(fp.sharedM(Path.of(w, List.of(new Path.Segment(e23, 0, 1)), 0))).isZero();
+        assertThat(fp.sharedM(EdgePath.of(w, List.of(new EdgePath.Segment(e23, 0, 1)), 0))).isZero();
     }
 
     /** Two straight terrain tracks: parallel 10 m apart they share by corridor, 300 m apart they do not. */
@@ -58,9 +58,9 @@ class RouteFootprintTest {
         b.addEdge(c0, c1, at, null);
         Graph g = b.build();
         FastestWeighting w = TestGraphs.fastest(g);
-        Path a = Path.ofEdges(w, new int[]{g.findEdge(a0, a1)}, 0);
-        Path near = Path.ofEdges(w, new int[]{g.findEdge(b0, b1)}, 0);
-        Path far = Path.ofEdges(w, new int[]{g.findEdge(c0, c1)}, 0);
+        EdgePath a = EdgePath.ofEdges(w, new int[]{g.findEdge(a0, a1)}, 0);
+        EdgePath near = EdgePath.ofEdges(w, new int[]{g.findEdge(b0, b1)}, 0);
+        EdgePath far = EdgePath.ofEdges(w, new int[]{g.findEdge(c0, c1)}, 0);
         RouteFootprint fp = new RouteFootprint(a, 40);
         assertThat(fp.shareOf(near)).isGreaterThan(0.99);
         assertThat(fp.shareOf(far)).isZero();

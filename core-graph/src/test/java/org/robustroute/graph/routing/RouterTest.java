@@ -31,7 +31,7 @@ class RouterTest {
                 Snap b = q % 5 == 0 ? snap(g, a.edge(), r.nextDouble()) : snap(g, r.nextInt(g.edgeCount()),
                         r.nextDouble());
                 double expected = referenceCost(g, a, b);
-                Path p = router.route(a, b);
+                EdgePath p = router.route(a, b);
                 if (Double.isInfinite(expected)) {
                     assertThat(p).as("seed %d q %d", seed, q).isNull();
                 } else {
@@ -55,7 +55,7 @@ class RouterTest {
         Graph g = grid.build();
         FastestWeighting w = TestGraphs.fastest(g);
         int e01 = g.findEdge(n0, n1);
-        Path p = new Router(w, AlgorithmKind.BIDIJKSTRA).route(snap(g, e01, 0.75), snap(g, e01, 0.25));
+        EdgePath p = new Router(w, AlgorithmKind.BIDIJKSTRA).route(snap(g, e01, 0.75), snap(g, e01, 0.25));
         assertThat(p.lengthM()).isCloseTo(g.length(e01) / 2, within(1e-6));
         assertThat(p.segments()).hasSize(1);
         assertThat(p.segments().get(0).edge()).isEqualTo(g.reverseEdge(e01));
@@ -74,9 +74,9 @@ class RouterTest {
         for (int q = 0; q < 30; q++) {
             List<Snap> pts = List.of(snap(g, r.nextInt(g.edgeCount()), r.nextDouble()),
                     snap(g, r.nextInt(g.edgeCount()), r.nextDouble()), snap(g, r.nextInt(g.edgeCount()), r.nextDouble()));
-            Path via = router.routeVia(pts);
-            Path leg1 = router.route(pts.get(0), pts.get(1));
-            Path leg2 = router.route(pts.get(1), pts.get(2));
+            EdgePath via = router.routeVia(pts);
+            EdgePath leg1 = router.route(pts.get(0), pts.get(1));
+            EdgePath leg2 = router.route(pts.get(1), pts.get(2));
             if (leg1 == null || leg2 == null) {
                 assertThat(via).isNull();
                 continue;

@@ -41,7 +41,7 @@ class RoutingAlgorithmTest {
         Weighting w = TestGraphs.fastest(g);
         SearchResult r = kind.create(w).search(0, 3);
         assertThat(r.found()).isTrue();
-        Path p = Path.ofEdges(w, r.edges(), r.visited());
+        EdgePath p = EdgePath.ofEdges(w, r.edges(), r.visited());
         assertThat(p.nodes()).containsExactly(0, 2, 3);
         assertThat(p.weight()).isCloseTo(r.weight(), within(1e-9));
     }
@@ -52,7 +52,7 @@ class RoutingAlgorithmTest {
         Graph g = twoWays();
         Weighting w = new ShortestWeighting(TestGraphs.fastest(g));
         SearchResult r = kind.create(w).search(0, 3);
-        assertThat(Path.ofEdges(w, r.edges(), 0).nodes()).containsExactly(0, 1, 3);
+        assertThat(EdgePath.ofEdges(w, r.edges(), 0).nodes()).containsExactly(0, 1, 3);
     }
 
     /*
@@ -90,7 +90,7 @@ class RoutingAlgorithmTest {
                     assertThat(res.found()).as("seed %d %d->%d", seed, s, t).isFalse();
                 } else {
                     assertThat(res.weight()).as("seed %d %d->%d", seed, s, t).isCloseTo(expected, within(1e-6));
-                    assertThat(Path.ofEdges(w, res.edges(), 0).weight()).isCloseTo(expected, within(1e-6));
+                    assertThat(EdgePath.ofEdges(w, res.edges(), 0).weight()).isCloseTo(expected, within(1e-6));
                     assertConnected(g, res.edges(), s, t);
                 }
             }

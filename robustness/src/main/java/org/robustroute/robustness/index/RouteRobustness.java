@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.robustroute.graph.EdgeGeometry;
 import org.robustroute.graph.Graph;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.robustness.ConditionsWeighting;
 import org.robustroute.robustness.EdgeState;
 
@@ -22,12 +22,12 @@ public final class RouteRobustness {
     }
 
     /** @return the index of the path under the weighting's conditions, combined by the configured rule */
-    public static RobustnessIndex evaluate(Path path, ConditionsWeighting w) {
+    public static RobustnessIndex evaluate(EdgePath path, ConditionsWeighting w) {
         return RobustnessIndex.combine(factors(path, w), w.conditions().settings().combination());
     }
 
     /** @return the slope, bearing and exposure factors of the path */
-    public static List<Factor> factors(Path path, ConditionsWeighting w) {
+    public static List<Factor> factors(EdgePath path, ConditionsWeighting w) {
         List<Factor> out = new ArrayList<>();
         for (String name : List.of(ConditionsWeighting.SLOPE, ConditionsWeighting.BEARING,
                 ConditionsWeighting.EXPOSURE)) {
@@ -36,12 +36,12 @@ public final class RouteRobustness {
         return out;
     }
 
-    private static Factor factor(String name, Path path, ConditionsWeighting w) {
+    private static Factor factor(String name, EdgePath path, ConditionsWeighting w) {
         boolean perShare = name.equals(ConditionsWeighting.EXPOSURE);
         double logSum = 0;
         double worstP = 2;
-        Path.Segment worst = null;
-        for (Path.Segment s : path.segments()) {
+        EdgePath.Segment worst = null;
+        for (EdgePath.Segment s : path.segments()) {
             double share = s.share();
             if (share <= 0) {
                 continue;

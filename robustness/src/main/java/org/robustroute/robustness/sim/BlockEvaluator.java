@@ -3,7 +3,7 @@ package org.robustroute.robustness.sim;
 import java.util.ArrayList;
 import java.util.List;
 import org.robustroute.graph.Graph;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * Turns one block into a {@link BlockVerdict} under a penalty model, with either detour solver. Both solvers see
@@ -54,27 +54,27 @@ final class BlockEvaluator {
             return new BlockVerdict(closed, true, Double.POSITIVE_INFINITY, true, along, null, d.settled());
         }
         double penalty = Math.max(0, prefix + d.cost() - ctx.routeCost);
-        List<Path.Segment> segs = new ArrayList<>();
-        Path.Segment head = sources.pieces()[d.sourceIndex()];
+        List<EdgePath.Segment> segs = new ArrayList<>();
+        EdgePath.Segment head = sources.pieces()[d.sourceIndex()];
         if (head != null) {
             segs.add(head);
         }
         for (int e : d.edges()) {
-            segs.add(new Path.Segment(e, 0, 1));
+            segs.add(new EdgePath.Segment(e, 0, 1));
         }
-        Path.Segment tail = targets.pieces()[d.targetIndex()];
+        EdgePath.Segment tail = targets.pieces()[d.targetIndex()];
         if (tail != null) {
             segs.add(tail);
         }
         segs.removeIf(s -> s.share() <= 0);
-        Path detour = Path.of(ctx.weighting, segs, d.settled());
+        EdgePath detour = EdgePath.of(ctx.weighting, segs, d.settled());
         return new BlockVerdict(closed, true, penalty, false, along, detour, d.settled());
     }
 
     /** @return index of the first route segment that touches the block, -1 when none does */
     static int firstTouchedSegment(RouteContext ctx, Roadblock block, BlockedWeighting blocked) {
         for (int i = 0; i < ctx.segments.size(); i++) {
-            Path.Segment s = ctx.segments.get(i);
+            EdgePath.Segment s = ctx.segments.get(i);
             if (blocked.isClosed(s.edge())
                     && (s.from() <= 0 && s.to() >= 1 || block.crossesEdgePart(ctx.graph, s.edge(), s.from(), s.to()))) {
                 return i;
@@ -91,7 +91,7 @@ final class BlockEvaluator {
         }
         double[] costs = open.costs().clone();
         for (int i = 0; i < costs.length; i++) {
-            Path.Segment p = open.pieces()[i];
+            EdgePath.Segment p = open.pieces()[i];
             if (p != null && blocked.isClosed(p.edge()) && block.crossesEdgePart(g, p.edge(), p.from(), p.to())) {
                 costs[i] = Double.POSITIVE_INFINITY;
             }

@@ -1,6 +1,6 @@
 package org.robustroute.robustness.sim;
 
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * What one roadblock does to one route.
@@ -17,7 +17,7 @@ import org.robustroute.graph.routing.Path;
  * @param settledNodes  nodes the detour search settled (its work)
  */
 public record BlockVerdict(int[] closedEdges, boolean affected, double penalty, boolean cut, double rerouteAlongM,
-                           Path detour, int settledNodes) {
+                           EdgePath detour, int settledNodes) {
 
     /** @return the verdict for a block that leaves the route alone */
     static BlockVerdict unaffected(int[] closed) {

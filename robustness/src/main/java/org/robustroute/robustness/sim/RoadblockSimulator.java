@@ -12,7 +12,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * Places roadblocks along routes and measures what each costs (DESIGN.md, section Simulation): sample points
@@ -54,7 +54,7 @@ public final class RoadblockSimulator {
     }
 
     /** Simulates one route; its colour values are normalised by its own worst finite penalty. */
-    public RouteSimulation simulate(Path route, Progress progress) {
+    public RouteSimulation simulate(EdgePath route, Progress progress) {
         return simulate(List.of(route), progress).routes().get(0);
     }
 
@@ -64,7 +64,7 @@ public final class RoadblockSimulator {
      * @throws Progress.CancelledException when the progress was cancelled
      * @throws IllegalArgumentException    for an empty route or one the weighting cannot drive
      */
-    public SimulationRun simulate(List<Path> routes, Progress progress) {
+    public SimulationRun simulate(List<EdgePath> routes, Progress progress) {
         int threads = settings.effectiveThreads();
         ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
             Thread t = new Thread(r, "roadblock-simulation");
@@ -111,7 +111,7 @@ public final class RoadblockSimulator {
     /**
      * Evaluates one block on one route (a click on the map, a polygon block) with the configured model and method.
      */
-    public BlockVerdict evaluate(Path route, Roadblock block) {
+    public BlockVerdict evaluate(EdgePath route, Roadblock block) {
         RouteContext ctx = new RouteContext(route, weighting, settings.method() == DetourMethod.FAST);
         return BlockEvaluator.evaluate(ctx, block, locator.closedEdges(block), settings.model(),
                 newSolver(Progress.NONE));

@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.ShortestPathTree;
 
 /**
@@ -15,9 +15,9 @@ import org.robustroute.graph.routing.ShortestPathTree;
 final class RouteContext {
     final Graph graph;
     final Weighting weighting;
-    final Path route;
+    final EdgePath route;
     /** segments of positive length, in travel order */
-    final List<Path.Segment> segments;
+    final List<EdgePath.Segment> segments;
     /** open cost of the route from the start to the start of segment i (i = size: the whole route) */
     final double[] costBefore;
     /** metres from the start to the start of segment i (i = size: the route's length) */
@@ -44,15 +44,15 @@ final class RouteContext {
      * @param withTree true to run the backward search the fast method needs
      * @throws IllegalArgumentException for an empty route or a route the weighting cannot drive
      */
-    RouteContext(Path route, Weighting weighting, boolean withTree) {
+    RouteContext(EdgePath route, Weighting weighting, boolean withTree) {
         this.graph = weighting.graph();
         if (route.graph() != graph) {
             throw new IllegalArgumentException("the route belongs to another graph than the weighting");
         }
         this.weighting = weighting;
         this.route = route;
-        List<Path.Segment> segs = new ArrayList<>();
-        for (Path.Segment s : route.segments()) {
+        List<EdgePath.Segment> segs = new ArrayList<>();
+        for (EdgePath.Segment s : route.segments()) {
             if (s.share() > 0) {
                 segs.add(s);
             }
@@ -71,7 +71,7 @@ final class RouteContext {
         double lastCost = 0;
         double lastAlong = 0;
         for (int i = 0; i < n; i++) {
-            Path.Segment s = segs.get(i);
+            EdgePath.Segment s = segs.get(i);
             if (s.from() <= 0) {
                 lastNode = graph.source(s.edge());
                 lastCost = costBefore[i];
@@ -108,56 +108,56 @@ final class RouteContext {
                 : null;
     }
 
-    private SearchEndpoints startEnds(Path.Segment first) {
+    private SearchEndpoints startEnds(EdgePath.Segment first) {
         int e = first.edge();
         double f = first.from();
         List<Integer> nodes = new ArrayList<>();
         List<Double> costs = new ArrayList<>();
-        List<Path.Segment> pieces = new ArrayList<>();
+        List<EdgePath.Segment> pieces = new ArrayList<>();
         if (f <= 0) {
             add(nodes, costs, pieces, graph.source(e), 0, null);
         }
-        add(nodes, costs, pieces, graph.target(e), (1 - f) * weighting.weight(e), new Path.Segment(e, f, 1));
+        add(nodes, costs, pieces, graph.target(e), (1 - f) * weighting.weight(e), new EdgePath.Segment(e, f, 1));
         int rev = graph.reverseEdge(e);
         if (rev >= 0 && f > 0) {
-            add(nodes, costs, pieces, graph.target(rev), f * weighting.weight(rev), new Path.Segment(rev, 1 - f, 1));
+            add(nodes, costs, pieces, graph.target(rev), f * weighting.weight(rev), new EdgePath.Segment(rev, 1 - f, 1));
         }
         return toEndpoints(nodes, costs, pieces);
     }
 
-    private SearchEndpoints destinationEnds(Path.Segment last) {
+    private SearchEndpoints destinationEnds(EdgePath.Segment last) {
         int e = last.edge();
         double t = last.to();
         List<Integer> nodes = new ArrayList<>();
         List<Double> costs = new ArrayList<>();
-        List<Path.Segment> pieces = new ArrayList<>();
+        List<EdgePath.Segment> pieces = new ArrayList<>();
         if (t >= 1) {
             add(nodes, costs, pieces, graph.target(e), 0, null);
         }
-        add(nodes, costs, pieces, graph.source(e), t * weighting.weight(e), new Path.Segment(e, 0, t));
+        add(nodes, costs, pieces, graph.source(e), t * weighting.weight(e), new EdgePath.Segment(e, 0, t));
         int rev = graph.reverseEdge(e);
         if (rev >= 0 && t < 1) {
             add(nodes, costs, pieces, graph.source(rev), (1 - t) * weighting.weight(rev),
-                    new Path.Segment(rev, 0, 1 - t));
+                    new EdgePath.Segment(rev, 0, 1 - t));
         }
         return toEndpoints(nodes, costs, pieces);
     }
 
-    private static void add(List<Integer> nodes, List<Double> costs, List<Path.Segment> pieces, int node, double cost,
-                            Path.Segment piece) {
+    private static void add(List<Integer> nodes, List<Double> costs, List<EdgePath.Segment> pieces, int node, double cost,
+                            EdgePath.Segment piece) {
         nodes.add(node);
         costs.add(cost);
         pieces.add(piece);
     }
 
-    private static SearchEndpoints toEndpoints(List<Integer> nodes, List<Double> costs, List<Path.Segment> pieces) {
+    private static SearchEndpoints toEndpoints(List<Integer> nodes, List<Double> costs, List<EdgePath.Segment> pieces) {
         int[] n = new int[nodes.size()];
         double[] c = new double[n.length];
         for (int i = 0; i < n.length; i++) {
             n[i] = nodes.get(i);
             c[i] = costs.get(i);
         }
-        return new SearchEndpoints(n, c, pieces.toArray(new Path.Segment[0]));
+        return new SearchEndpoints(n, c, pieces.toArray(new EdgePath.Segment[0]));
     }
 
     /** @return the backward tree to the destination in the open graph; only when built with the tree */
@@ -182,7 +182,7 @@ final class RouteContext {
                 hi = mid - 1;
             }
         }
-        Path.Segment s = segments.get(lo);
+        EdgePath.Segment s = segments.get(lo);
         double segLen = alongBefore[lo + 1] - alongBefore[lo];
         double t = segLen > 0 ? (a - alongBefore[lo]) / segLen : 0;
         double frac = s.from() + t * (s.to() - s.from());
@@ -201,7 +201,7 @@ final class RouteContext {
             if (s1 < a || s1 <= s0) {
                 continue;
             }
-            Path.Segment s = segments.get(i);
+            EdgePath.Segment s = segments.get(i);
             double t0 = Math.max(0, (a - s0) / (s1 - s0));
             double t1 = Math.min(1, (b - s0) / (s1 - s0));
             double f0 = s.from() + t0 * s.share();

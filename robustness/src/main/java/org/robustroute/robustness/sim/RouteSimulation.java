@@ -1,7 +1,7 @@
 package org.robustroute.robustness.sim;
 
 import java.util.List;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /** The roadblock simulation of one route: every sample point's verdict, the merged stretches and the statistics. */
 public final class RouteSimulation {
@@ -24,7 +24,7 @@ public final class RouteSimulation {
     }
 
     /** @return the simulated route */
-    public Path route() {
+    public EdgePath route() {
         return context.route;
     }
 

@@ -1,6 +1,6 @@
 package org.robustroute.robustness.sim;
 
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * Where a detour search may start or end: graph nodes with the cost already paid (sources) or still to pay
@@ -11,7 +11,7 @@ import org.robustroute.graph.routing.Path;
  * @param costs  cost per node, weighting units; +Infinity for a closed piece
  * @param pieces the end-edge piece per node in travel order, or null
  */
-record SearchEndpoints(int[] nodes, double[] costs, Path.Segment[] pieces) {
+record SearchEndpoints(int[] nodes, double[] costs, EdgePath.Segment[] pieces) {
 
     /** @return a copy with the given costs */
     SearchEndpoints withCosts(double[] newCosts) {
@@ -20,6 +20,6 @@ record SearchEndpoints(int[] nodes, double[] costs, Path.Segment[] pieces) {
 
     /** @return a single node with cost 0 */
     static SearchEndpoints node(int node) {
-        return new SearchEndpoints(new int[]{node}, new double[]{0}, new Path.Segment[]{null});
+        return new SearchEndpoints(new int[]{node}, new double[]{0}, new EdgePath.Segment[]{null});
     }
 }

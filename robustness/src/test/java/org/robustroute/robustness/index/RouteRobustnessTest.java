@@ -17,7 +17,7 @@ import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.Surface;
 import org.robustroute.graph.routing.Dijkstra;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
@@ -70,7 +70,7 @@ class RouteRobustnessTest {
             Router router = new Router(w, new Dijkstra(w));
             Random rnd = new Random(seed);
             for (int k = 0; k < 10; k++) {
-                Path p = router.route(rnd.nextInt(g.nodeCount()), rnd.nextInt(g.nodeCount()));
+                EdgePath p = router.route(rnd.nextInt(g.nodeCount()), rnd.nextInt(g.nodeCount()));
                 if (p == null || p.isEmpty()) {
                     continue;
                 }
@@ -119,7 +119,7 @@ class RouteRobustnessTest {
                 0.06, 2)), List.of(), "test");
         ConditionsWeighting w = new ConditionsWeighting(g, SPEEDS,
                 Conditions.load(TestConfig.source(), null, "dry-summer", null).withThreats(t));
-        Path half = Path.of(w, List.of(new Path.Segment(0, 0.25, 0.75)), 0);
+        EdgePath half = EdgePath.of(w, List.of(new EdgePath.Segment(0, 0.25, 0.75)), 0);
         // half the edge: P = exp(-0.001 * 60) = 0.941765; slope and bearing count the whole edge's verdict
         Factor exposure = RouteRobustness.evaluate(half, w).factor(ConditionsWeighting.EXPOSURE);
         assertThat(exposure.value()).isCloseTo(0.941765, within(1e-4));

@@ -13,7 +13,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.index.LocationIndex;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /** The exact fast method (A* on the backward tree with the clean-node exit) against one Dijkstra per block. */
 class FastMatchesNaiveTest {
@@ -26,7 +26,7 @@ class FastMatchesNaiveTest {
         Weighting w = SimTestGraphs.weighting(g);
         LocationIndex index = new LocationIndex(g);
         Random rnd = new Random(seed);
-        Path route = null;
+        EdgePath route = null;
         for (int attempt = 0; attempt < 20 && (route == null || route.lengthM() < 200); attempt++) {
             route = SimTestGraphs.route(w, index, lat(rnd), lon(rnd), lat(rnd), lon(rnd));
         }
@@ -51,7 +51,7 @@ class FastMatchesNaiveTest {
         Random rnd = new Random(seed);
         List<org.robustroute.graph.routing.Snap> points = List.of(index.snap(lat(rnd), lon(rnd)),
                 index.snap(lat(rnd), lon(rnd)), index.snap(lat(rnd), lon(rnd)));
-        Path route = new org.robustroute.graph.routing.Router(w, org.robustroute.graph.routing.AlgorithmKind.DIJKSTRA)
+        EdgePath route = new org.robustroute.graph.routing.Router(w, org.robustroute.graph.routing.AlgorithmKind.DIJKSTRA)
                 .routeVia(points);
         if (route == null || route.isEmpty()) {
             return;
@@ -74,7 +74,7 @@ class FastMatchesNaiveTest {
         Weighting w = SimTestGraphs.weighting(g);
         LocationIndex index = new LocationIndex(g);
         Random rnd = new Random(seed);
-        Path route = SimTestGraphs.route(w, index, lat(rnd), lon(rnd), lat(rnd), lon(rnd));
+        EdgePath route = SimTestGraphs.route(w, index, lat(rnd), lon(rnd), lat(rnd), lon(rnd));
         if (route == null || route.isEmpty()) {
             return;
         }

@@ -1,6 +1,7 @@
 package org.robustroute.robustness.sim;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import org.robustroute.graph.routing.EdgePath;
 
 import java.nio.file.Path;
 import org.junit.jupiter.api.BeforeAll;
@@ -53,7 +54,7 @@ class NorthBayreuthSimulationTest {
     }
 
     /** @return a route crossing the bridge, from 300 m before it to 300 m after it along the bridge's direction */
-    private static org.robustroute.graph.routing.Path routeOver(int bridge) {
+    private static EdgePath routeOver(int bridge) {
         double la = BRIDGE_AT[bridge][0];
         double lo = BRIDGE_AT[bridge][1];
         int best = -1;
@@ -72,7 +73,7 @@ class NorthBayreuthSimulationTest {
         double dx = (graph.lon(graph.target(best)) - graph.lon(graph.source(best))) / SimTestGraphs.DLON;
         double n = Math.hypot(dx, dy);
         double off = 300;
-        org.robustroute.graph.routing.Path r = SimTestGraphs.route(weighting, index,
+        EdgePath r = SimTestGraphs.route(weighting, index,
                 la + dy / n * off * SimTestGraphs.DLAT, lo + dx / n * off * SimTestGraphs.DLON,
                 la - dy / n * off * SimTestGraphs.DLAT, lo - dx / n * off * SimTestGraphs.DLON);
         assertThat(r).isNotNull();
@@ -86,7 +87,7 @@ class NorthBayreuthSimulationTest {
 
     @Test
     void blockOnEachCarBridgeCostsFarMoreThanABlockOnAStreetWithAParallelStreet() {
-        org.robustroute.graph.routing.Path lohweg = SimTestGraphs.route(weighting, index, 49.98726, 11.508915,
+        EdgePath lohweg = SimTestGraphs.route(weighting, index, 49.98726, 11.508915,
                 49.98541, 11.50699);
         CircleBlock onLohweg = new CircleBlock(49.98629, 11.50803, 30);
         assertThat(graph.name(index.snap(49.98629, 11.50803).edge())).isEqualTo("Lohweg");
@@ -95,7 +96,7 @@ class NorthBayreuthSimulationTest {
         assertThat(street.cut()).isFalse();
         assertThat(street.penalty()).isBetween(1.0, 60.0);
         for (int b = 0; b < BRIDGE_WAYS.length; b++) {
-            org.robustroute.graph.routing.Path r = routeOver(b);
+            EdgePath r = routeOver(b);
             CircleBlock block = new CircleBlock(BRIDGE_AT[b][0], BRIDGE_AT[b][1], 30);
             BlockVerdict bridge = simulator(PenaltyModel.DISCOVERED, DetourMethod.FAST).evaluate(r, block);
             BlockVerdict naive = simulator(PenaltyModel.DISCOVERED, DetourMethod.NAIVE).evaluate(r, block);
@@ -115,7 +116,7 @@ class NorthBayreuthSimulationTest {
     @EnumSource(PenaltyModel.class)
     void fastEqualsOneDijkstraPerBlockAlongALongRoute(PenaltyModel model) {
         // across the study area, north-east to south-west, over the river
-        org.robustroute.graph.routing.Path r = SimTestGraphs.route(weighting, index, 50.040, 11.600, 49.975,
+        EdgePath r = SimTestGraphs.route(weighting, index, 50.040, 11.600, 49.975,
                 11.490);
         assertThat(r).isNotNull();
         assertThat(r.lengthM()).isGreaterThan(8000);
@@ -132,7 +133,7 @@ class NorthBayreuthSimulationTest {
     @Test
     void blockThatDisconnectsTheDestinationIsCut() {
         // the destination lies on a dead-end track; a block on its only access cuts it off
-        org.robustroute.graph.routing.Path r = SimTestGraphs.route(weighting, index, 49.98726, 11.508915, 49.98420,
+        EdgePath r = SimTestGraphs.route(weighting, index, 49.98726, 11.508915, 49.98420,
                 11.536344);
         assertThat(r).isNotNull();
         RouteSimulation sim = simulator(PenaltyModel.DISCOVERED, DetourMethod.FAST).simulate(r, Progress.NONE);

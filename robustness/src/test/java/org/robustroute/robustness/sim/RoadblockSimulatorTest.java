@@ -13,7 +13,7 @@ import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.index.LocationIndex;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /**
  * A river town, x east and y north in metres, every street two-way at 50 km/h except the parallel street D-E
@@ -39,7 +39,7 @@ class RoadblockSimulatorTest {
     private static Graph graph;
     private static Weighting weighting;
     private static LocationIndex index;
-    private static Path route;
+    private static EdgePath route;
 
     @BeforeAll
     static void town() {
@@ -140,7 +140,7 @@ class RoadblockSimulatorTest {
     @Test
     void blockOnTheStartEdgeAheadOfAStartOutsideItMakesTheVehicleTurnBack() {
         // start 100 m along A-B (outside the block at 300 m): only the piece ahead closes, the way back to A is open
-        Path r = SimTestGraphs.route(weighting, index, lat(400), lon(100), lat(-300), lon(1000));
+        EdgePath r = SimTestGraphs.route(weighting, index, lat(400), lon(100), lat(-300), lon(1000));
         BlockVerdict v = simulator(PenaltyModel.DISCOVERED, DetourMethod.FAST, 1)
                 .evaluate(r, new CircleBlock(lat(400), lon(300), 30));
         BlockVerdict naive = simulator(PenaltyModel.DISCOVERED, DetourMethod.NAIVE, 1)
@@ -219,7 +219,7 @@ class RoadblockSimulatorTest {
 
     @Test
     void coloursAreNormalisedByTheWorstFinitePenaltyOfAllRoutes() {
-        Path other = SimTestGraphs.route(weighting, index, lat(400), lon(0), lat(0), lon(2000));
+        EdgePath other = SimTestGraphs.route(weighting, index, lat(400), lon(0), lat(0), lon(2000));
         SimulationRun run = simulator(PenaltyModel.DISCOVERED, DetourMethod.FAST, 2)
                 .simulate(List.of(route, other), Progress.NONE);
         double worst = Math.max(run.routes().get(0).statistics().maxFinite(),

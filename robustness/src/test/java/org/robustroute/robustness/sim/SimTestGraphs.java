@@ -12,7 +12,7 @@ import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.routing.AlgorithmKind;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 
@@ -113,7 +113,7 @@ final class SimTestGraphs {
     }
 
     /** @return the fastest route between the snapped points, or null */
-    static Path route(Weighting w, LocationIndex index, double lat1, double lon1, double lat2, double lon2) {
+    static EdgePath route(Weighting w, LocationIndex index, double lat1, double lon1, double lat2, double lon2) {
         Snap a = index.snap(lat1, lon1);
         Snap b = index.snap(lat2, lon2);
         if (a == null || b == null) {

@@ -11,7 +11,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.index.LocationIndex;
-import org.robustroute.graph.routing.Path;
+import org.robustroute.graph.routing.EdgePath;
 
 /** The thread pool: same results with any number of threads, progress, and a prompt cancel. */
 class SimulationThreadsTest {
@@ -21,7 +21,7 @@ class SimulationThreadsTest {
         Graph g = SimTestGraphs.randomGrid(77, 25, 100);
         Weighting w = SimTestGraphs.weighting(g);
         LocationIndex index = new LocationIndex(g);
-        Path route = longRoute(w, index);
+        EdgePath route = longRoute(w, index);
         EdgeLocator locator = new EdgeLocator(index);
         SimulationSettings s = SimTestGraphs.settings(20, 30, PenaltyModel.DISCOVERED, DetourMethod.FAST, 1);
         RouteSimulation one = new RoadblockSimulator(w, locator, s).simulate(route, Progress.NONE);
@@ -43,7 +43,7 @@ class SimulationThreadsTest {
         Graph g = SimTestGraphs.randomGrid(5, 15, 100);
         Weighting w = SimTestGraphs.weighting(g);
         LocationIndex index = new LocationIndex(g);
-        Path route = longRoute(w, index);
+        EdgePath route = longRoute(w, index);
         AtomicLong last = new AtomicLong();
         List<String> stages = new ArrayList<>();
         Progress p = (stage, done, total) -> {
@@ -64,7 +64,7 @@ class SimulationThreadsTest {
         Graph g = SimTestGraphs.randomGrid(11, 220, 60);
         Weighting w = SimTestGraphs.weighting(g);
         LocationIndex index = new LocationIndex(g);
-        Path route = longRoute(w, index);
+        EdgePath route = longRoute(w, index);
         AtomicLong cancelAt = new AtomicLong();
         Progress p = new Progress() {
             @Override
@@ -88,14 +88,14 @@ class SimulationThreadsTest {
     }
 
     /** @return a route between points near opposite corners of the grid (random grids have one-way dead ends) */
-    private static Path longRoute(Weighting w, LocationIndex index) {
+    private static EdgePath longRoute(Weighting w, LocationIndex index) {
         var b = index.graph().bounds();
         double dLat = b.maxLat() - b.minLat();
         double dLon = b.maxLon() - b.minLon();
         for (int k = 0; k < 40; k++) {
             double inset = 0.02 * (k % 20);
             double flip = k < 20 ? 0 : 0.01;
-            Path r = SimTestGraphs.route(w, index, b.minLat() + (inset + flip) * dLat, b.minLon() + inset * dLon,
+            EdgePath r = SimTestGraphs.route(w, index, b.minLat() + (inset + flip) * dLat, b.minLon() + inset * dLon,
                     b.maxLat() - inset * dLat, b.maxLon() - (inset + flip) * dLon);
             if (r != null && r.lengthM() > 0.8 * Math.max(dLat * 111_000, dLon * 71_000)) {
                 return r;

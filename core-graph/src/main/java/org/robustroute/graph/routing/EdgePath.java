@@ -13,7 +13,7 @@ import org.robustroute.graph.util.IntList;
  * A route: a sequence of edge segments, each a whole edge or (at the ends, and at via points) part of one, with
  * its cost, travel time and length.
  */
-public final class Path {
+public final class EdgePath {
 
     /**
      * A stretch of one edge between two fractions of its length, in edge direction.
@@ -36,7 +36,7 @@ public final class Path {
     private final double lengthM;
     private final int visited;
 
-    private Path(Graph graph, List<Segment> segments, double weight, double timeS, double lengthM, int visited) {
+    private EdgePath(Graph graph, List<Segment> segments, double weight, double timeS, double lengthM, int visited) {
         this.graph = graph;
         this.segments = Collections.unmodifiableList(segments);
         this.weight = weight;
@@ -46,7 +46,7 @@ public final class Path {
     }
 
     /** @return a path over the segments, with cost and time from the weighting */
-    public static Path of(Weighting w, List<Segment> segments, int visited) {
+    public static EdgePath of(Weighting w, List<Segment> segments, int visited) {
         double weight = 0;
         double time = 0;
         double length = 0;
@@ -59,11 +59,11 @@ public final class Path {
             time += share * w.time(s.edge());
             length += share * w.graph().length(s.edge());
         }
-        return new Path(w.graph(), new ArrayList<>(segments), weight, time, length, visited);
+        return new EdgePath(w.graph(), new ArrayList<>(segments), weight, time, length, visited);
     }
 
     /** @return a path over whole edges */
-    public static Path ofEdges(Weighting w, int[] edges, int visited) {
+    public static EdgePath ofEdges(Weighting w, int[] edges, int visited) {
         List<Segment> segs = new ArrayList<>(edges.length);
         for (int e : edges) {
             segs.add(new Segment(e, 0, 1));
@@ -72,10 +72,10 @@ public final class Path {
     }
 
     /** @return the legs joined in order, costs added */
-    public static Path concat(Weighting w, List<Path> legs) {
+    public static EdgePath concat(Weighting w, List<EdgePath> legs) {
         List<Segment> segs = new ArrayList<>();
         int visited = 0;
-        for (Path p : legs) {
+        for (EdgePath p : legs) {
             segs.addAll(p.segments);
             visited += p.visited;
         }
