@@ -1,5 +1,7 @@
 package org.robustroute.robustness.config;
 
+import org.robustroute.graph.config.ConfigFiles;
+import org.robustroute.graph.config.ConfigNode;
 import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.Map;

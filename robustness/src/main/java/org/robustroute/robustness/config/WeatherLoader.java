@@ -1,5 +1,7 @@
 package org.robustroute.robustness.config;
 
+import org.robustroute.graph.config.ConfigFiles;
+import org.robustroute.graph.config.ConfigNode;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.robustness.Weather;

@@ -11,7 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.robustroute.graph.DataException;
-import org.robustroute.robustness.config.ConfigNode;
+import org.robustroute.graph.config.ConfigNode;
 
 /**
  * Reads threats from a GeoJSON FeatureCollection. Points carry {@code kind} (eye-linear, eye-exponential,

@@ -1,4 +1,4 @@
-package org.robustroute.robustness.config;
+package org.robustroute.graph.config;
 
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonProcessingException;

@@ -1,4 +1,4 @@
-package org.robustroute.robustness.config;
+package org.robustroute.graph.config;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -8,12 +8,12 @@ import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 
 /** Opens a named config file ({@code DIR/NAME.yaml} through a {@link ConfigSource}) or a file given by path. */
-final class ConfigFiles {
+public final class ConfigFiles {
     private ConfigFiles() {
     }
 
     /** @return true when the argument names a file rather than a packaged name */
-    static boolean isPath(String nameOrPath) {
+    public static boolean isPath(String nameOrPath) {
         return nameOrPath.endsWith(".yaml") || nameOrPath.endsWith(".yml") || nameOrPath.contains("/")
                 || nameOrPath.contains("\\");
     }
@@ -22,7 +22,7 @@ final class ConfigFiles {
      * @param dir  folder inside the config directory, for example {@code vehicles}
      * @param what for messages, for example {@code vehicle}
      */
-    static ConfigNode open(ConfigSource source, String dir, String nameOrPath, String what) {
+    public static ConfigNode open(ConfigSource source, String dir, String nameOrPath, String what) {
         if (nameOrPath == null || nameOrPath.isBlank()) {
             throw new DataException("no " + what + " given: name one of config/" + dir + "/ or give a YAML file");
         }
@@ -50,12 +50,12 @@ final class ConfigFiles {
     }
 
     /** Opens a fixed config file such as {@code soils.yaml}. */
-    static ConfigNode open(ConfigSource source, String relative) {
+    public static ConfigNode open(ConfigSource source, String relative) {
         return ConfigNode.parse(source.open(relative), source.describe(relative));
     }
 
     /** @return the name part of a path or name, without .yaml */
-    static String baseName(String nameOrPath) {
+    public static String baseName(String nameOrPath) {
         String n = Path.of(nameOrPath).getFileName().toString();
         int dot = n.lastIndexOf('.');
         return dot > 0 ? n.substring(0, dot) : n;
