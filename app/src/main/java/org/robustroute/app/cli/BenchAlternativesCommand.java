@@ -21,6 +21,7 @@ import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -32,8 +33,8 @@ import picocli.CommandLine.Option;
 @Command(name = "alternatives", mixinStandardHelpOptions = true,
         description = "Benchmark alternative routes against a single bidirectional Dijkstra; one JSON line per figure.")
 public final class BenchAlternativesCommand implements Callable<Integer> {
-    @Option(names = "--graph", required = true, description = "graph file (.rrg)")
-    Path graph;
+    @Mixin
+    GraphOption graph;
 
     @Option(names = "--pairs", defaultValue = "1000",
             description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
@@ -56,15 +57,15 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
     @Option(names = "--ranking", description = "candidate order for both settings: PLATEAU (default) or COST")
     AlternativeParams.Ranking ranking;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() {
         if (pairs < 1) {
             throw new DataException("--pairs must be at least 1, got " + pairs);
         }
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         AlternativeParams ours = AlternativeConfig.load(cs);
         try {
             if (maxStretch != null) {
@@ -83,9 +84,9 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         }
         RoadSpeeds speeds = RoadConfig.load(cs);
         RoutingConfig rc = RoutingConfig.load(cs);
-        Graph g = CliSupport.loadGraph(graph);
+        Graph g = graph.load();
         FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(g, pairs, seed, graph);
+        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(g, pairs, seed, graph.file());
         BenchJson.of("alternatives", "graph").with("nodes", g.nodeCount()).with("edges", g.edgeCount())
                 .with("pairs", queries.size()).with("seed", seed).print();
 

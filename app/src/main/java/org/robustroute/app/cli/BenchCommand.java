@@ -7,7 +7,8 @@ import picocli.CommandLine.Command;
  * {@code robustroute bench ...}: performance figures, one JSON object per line on standard output, so that runs
  * can be compared. Each benchmark is its own subcommand class.
  */
-@Command(name = "bench", description = "Measure performance; prints one JSON line per figure.",
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        description = "Measure performance; prints one JSON line per figure.",
         subcommands = {
                 BenchRoutingCommand.class,
                 BenchPreprocessCommand.class,

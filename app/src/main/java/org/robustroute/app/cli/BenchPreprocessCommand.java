@@ -21,6 +21,7 @@ import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -61,12 +62,12 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
     @Option(names = "--reuse", description = "keep generated rasters of the right size found in --tmp")
     boolean reuse;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() throws IOException {
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         TerrainParams params = TerrainParams.load(cs);
         if (spacing != null) {
             params = params.withSpacing(spacing);

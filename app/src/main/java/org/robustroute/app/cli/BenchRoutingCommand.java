@@ -19,6 +19,7 @@ import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -43,12 +44,12 @@ public final class BenchRoutingCommand implements Callable<Integer> {
     @Option(names = "--pairs-file", description = "CSV with columns id,lat1,lon1,lat2,lon2 instead of random pairs")
     Path pairsFile;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() throws IOException {
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         RoadSpeeds speeds = RoadConfig.load(cs);
         RoutingConfig rc = RoutingConfig.load(cs);
         if (graph == null && osm == null) {

@@ -1,6 +1,5 @@
 package org.robustroute.app.cli;
 
-import java.nio.file.Path;
 import org.robustroute.graph.routing.EdgePath;
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -13,12 +12,12 @@ import org.robustroute.graph.routing.Snap;
 import org.robustroute.robustness.sim.BlockVerdict;
 import org.robustroute.robustness.sim.DetourMethod;
 import org.robustroute.robustness.sim.EdgeLocator;
-import org.robustroute.robustness.sim.PenaltyModel;
 import org.robustroute.robustness.sim.RoadblockSimulator;
 import org.robustroute.robustness.sim.RouteSimulation;
 import org.robustroute.robustness.sim.SimulationConfig;
 import org.robustroute.robustness.sim.SimulationSettings;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -33,9 +32,8 @@ public final class BenchSimulateCommand implements Callable<Integer> {
     private static final String BENCH = "simulate";
     private static final int WARM_UP_RUNS = 3;
 
-    @Option(names = "--graph", required = true, description = "graph file (.rrg), ideally the merged road + "
-            + "terrain graph")
-    Path graph;
+    @Mixin
+    GraphOption graph;
 
     @Option(names = "--from", defaultValue = "50.0400,11.6000",
             description = "start LAT,LON (default ${DEFAULT-VALUE})")
@@ -45,53 +43,44 @@ public final class BenchSimulateCommand implements Callable<Integer> {
             + "${DEFAULT-VALUE})")
     String to;
 
-    @Option(names = "--spacing", defaultValue = "25", description = "metres between points (default ${DEFAULT-VALUE})")
-    double spacingM;
+    /** Metres between points when {@code --spacing} is not given: denser than the simulation's default. */
+    static final double DEFAULT_SPACING_M = 25;
 
-    @Option(names = "--radius", description = "roadblock radius, metres (default: config/simulation.yaml)")
-    Double radiusM;
+    @Mixin
+    RoadblockOptions roadblocks;
 
-    @Option(names = "--model", description = "discovered or known (default: config/simulation.yaml)")
-    String model;
-
-    @Option(names = "--weather", description = "weather preset or YAML file (vehicle + weather model)")
-    String weather;
-
-    @Option(names = "--vehicle", description = "vehicle name or YAML file (vehicle + weather model)")
-    String vehicle;
+    @Mixin
+    ConditionsOptions conditions;
 
     @Option(names = "--repeat", defaultValue = "3", description = "timed runs per figure, the best is reported "
             + "(default ${DEFAULT-VALUE})")
     int repeat;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() {
         if (repeat < 1) {
             throw new org.robustroute.graph.DataException("--repeat " + repeat + ": give 1 or more");
         }
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         long t0 = System.nanoTime();
-        Graph g = CliSupport.loadGraph(graph);
-        BenchJson.of(BENCH, "graph").with("file", graph.getFileName().toString()).with("nodes", g.nodeCount())
+        Graph g = graph.load();
+        BenchJson.of(BENCH, "graph").with("file", graph.file().getFileName().toString()).with("nodes", g.nodeCount())
                 .with("edges", g.edgeCount()).with("load_s", (System.nanoTime() - t0) / 1e9).print();
-        SimulateCommand.Setup setup = SimulateCommand.Setup.of(g, cs, weather, vehicle);
+        SimulateCommand.Setup setup = SimulateCommand.Setup.of(g, cs, conditions);
+        double spacingM = roadblocks.spacingM() != null ? roadblocks.spacingM() : DEFAULT_SPACING_M;
         LocationIndex index = new LocationIndex(g);
         Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
         Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
         EdgePath route = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
         if (route == null || route.isEmpty()) {
-            throw new org.robustroute.graph.DataException("no route from " + from + " to " + to + " in " + graph);
+            throw new org.robustroute.graph.DataException("no route from " + from + " to " + to + " in "
+                    + graph.file());
         }
-        SimulationSettings s = SimulationConfig.load(cs).withSpacing(spacingM).withMergeRuns(false);
-        if (radiusM != null) {
-            s = s.withRadius(radiusM);
-        }
-        if (model != null) {
-            s = s.withModel(PenaltyModel.parse(model));
-        }
+        SimulationSettings s = roadblocks.applyRadiusAndModel(SimulationConfig.load(cs).withSpacing(spacingM)
+                .withMergeRuns(false));
         EdgeLocator locator = new EdgeLocator(index);
         BenchJson.of(BENCH, "route").with("weighting", setup.weighting.name()).with("length_m", route.lengthM())
                 .with("time_s", route.timeS()).with("at_least_8km", route.lengthM() >= 8000)

@@ -12,6 +12,7 @@ import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
 import org.robustroute.robustness.config.WeatherLoader;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -21,8 +22,8 @@ import picocli.CommandLine.Option;
 @Command(name = "weighting", mixinStandardHelpOptions = true,
         description = "Benchmark building the conditions weighting per weather and reading its edge weights.")
 public final class BenchWeightingCommand implements Callable<Integer> {
-    @Option(names = "--graph", required = true, description = "graph file (.rrg), ideally with terrain")
-    Path graph;
+    @Mixin
+    GraphOption graph;
 
     @Option(names = "--vehicle", description = "vehicle name or YAML file (default radar-truck)")
     String vehicle;
@@ -38,16 +39,16 @@ public final class BenchWeightingCommand implements Callable<Integer> {
             + "(default ${DEFAULT-VALUE})")
     int rounds;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() {
         if (rounds < 1) {
             throw new IllegalArgumentException("--rounds must be at least 1");
         }
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
-        Graph g = CliSupport.loadGraph(graph);
+        ConfigSource cs = config.source();
+        Graph g = graph.load();
         RoadSpeeds speeds = RoadConfig.load(cs);
         Conditions base = Conditions.load(cs, vehicle, null, null);
         ConditionsWeighting last = null;

@@ -18,11 +18,8 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.Graph;
-import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.index.LocationIndex;
-import org.robustroute.graph.osm.ImportResult;
-import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.EdgePath.Segment;
 import org.robustroute.graph.alt.Alternative;
@@ -48,6 +45,7 @@ import org.robustroute.robustness.sim.SimulationSettings;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -74,8 +72,8 @@ public final class DemoCommand implements Callable<Integer> {
     @Option(names = "--out", defaultValue = "demo-output", description = "output folder (default: ${DEFAULT-VALUE})")
     Path out;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Option(names = "--gui", description = "open the desktop application on the demo graph when done")
     boolean gui;
@@ -84,7 +82,7 @@ public final class DemoCommand implements Callable<Integer> {
     public Integer call() throws IOException, InterruptedException {
         Path dir = DataLocator.locate(data);
         Files.createDirectories(out);
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         RoadSpeeds speeds = RoadConfig.load(cs);
         RoutingConfig rc = RoutingConfig.load(cs);
         ConsoleProgress progress = new ConsoleProgress(System.err);
@@ -105,7 +103,7 @@ public final class DemoCommand implements Callable<Integer> {
         }
         paretoFront(dry, index, rc);
         if (gui) {
-            GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES));
+            GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES), cs);
         }
         return 0;
     }

@@ -10,14 +10,15 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.RoutingConfig;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code robustroute export}: the graph's nodes and edges with every attribute, for QGIS and the like. */
 @Command(name = "export", mixinStandardHelpOptions = true,
         description = "Write the graph (or the part inside --bbox) as GeoJSON with all node and edge attributes.")
 public final class ExportCommand implements Callable<Integer> {
-    @Option(names = "--graph", required = true, description = "graph file (.rrg)")
-    Path graph;
+    @Mixin
+    GraphOption graph;
 
     @Option(names = "--geojson", required = true, description = "GeoJSON file to write")
     Path geojson;
@@ -25,14 +26,14 @@ public final class ExportCommand implements Callable<Integer> {
     @Option(names = "--bbox", description = "only this part: MINLON,MINLAT,MAXLON,MAXLAT (degrees)")
     String bbox;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() {
-        Graph g = CliSupport.loadGraph(graph);
+        Graph g = graph.load();
         BBox box = bbox == null ? null : BBox.parse(bbox);
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         RoutingConfig rc = RoutingConfig.load(cs);
         FastestWeighting w = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
         ConsoleProgress progress = new ConsoleProgress(System.err);

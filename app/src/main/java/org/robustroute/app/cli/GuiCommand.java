@@ -5,7 +5,9 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import org.robustroute.app.gui.MainFrame;
 import org.robustroute.app.gui.RobustRouteApp;
+import org.robustroute.graph.ConfigSource;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code robustroute gui [--graph FILE]}: the desktop application. */
@@ -21,20 +23,21 @@ public final class GuiCommand implements Callable<Integer> {
     @Option(names = "--classes", paramLabel = "FILE", description = "land-class raster (LAS codes) shown in colour")
     Path classes;
 
+    @Mixin
+    ConfigOption config;
+
     @Override
     public Integer call() throws InterruptedException {
-        openAndWait(graph, dem, classes);
+        openAndWait(graph, dem, classes, config.source());
         return 0;
     }
 
-    /** Opens the application on the graph file (or none) and returns when its window is closed. */
-    static void openAndWait(Path graph) throws InterruptedException {
-        openAndWait(graph, null, null);
-    }
-
-    /** As {@link #openAndWait(Path)}, also showing the rasters (either may be null) as map layers. */
-    static void openAndWait(Path graph, Path dem, Path classes) throws InterruptedException {
-        MainFrame frame = RobustRouteApp.open(graph, dem, classes);
+    /**
+     * Opens the application on the graph file (or none), also showing the rasters (either may be null) as map
+     * layers, with the configuration of the source, and returns when its window is closed.
+     */
+    static void openAndWait(Path graph, Path dem, Path classes, ConfigSource config) throws InterruptedException {
+        MainFrame frame = RobustRouteApp.open(graph, dem, classes, config);
         CountDownLatch closed = new CountDownLatch(1);
         frame.addWindowListener(new java.awt.event.WindowAdapter() {
             @Override

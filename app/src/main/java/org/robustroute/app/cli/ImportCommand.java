@@ -6,6 +6,7 @@ import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.osm.OsmImporter;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code robustroute import}: OSM roads into a graph file. */
@@ -18,13 +19,13 @@ public final class ImportCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, description = "graph file to write (.rrg)")
     Path out;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() {
         ConsoleProgress progress = new ConsoleProgress(System.err);
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         org.robustroute.graph.osm.ImportResult result = OsmImporter.importFile(osm, cs, progress);
         GraphFile.write(result.graph(), out, progress);
         progress.finishLine();

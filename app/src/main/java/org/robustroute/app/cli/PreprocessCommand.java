@@ -16,6 +16,7 @@ import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code robustroute preprocess}: OSM roads merged with the off-road terrain grid into a graph file. */
@@ -53,8 +54,8 @@ public final class PreprocessCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, description = "graph file to write (.rrg)")
     Path out;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() {
@@ -66,7 +67,7 @@ public final class PreprocessCommand implements Callable<Integer> {
         if (writeClasses != null && !classesFromOsm) {
             throw new DataException("--write-classes needs --classes-from-osm (it writes the classes derived from OSM)");
         }
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         TerrainParams params = TerrainParams.load(cs);
         if (spacing != null) {
             params = params.withSpacing(spacing);

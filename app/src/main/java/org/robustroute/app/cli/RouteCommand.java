@@ -26,20 +26,18 @@ import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code robustroute route}: the fastest (or shortest) route between two points, optionally via others. */
 @Command(name = "route", mixinStandardHelpOptions = true,
         description = "Route between two points on a graph file and print length, time and the roads taken.")
 public final class RouteCommand implements Callable<Integer> {
-    @Option(names = "--graph", required = true, description = "graph file (.rrg)")
-    Path graph;
+    @Mixin
+    GraphOption graph;
 
-    @Option(names = "--from", required = true, description = "start as LAT,LON (degrees)")
-    String from;
-
-    @Option(names = "--to", required = true, description = "destination as LAT,LON (degrees)")
-    String to;
+    @Mixin
+    EndpointOptions endpoints;
 
     @Option(names = "--via", description = "via point as LAT,LON; repeat for several, in order")
     List<String> via = new ArrayList<>();
@@ -56,8 +54,8 @@ public final class RouteCommand implements Callable<Integer> {
     @Option(names = "--gpx", description = "write the route as GPX to this file")
     Path gpx;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Option(names = "--alternatives", defaultValue = "0",
             description = "also find up to K admissible alternatives to the best route (default ${DEFAULT-VALUE})")
@@ -70,17 +68,9 @@ public final class RouteCommand implements Callable<Integer> {
             + "(default 0.6)")
     Double maxShare;
 
-    @Option(names = "--vehicle", description = "vehicle: a name of config/vehicles/ or a YAML file; with --weather or "
-            + "--threats, routes use the conditions and print their robustness index (default radar-truck)")
-    String vehicle;
-
-    @Option(names = "--weather", description = "weather: a preset of config/weather/ (dry-summer, after-rain, frozen) "
-            + "or a YAML file (default dry-summer)")
-    String weather;
-
-    @Option(names = "--threats", description = "threats as GeoJSON: points (kind, range_m, rate_per_min) and no-go or "
-            + "penalty polygons")
-    Path threats;
+    /** With any of them, routes use the conditions and print their robustness index. */
+    @Mixin
+    ConditionsOptions conditionOptions;
 
     @Option(names = "--pareto", description = "print the supported Pareto front of time against robustness: the "
             + "fastest, the most robust and the distinct trade-offs (needs the vehicle and weather model; without "
@@ -92,18 +82,18 @@ public final class RouteCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Graph g = CliSupport.loadGraph(graph);
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        Graph g = graph.load();
+        ConfigSource cs = config.source();
         RoutingConfig rc = RoutingConfig.load(cs);
         Weighting w = weighting(g, cs, rc);
         AlgorithmKind kind = algorithm != null ? AlgorithmKind.parse(algorithm) : rc.algorithm();
         LocationIndex index = new LocationIndex(g);
         List<Snap> points = new ArrayList<>();
-        points.add(snap(index, w, "--from", from, rc));
+        points.add(snap(index, w, "--from", endpoints.from(), rc));
         for (String v : via) {
             points.add(snap(index, w, "--via", v, rc));
         }
-        points.add(snap(index, w, "--to", to, rc));
+        points.add(snap(index, w, "--to", endpoints.to(), rc));
         if (pareto) {
             if (!via.isEmpty() || alternatives > 0) {
                 throw new DataException("--pareto cannot be combined with --via or --alternatives: the front is "
@@ -123,8 +113,9 @@ public final class RouteCommand implements Callable<Integer> {
         Router router = new Router(w, kind);
         EdgePath p = router.routeVia(points);
         if (p == null) {
-            throw new DataException("no route from " + from + " to " + to + (via.isEmpty() ? "" : " via " + via)
-                    + " in " + graph + ": the points lie in parts of the graph that do not connect");
+            throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to()
+                    + (via.isEmpty() ? "" : " via " + via)
+                    + " in " + graph.file() + ": the points lie in parts of the graph that do not connect");
         }
         System.out.printf(Locale.ROOT, "route (%s, %s): %s, %s, %d nodes settled%n", w.name(), kind.cliName(),
                 CliSupport.formatLength(p.lengthM()), CliSupport.formatDuration(p.timeS()), p.visitedNodes());
@@ -137,7 +128,8 @@ public final class RouteCommand implements Callable<Integer> {
     private void printPareto(Snap a, Snap b) {
         List<ParetoRoute> front = new ParetoRoutes(conditions).front(a, b);
         if (front.isEmpty()) {
-            throw new DataException("no route from " + from + " to " + to + " in " + graph
+            throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
+                    + graph.file()
                     + " for this vehicle and weather");
         }
         List<EdgePath> paths = new ArrayList<>();
@@ -177,7 +169,8 @@ public final class RouteCommand implements Callable<Integer> {
         }
         AlternativeSet set = new AlternativeRoutes(w, params).find(a, b);
         if (!set.found()) {
-            throw new DataException("no route from " + from + " to " + to + " in " + graph
+            throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
+                    + graph.file()
                     + ": the points lie in parts of the graph that do not connect");
         }
         List<EdgePath> paths = new ArrayList<>();
@@ -207,8 +200,9 @@ public final class RouteCommand implements Callable<Integer> {
 
     private Weighting weighting(Graph g, ConfigSource cs, RoutingConfig rc) {
         Weighting time = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        if (pareto || RouteConditions.requested(vehicle, weather, threats)) {
-            conditions = RouteConditions.weighting(g, cs, RoadConfig.load(cs), vehicle, weather, threats);
+        if (pareto || conditionOptions.requested()) {
+            conditions = new org.robustroute.robustness.ConditionsWeighting(g, RoadConfig.load(cs),
+                    conditionOptions.load(cs));
             time = conditions;
         }
         return switch (weighting.toLowerCase(Locale.ROOT)) {

@@ -1,35 +1,15 @@
 package org.robustroute.app.cli;
 
-import java.nio.file.Path;
 import org.robustroute.graph.routing.EdgePath;
-import org.robustroute.graph.ConfigSource;
-import org.robustroute.graph.Graph;
-import org.robustroute.graph.RoadSpeeds;
-import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
 import org.robustroute.robustness.index.RouteRobustness;
 
 /**
- * The {@code --vehicle}, {@code --weather} and {@code --threats} options of {@code route}: a conditions-aware
- * weighting and the robustness index printed with each route.
+ * The robustness index printed with each route of {@code route} when it runs with the conditions weighting
+ * ({@link ConditionsOptions}).
  */
 final class RouteConditions {
     private RouteConditions() {
-    }
-
-    /** @return true when any of the options was given */
-    static boolean requested(String vehicle, String weather, Path threats) {
-        return vehicle != null || weather != null || threats != null;
-    }
-
-    /**
-     * @param vehicle a name of config/vehicles/ or a YAML file, null for the default truck
-     * @param weather a preset or a YAML file, null for dry-summer
-     * @param threats a GeoJSON file or null
-     */
-    static ConditionsWeighting weighting(Graph g, ConfigSource cs, RoadSpeeds speeds, String vehicle, String weather,
-                                         Path threats) {
-        return new ConditionsWeighting(g, speeds, Conditions.load(cs, vehicle, weather, threats));
     }
 
     /**

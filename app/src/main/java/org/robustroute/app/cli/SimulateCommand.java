@@ -33,7 +33,6 @@ import org.robustroute.robustness.index.RobustnessIndex;
 import org.robustroute.robustness.index.RouteRobustness;
 import org.robustroute.robustness.sim.DetourMethod;
 import org.robustroute.robustness.sim.EdgeLocator;
-import org.robustroute.robustness.sim.PenaltyModel;
 import org.robustroute.robustness.sim.RoadblockSimulator;
 import org.robustroute.robustness.sim.RouteSimulation;
 import org.robustroute.robustness.sim.RouteStatistics;
@@ -42,7 +41,11 @@ import org.robustroute.robustness.sim.SimulationRun;
 import org.robustroute.robustness.sim.SimulationSettings;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Spec;
 
 /**
  * {@code robustroute simulate}: roadblocks along the route (and its alternatives), the detour penalty of each, the
@@ -52,33 +55,27 @@ import picocli.CommandLine.Option;
         description = "Simulate roadblocks along a route and its alternatives; write a JSON report "
                 + "(and GeoJSON, histogram PNG).")
 public final class SimulateCommand implements Callable<Integer> {
-    @Option(names = "--graph", required = true, description = "graph file (.rrg)")
-    Path graph;
+    @Mixin
+    GraphOption graph;
 
-    @Option(names = "--from", required = true, description = "start as LAT,LON (degrees)")
-    String from;
-
-    @Option(names = "--to", required = true, description = "destination as LAT,LON (degrees)")
-    String to;
+    @Mixin
+    EndpointOptions endpoints;
 
     @Option(names = "--alternatives", defaultValue = "0",
             description = "also simulate up to K admissible alternatives (default ${DEFAULT-VALUE})")
     int alternatives;
 
-    @ArgGroup(exclusive = true)
-    Sampling sampling;
+    /** --spacing, --radius, --model. */
+    @Mixin
+    RoadblockOptions roadblocks;
 
-    static final class Sampling {
-        @Option(names = "--spacing", description = "metres between equidistant sample points "
-                + "(default: config/simulation.yaml)")
-        Double spacingM;
-
-        @ArgGroup(exclusive = false)
-        RandomSampling random;
-    }
+    /** Random sampling instead of equidistant points; exclusive with --spacing. */
+    @ArgGroup(exclusive = false)
+    RandomSampling random;
 
     static final class RandomSampling {
-        @Option(names = "--random", required = true, description = "N random (Monte Carlo) sample points per route")
+        @Option(names = "--random", required = true, description = "N random (Monte Carlo) sample points per route "
+                + "instead of a point every --spacing metres")
         int points;
 
         @Option(names = "--seed", defaultValue = "1",
@@ -86,22 +83,12 @@ public final class SimulateCommand implements Callable<Integer> {
         long seed;
     }
 
-    @Option(names = "--radius", description = "roadblock radius, metres (default: config/simulation.yaml)")
-    Double radiusM;
-
-    @Option(names = "--model", description = "discovered or known (default: config/simulation.yaml)")
-    String model;
-
     @Option(names = "--method", defaultValue = "fast",
             description = "fast (exact A* method) or naive (one full Dijkstra per block; for checking)")
     String method;
 
-    @Option(names = "--weather", description = "weather preset (dry-summer, after-rain, frozen) or YAML file; "
-            + "with --weather or --vehicle the vehicle/weather model decides costs and closures")
-    String weather;
-
-    @Option(names = "--vehicle", description = "vehicle name of config/vehicles or YAML file")
-    String vehicle;
+    @Mixin
+    ConditionsOptions conditions;
 
     @Option(names = "--threads", description = "worker threads (default: config/simulation.yaml, 0 = one per "
             + "processor)")
@@ -116,18 +103,25 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--histogram", description = "write the penalty histogram as PNG")
     Path histogram;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
+
+    @Spec
+    CommandSpec spec;
 
     @Override
     public Integer call() {
-        Graph g = CliSupport.loadGraph(graph);
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
-        Setup setup = Setup.of(g, cs, weather, vehicle);
+        if (random != null && roadblocks.spacingM() != null) {
+            throw new ParameterException(spec.commandLine(), "Error: --spacing and --random are mutually exclusive "
+                    + "(specify only one)");
+        }
+        Graph g = graph.load();
+        ConfigSource cs = config.source();
+        Setup setup = Setup.of(g, cs, conditions);
         SimulationSettings s = settings(cs);
         LocationIndex index = new LocationIndex(g);
-        Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
-        Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
+        Snap a = RouteCommand.snap(index, setup.weighting, "--from", endpoints.from(), setup.routing);
+        Snap b = RouteCommand.snap(index, setup.weighting, "--to", endpoints.to(), setup.routing);
         List<String> labels = new ArrayList<>();
         List<EdgePath> paths = routes(setup, cs, a, b, labels);
         ConsoleProgress progress = new ConsoleProgress(System.err);
@@ -140,9 +134,9 @@ public final class SimulateCommand implements Callable<Integer> {
             routes.add(new SimulatedRoute(labels.get(i), sim, index(setup, cs, sim)));
         }
         Map<String, String> about = new LinkedHashMap<>();
-        about.put("graph", graph.toString());
-        about.put("from", from);
-        about.put("to", to);
+        about.put("graph", graph.file().toString());
+        about.put("from", endpoints.from());
+        about.put("to", endpoints.to());
         about.put("weighting", setup.weighting.name());
         about.put("penalty_unit", "s");
         SimulationReport.write(out, about, routes, run);
@@ -157,23 +151,17 @@ public final class SimulateCommand implements Callable<Integer> {
     }
 
     private SimulationSettings settings(ConfigSource cs) {
-        SimulationSettings s = SimulationConfig.load(cs);
+        SimulationSettings s = roadblocks.applyRadiusAndModel(SimulationConfig.load(cs));
         try {
-            if (sampling != null && sampling.spacingM != null) {
-                s = s.withSpacing(sampling.spacingM);
+            if (roadblocks.spacingM() != null) {
+                s = s.withSpacing(roadblocks.spacingM());
             }
-            if (sampling != null && sampling.random != null) {
-                if (sampling.random.points <= 0) {
-                    throw new DataException("--random " + sampling.random.points + ": give a positive number of "
+            if (random != null) {
+                if (random.points <= 0) {
+                    throw new DataException("--random " + random.points + ": give a positive number of "
                             + "sample points");
                 }
-                s = s.withRandom(sampling.random.points, sampling.random.seed);
-            }
-            if (radiusM != null) {
-                s = s.withRadius(radiusM);
-            }
-            if (model != null) {
-                s = s.withModel(PenaltyModel.parse(model));
+                s = s.withRandom(random.points, random.seed);
             }
             if (threads != null) {
                 s = s.withThreads(threads);
@@ -210,13 +198,14 @@ public final class SimulateCommand implements Callable<Integer> {
             }
         }
         if (paths.isEmpty()) {
-            throw new DataException("no route from " + from + " to " + to + " in " + graph
+            throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
+                    + graph.file()
                     + ": the points lie in parts of the graph that do not connect"
                     + (setup.conditions ? " under this vehicle and weather" : ""));
         }
         if (paths.get(0).isEmpty()) {
-            throw new DataException("--from " + from + " and --to " + to + " snap to the same point: nothing to "
-                    + "simulate");
+            throw new DataException("--from " + endpoints.from() + " and --to " + endpoints.to()
+                    + " snap to the same point: nothing to simulate");
         }
         return paths;
     }
@@ -261,11 +250,11 @@ public final class SimulateCommand implements Callable<Integer> {
             this.conditions = conditions;
         }
 
-        /** Plain fastest routing, or the vehicle + weather model when either is named. */
-        static Setup of(Graph g, ConfigSource cs, String weather, String vehicle) {
+        /** Plain fastest routing, or the vehicle + weather model (and threats) when any of them is named. */
+        static Setup of(Graph g, ConfigSource cs, ConditionsOptions options) {
             RoutingConfig rc = RoutingConfig.load(cs);
-            if (weather != null || vehicle != null) {
-                Conditions c = Conditions.load(cs, vehicle, weather, null);
+            if (options.requested()) {
+                Conditions c = options.load(cs);
                 return new Setup(new ConditionsWeighting(g, RoadConfig.load(cs), c), rc, true);
             }
             return new Setup(new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh()),

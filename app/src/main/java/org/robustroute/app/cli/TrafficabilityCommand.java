@@ -1,6 +1,5 @@
 package org.robustroute.app.cli;
 
-import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
@@ -17,6 +16,7 @@ import org.robustroute.robustness.model.GoldIce;
 import org.robustroute.robustness.model.SlopeLimits;
 import org.robustroute.robustness.model.Soil;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -26,15 +26,11 @@ import picocli.CommandLine.Option;
 @Command(name = "trafficability", mixinStandardHelpOptions = true,
         description = "Print a vehicle's slope limits per surface and each soil's bearing capacity against moisture.")
 public final class TrafficabilityCommand implements Callable<Integer> {
-    @Option(names = "--vehicle", description = "vehicle name of config/vehicles/ or a YAML file (default radar-truck)")
-    String vehicle;
+    @Mixin
+    VehicleWeatherOptions vehicleWeather;
 
-    @Option(names = "--weather", description = "weather preset (dry-summer, after-rain, frozen) or a YAML file "
-            + "(default dry-summer)")
-    String weather;
-
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Option(names = "--moisture-step", defaultValue = "2", description = "moisture step of the soil tables, %% "
             + "(default ${DEFAULT-VALUE})")
@@ -49,8 +45,8 @@ public final class TrafficabilityCommand implements Callable<Integer> {
         if (!(step > 0) || !(maxMoisture > 0 && maxMoisture <= 100)) {
             throw new IllegalArgumentException("--moisture-step must be positive and --moisture-max in 0 .. 100 %");
         }
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
-        Conditions c = Conditions.load(cs, vehicle, weather, null);
+        ConfigSource cs = config.source();
+        Conditions c = Conditions.load(cs, vehicleWeather.vehicle(), vehicleWeather.weather(), null);
         Vehicle v = c.vehicle();
         Weather w = c.weather();
         ContactPressure cp = v.contactPressure();

@@ -35,12 +35,17 @@ public final class RobustRouteApp {
      * @param classes land-class raster (LAS codes), or null
      */
     public static MainFrame open(Path graphFile, Path dem, Path classes) {
+        return open(graphFile, dem, classes, ConfigSource.defaults());
+    }
+
+    /** As {@link #open(Path, Path, Path)} with the configuration from the given source. */
+    public static MainFrame open(Path graphFile, Path dem, Path classes, ConfigSource config) {
         for (Path p : new Path[]{dem, classes}) {
             if (p != null && !Files.isRegularFile(p)) {
                 throw new DataException("raster " + p + " does not exist: check the path");
             }
         }
-        MainFrame f = open(graphFile, ConfigSource.defaults());
+        MainFrame f = open(graphFile, config);
         SwingUtilities.invokeLater(() -> f.showRasters(dem, classes));
         return f;
     }
