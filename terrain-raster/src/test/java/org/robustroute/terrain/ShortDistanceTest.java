@@ -19,7 +19,7 @@ class ShortDistanceTest {
             double bearing = 2 * Math.PI * r.nextDouble();
             double lat2 = lat + d * Math.cos(bearing) / GeoMath.metresPerDegreeLat();
             double lon2 = lon + d * Math.sin(bearing) / GeoMath.metresPerDegreeLon(lat);
-            assertThat(TerrainMerger.shortDistance(lat, lon, lat2, lon2))
+            assertThat(OffroadEdges.shortDistance(lat, lon, lat2, lon2))
                     .isCloseTo(GeoMath.distance(lat, lon, lat2, lon2), within(1e-3));
         }
     }
