@@ -1,0 +1,93 @@
+package org.robustroute.graph;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * The layout of a graph file ({@code .rrg}): magic, limits and the sections in file order. {@link GraphFile}
+ * documents the format; {@link GraphFileWriter} and {@link GraphFileReader} both follow this one list, so a new
+ * section is added here, in the writer's arrays and in the reader's graph construction.
+ */
+final class GraphFileLayout {
+    static final byte[] MAGIC = "RRGRAPH1".getBytes(StandardCharsets.US_ASCII);
+    /** Bytes of the fixed-size start of the header: magic, version, file length, header length. */
+    static final int FIXED_PREFIX = 8 + 4 + 8 + 4;
+    /** Metadata is a few build parameters; a header claiming more than this is damaged. */
+    static final int MAX_HEADER_BYTES = 64 << 20;
+    /** Transfer buffer size; a multiple of 8 so that no element straddles two chunks. */
+    static final int CHUNK = 1 << 20;
+    static final String REBUILD = "rebuild it with robustroute import";
+
+    private GraphFileLayout() {
+    }
+
+    /**
+     * One array of the graph.
+     *
+     * @param name  the section name written before its elements (ASCII)
+     * @param type  element type: B byte, I int, J long, F float, D double
+     * @param count the number of elements the header counts give it
+     */
+    record Section(String name, char type, long count) {
+        long dataBytes() {
+            return count * elementSize(type);
+        }
+
+        long totalBytes() {
+            return 1 + name.length() + 1 + 8 + dataBytes() + 4;
+        }
+    }
+
+    /** The arrays of the graph in file order, with the element count each must have. */
+    static List<Section> sections(int n, int m, int geom, int names, int nameBytes) {
+        List<Section> s = new ArrayList<>();
+        s.add(new Section("nodeLat", 'D', n));
+        s.add(new Section("nodeLon", 'D', n));
+        s.add(new Section("nodeElevation", 'F', n));
+        s.add(new Section("nodeKind", 'B', n));
+        s.add(new Section("firstEdge", 'I', n + 1L));
+        s.add(new Section("edgeSource", 'I', m));
+        s.add(new Section("edgeTarget", 'I', m));
+        s.add(new Section("edgeLength", 'D', m));
+        s.add(new Section("edgeKind", 'B', m));
+        s.add(new Section("roadClass", 'B', m));
+        s.add(new Section("surface", 'B', m));
+        s.add(new Section("speed", 'F', m));
+        s.add(new Section("grade", 'F', m));
+        s.add(new Section("crossSlope", 'F', m));
+        s.add(new Section("landClass", 'B', m));
+        s.add(new Section("flags", 'I', m));
+        s.add(new Section("wayId", 'J', m));
+        s.add(new Section("nameId", 'I', m));
+        s.add(new Section("geomStart", 'I', m + 1L));
+        s.add(new Section("geomLat", 'D', geom));
+        s.add(new Section("geomLon", 'D', geom));
+        s.add(new Section("firstInEdge", 'I', n + 1L));
+        s.add(new Section("inEdges", 'I', m));
+        s.add(new Section("nameOffsets", 'I', names + 1L));
+        s.add(new Section("nameBytes", 'B', nameBytes));
+        return s;
+    }
+
+    static int elementSize(char type) {
+        switch (type) {
+            case 'B':
+                return 1;
+            case 'I':
+            case 'F':
+                return 4;
+            case 'J':
+            case 'D':
+                return 8;
+            default:
+                throw new IllegalArgumentException("element type " + type);
+        }
+    }
+
+    /** @return the start of every message about the file */
+    static String prefix(Path file) {
+        return "graph file " + file + ": ";
+    }
+}

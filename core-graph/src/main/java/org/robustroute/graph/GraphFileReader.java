@@ -1,0 +1,321 @@
+package org.robustroute.graph;
+
+import static org.robustroute.graph.GraphFileLayout.CHUNK;
+import static org.robustroute.graph.GraphFileLayout.FIXED_PREFIX;
+import static org.robustroute.graph.GraphFileLayout.MAGIC;
+import static org.robustroute.graph.GraphFileLayout.MAX_HEADER_BYTES;
+import static org.robustroute.graph.GraphFileLayout.REBUILD;
+import static org.robustroute.graph.GraphFileLayout.elementSize;
+import static org.robustroute.graph.GraphFileLayout.prefix;
+import static org.robustroute.graph.GraphFileLayout.sections;
+
+import java.io.IOException;
+import java.nio.BufferUnderflowException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.zip.CRC32;
+import org.robustroute.graph.GraphFileLayout.Section;
+
+/**
+ * Reads and checks the header, then the sections of {@link GraphFileLayout} through one direct buffer, then the
+ * ranges of ids, offsets and enum codes; every refusal is a {@link DataException} naming the file.
+ */
+final class GraphFileReader {
+    private final Path file;
+    private final FileChannel ch;
+    private final long size;
+    private long pos;
+    private long expectedSize = -1;
+    private GraphFile.Header header;
+    private int nameByteCount;
+    private ByteBuffer buf;
+    private final CRC32 crc = new CRC32();
+
+    GraphFileReader(Path file, FileChannel ch) throws IOException {
+        this.file = file;
+        this.ch = ch;
+        this.size = ch.size();
+    }
+
+    private DataException fail(String what) {
+        return new DataException(prefix(file) + what);
+    }
+
+    private DataException truncated() {
+        String expected = expectedSize >= 0 ? ", expected " + expectedSize : " inside its header";
+        return fail("file ends after " + size + " bytes" + expected + " (truncated); " + REBUILD);
+    }
+
+    private DataException damaged(String what) {
+        return fail(what + " (file damaged); " + REBUILD);
+    }
+
+    /** Reads exactly {@code b.remaining()} bytes at the current position. */
+    private void readFully(ByteBuffer b) throws IOException {
+        if (pos + b.remaining() > size) {
+            throw truncated();
+        }
+        while (b.hasRemaining()) {
+            int r = ch.read(b, pos);
+            if (r < 0) {
+                throw truncated();
+            }
+            pos += r;
+        }
+    }
+
+    /** Reads and checks the header; call before {@link #readSections}. */
+    GraphFile.Header readHeader() throws IOException {
+        if (size == 0) {
+            throw fail("file is empty (0 bytes), not a graph file; " + REBUILD);
+        }
+        ByteBuffer start = ByteBuffer.allocate((int) Math.min(size, FIXED_PREFIX)).order(ByteOrder.LITTLE_ENDIAN);
+        readFully(start);
+        start.flip();
+        byte[] magic = new byte[Math.min(MAGIC.length, start.remaining())];
+        start.get(magic);
+        if (!Arrays.equals(magic, Arrays.copyOf(MAGIC, magic.length))) {
+            throw fail("not a RobustRoute graph file (wrong magic)");
+        }
+        if (start.remaining() < 4) {
+            throw truncated();
+        }
+        int version = start.getInt();
+        if (version != GraphFile.FORMAT_VERSION) {
+            throw fail("unexpected format version " + version + ", expected " + GraphFile.FORMAT_VERSION + "; " + REBUILD);
+        }
+        if (start.remaining() < 12) {
+            throw truncated();
+        }
+        long fileLength = start.getLong();
+        int headerLength = start.getInt();
+        if (headerLength < FIXED_PREFIX || headerLength > MAX_HEADER_BYTES || fileLength < headerLength) {
+            throw damaged("header is inconsistent (header length " + headerLength + ", file length "
+                    + fileLength + ")");
+        }
+        expectedSize = fileLength;
+        ByteBuffer h = ByteBuffer.allocate(headerLength + 4).order(ByteOrder.LITTLE_ENDIAN);
+        pos = 0;
+        readFully(h);
+        h.flip();
+        crc.reset();
+        crc.update(h.array(), 0, headerLength);
+        if ((int) crc.getValue() != h.getInt(headerLength)) {
+            throw damaged("header fails its checksum");
+        }
+        if (size > fileLength) {
+            throw fail("file has " + size + " bytes, expected " + fileLength
+                    + " (data after the end: not written by RobustRoute or damaged); " + REBUILD);
+        }
+        if (size < fileLength) {
+            throw truncated();
+        }
+        h.position(FIXED_PREFIX).limit(headerLength);
+        try {
+            parseHeader(h, version, fileLength, headerLength);
+        } catch (BufferUnderflowException | NegativeArraySizeException e) {
+            throw damaged("header fields run past the header length " + headerLength);
+        }
+        return header;
+    }
+
+    private void parseHeader(ByteBuffer h, int version, long fileLength, int headerLength) {
+        int n = h.getInt();
+        int m = h.getInt();
+        int geom = h.getInt();
+        int names = h.getInt();
+        int nameBytes = h.getInt();
+        if (n < 0 || m < 0 || geom < 0 || names < 0 || nameBytes < 0) {
+            throw damaged("header has a negative count");
+        }
+        BBox box = new BBox(h.getDouble(), h.getDouble(), h.getDouble(), h.getDouble());
+        int entries = h.getInt();
+        Map<String, String> meta = new LinkedHashMap<>();
+        for (int i = 0; i < entries; i++) {
+            String key = getString(h);
+            meta.put(key, getString(h));
+        }
+        int sectionCount = h.getInt();
+        List<Section> layout = sections(n, m, geom, names, nameBytes);
+        if (sectionCount != layout.size()) {
+            throw damaged("header lists " + sectionCount + " sections, expected " + layout.size());
+        }
+        long sum = headerLength + 4;
+        for (Section s : layout) {
+            sum += s.totalBytes();
+        }
+        if (sum != fileLength) {
+            throw damaged("header counts give " + sum + " bytes, but the header says " + fileLength);
+        }
+        nameByteCount = nameBytes;
+        header = new GraphFile.Header(version, fileLength, n, m, geom, names, box, Collections.unmodifiableMap(meta));
+    }
+
+    private String getString(ByteBuffer h) {
+        int len = h.getInt();
+        if (len < 0) {
+            return null;
+        }
+        if (len > h.remaining()) {
+            throw new BufferUnderflowException();
+        }
+        byte[] b = new byte[len];
+        h.get(b);
+        return new String(b, StandardCharsets.UTF_8);
+    }
+
+    Graph readSections() throws IOException {
+        GraphFile.Header hd = header;
+        List<Section> layout = sections(hd.nodeCount(), hd.edgeCount(), hd.geometryPointCount(),
+                hd.nameCount(), nameByteCount);
+        long largest = 0;
+        for (Section s : layout) {
+            largest = Math.max(largest, s.dataBytes());
+        }
+        buf = ByteBuffer.allocateDirect((int) Math.max(8, Math.min(CHUNK, largest)))
+                .order(ByteOrder.LITTLE_ENDIAN);
+        Map<String, Object> a = new LinkedHashMap<>();
+        for (Section s : layout) {
+            a.put(s.name(), readSection(s));
+        }
+        return checkedGraph(a);
+    }
+
+    /** Checks ids, offsets and enum codes of the sections, then builds the graph from them. */
+    private Graph checkedGraph(Map<String, Object> a) {
+        GraphFile.Header hd = header;
+        int n = hd.nodeCount();
+        int m = hd.edgeCount();
+        int[] nameOffsets = (int[]) a.get("nameOffsets");
+        byte[] nameBytes = (byte[]) a.get("nameBytes");
+        checkOffsets("nameOffsets", nameOffsets, nameBytes.length);
+        String[] names = new String[hd.nameCount()];
+        for (int i = 0; i < names.length; i++) {
+            names[i] = new String(nameBytes, nameOffsets[i], nameOffsets[i + 1] - nameOffsets[i],
+                    StandardCharsets.UTF_8);
+        }
+        checkCodes("nodeKind", (byte[]) a.get("nodeKind"), NodeKind.values().length);
+        checkOffsets("firstEdge", (int[]) a.get("firstEdge"), m);
+        checkIds("edgeSource", (int[]) a.get("edgeSource"), n, "node");
+        checkIds("edgeTarget", (int[]) a.get("edgeTarget"), n, "node");
+        checkCodes("edgeKind", (byte[]) a.get("edgeKind"), EdgeKind.values().length);
+        checkCodes("roadClass", (byte[]) a.get("roadClass"), RoadClass.values().length);
+        checkCodes("surface", (byte[]) a.get("surface"), Surface.values().length);
+        int[] nameId = (int[]) a.get("nameId");
+        for (int e = 0; e < m; e++) {
+            if (nameId[e] < -1 || nameId[e] >= names.length) {
+                throw damaged("section 'nameId' holds " + nameId[e] + " at index " + e + ", not a name id");
+            }
+        }
+        checkOffsets("geomStart", (int[]) a.get("geomStart"), hd.geometryPointCount());
+        checkOffsets("firstInEdge", (int[]) a.get("firstInEdge"), m);
+        checkIds("inEdges", (int[]) a.get("inEdges"), m, "edge");
+        return new Graph((double[]) a.get("nodeLat"), (double[]) a.get("nodeLon"), (float[]) a.get("nodeElevation"),
+                (byte[]) a.get("nodeKind"), (int[]) a.get("firstEdge"), (int[]) a.get("edgeSource"),
+                (int[]) a.get("edgeTarget"), (double[]) a.get("edgeLength"), (byte[]) a.get("edgeKind"),
+                (byte[]) a.get("roadClass"), (byte[]) a.get("surface"), (float[]) a.get("speed"),
+                (float[]) a.get("grade"), (float[]) a.get("crossSlope"), (byte[]) a.get("landClass"),
+                (int[]) a.get("flags"), (long[]) a.get("wayId"), nameId, names, (int[]) a.get("geomStart"),
+                (double[]) a.get("geomLat"), (double[]) a.get("geomLon"), (int[]) a.get("firstInEdge"),
+                (int[]) a.get("inEdges"), hd.metadata());
+    }
+
+    private Object readSection(Section s) throws IOException {
+        ByteBuffer first = ByteBuffer.allocate(1);
+        readFully(first);
+        int nameLen = first.get(0) & 0xFF;
+        ByteBuffer head = ByteBuffer.allocate(nameLen + 1 + 8).order(ByteOrder.LITTLE_ENDIAN);
+        readFully(head);
+        String name = new String(head.array(), 0, nameLen, StandardCharsets.ISO_8859_1);
+        if (!name.equals(s.name())) {
+            throw damaged("section '" + name + "' found where section '" + s.name() + "' belongs");
+        }
+        char type = (char) head.get(nameLen);
+        if (type != s.type()) {
+            throw damaged("section '" + s.name() + "' has element type '" + type + "', expected '" + s.type()
+                    + "'");
+        }
+        long count = head.getLong(nameLen + 1);
+        if (count != s.count()) {
+            throw damaged("section '" + s.name() + "' holds " + count + " values, expected " + s.count()
+                    + " from the header counts");
+        }
+        int len = (int) count;
+        int size = elementSize(type);
+        Object array = switch (type) {
+            case 'B' -> new byte[len];
+            case 'I' -> new int[len];
+            case 'F' -> new float[len];
+            case 'J' -> new long[len];
+            case 'D' -> new double[len];
+            default -> throw new IllegalStateException("type " + type);
+        };
+        crc.reset();
+        if (type == 'B') {
+            ByteBuffer wrap = ByteBuffer.wrap((byte[]) array);
+            readFully(wrap);
+            crc.update((byte[]) array);
+        } else {
+            int perChunk = buf.capacity() / size;
+            for (int off = 0; off < len; off += perChunk) {
+                int k = Math.min(perChunk, len - off);
+                buf.clear().limit(k * size);
+                readFully(buf);
+                buf.flip();
+                crc.update(buf);
+                buf.position(0);
+                switch (type) {
+                    case 'I' -> buf.asIntBuffer().get((int[]) array, off, k);
+                    case 'F' -> buf.asFloatBuffer().get((float[]) array, off, k);
+                    case 'J' -> buf.asLongBuffer().get((long[]) array, off, k);
+                    default -> buf.asDoubleBuffer().get((double[]) array, off, k);
+                }
+            }
+        }
+        ByteBuffer tail = ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN);
+        readFully(tail);
+        if (tail.getInt(0) != (int) crc.getValue()) {
+            throw damaged("section '" + s.name() + "' fails its checksum");
+        }
+        return array;
+    }
+
+    private void checkCodes(String section, byte[] codes, int limit) {
+        for (int i = 0; i < codes.length; i++) {
+            if ((codes[i] & 0xFF) >= limit) {
+                throw damaged("section '" + section + "' holds code " + (codes[i] & 0xFF) + " at index " + i
+                        + ", known codes are 0.." + (limit - 1));
+            }
+        }
+    }
+
+    private void checkIds(String section, int[] ids, int limit, String what) {
+        for (int i = 0; i < ids.length; i++) {
+            if (ids[i] < 0 || ids[i] >= limit) {
+                throw damaged("section '" + section + "' holds " + ids[i] + " at index " + i + ", not a " + what
+                        + " id (0.." + (limit - 1) + ")");
+            }
+        }
+    }
+
+    /** Offsets must start at 0, never decrease and end at the length of what they index. */
+    private void checkOffsets(String section, int[] offsets, int end) {
+        if (offsets[0] != 0 || offsets[offsets.length - 1] != end) {
+            throw damaged("section '" + section + "' runs from " + offsets[0] + " to "
+                    + offsets[offsets.length - 1] + ", expected 0 to " + end);
+        }
+        for (int i = 1; i < offsets.length; i++) {
+            if (offsets[i] < offsets[i - 1]) {
+                throw damaged("section '" + section + "' decreases at index " + i);
+            }
+        }
+    }
+}

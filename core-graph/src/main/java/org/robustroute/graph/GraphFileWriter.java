@@ -1,0 +1,156 @@
+package org.robustroute.graph;
+
+import static org.robustroute.graph.GraphFileLayout.CHUNK;
+import static org.robustroute.graph.GraphFileLayout.MAGIC;
+import static org.robustroute.graph.GraphFileLayout.elementSize;
+import static org.robustroute.graph.GraphFileLayout.sections;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
+import java.nio.charset.StandardCharsets;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.zip.CRC32;
+import org.robustroute.graph.GraphFileLayout.Section;
+
+/** Writes the header and the sections of {@link GraphFileLayout} through one direct buffer. */
+final class GraphFileWriter {
+    private final Graph g;
+    private final FileChannel ch;
+    private final Progress progress;
+    private final ByteBuffer buf = ByteBuffer.allocateDirect(CHUNK).order(ByteOrder.LITTLE_ENDIAN);
+    private final CRC32 crc = new CRC32();
+    private long written;
+    private long total;
+
+    GraphFileWriter(Graph g, FileChannel ch, Progress progress) {
+        this.g = g;
+        this.ch = ch;
+        this.progress = progress;
+    }
+
+    void writeAll() throws IOException {
+        int[] nameOffsets = new int[g.names.length + 1];
+        byte[][] encoded = new byte[g.names.length][];
+        for (int i = 0; i < g.names.length; i++) {
+            encoded[i] = g.names[i].getBytes(StandardCharsets.UTF_8);
+            nameOffsets[i + 1] = Math.addExact(nameOffsets[i], encoded[i].length);
+        }
+        byte[] nameBytes = new byte[nameOffsets[g.names.length]];
+        for (int i = 0; i < encoded.length; i++) {
+            System.arraycopy(encoded[i], 0, nameBytes, nameOffsets[i], encoded[i].length);
+        }
+        int geom = g.geomLat.length;
+        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length);
+        Map<String, Object> arrays = Map.ofEntries(
+                Map.entry("nodeLat", g.lat), Map.entry("nodeLon", g.lon), Map.entry("nodeElevation", g.elevation),
+                Map.entry("nodeKind", g.nodeKind), Map.entry("firstEdge", g.firstEdge),
+                Map.entry("edgeSource", g.edgeSource), Map.entry("edgeTarget", g.edgeTarget),
+                Map.entry("edgeLength", g.edgeLength), Map.entry("edgeKind", g.edgeKind),
+                Map.entry("roadClass", g.roadClass), Map.entry("surface", g.surface), Map.entry("speed", g.speed),
+                Map.entry("grade", g.grade), Map.entry("crossSlope", g.crossSlope),
+                Map.entry("landClass", g.landClass), Map.entry("flags", g.flags), Map.entry("wayId", g.wayId),
+                Map.entry("nameId", g.nameId), Map.entry("geomStart", g.geomStart), Map.entry("geomLat", g.geomLat),
+                Map.entry("geomLon", g.geomLon), Map.entry("firstInEdge", g.firstInEdge),
+                Map.entry("inEdges", g.inEdges), Map.entry("nameOffsets", nameOffsets),
+                Map.entry("nameBytes", nameBytes));
+
+        byte[] header = header(g, geom, g.names.length, nameBytes.length, layout);
+        total = header.length + 4L;
+        for (Section s : layout) {
+            total += s.totalBytes();
+        }
+        ByteBuffer.wrap(header, 12, 8).order(ByteOrder.LITTLE_ENDIAN).putLong(total);
+        crc.reset();
+        crc.update(header);
+        ByteBuffer h = ByteBuffer.allocate(header.length + 4).order(ByteOrder.LITTLE_ENDIAN);
+        h.put(header).putInt((int) crc.getValue()).flip();
+        writeFully(h);
+        for (Section s : layout) {
+            writeSection(s, Objects.requireNonNull(arrays.get(s.name()), s.name()));
+        }
+    }
+
+    /** @return the header without its CRC; the file length field is filled in by the caller */
+    private static byte[] header(Graph g, int geom, int names, int nameBytes, List<Section> layout) {
+        ByteBuffer b = ByteBuffer.allocate(4096).order(ByteOrder.LITTLE_ENDIAN);
+        b.put(MAGIC).putInt(GraphFile.FORMAT_VERSION).putLong(0).putInt(0);
+        b.putInt(g.nodeCount()).putInt(g.edgeCount()).putInt(geom).putInt(names).putInt(nameBytes);
+        BBox box = g.bounds();
+        b.putDouble(box.minLon()).putDouble(box.minLat()).putDouble(box.maxLon()).putDouble(box.maxLat());
+        b.putInt(g.metadata.size());
+        for (Map.Entry<String, String> e : g.metadata.entrySet()) {
+            b = putString(b, e.getKey());
+            b = putString(b, e.getValue());
+        }
+        b = ensure(b, 4);
+        b.putInt(layout.size());
+        b.flip();
+        byte[] out = new byte[b.remaining()];
+        b.get(out);
+        ByteBuffer.wrap(out, 20, 4).order(ByteOrder.LITTLE_ENDIAN).putInt(out.length);
+        return out;
+    }
+
+    private static ByteBuffer putString(ByteBuffer b, String s) {
+        byte[] bytes = s == null ? null : s.getBytes(StandardCharsets.UTF_8);
+        b = ensure(b, 4 + (bytes == null ? 0 : bytes.length));
+        if (bytes == null) {
+            b.putInt(-1);
+        } else {
+            b.putInt(bytes.length).put(bytes);
+        }
+        return b;
+    }
+
+    private static ByteBuffer ensure(ByteBuffer b, int more) {
+        if (b.remaining() >= more) {
+            return b;
+        }
+        ByteBuffer bigger = ByteBuffer.allocate(Math.max(2 * b.capacity(), b.position() + more))
+                .order(ByteOrder.LITTLE_ENDIAN);
+        b.flip();
+        return bigger.put(b);
+    }
+
+    private void writeSection(Section s, Object array) throws IOException {
+        ByteBuffer head = ByteBuffer.allocate(1 + s.name().length() + 1 + 8).order(ByteOrder.LITTLE_ENDIAN);
+        head.put((byte) s.name().length()).put(s.name().getBytes(StandardCharsets.US_ASCII))
+                .put((byte) s.type()).putLong(s.count()).flip();
+        writeFully(head);
+        crc.reset();
+        int size = elementSize(s.type());
+        int perChunk = CHUNK / size;
+        int len = (int) s.count();
+        for (int off = 0; off < len; off += perChunk) {
+            int k = Math.min(perChunk, len - off);
+            buf.clear();
+            switch (s.type()) {
+                case 'B' -> buf.put((byte[]) array, off, k);
+                case 'I' -> buf.asIntBuffer().put((int[]) array, off, k);
+                case 'F' -> buf.asFloatBuffer().put((float[]) array, off, k);
+                case 'J' -> buf.asLongBuffer().put((long[]) array, off, k);
+                case 'D' -> buf.asDoubleBuffer().put((double[]) array, off, k);
+                default -> throw new IllegalStateException("type " + s.type());
+            }
+            buf.position(0).limit(k * size);
+            crc.update(buf);
+            buf.position(0);
+            writeFully(buf);
+            progress.checkCancelled();
+        }
+        ByteBuffer tail = ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN);
+        tail.putInt((int) crc.getValue()).flip();
+        writeFully(tail);
+    }
+
+    private void writeFully(ByteBuffer b) throws IOException {
+        while (b.hasRemaining()) {
+            written += ch.write(b);
+        }
+        progress.update("writing graph file", written, total);
+    }
+}
