@@ -2,13 +2,12 @@ package org.robustroute.graph;
 
 import java.io.IOException;
 import java.nio.channels.FileChannel;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.util.Map;
+import org.robustroute.graph.util.AtomicFiles;
 
 /**
  * Reads and writes a {@link Graph} as a RobustRoute graph file ({@code .rrg}).
@@ -26,8 +25,7 @@ import java.util.Map;
  *          element bytes
  * </pre>
  * The header fixes every section's length, so loading knows the exact file size before it reads a section.
- * Writing goes to a temporary file in the target's directory that is forced to disk and then moved into place
- * atomically, so a crash never leaves a half-written graph. Loading checks magic, version, length, the header CRC,
+ * Writing goes through {@link AtomicFiles}, so a crash never leaves a half-written graph. Loading checks magic, version, length, the header CRC,
  * each section's name, type, length and CRC, and the ranges of ids and enum codes, and refuses a mismatch with a
  * {@link DataException} that names the file and what is wrong.
  */
@@ -60,62 +58,7 @@ public final class GraphFile {
      *                                     left
      */
     public static void write(Graph g, Path file, Progress progress) {
-        Path abs = file.toAbsolutePath();
-        Path dir = abs.getParent();
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new DataException("graph file " + file + ": cannot write it, directory " + dir
-                    + " does not exist; create it first or choose another output path");
-        }
-        if (Files.isDirectory(abs)) {
-            throw new DataException("graph file " + file + ": cannot write it, a directory of that name exists");
-        }
-        Path tmp;
-        try {
-            tmp = Files.createTempFile(dir, abs.getFileName() + ".", ".rrg.tmp");
-        } catch (IOException e) {
-            throw new DataException("graph file " + file + ": cannot create a temporary file in " + dir + ": "
-                    + e.getMessage(), e);
-        }
-        shareLikeTarget(tmp, abs);
-        boolean moved = false;
-        try {
-            try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE,
-                    StandardOpenOption.TRUNCATE_EXISTING)) {
-                new GraphFileWriter(g, ch, progress).writeAll();
-                ch.force(true);
-            }
-            try {
-                Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING);
-            }
-            moved = true;
-        } catch (IOException e) {
-            throw new DataException("graph file " + file + ": cannot write it: " + e, e);
-        } finally {
-            if (!moved) {
-                try {
-                    Files.deleteIfExists(tmp);
-                } catch (IOException ignored) {
-                    // the original error matters more than a leftover temporary file
-                }
-            }
-        }
-    }
-
-    /**
-     * Temporary files are created readable by the owner only; give the new file the permissions of the file it
-     * replaces, or rw-r--r-- like an ordinary new file, so other users can still read it.
-     */
-    private static void shareLikeTarget(Path tmp, Path target) {
-        try {
-            java.util.Set<java.nio.file.attribute.PosixFilePermission> perms = Files.exists(target)
-                    ? Files.getPosixFilePermissions(target)
-                    : java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--");
-            Files.setPosixFilePermissions(tmp, perms);
-        } catch (UnsupportedOperationException | IOException e) {
-            // not a POSIX file system (Windows): the default permissions are fine there
-        }
+        AtomicFiles.writeChannel(file, "graph file", ch -> new GraphFileWriter(g, ch, progress).writeAll());
     }
 
     /**

@@ -16,6 +16,7 @@ import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.util.AtomicFiles;
 import org.robustroute.graph.util.IntList;
 
 /**
@@ -72,7 +73,7 @@ public final class GeoJsonWriter {
             edges = e.toArray();
         }
         long total = (long) nodes.length + edges.length;
-        AtomicFileWriter.write(out, "GeoJSON file", stream -> {
+        AtomicFiles.write(out, "GeoJSON file", stream -> {
             try (JsonGenerator j = JSON.createGenerator(stream, JsonEncoding.UTF8)) {
                 j.writeStartObject();
                 j.writeStringField("type", "FeatureCollection");
@@ -191,7 +192,7 @@ public final class GeoJsonWriter {
      * a null geometry.
      */
     public static void writeRoutes(List<ExportRoute> routes, java.nio.file.Path out) {
-        AtomicFileWriter.write(out, "GeoJSON file", stream -> writeRoutes(routes, stream));
+        AtomicFiles.write(out, "GeoJSON file", stream -> writeRoutes(routes, stream));
     }
 
     private static void writeRoutes(List<ExportRoute> routes, OutputStream stream) throws IOException {

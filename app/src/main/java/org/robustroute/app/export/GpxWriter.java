@@ -6,6 +6,7 @@ import java.util.Locale;
 import javax.xml.stream.XMLOutputFactory;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamWriter;
+import org.robustroute.graph.util.AtomicFiles;
 
 /**
  * Writes routes as GPX 1.1 tracks for navigation devices: one {@code trk} per route with its label as name and
@@ -24,7 +25,7 @@ public final class GpxWriter {
      * @param name the file's metadata name, for example the graph or scenario; may be null
      */
     public static void write(List<ExportRoute> routes, String name, java.nio.file.Path out) {
-        AtomicFileWriter.write(out, "GPX file", stream -> {
+        AtomicFiles.write(out, "GPX file", stream -> {
             try {
                 writeXml(routes, name, stream);
             } catch (XMLStreamException e) {

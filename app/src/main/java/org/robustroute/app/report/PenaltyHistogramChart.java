@@ -1,6 +1,5 @@
 package org.robustroute.app.report;
 
-import org.robustroute.app.export.AtomicFileWriter;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
@@ -12,6 +11,7 @@ import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYBarRenderer;
 import org.jfree.data.statistics.HistogramDataset;
 import org.jfree.data.statistics.HistogramType;
+import org.robustroute.graph.util.AtomicFiles;
 import org.robustroute.robustness.sim.SampleResult;
 
 /**
@@ -60,6 +60,6 @@ public final class PenaltyHistogramChart {
     /** Writes the chart as PNG atomically. */
     public static void write(Path out, List<SimulatedRoute> routes, int bins) {
         JFreeChart chart = chart(routes, bins);
-        AtomicFileWriter.write(out, "histogram image", o -> ChartUtils.writeChartAsPNG(o, chart, WIDTH, HEIGHT));
+        AtomicFiles.write(out, "histogram image", o -> ChartUtils.writeChartAsPNG(o, chart, WIDTH, HEIGHT));
     }
 }

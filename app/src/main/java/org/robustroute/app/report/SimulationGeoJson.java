@@ -1,11 +1,11 @@
 package org.robustroute.app.report;
 
-import org.robustroute.app.export.AtomicFileWriter;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.List;
+import org.robustroute.graph.util.AtomicFiles;
 import org.robustroute.robustness.sim.BlockVerdict;
 import org.robustroute.robustness.sim.RouteSimulation;
 import org.robustroute.robustness.sim.SimulationRun;
@@ -70,7 +70,7 @@ public final class SimulationGeoJson {
     /** Writes the GeoJSON atomically. */
     public static void write(Path out, List<SimulatedRoute> routes, SimulationRun run) {
         ObjectNode root = toJson(routes, run);
-        AtomicFileWriter.write(out, "GeoJSON file", o -> JSON.writeValue(o, root));
+        AtomicFiles.write(out, "GeoJSON file", o -> JSON.writeValue(o, root));
     }
 
     private static ObjectNode feature(ArrayNode features, double[][] line) {

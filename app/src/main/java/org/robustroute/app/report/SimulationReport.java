@@ -1,6 +1,5 @@
 package org.robustroute.app.report;
 
-import org.robustroute.app.export.AtomicFileWriter;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -9,6 +8,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
 import org.robustroute.graph.routing.EdgePath.Segment;
+import org.robustroute.graph.util.AtomicFiles;
 import org.robustroute.robustness.index.Factor;
 import org.robustroute.robustness.sim.BlockVerdict;
 import org.robustroute.robustness.sim.Histogram;
@@ -66,7 +66,7 @@ public final class SimulationReport {
     /** Writes the report atomically. */
     public static void write(Path out, Map<String, String> about, List<SimulatedRoute> routes, SimulationRun run) {
         ObjectNode root = toJson(about, routes, run);
-        AtomicFileWriter.write(out, "simulation report", o -> JSON.writeValue(o, root));
+        AtomicFiles.write(out, "simulation report", o -> JSON.writeValue(o, root));
     }
 
     private static ObjectNode route(SimulatedRoute r, SimulationRun run) {

@@ -1,6 +1,7 @@
-package org.robustroute.app.export;
+package org.robustroute.graph.util;
 
 import java.io.BufferedOutputStream;
+import java.io.FilterOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.channels.Channels;
@@ -10,28 +11,67 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.PosixFilePermission;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.util.Set;
 import org.robustroute.graph.DataException;
 
 /**
  * Writes a file through a temporary file in the same directory that is forced to disk and then moved into place
- * atomically, so readers never see a half-written file and a failed write leaves the old file as it was.
+ * atomically, so readers never see a half-written file and a failed or cancelled write leaves the old file as it
+ * was and no temporary file behind. Every output file of RobustRoute is written through here.
  */
-public final class AtomicFileWriter {
+public final class AtomicFiles {
     private static final int BUFFER_BYTES = 1 << 16;
 
-    /** Writes the content to the stream; closing it is allowed and only flushes. */
-    public interface Body {
+    /** Writes the content to the stream; closing the stream is allowed and only flushes. */
+    @FunctionalInterface
+    public interface StreamBody {
         void write(OutputStream out) throws IOException;
     }
 
-    private AtomicFileWriter() {
+    /** Writes the content to the channel, which is positioned at the start of an empty file. */
+    @FunctionalInterface
+    public interface ChannelBody {
+        void write(FileChannel channel) throws IOException;
+    }
+
+    private AtomicFiles() {
     }
 
     /**
+     * Writes the file through a buffered stream.
+     *
      * @param what what the file is, for messages, for example "GeoJSON file"
      * @throws DataException naming the file when it cannot be written; nothing is left behind then
      */
-    public static void write(Path target, String what, Body body) {
+    public static void write(Path target, String what, StreamBody body) {
+        writeChannel(target, what, ch -> {
+            OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), BUFFER_BYTES);
+            // writers such as Jackson's close the stream they are given; the channel must stay open for force
+            body.write(new FilterOutputStream(out) {
+                @Override
+                public void write(byte[] b, int off, int len) throws IOException {
+                    out.write(b, off, len);
+                }
+
+                @Override
+                public void close() throws IOException {
+                    flush();
+                }
+            });
+            out.flush();
+        });
+    }
+
+    /**
+     * Writes the file through its channel (for direct buffers and large arrays).
+     *
+     * @param what what the file is, for messages, for example "graph file"
+     * @throws DataException naming the file when it cannot be written; nothing is left behind then. Runtime
+     *                       exceptions of the body (a cancellation) pass through, also leaving nothing behind
+     */
+    public static void writeChannel(Path target, String what, ChannelBody body) {
         Path abs = target.toAbsolutePath();
         Path dir = abs.getParent();
         if (dir == null || !Files.isDirectory(dir)) {
@@ -45,27 +85,15 @@ public final class AtomicFileWriter {
         try {
             tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
         } catch (IOException e) {
-            throw new DataException(what + " " + target + ": cannot create a temporary file in " + dir + ": " + e, e);
+            throw new DataException(what + " " + target + ": cannot create a temporary file in " + dir + ": "
+                    + e.getMessage(), e);
         }
         shareLikeTarget(tmp, abs);
         boolean moved = false;
         try {
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE,
                     StandardOpenOption.TRUNCATE_EXISTING)) {
-                OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), BUFFER_BYTES);
-                // writers such as Jackson's close the stream they are given; the channel must stay open for force
-                body.write(new java.io.FilterOutputStream(out) {
-                    @Override
-                    public void write(byte[] b, int off, int len) throws IOException {
-                        out.write(b, off, len);
-                    }
-
-                    @Override
-                    public void close() throws IOException {
-                        flush();
-                    }
-                });
-                out.flush();
+                body.write(ch);
                 ch.force(true);
             }
             try {
@@ -93,9 +121,9 @@ public final class AtomicFileWriter {
      */
     private static void shareLikeTarget(Path tmp, Path target) {
         try {
-            java.util.Set<java.nio.file.attribute.PosixFilePermission> perms = Files.exists(target)
+            Set<PosixFilePermission> perms = Files.exists(target)
                     ? Files.getPosixFilePermissions(target)
-                    : java.nio.file.attribute.PosixFilePermissions.fromString("rw-r--r--");
+                    : PosixFilePermissions.fromString("rw-r--r--");
             Files.setPosixFilePermissions(tmp, perms);
         } catch (UnsupportedOperationException | IOException e) {
             // not a POSIX file system (Windows): the default permissions are fine there
