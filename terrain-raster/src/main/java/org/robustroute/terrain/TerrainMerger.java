@@ -12,6 +12,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.util.Checksums;
 
 /**
  * Merges a road graph with an off-road terrain grid built from an elevation raster and a land-class raster.
@@ -289,7 +290,7 @@ public final class TerrainMerger {
         for (GridRaster r : layer.rasters) {
             names.add(r.name);
             Path f = r.file;
-            sums.add(f == null ? "-" : Checksums.sha256(f));
+            sums.add(f == null ? "-" : Checksums.sha256(f, "raster file"));
         }
         builder.putMetadata(key + ".files", String.join(",", names));
         builder.putMetadata(key + ".sha256", String.join(",", sums));

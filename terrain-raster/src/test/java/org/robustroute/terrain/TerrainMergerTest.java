@@ -21,6 +21,7 @@ import org.robustroute.graph.LasClass;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadClass;
+import org.robustroute.graph.util.Checksums;
 
 /** The merge on tiny rasters with known answers. */
 class TerrainMergerTest {
@@ -194,7 +195,7 @@ class TerrainMergerTest {
         assertThat(g.metadata()).containsEntry("terrain.spacing_m", "20")
                 .containsEntry("terrain.classes.files", "classes.tif")
                 .containsKey("terrain.dem.sha256");
-        assertThat(g.metadata().get("terrain.dem.sha256")).isEqualTo(Checksums.sha256(dem));
+        assertThat(g.metadata().get("terrain.dem.sha256")).isEqualTo(Checksums.sha256(dem, "raster file"));
     }
 
     @Test

@@ -11,6 +11,7 @@ import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.graph.util.Checksums;
 import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
@@ -35,9 +36,9 @@ final class DemoGraph {
         }
         TerrainParams params = TerrainParams.load(cs);
         Map<String, String> want = Map.of(
-                "source.osm.sha256", DemoCommand.sha256(osm),
-                "terrain.dem.sha256", DemoCommand.sha256(dem),
-                "terrain.classes.sha256", DemoCommand.sha256(classes),
+                "source.osm.sha256", Checksums.sha256(osm, "OSM file"),
+                "terrain.dem.sha256", Checksums.sha256(dem, "elevation raster"),
+                "terrain.classes.sha256", Checksums.sha256(classes, "class raster"),
                 "terrain.spacing_m", spacing(params.spacingM()));
         if (Files.isRegularFile(graphFile)) {
             try {

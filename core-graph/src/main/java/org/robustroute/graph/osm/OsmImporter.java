@@ -1,12 +1,6 @@
 package org.robustroute.graph.osm;
 
-import java.io.IOException;
-import java.io.InputStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.security.MessageDigest;
-import java.security.NoSuchAlgorithmException;
-import java.util.HexFormat;
 import java.util.Locale;
 import org.openstreetmap.osmosis.core.OsmosisConstants;
 import org.robustroute.graph.ConfigSource;
@@ -16,6 +10,7 @@ import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.StronglyConnectedComponents;
+import org.robustroute.graph.util.Checksums;
 
 /**
  * Imports the road graph of an OSM file: reads the roads ({@link OsmRoadReader}), builds the graph, and keeps its
@@ -78,7 +73,7 @@ public final class OsmImporter {
         GraphBuilder kept = GraphBuilder.from(full, scc.largestMask());
         progress.update("connectivity", 1, 1);
         progress.checkCancelled();
-        String sha = sha256(osm);
+        String sha = Checksums.sha256(osm, "OSM file");
         double seconds = (System.nanoTime() - t0) / 1e9;
         kept.putMetadata("source.osm", osm.getFileName().toString());
         kept.putMetadata("source.osm.sha256", sha);
@@ -94,21 +89,5 @@ public final class OsmImporter {
                 full.edgeCount() - graph.edgeCount(), warnings.count(), warnings.first(),
                 (System.nanoTime() - t0) / 1e9);
         return new ImportResult(graph, report);
-    }
-
-    /** @return the file's SHA-256 as lower-case hex */
-    static String sha256(Path file) {
-        try (InputStream in = Files.newInputStream(file)) {
-            MessageDigest md = MessageDigest.getInstance("SHA-256");
-            byte[] buf = new byte[1 << 16];
-            for (int n; (n = in.read(buf)) > 0; ) {
-                md.update(buf, 0, n);
-            }
-            return HexFormat.of().formatHex(md.digest());
-        } catch (IOException e) {
-            throw new DataException("cannot read OSM file " + file + " for its checksum: " + e.getMessage(), e);
-        } catch (NoSuchAlgorithmException e) {
-            throw new IllegalStateException("SHA-256 is part of every Java runtime", e);
-        }
     }
 }

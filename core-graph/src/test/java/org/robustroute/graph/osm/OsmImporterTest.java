@@ -16,6 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.util.Checksums;
 
 class OsmImporterTest {
     static final RoadSpeeds SPEEDS = RoadConfig.load();
@@ -132,12 +133,12 @@ class OsmImporterTest {
         ImportResult r = OsmImporter.importFile(fixture("junction-split.osm"), SPEEDS, Progress.NONE);
         assertThat(r.graph().metadata())
                 .containsEntry("source.osm", "junction-split.osm")
-                .containsEntry("source.osm.sha256", OsmImporter.sha256(fixture("junction-split.osm")))
+                .containsEntry("source.osm.sha256", Checksums.sha256(fixture("junction-split.osm"), "OSM file"))
                 .containsEntry("import.ways.read", "2")
                 .containsEntry("import.ways.kept", "2")
                 .containsKey("import.seconds");
         assertThat(r.graph().metadata().get("reader")).isEqualTo("robustroute-osm 1, osmosis 0.49.2, OSM XML");
-        assertThat(OsmImporter.sha256(fixture("junction-split.osm"))).hasSize(64).matches("[0-9a-f]+");
+        assertThat(Checksums.sha256(fixture("junction-split.osm"), "OSM file")).hasSize(64).matches("[0-9a-f]+");
     }
 
     @Test
