@@ -477,7 +477,10 @@ public final class OsmLandcover {
                 double bx = (l[i + 2] - west) / px;
                 double by = (north - l[i + 3]) / py;
                 if (allTouched) {
-                    supercover(ax, ay, bx, by, code);
+                    Supercover.walk(ax, ay, bx, by, (c, r) -> {
+                        set(c, r, code);
+                        return true;
+                    });
                 } else {
                     int n = (int) Math.ceil(Math.max(Math.abs(bx - ax), Math.abs(by - ay)));
                     for (int k = 0; k <= n; k++) {
@@ -491,41 +494,6 @@ public final class OsmLandcover {
         private void set(int c, int r, byte code) {
             if (c >= 0 && r >= 0 && c < width && r < height) {
                 codes[r * width + c] = code;
-            }
-        }
-
-        /** Every pixel the segment touches, in coordinates where pixel (c, r) covers [c, c+1) x [r, r+1). */
-        private void supercover(double x, double y, double ex, double ey, byte code) {
-            int cx = (int) Math.floor(x);
-            int cy = (int) Math.floor(y);
-            int endX = (int) Math.floor(ex);
-            int endY = (int) Math.floor(ey);
-            double dx = ex - x;
-            double dy = ey - y;
-            int sx = dx > 0 ? 1 : -1;
-            int sy = dy > 0 ? 1 : -1;
-            double tdx = dx != 0 ? 1 / Math.abs(dx) : Double.POSITIVE_INFINITY;
-            double tdy = dy != 0 ? 1 / Math.abs(dy) : Double.POSITIVE_INFINITY;
-            double tmx = dx > 0 ? (cx + 1 - x) / dx : dx < 0 ? (x - cx) / -dx : Double.POSITIVE_INFINITY;
-            double tmy = dy > 0 ? (cy + 1 - y) / dy : dy < 0 ? (y - cy) / -dy : Double.POSITIVE_INFINITY;
-            int guard = Math.abs(endX - cx) + Math.abs(endY - cy) + 4;
-            set(cx, cy, code);
-            while ((cx != endX || cy != endY) && guard-- > 0) {
-                if (Math.abs(tmx - tmy) < 1e-12) {
-                    set(cx + sx, cy, code);
-                    set(cx, cy + sy, code);
-                    cx += sx;
-                    cy += sy;
-                    tmx += tdx;
-                    tmy += tdy;
-                } else if (tmx < tmy) {
-                    cx += sx;
-                    tmx += tdx;
-                } else {
-                    cy += sy;
-                    tmy += tdy;
-                }
-                set(cx, cy, code);
             }
         }
     }

@@ -132,62 +132,10 @@ final class SegmentValidator {
         }
     }
 
-    /**
-     * Visits every pixel the segment touches (Amanatides-Woo traversal; where the segment passes exactly through
-     * a pixel corner both side pixels are visited too, so it cannot slip between two diagonal blocked pixels).
-     */
+    /** Checks every class pixel the segment touches ({@link Supercover}, corners included). */
     private static boolean walkClasses(ClassWalk walk, GridRaster r, double ax, double ay, double bx, double by) {
-        // shift so that pixel (c, r) covers [c, c + 1)
-        double x = ax + 0.5;
-        double y = ay + 0.5;
-        double ex = bx + 0.5;
-        double ey = by + 0.5;
-        int cx = (int) Math.floor(x);
-        int cy = (int) Math.floor(y);
-        int endX = (int) Math.floor(ex);
-        int endY = (int) Math.floor(ey);
-        double dx = ex - x;
-        double dy = ey - y;
-        int stepX = dx > 0 ? 1 : -1;
-        int stepY = dy > 0 ? 1 : -1;
-        double tDeltaX = dx != 0 ? 1 / Math.abs(dx) : Double.POSITIVE_INFINITY;
-        double tDeltaY = dy != 0 ? 1 / Math.abs(dy) : Double.POSITIVE_INFINITY;
-        double tMaxX = dx > 0 ? (cx + 1 - x) / dx : dx < 0 ? (x - cx) / -dx : Double.POSITIVE_INFINITY;
-        double tMaxY = dy > 0 ? (cy + 1 - y) / dy : dy < 0 ? (y - cy) / -dy : Double.POSITIVE_INFINITY;
-        int guard = Math.abs(endX - cx) + Math.abs(endY - cy) + 4;
-        while (true) {
-            if (!walk.accept(r.value(cx, cy))) {
-                return false;
-            }
-            if ((cx == endX && cy == endY) || guard-- <= 0) {
-                return true;
-            }
-            double diff = tMaxX - tMaxY;
-            if (Math.abs(diff) < 1e-12) {
-                if (tMaxX > 1) {
-                    return true;
-                }
-                if (!walk.accept(r.value(cx + stepX, cy)) || !walk.accept(r.value(cx, cy + stepY))) {
-                    return false;
-                }
-                cx += stepX;
-                cy += stepY;
-                tMaxX += tDeltaX;
-                tMaxY += tDeltaY;
-            } else if (diff < 0) {
-                if (tMaxX > 1) {
-                    return true;
-                }
-                cx += stepX;
-                tMaxX += tDeltaX;
-            } else {
-                if (tMaxY > 1) {
-                    return true;
-                }
-                cy += stepY;
-                tMaxY += tDeltaY;
-            }
-        }
+        // shift so that pixel (c, r), centred on integer coordinates, covers [c, c + 1)
+        return Supercover.walk(ax + 0.5, ay + 0.5, bx + 0.5, by + 0.5, (c, row) -> walk.accept(r.value(c, row)));
     }
 
     /** Fallback where the two ends lie in different class rasters: samples at a quarter of the pixel size. */
