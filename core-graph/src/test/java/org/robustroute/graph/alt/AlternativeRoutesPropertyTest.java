@@ -17,6 +17,7 @@ import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.EdgePath;
+import org.robustroute.graph.routing.ReferenceDijkstra;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.ShortestPathTree;
 import org.robustroute.graph.routing.Snap;
@@ -241,31 +242,5 @@ class AlternativeRoutesPropertyTest {
         }
         EdgePath.Segment last = p.segments().get(p.segments().size() - 1);
         return new Snap(last.edge(), 1, 0, 0, 0, 0, 0);
-    }
-
-    /** Heap-free O(n^2) Dijkstra, the reference cost. */
-    static final class ReferenceDijkstra {
-        static double cost(Weighting w, int s, int t) {
-            Graph g = w.graph();
-            double[] d = new double[g.nodeCount()];
-            boolean[] done = new boolean[g.nodeCount()];
-            Arrays.fill(d, Double.POSITIVE_INFINITY);
-            d[s] = 0;
-            while (true) {
-                int u = -1;
-                for (int i = 0; i < d.length; i++) {
-                    if (!done[i] && d[i] < Double.POSITIVE_INFINITY && (u < 0 || d[i] < d[u])) {
-                        u = i;
-                    }
-                }
-                if (u < 0 || u == t) {
-                    return u < 0 ? Double.POSITIVE_INFINITY : d[u];
-                }
-                done[u] = true;
-                for (int e = g.edgesFrom(u); e < g.edgesFromEnd(u); e++) {
-                    d[g.target(e)] = Math.min(d[g.target(e)], d[u] + w.weight(e));
-                }
-            }
-        }
     }
 }

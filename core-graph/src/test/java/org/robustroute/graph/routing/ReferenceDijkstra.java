@@ -4,12 +4,16 @@ import java.util.Arrays;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
 
-/** The simplest correct shortest path: O(n^2) Dijkstra without a heap, the reference for the real algorithms. */
-final class ReferenceDijkstra {
+/**
+ * The simplest correct shortest path: O(n^2) Dijkstra without a heap, the reference for the real algorithms. The one
+ * copy for every test.
+ */
+public final class ReferenceDijkstra {
     private ReferenceDijkstra() {
     }
 
-    static double cost(Weighting w, int s, int t) {
+    /** @return the least total weight of a path from node s to node t, infinity when t cannot be reached */
+    public static double cost(Weighting w, int s, int t) {
         Graph g = w.graph();
         double[] d = new double[g.nodeCount()];
         boolean[] done = new boolean[g.nodeCount()];
