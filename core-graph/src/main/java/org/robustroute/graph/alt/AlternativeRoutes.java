@@ -53,10 +53,6 @@ public final class AlternativeRoutes {
     private final IntList candEnd = new IntList();
     private final DoubleList candPlateau = new DoubleList();
     private final MinHeap candHeap = new MinHeap();
-    /** Length of the current query's best route, metres. */
-    private double bestLengthM;
-    /** Candidates of the current query dropped while collecting, for sharing too much with the best route. */
-    private int sharedWithBest;
     private float[][] dpForward = new float[0][];
     private float[][] dpBackward = new float[0][];
 
@@ -100,6 +96,46 @@ public final class AlternativeRoutes {
     private record Accepted(Alternative alt, RouteFootprint footprint, int slot) {
     }
 
+    /** The outcome of the T-test for one candidate. */
+    private enum LocalOptimality {
+        PASSED,
+        FAILED,
+        /** Deciding would need a search beyond the query's cap, so the route is not shown to be locally optimal. */
+        UNDECIDED
+    }
+
+    /** What one query works on and counts; the work arrays of the instance are shared by all queries. */
+    private static final class Query {
+        final RouteEnds ends;
+        /** Cost of the best route. */
+        final double d;
+        final EdgePath best;
+        final RouteFootprint bestFootprint;
+        /** Accepted routes, the best first. */
+        final List<Accepted> accepted = new ArrayList<>();
+        int checked;
+        int loops;
+        int shared;
+        int local;
+        int localSearches;
+
+        Query(RouteEnds ends, double d, Alternative best, RouteFootprint bestFootprint) {
+            this.ends = ends;
+            this.d = d;
+            this.best = best.path();
+            this.bestFootprint = bestFootprint;
+            accepted.add(new Accepted(best, bestFootprint, 0));
+        }
+
+        AlternativeSet result(int candidates, int settled) {
+            List<Alternative> routes = new ArrayList<>();
+            for (Accepted a : accepted) {
+                routes.add(a.alt);
+            }
+            return new AlternativeSet(routes, candidates, checked, loops, shared, local, settled, localSearches);
+        }
+    }
+
     private AlternativeSet find(RouteEnds ends) {
         double c = params.maxRoutes() > 1 ? params.maxStretch() : 1;
         search.run(ends, c, ends.directCost);
@@ -117,91 +153,69 @@ public final class AlternativeRoutes {
             optVia = search.meet();
             optPath = extract(ends, optVia);
         }
-        List<Accepted> accepted = new ArrayList<>();
         nextMarkStamp();
         RouteFootprint optFp = footprint(optPath, 0);
         Alternative opt = new Alternative(optPath, optVia, 1, 1, true, optPath.weight());
-        accepted.add(new Accepted(opt, optFp, 0));
         if (params.maxRoutes() == 1 || d <= 0) {
             return new AlternativeSet(List.of(opt), 0, 0, 0, 0, 0, search.settledCount(), 0);
         }
+        Query q = new Query(ends, d, opt, optFp);
         computeSharing(ends, optFp, 0);
-        int candidateCount = candidates(optVia, d);
-        int checked = 0;
-        int loops = 0;
-        int shared = sharedWithBest;
-        int local = 0;
-        int localSearches = 0;
-        double gamma = params.maxShare();
+        int candidateCount = candidates(q, optVia);
         while (!candHeap.isEmpty()) {
-            if (accepted.size() >= params.maxRoutes() || checked >= params.maxCandidateChecks()) {
+            if (q.accepted.size() >= params.maxRoutes() || q.checked >= params.maxCandidateChecks()) {
                 break;
             }
             int ci = candHeap.pop();
-            Candidate cand = new Candidate(candVia.get(ci), candStart.get(ci), candEnd.get(ci), candPlateau.get(ci));
-            // pre-filter by the tree sharing with every accepted route (the best one was done when collecting)
-            boolean tooShared = false;
-            for (Accepted a : accepted) {
-                if (a.slot > 0) {
-                    double dp = dpForward[a.slot][cand.via] + dpBackward[a.slot][cand.via];
-                    if (dp > sharingLimitM(a.footprint.lengthM())) {
-                        tooShared = true;
-                        break;
-                    }
-                }
-            }
-            if (tooShared) {
-                shared++;
-                continue;
-            }
-            checked++;
-            EdgePath p = extract(ends, cand.via);
-            if (hasLoop(p)) {
-                loops++;
-                continue;
-            }
-            for (Accepted a : accepted) {
-                if (a.footprint.shareOf(p) > gamma + EPS) {
-                    tooShared = true;
-                    break;
-                }
-            }
-            if (tooShared) {
-                shared++;
-                continue;
-            }
-            int[] searches = {localSearches};
-            Boolean tested = passesTTest(p, cand, d, searches);
-            localSearches = searches[0];
-            // null: deciding would need a search beyond the cap, so the route is not shown to be locally optimal
-            boolean ok = tested != null && tested;
-            if (!ok && params.requireLocalOptimality()) {
-                local++;
-                continue;
-            }
-            RouteFootprint fp = footprint(p, accepted.size());
-            int slot = -1;
-            if (accepted.size() + 1 < params.maxRoutes()) {
-                slot = accepted.size();
-                computeSharing(ends, fp, slot);
-            }
-            Alternative alt = new Alternative(p, cand.via, p.weight() / optPath.weight(), optFp.shareOf(p), ok,
-                    cand.plateau);
-            accepted.add(new Accepted(alt, fp, slot));
+            consider(q, new Candidate(candVia.get(ci), candStart.get(ci), candEnd.get(ci), candPlateau.get(ci)));
         }
-        List<Alternative> routes = new ArrayList<>();
-        for (Accepted a : accepted) {
-            routes.add(a.alt);
+        return q.result(candidateCount, search.settledCount());
+    }
+
+    /** Accepts the candidate or counts why it is refused. */
+    private void consider(Query q, Candidate cand) {
+        // pre-filter by the tree sharing with every accepted route (the best one was done when collecting)
+        for (Accepted a : q.accepted) {
+            if (a.slot > 0 && dpForward[a.slot][cand.via] + dpBackward[a.slot][cand.via]
+                    > sharingLimitM(a.footprint.lengthM())) {
+                q.shared++;
+                return;
+            }
         }
-        return new AlternativeSet(routes, candidateCount, checked, loops, shared, local, search.settledCount(),
-                localSearches);
+        q.checked++;
+        EdgePath p = extract(q.ends, cand.via);
+        if (hasLoop(p)) {
+            q.loops++;
+            return;
+        }
+        double gamma = params.maxShare();
+        for (Accepted a : q.accepted) {
+            if (a.footprint.shareOf(p) > gamma + EPS) {
+                q.shared++;
+                return;
+            }
+        }
+        boolean ok = tTest(q, p, cand) == LocalOptimality.PASSED;
+        if (!ok && params.requireLocalOptimality()) {
+            q.local++;
+            return;
+        }
+        RouteFootprint fp = footprint(p, q.accepted.size());
+        int slot = -1;
+        if (q.accepted.size() + 1 < params.maxRoutes()) {
+            slot = q.accepted.size();
+            computeSharing(q.ends, fp, slot);
+        }
+        Alternative alt = new Alternative(p, cand.via, p.weight() / q.best.weight(), q.bestFootprint.shareOf(p), ok,
+                cand.plateau);
+        q.accepted.add(new Accepted(alt, fp, slot));
     }
 
     /**
      * Collects one candidate per plateau of via nodes within the bound, the best route's plateau left out, into
      * the candidate arrays and the heap by rank. @return the number of candidates
      */
-    private int candidates(int optVia, double d) {
+    private int candidates(Query q, int optVia) {
         TwoWaySearch.Side f = search.fwd;
         TwoWaySearch.Side b = search.bwd;
         candVia.clear();
@@ -210,9 +224,10 @@ public final class AlternativeRoutes {
         candPlateau.clear();
         candHeap.clear();
         IntList order = f.order;
+        double bestLengthM = q.bestFootprint.lengthM();
         double optLen = Math.max(1e-9, bestLengthM);
         double tooMuch = sharingLimitM(bestLengthM);
-        sharedWithBest = 0;
+        double d = q.d;
         int plateaus = 0;
         for (int i = 0; i < order.size(); i++) {
             int v = order.get(i);
@@ -255,7 +270,7 @@ public final class AlternativeRoutes {
             double plateau = w1 - w0;
             double sharedM = dpForward[0][via] + dpBackward[0][via];
             if (sharedM > tooMuch) {
-                sharedWithBest++;   // the best route is always accepted: this candidate never can be
+                q.shared++;   // the best route is always accepted: this candidate never can be
                 continue;
             }
             double rank = cost;
@@ -310,9 +325,6 @@ public final class AlternativeRoutes {
 
     /** Fills slot's arrays with the metres each tree path shares with the footprint (parents before children). */
     private void computeSharing(RouteEnds ends, RouteFootprint fp, int slot) {
-        if (slot == 0) {
-            bestLengthM = fp.lengthM();
-        }
         int n = graph.nodeCount();
         if (dpForward.length <= slot) {
             dpForward = Arrays.copyOf(dpForward, slot + 1);
@@ -428,47 +440,48 @@ public final class AlternativeRoutes {
 
     /**
      * The T-test: the piece of cost alpha * d centred on the via node (clipped to the route) must be a shortest
-     * path between its end points. @return null when deciding would exceed the query's search cap
+     * path between its end points.
      */
-    private Boolean passesTTest(EdgePath p, Candidate cand, double d, int[] searches) {
+    private LocalOptimality tTest(Query q, EdgePath p, Candidate cand) {
+        double d = q.d;
         double half = params.localOptimality() * d / 2;
         double xv = search.fwd.weight[cand.via];
         double a = Math.max(0, xv - half);
         double b = Math.min(p.weight(), xv + half);
         if (b - a <= EPS * Math.max(1, d)) {
-            return true;
+            return LocalOptimality.PASSED;
         }
         double pStart = search.fwd.weight[cand.start];
         double pEnd = search.fwd.weight[cand.end];
         double tol = EPS * Math.max(1, d);
         if (pStart <= a + tol && pEnd >= b - tol) {
-            return true;  // a piece of one shortest path tree path is a shortest path
+            return LocalOptimality.PASSED;  // a piece of one shortest path tree path is a shortest path
         }
         // a piece of the window that is no shortest path fails the whole window: first test the small piece
         // over the two edges at v (a few dozen nodes to search), which rejects most kinks of grid-like terrain
         int pe = search.fwd.parent[cand.via];
         int be = search.bwd.parent[cand.via];
-        if (searches[0] >= params.maxLocalSearches()) {
-            return null;
+        if (q.localSearches >= params.maxLocalSearches()) {
+            return LocalOptimality.UNDECIDED;
         }
         if (pe >= 0 && be >= 0) {
             double small = Math.max(weighting.weight(pe), weighting.weight(be)) * (1 + 1e-6);
-            if (small < 0.5 * half && !isShortest(p, Math.max(0, xv - small), Math.min(p.weight(), xv + small),
-                    tol, searches)) {
-                return false;
+            if (small < 0.5 * half && !isShortest(q, p, Math.max(0, xv - small), Math.min(p.weight(), xv + small),
+                    tol)) {
+                return LocalOptimality.FAILED;
             }
-            if (searches[0] >= params.maxLocalSearches()) {
-                return null;
+            if (q.localSearches >= params.maxLocalSearches()) {
+                return LocalOptimality.UNDECIDED;
             }
         }
-        return isShortest(p, a, b, tol, searches);
+        return isShortest(q, p, a, b, tol) ? LocalOptimality.PASSED : LocalOptimality.FAILED;
     }
 
     /** @return true when the route's piece between the costs a and b from its start is a shortest path */
-    private boolean isShortest(EdgePath p, double a, double b, double tol, int[] searches) {
+    private boolean isShortest(Query q, EdgePath p, double a, double b, double tol) {
         Snap sa = pointAt(p, a);
         Snap sb = pointAt(p, b);
-        searches[0]++;
+        q.localSearches++;
         EdgePath shortest = localRouter.route(sa, sb);
         return shortest != null && shortest.weight() >= (b - a) - tol - 1e-7 * (b - a);
     }
