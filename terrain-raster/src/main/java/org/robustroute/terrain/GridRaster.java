@@ -81,6 +81,44 @@ final class GridRaster implements AutoCloseable {
         this.resident = new int[maxBlocks + 1];
     }
 
+    /**
+     * @return a view of the same file whose missing pixels (no data, or the code {@code replaced}) read as
+     * {@code code}; it has its own block cache
+     */
+    GridRaster withDefault(int replaced, int code, long cacheBytes) {
+        float nd = (float) nodata;
+        boolean hasNodata = !Double.isNaN(nodata);
+        BlockReader inner = reader;
+        BlockReader filled = new BlockReader() {
+            @Override
+            public int blockWidth() {
+                return inner.blockWidth();
+            }
+
+            @Override
+            public int blockHeight() {
+                return inner.blockHeight();
+            }
+
+            @Override
+            public void read(int x0, int y0, int w, int h, float[] out) {
+                inner.read(x0, y0, w, h, out);
+                for (int i = 0; i < w * h; i++) {
+                    float v = out[i];
+                    if (Float.isNaN(v) || (hasNodata && v == nd) || v == replaced) {
+                        out[i] = code;
+                    }
+                }
+            }
+
+            @Override
+            public void close() {
+                inner.close();
+            }
+        };
+        return new GridRaster(name, file, width, height, g2c, fromWgs84, toWgs84, Double.NaN, filled, cacheBytes);
+    }
+
     void setBlockListener(BlockListener l) {
         this.listener = l;
     }

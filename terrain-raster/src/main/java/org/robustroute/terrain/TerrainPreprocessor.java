@@ -40,33 +40,60 @@ public final class TerrainPreprocessor {
     public static TerrainMerger.MergeResult run(Graph roads, Path osm, List<Path> demFiles, List<Path> classFiles,
                                                 TerrainParams params, double classPixelM, Path writeClasses,
                                                 ConfigSource config, Progress progress) {
+        return run(roads, osm, demFiles, classFiles, params, classPixelM, writeClasses, NO_DEFAULT_CLASS, config,
+                progress).merge();
+    }
+
+    /** {@code defaultClass} value for "no default class": uncovered ground stays impassable. */
+    public static final int NO_DEFAULT_CLASS = -1;
+
+    /** The merge and the share of the area that got the default class (0 without one). */
+    public record Outcome(TerrainMerger.MergeResult merge, double defaultClassShare) {
+    }
+
+    /**
+     * As {@link #run(Graph, Path, List, List, TerrainParams, double, Path, ConfigSource, Progress)}, and the
+     * ground no class raster or OSM landcover covers gets {@code defaultClass} (see {@link DefaultClasses});
+     * {@link #NO_DEFAULT_CLASS} leaves it impassable.
+     */
+    public static Outcome run(Graph roads, Path osm, List<Path> demFiles, List<Path> classFiles,
+                              TerrainParams params, double classPixelM, Path writeClasses, int defaultClass,
+                              ConfigSource config, Progress progress) {
         long cache = params.cacheBytes();
         ElevationSource dem = demFiles.isEmpty() ? null : Rasters.openElevation(cache, demFiles.toArray(Path[]::new));
         ClassSource classes = null;
+        double share = 0;
         try {
+            BBox area = params.bbox() != null ? params.bbox() : roads.bounds();
+            // classes made here (derived from OSM, or the default) cover only where the DEM has heights
+            if (dem != null && (classFiles.isEmpty() || defaultClass != NO_DEFAULT_CLASS)) {
+                BBox e = dem.extent();
+                area = new BBox(Math.max(area.minLon(), e.minLon()), Math.max(area.minLat(), e.minLat()),
+                        Math.min(area.maxLon(), e.maxLon()), Math.min(area.maxLat(), e.maxLat()));
+                if (area.isEmpty()) {
+                    throw new DataException("the elevation raster " + String.join(", ", dem.names())
+                            + " (" + dem.describeExtent() + ") does not overlap the OSM area " + roads.bounds());
+                }
+            }
             if (classFiles.isEmpty()) {
                 if (osm == null) {
                     throw new DataException("no class raster given and no OSM file to derive the classes from");
                 }
                 OsmLandcover lc = OsmLandcover.load(config);
-                BBox area = params.bbox() != null ? params.bbox() : roads.bounds();
-                if (dem != null) {
-                    BBox e = dem.extent();
-                    area = new BBox(Math.max(area.minLon(), e.minLon()), Math.max(area.minLat(), e.minLat()),
-                            Math.min(area.maxLon(), e.maxLon()), Math.min(area.maxLat(), e.maxLat()));
-                    if (area.isEmpty()) {
-                        throw new DataException("the elevation raster " + String.join(", ", dem.names())
-                                + " (" + dem.describeExtent() + ") does not overlap the OSM area " + roads.bounds());
-                    }
-                }
                 double px = Double.isNaN(classPixelM) ? lc.pixelM() : classPixelM;
                 classes = writeClasses == null ? lc.derive(osm, area, px, progress)
                         : lc.deriveAndWrite(osm, area, px, writeClasses, progress);
             } else {
                 classes = Rasters.openClasses(cache, classFiles.toArray(Path[]::new));
             }
-            TerrainMerger.MergeResult r = TerrainMerger.merge(roads, dem, classes, params, progress);
-            return r;
+            if (defaultClass != NO_DEFAULT_CLASS) {
+                ClassSource given = classes;
+                classes = null;
+                DefaultClasses.Result d = DefaultClasses.apply(given, defaultClass, area, params);
+                classes = d.classes();
+                share = d.defaultShare();
+            }
+            return new Outcome(TerrainMerger.merge(roads, dem, classes, params, progress), share);
         } finally {
             if (classes != null) {
                 classes.close();

@@ -15,6 +15,7 @@ import picocli.CommandLine.Command;
                 BenchAlternativesCommand.class,
                 BenchWeightingCommand.class,
                 BenchSimulateCommand.class,
+                BenchScaleCommand.class,
         })
 public final class BenchCommand implements Runnable {
     @CommandLine.Spec

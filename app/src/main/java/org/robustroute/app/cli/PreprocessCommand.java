@@ -51,6 +51,11 @@ public final class PreprocessCommand implements Callable<Integer> {
     @Option(names = "--bbox", description = "area MINLON,MINLAT,MAXLON,MAXLAT, degrees (default: the OSM roads' box)")
     String bbox;
 
+    @Option(names = "--default-class", paramLabel = "CODE",
+            description = "LAS class for ground no class raster or OSM landcover covers (no data, class 1, outside"
+                    + " the rasters); the share of the area it got is reported (default: such ground is impassable)")
+    Integer defaultClass;
+
     @Option(names = "--out", required = true, description = "graph file to write (.rrg)")
     Path out;
 
@@ -82,13 +87,19 @@ public final class PreprocessCommand implements Callable<Integer> {
         ConsoleProgress progress = new ConsoleProgress(System.err);
         ImportResult imported = OsmImporter.importFile(osm, RoadConfig.load(cs), progress);
         progress.finishLine();
-        TerrainMerger.MergeResult merged = TerrainPreprocessor.run(imported.graph(), osm, dem, classes, params,
-                classPixel == null ? Double.NaN : classPixel, writeClasses, cs, progress);
+        TerrainPreprocessor.Outcome outcome = TerrainPreprocessor.run(imported.graph(), osm, dem, classes, params,
+                classPixel == null ? Double.NaN : classPixel, writeClasses,
+                defaultClass == null ? TerrainPreprocessor.NO_DEFAULT_CLASS : defaultClass, cs, progress);
+        TerrainMerger.MergeResult merged = outcome.merge();
         progress.finishLine();
         Graph g = merged.graph();
         GraphFile.write(g, out, progress);
         progress.finishLine();
         System.out.print(merged.report().summary());
+        if (defaultClass != null) {
+            System.out.printf(java.util.Locale.ROOT, "default class %d: %.1f %% of the area (no class data there)%n",
+                    defaultClass, 100 * outcome.defaultClassShare());
+        }
         System.out.printf(java.util.Locale.ROOT, "graph: %,d nodes, %,d edges; total %.1f s%n", g.nodeCount(),
                 g.edgeCount(), (System.nanoTime() - t0) / 1e9);
         if (writeClasses != null) {

@@ -1,0 +1,50 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.robustroute.graph.BBox;
+import org.robustroute.graph.GeoMath;
+
+/** {@code robustroute bench scale} on a small area (the large ones belong to the benchmark, not the tests). */
+class BenchScaleCommandTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void printsOneLinePerAreaWithCellsBytesAndQueryFigures() {
+        CliRun.Run r = CommandLineTest.run("bench", "scale", "--areas", "1.5", "--pairs", "5",
+                "--algorithms", "bidijkstra", "--tmp", dir.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        String[] lines = r.out().strip().split("\n");
+        assertThat(lines).hasSize(1);
+        assertThat(lines[0]).startsWith("{\"bench\":\"scale\",\"metric\":\"area\",\"area_km2\":1.5000,")
+                .contains("\"cells\":").contains("\"file_bytes_per_cell\":").contains("\"memory_bytes_per_cell\":")
+                .contains("\"preprocess_s\":").contains("\"peak_heap_mb\":").contains("\"load_ms_median\":")
+                .contains("\"bidijkstra_query_ms_median\":").contains("\"bidijkstra_found\":5")
+                .contains("\"default_class_share\":0.0000");
+        // 1.5 km2 at 20 m: about 62 x 62 cells
+        assertThat(lines[0]).containsPattern("\"cells\":3[6-9][0-9]{2},");
+        assertThat(Files.exists(dir.resolve("scale-2.rrg"))).isTrue();
+    }
+
+    @Test
+    void areasAreSquaresAboutTheStudyBoxCentre() {
+        BBox b = BenchScaleCommand.square(2500);
+        double w = (b.maxLon() - b.minLon()) * GeoMath.metresPerDegreeLon((b.minLat() + b.maxLat()) / 2);
+        double h = (b.maxLat() - b.minLat()) * GeoMath.metresPerDegreeLat();
+        assertThat(w).isBetween(49_900.0, 50_100.0);
+        assertThat(h).isBetween(49_900.0, 50_100.0);
+        assertThat((b.minLon() + b.maxLon()) / 2).isBetween(11.54, 11.545);
+    }
+
+    @Test
+    void aNonPositiveAreaIsRefused() {
+        CliRun.Run r = CommandLineTest.run("bench", "scale", "--areas", "0", "--tmp", dir.toString());
+        assertThat(r.exit()).isNotZero();
+        assertThat(r.err()).contains("--areas: 0.0 is not a positive area in km2").doesNotContain("Exception");
+    }
+}
