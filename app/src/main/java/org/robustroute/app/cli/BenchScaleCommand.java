@@ -27,6 +27,7 @@ import org.robustroute.graph.routing.Snap;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -72,12 +73,12 @@ public final class BenchScaleCommand implements Callable<Integer> {
     @Option(names = "--tmp", description = "folder for the graph files (default: a temporary folder; files deleted)")
     Path tmp;
 
-    @Option(names = "--config", description = "directory overriding the packaged config/ defaults")
-    Path config;
+    @Mixin
+    ConfigOption config;
 
     @Override
     public Integer call() throws IOException {
-        ConfigSource cs = config != null ? new ConfigSource(config) : ConfigSource.defaults();
+        ConfigSource cs = config.source();
         List<AlgorithmKind> kinds = new ArrayList<>();
         for (String a : algorithms) {
             try {
