@@ -1,11 +1,18 @@
 package org.robustroute.app.cli;
 
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.JsonGenerator;
+import java.io.IOException;
+import java.io.StringWriter;
+import java.io.UncheckedIOException;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
 
 /** One benchmark figure as a single JSON line: {@code {"bench":"routing","metric":"load_ms","value":12.3,...}}. */
 public final class BenchJson {
+    private static final JsonFactory JSON = new JsonFactory();
+
     private final Map<String, Object> fields = new LinkedHashMap<>();
 
     private BenchJson(String bench, String metric) {
@@ -29,34 +36,44 @@ public final class BenchJson {
         System.out.println(this);
     }
 
+    /**
+     * @return the line as JSON, written by Jackson's generator so that any string (quotes, tabs, newlines, control
+     * characters) is escaped; doubles with four decimals, NaN and infinities as null
+     */
     @Override
     public String toString() {
-        StringBuilder sb = new StringBuilder("{");
-        boolean first = true;
-        for (Map.Entry<String, Object> e : fields.entrySet()) {
-            if (!first) {
-                sb.append(',');
+        StringWriter out = new StringWriter();
+        try (JsonGenerator j = JSON.createGenerator(out)) {
+            j.writeStartObject();
+            for (Map.Entry<String, Object> e : fields.entrySet()) {
+                j.writeFieldName(e.getKey());
+                Object v = e.getValue();
+                if (v instanceof Double || v instanceof Float) {
+                    double d = ((Number) v).doubleValue();
+                    if (Double.isFinite(d)) {
+                        j.writeNumber(String.format(Locale.ROOT, "%.4f", d));
+                    } else {
+                        j.writeNull();
+                    }
+                } else if (v instanceof Integer || v instanceof Short || v instanceof Byte) {
+                    j.writeNumber(((Number) v).intValue());
+                } else if (v instanceof Long l) {
+                    j.writeNumber(l);
+                } else if (v instanceof Number n) {
+                    j.writeNumber(n.toString());
+                } else if (v instanceof Boolean b) {
+                    j.writeBoolean(b);
+                } else if (v == null) {
+                    j.writeNull();
+                } else {
+                    j.writeString(v.toString());
+                }
             }
-            first = false;
-            sb.append('"').append(escape(e.getKey())).append("\":");
-            Object v = e.getValue();
-            if (v instanceof Double d) {
-                sb.append(Double.isFinite(d) ? String.format(Locale.ROOT, "%.4f", d) : "null");
-            } else if (v instanceof Float f) {
-                sb.append(Float.isFinite(f) ? String.format(Locale.ROOT, "%.4f", f) : "null");
-            } else if (v instanceof Number || v instanceof Boolean) {
-                sb.append(v);
-            } else if (v == null) {
-                sb.append("null");
-            } else {
-                sb.append('"').append(escape(v.toString())).append('"');
-            }
+            j.writeEndObject();
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);          // a StringWriter does not fail
         }
-        return sb.append('}').toString();
-    }
-
-    private static String escape(String s) {
-        return s.replace("\\", "\\\\").replace("\"", "\\\"");
+        return out.toString();
     }
 
     /** @return the value at quantile q (0..1) of the values, sorting a copy */
