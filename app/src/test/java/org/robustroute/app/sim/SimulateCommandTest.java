@@ -135,7 +135,7 @@ class SimulateCommandTest {
         assertThat(cut).isNotNull();
         assertThat(cut.get("penalty_s").isNull()).isTrue();
         assertThat(cut.get("colour").isNull()).isTrue();
-        assertThat(cut.get("colour_hex").asText()).isEqualTo("#ff00ff");
+        assertThat(cut.get("colour_hex").asText()).isEqualTo("#e000e0");
         assertThat(bridge.get("penalty_s").asDouble()).isBetween(140.0, 150.0);
         assertThat(bridge.get("closed_edges")).hasSize(2);
         JsonNode stretch = route.get("stretches").get(bridge.get("stretch").asInt());
@@ -154,6 +154,13 @@ class SimulateCommandTest {
             if (kind.equals("stretch")) {
                 stretches++;
                 assertThat(f.get("properties").has("colour")).isTrue();
+                // the exported stroke is the colour the map layer gives the same penalty and worst
+                JsonNode p = f.get("properties");
+                double penalty = p.get("cut").asBoolean() ? Double.POSITIVE_INFINITY : p.get("penalty_s").asDouble();
+                java.awt.Color layer = org.robustroute.app.gui.layer.PenaltyColours.of(penalty,
+                        root.get("worst_finite_penalty_s").asDouble());
+                assertThat(p.get("stroke").asText()).isEqualTo(
+                        String.format("#%02x%02x%02x", layer.getRed(), layer.getGreen(), layer.getBlue()));
             } else {
                 assertThat(kind).isEqualTo("detour");
                 detours++;
