@@ -24,6 +24,7 @@ import org.robustroute.app.report.PenaltyHistogramChart;
 import org.robustroute.app.report.SimulatedRoute;
 import org.robustroute.app.report.SimulationGeoJson;
 import org.robustroute.app.report.SimulationReport;
+import org.robustroute.graph.alt.ParetoGaps;
 import org.robustroute.graph.alt.ParetoRoute;
 import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.robustness.Conditions;
@@ -95,7 +96,7 @@ public final class DemoCommand implements Callable<Integer> {
             dry = dry == null ? w : dry;
             planAndSimulate(w, new SimulateCommand.Setup(w, rc, true), cs, index, settings, weather, progress);
         }
-        paretoFront(dry, index, rc);
+        paretoFront(dry, index, rc, ParetoGaps.load(cs));
         if (gui) {
             GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES), cs);
         }
@@ -175,10 +176,10 @@ public final class DemoCommand implements Callable<Integer> {
     }
 
     /** The supported Pareto front of time against robustness. */
-    private static void paretoFront(ConditionsWeighting w, LocationIndex index, RoutingConfig rc) {
+    private static void paretoFront(ConditionsWeighting w, LocationIndex index, RoutingConfig rc, ParetoGaps gaps) {
         Snap from = RouteCommand.snap(index, w, "start", START, rc);
         Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, rc);
-        List<ParetoRoute> front = new ParetoRoutes(w).front(from, to);
+        List<ParetoRoute> front = new ParetoRoutes(w, gaps).front(from, to);
         System.out.printf(Locale.ROOT, "%n=== time against robustness (%s, %s): %d route(s) on the front ===%n",
                 VEHICLE, WEATHERS.get(0), front.size());
         for (ParetoRoute r : front) {

@@ -17,6 +17,7 @@ import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
+import org.robustroute.graph.alt.ParetoGaps;
 import org.robustroute.graph.alt.ParetoRoute;
 import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.graph.index.LocationIndex;
@@ -73,8 +74,9 @@ public final class RouteCommand implements Callable<Integer> {
     ConditionsOptions conditionOptions;
 
     @Option(names = "--pareto", description = "print the supported Pareto front of time against robustness: the "
-            + "fastest, the most robust and the distinct trade-offs (needs the vehicle and weather model; without "
-            + "--vehicle/--weather the defaults radar-truck and dry-summer are used)")
+            + "fastest, the most robust and the distinct trade-offs, no two closer than the gaps of "
+            + "config/pareto.yaml (needs the vehicle and weather model; without --vehicle/--weather the defaults "
+            + "radar-truck and dry-summer are used)")
     boolean pareto;
 
     /** The conditions weighting when --vehicle, --weather or --threats is given, else null. */
@@ -99,7 +101,7 @@ public final class RouteCommand implements Callable<Integer> {
                 throw new DataException("--pareto cannot be combined with --via or --alternatives: the front is "
                         + "searched between a start and a destination");
             }
-            printPareto(points.get(0), points.get(1));
+            printPareto(points.get(0), points.get(1), ParetoGaps.load(cs));
             return 0;
         }
         if (alternatives > 0) {
@@ -125,8 +127,8 @@ public final class RouteCommand implements Callable<Integer> {
         return 0;
     }
 
-    private void printPareto(Snap a, Snap b) {
-        List<ParetoRoute> front = new ParetoRoutes(conditions).front(a, b);
+    private void printPareto(Snap a, Snap b, ParetoGaps gaps) {
+        List<ParetoRoute> front = new ParetoRoutes(conditions, gaps).front(a, b);
         if (front.isEmpty()) {
             throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
                     + graph.file()

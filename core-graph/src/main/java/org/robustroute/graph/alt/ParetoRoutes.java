@@ -18,7 +18,9 @@ import org.robustroute.graph.routing.Snap;
  * minimising time + lambda * risk is either on the segment A-B (then no supported point lies between them) or
  * strictly below it, a new point that splits the segment. Each step is one point-to-point search. Ties are
  * broken lexicographically (the fastest minimises time, then risk; the most robust risk, then time), so no route
- * returned is dominated by another. Not thread-safe (it counts its searches); use one per thread.
+ * returned is dominated by another. With {@link ParetoGaps}, routes closer to a faster one than the gaps (in
+ * both time and success probability) are not offered, and segments between such routes are not split further.
+ * Not thread-safe (it counts its searches); use one per thread.
  */
 public final class ParetoRoutes {
     /** Default most routes returned, fastest and most robust included. */
@@ -28,11 +30,17 @@ public final class ParetoRoutes {
 
     private final RiskWeighting weighting;
     private final int maxRoutes;
+    private final ParetoGaps gaps;
     private int searches;
 
-    /** With at most {@link #DEFAULT_MAX_ROUTES} routes. */
+    /** With at most {@link #DEFAULT_MAX_ROUTES} routes and every supported point offered. */
     public ParetoRoutes(RiskWeighting weighting) {
         this(weighting, DEFAULT_MAX_ROUTES);
+    }
+
+    /** With at most {@link #DEFAULT_MAX_ROUTES} routes, no two closer than the gaps. */
+    public ParetoRoutes(RiskWeighting weighting, ParetoGaps gaps) {
+        this(weighting, DEFAULT_MAX_ROUTES, gaps);
     }
 
     /**
@@ -41,6 +49,18 @@ public final class ParetoRoutes {
      *                  supported points the dichotomic search stops after this many, splitting the widest gaps first
      */
     public ParetoRoutes(RiskWeighting weighting, int maxRoutes) {
+        this(weighting, maxRoutes, ParetoGaps.NONE);
+    }
+
+    /**
+     * @param weighting time (weight, seconds) and risk (-ln P) per edge
+     * @param maxRoutes routes returned at most, at least 2
+     * @param gaps      how far apart two offered routes must be at least
+     */
+    public ParetoRoutes(RiskWeighting weighting, int maxRoutes, ParetoGaps gaps) {
+        if (gaps == null) {
+            throw new IllegalArgumentException("gaps must not be null (ParetoGaps.NONE for none)");
+        }
         if (weighting == null) {
             throw new IllegalArgumentException("weighting must not be null");
         }
@@ -50,6 +70,7 @@ public final class ParetoRoutes {
         }
         this.weighting = weighting;
         this.maxRoutes = maxRoutes;
+        this.gaps = gaps;
     }
 
     /** @return point-to-point searches run by the last query */
@@ -80,6 +101,9 @@ public final class ParetoRoutes {
                 Point[] seg = open.remove(0);
                 Point a = seg[0];
                 Point b = seg[1];
+                if (tooClose(a, b)) {
+                    continue;           // a point between them would be too close to both
+                }
                 double lambda = (b.time - a.time) / (a.risk - b.risk);
                 Point c = solve(from, to, 1, lambda, lambda);
                 double onSegment = a.time + lambda * a.risk;
@@ -93,7 +117,7 @@ public final class ParetoRoutes {
             }
         }
         front.sort(Comparator.comparingDouble((Point p) -> p.time).thenComparingDouble(p -> p.risk));
-        List<ParetoRoute> out = new ArrayList<>();
+        List<Point> offered = new ArrayList<>();
         for (int i = 0; i < front.size(); i++) {
             Point p = front.get(i);
             boolean dominated = false;
@@ -105,11 +129,29 @@ public final class ParetoRoutes {
             if (dominated) {
                 continue;
             }
+            // by increasing time the probability increases too, so comparing with the last offered route suffices
+            Point last = offered.isEmpty() ? null : offered.get(offered.size() - 1);
+            if (last != null && tooClose(last, p)) {
+                boolean mostRobust = i == front.size() - 1;
+                if (!mostRobust || offered.size() == 1) {
+                    continue;           // the faster stays; the fastest is never replaced
+                }
+                offered.remove(offered.size() - 1);       // the most robust replaces the trade-off next to it
+            }
+            offered.add(p);
+        }
+        List<ParetoRoute> out = new ArrayList<>();
+        for (int i = 0; i < offered.size(); i++) {
+            Point p = offered.get(i);
             ParetoRoute.Kind kind = i == 0 ? ParetoRoute.Kind.FASTEST
-                    : i == front.size() - 1 ? ParetoRoute.Kind.MOST_ROBUST : ParetoRoute.Kind.TRADE_OFF;
+                    : i == offered.size() - 1 ? ParetoRoute.Kind.MOST_ROBUST : ParetoRoute.Kind.TRADE_OFF;
             out.add(new ParetoRoute(p.path, kind, p.time, p.risk, p.lambda));
         }
         return out;
+    }
+
+    private boolean tooClose(Point a, Point b) {
+        return gaps.tooClose(a.time, Math.exp(-a.risk), b.time, Math.exp(-b.risk));
     }
 
     private static double tol(double x) {

@@ -110,13 +110,141 @@ class ParetoRoutesTest {
 
     @Test
     void safeFastestRouteIsTheWholeFront() {
-        Graph g = TestGraphs.random(3, 40, 3);
-        TableRisk w = new TableRisk(TestGraphs.fastest(g), new double[g.edgeCount()]);
-        List<ParetoRoute> front = new ParetoRoutes(w).front(Snap.atSource(g, 0), Snap.atSource(g, g.edgeCount() - 1));
-        if (!front.isEmpty()) {
-            assertThat(front).hasSize(1);
-            assertThat(front.get(0).kind()).isEqualTo(ParetoRoute.Kind.FASTEST);
+        // four parallel routes of different times, none with any risk: the fastest alone is the front
+        Fan fan = new Fan(new double[]{130, 100, 160, 115}, new double[]{0, 0, 0, 0});
+        List<ParetoRoute> front = new ParetoRoutes(fan.weighting).front(fan.from(), fan.to());
+        assertThat(front).hasSize(1);
+        assertThat(front.get(0).kind()).isEqualTo(ParetoRoute.Kind.FASTEST);
+        assertThat(front.get(0).path().nodes()).containsExactly(fan.s, fan.via[1], fan.t);
+        assertThat(front.get(0).timeS()).isCloseTo(100, org.assertj.core.api.Assertions.within(1e-9));
+    }
+
+    /**
+     * Parallel routes s - v_i - t, each with a total time (seconds) and risk (-ln P) split evenly over its two edges:
+     * a front whose points are placed exactly.
+     */
+    static final class Fan {
+        final Graph g;
+        final int s;
+        final int t;
+        final int[] via;
+        final RiskWeighting weighting;
+
+        Fan(double[] timesS, double[] risks) {
+            TestGraphs.Grid grid = new TestGraphs.Grid();
+            s = grid.node(0, 0);
+            t = grid.node(2, 0);
+            via = new int[timesS.length];
+            for (int i = 0; i < via.length; i++) {
+                via[i] = grid.node(1, i + 1);
+                grid.road(s, via[i], 50).road(via[i], t, 50);
+            }
+            g = grid.build();
+            double[] time = new double[g.edgeCount()];
+            double[] risk = new double[g.edgeCount()];
+            for (int e = 0; e < g.edgeCount(); e++) {
+                for (int i = 0; i < via.length; i++) {
+                    if (g.source(e) == via[i] || g.target(e) == via[i]) {
+                        time[e] = timesS[i] / 2;
+                        risk[e] = risks[i] / 2;
+                    }
+                }
+            }
+            weighting = new RiskWeighting() {
+                @Override
+                public double risk(int edge) {
+                    return risk[edge];
+                }
+
+                @Override
+                public double weight(int edge) {
+                    return time[edge];
+                }
+
+                @Override
+                public Graph graph() {
+                    return g;
+                }
+
+                @Override
+                public double minWeightPerMetre() {
+                    return 0;
+                }
+
+                @Override
+                public String name() {
+                    return "fan";
+                }
+            };
         }
+
+        Snap from() {
+            return Snap.atSource(g, g.findEdge(s, via[0]));
+        }
+
+        Snap to() {
+            return Snap.atSource(g, g.findEdge(t, via[0]));
+        }
+    }
+
+    /*
+     * time (s), risk, P:   F 100, 1.00, 0.368 (fastest)    X1 102, 0.50, 0.607    X2 103, 0.49, 0.613
+     *                      M 190, 0, 1 (most robust)       slopes -0.25, -0.01, -0.0056: all four are supported.
+     * X1 is 2 s from F but 0.24 more likely to succeed: offered. X2 is 1 s and 0.006 from X1: not offered.
+     */
+    @Test
+    void routesCloserThanBothGapsAreNotOfferedTogether() {
+        Fan fan = new Fan(new double[]{100, 102, 103, 190}, new double[]{1.0, 0.5, 0.49, 0});
+        List<ParetoRoute> all = new ParetoRoutes(fan.weighting).front(fan.from(), fan.to());
+        assertThat(all).extracting(ParetoRoute::timeS).containsExactly(100.0, 102.0, 103.0, 190.0);
+
+        ParetoGaps gaps = new ParetoGaps(5, 0.01);
+        List<ParetoRoute> front = new ParetoRoutes(fan.weighting, gaps).front(fan.from(), fan.to());
+        assertThat(front).extracting(ParetoRoute::timeS).containsExactly(100.0, 102.0, 190.0);
+        assertThat(front).extracting(ParetoRoute::kind).containsExactly(ParetoRoute.Kind.FASTEST,
+                ParetoRoute.Kind.TRADE_OFF, ParetoRoute.Kind.MOST_ROBUST);
+        for (int i = 0; i < front.size(); i++) {
+            for (int j = i + 1; j < front.size(); j++) {
+                ParetoRoute a = front.get(i);
+                ParetoRoute b = front.get(j);
+                assertThat(Math.abs(a.timeS() - b.timeS()) >= 5
+                        || Math.abs(a.probability() - b.probability()) > 0.01).as("%s vs %s", i, j).isTrue();
+            }
+        }
+    }
+
+    /* F 100 s, P 0.368; X 150 s, P 0.995; M 152 s, P 1: X and M are too close, and the most robust is kept. */
+    @Test
+    void mostRobustRouteReplacesATradeOffTooCloseToIt() {
+        Fan fan = new Fan(new double[]{100, 150, 152}, new double[]{1.0, 0.005, 0});
+        assertThat(new ParetoRoutes(fan.weighting).front(fan.from(), fan.to())).hasSize(3);
+        List<ParetoRoute> front = new ParetoRoutes(fan.weighting, new ParetoGaps(5, 0.01)).front(fan.from(),
+                fan.to());
+        assertThat(front).extracting(ParetoRoute::timeS).containsExactly(100.0, 152.0);
+        assertThat(front.get(1).kind()).isEqualTo(ParetoRoute.Kind.MOST_ROBUST);
+        assertThat(front.get(1).path().nodes()).containsExactly(fan.s, fan.via[2], fan.t);
+        assertThat(front.get(1).probability()).isEqualTo(1.0);
+    }
+
+    /* The most robust route 3 s slower and 0.005 likelier than the fastest is no choice: the fastest alone. */
+    @Test
+    void mostRobustRouteTooCloseToTheFastestLeavesTheFastestAlone() {
+        Fan fan = new Fan(new double[]{100, 103}, new double[]{0.005, 0});
+        List<ParetoRoute> front = new ParetoRoutes(fan.weighting, new ParetoGaps(5, 0.01)).front(fan.from(),
+                fan.to());
+        assertThat(front).hasSize(1);
+        assertThat(front.get(0).kind()).isEqualTo(ParetoRoute.Kind.FASTEST);
+        assertThat(front.get(0).timeS()).isEqualTo(100.0);
+    }
+
+    @Test
+    void gapsComeFromTheConfigAndAreRangeChecked() {
+        ParetoGaps packaged = ParetoGaps.load(org.robustroute.graph.ConfigSource.defaults());
+        assertThat(packaged).isEqualTo(new ParetoGaps(5, 0.01));
+        assertThatThrownBy(() -> new ParetoGaps(-1, 0.01)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("time gap");
+        assertThatThrownBy(() -> new ParetoGaps(5, 1.5)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("probability gap");
     }
 
     @Test
