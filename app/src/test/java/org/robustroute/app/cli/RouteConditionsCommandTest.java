@@ -51,7 +51,40 @@ class RouteConditionsCommandTest {
         assertThat(dry.out()).contains("conditions(radar-truck, dry-summer)").contains("robustness index 0.9")
                 .contains("bearing").contains("slope").contains("exposure");
         assertThat(wet.out()).contains("conditions(radar-truck, after-rain)").contains("robustness index");
-        assertThat(dry.out()).isNotEqualTo(wet.out());
+        // dry ground carries the truck across the fields; wet ground does not, so the wet route keeps to roads
+        assertThat(offRoadM(dry.out())).isGreaterThan(100);
+        assertThat(offRoadM(wet.out())).isZero();
+        assertThat(km(wet.out())).isGreaterThan(km(dry.out()));
+        // on roads only, bearing no longer limits the route: its factor rises to 1 and with it the index
+        assertThat(factor(dry.out(), "bearing")).isLessThan(1.0);
+        assertThat(factor(wet.out(), "bearing")).isEqualTo(1.0);
+        assertThat(factor(wet.out(), "robustness index")).isGreaterThan(factor(dry.out(), "robustness index"));
+    }
+
+    /** @return the metres of the "off-road" lines of a printed route */
+    private static double offRoadM(String out) {
+        double m = 0;
+        java.util.regex.Matcher x = java.util.regex.Pattern.compile("(?m)^\\s+off-road\\s+([0-9.]+) (k?m)$")
+                .matcher(out);
+        while (x.find()) {
+            m += Double.parseDouble(x.group(1)) * (x.group(2).equals("km") ? 1000 : 1);
+        }
+        return m;
+    }
+
+    /** @return the route length of the first line, {@code route (...): 3.45 km, ...}, in km */
+    private static double km(String out) {
+        java.util.regex.Matcher x = java.util.regex.Pattern.compile("\\): ([0-9.]+) (k?m),").matcher(out);
+        assertThat(x.find()).as(out).isTrue();
+        return Double.parseDouble(x.group(1)) / (x.group(2).equals("km") ? 1 : 1000);
+    }
+
+    /** @return the value printed after the name, as in {@code bearing   0.913} or {@code robustness index 0.970} */
+    private static double factor(String out, String name) {
+        java.util.regex.Matcher x = java.util.regex.Pattern.compile("(?m)^\\s*" + name + "\\s+([0-9.]+)")
+                .matcher(out);
+        assertThat(x.find()).as(name + " in " + out).isTrue();
+        return Double.parseDouble(x.group(1));
     }
 
     @Test

@@ -183,7 +183,7 @@ class SimulateCommandTest {
         CliRun.Run r = simulate("--weather", "after-rain", "--vehicle", "radar-truck", "--out", report.toString());
         assertThat(r.exit()).as(r.err()).isZero();
         JsonNode root = JSON.readTree(report.toFile());
-        assertThat(root.get("weighting").asText()).isNotEqualTo("fastest");
+        assertThat(root.get("weighting").asText()).isEqualTo("conditions(radar-truck, after-rain)");
         JsonNode factors = root.get("routes").get(0).get("robustness_index").get("factors");
         List<String> names = new ArrayList<>();
         factors.forEach(f -> names.add(f.get("name").asText()));

@@ -4,7 +4,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
-import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
@@ -288,6 +287,10 @@ class AlternativeRoutesTest {
         AlternativeSet set = new AlternativeRoutes(TestGraphs.fastest(g), AlternativeParams.defaults().withMaxRoutes(1))
                 .find(n[0], n[3]);
         assertThat(set.routes()).hasSize(1);
-        assertThat(List.of(set.best().viaNode())).isNotEmpty();
+        assertThat(set.alternativeCount()).isZero();
+        // the best is the fast road over a-b, and the node where the two searches met lies on it
+        assertThat(set.best().path().nodes()).containsExactly(n[0], n[1], n[2], n[3]);
+        assertThat(set.best().stretch()).isEqualTo(1.0);
+        assertThat(new int[]{n[0], n[1], n[2], n[3]}).contains(set.best().viaNode());
     }
 }

@@ -57,10 +57,10 @@ class NorthBayreuthLocationIndexTest {
         double[] mid = org.robustroute.graph.EdgeGeometry.pointAt(g, bridge, 0.5);
         int[] closed = index.edgesCrossingCircle(mid[0], mid[1], 30);
         assertThat(closed).contains(bridge);
+        // the bridge is a two-way road: the block closes the way back too
         int reverse = g.reverseEdge(bridge);
-        if (reverse >= 0) {
-            assertThat(closed).contains(reverse);
-        }
+        assertThat(reverse).as("reverse edge of the bridge edge %d", bridge).isNotNegative();
+        assertThat(closed).contains(reverse);
         Snap s = index.snap(mid[0], mid[1], 5);
         assertThat(g.osmWayId(s.edge())).isEqualTo(bridgeWay);
         assertThat(s.distanceM()).isLessThan(1e-6);

@@ -13,7 +13,7 @@ import org.robustroute.graph.Weighting;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.routing.EdgePath;
 
-/** The thread pool: same results with any number of threads, progress, and a prompt cancel. */
+/** The thread pool: same results with any number of threads, progress, and a cancel that stops the work. */
 class SimulationThreadsTest {
 
     @Test
@@ -59,32 +59,41 @@ class SimulationThreadsTest {
     }
 
     @Test
-    void cancelStopsWithinASecond() {
-        // a graph large enough that the naive method needs many seconds for all its points
-        Graph g = SimTestGraphs.randomGrid(11, 220, 60);
+    void cancelStopsTheWorkAtTheBlocksInFlight() {
+        Graph g = SimTestGraphs.randomGrid(11, 80, 60);
         Weighting w = SimTestGraphs.weighting(g);
         LocationIndex index = new LocationIndex(g);
         EdgePath route = longRoute(w, index);
-        AtomicLong cancelAt = new AtomicLong();
+        int threads = 2;
+        AtomicLong cancelledAtDone = new AtomicLong(-1);
+        AtomicLong maxDone = new AtomicLong();
+        AtomicLong total = new AtomicLong();
         Progress p = new Progress() {
             @Override
-            public void update(String stage, long done, long total) {
-                if (stage.startsWith("simulating") && done >= 2) {
-                    cancelAt.compareAndSet(0, System.nanoTime());
+            public synchronized void update(String stage, long done, long all) {
+                if (!stage.startsWith("simulating")) {
+                    return;
+                }
+                total.set(all);
+                maxDone.set(Math.max(maxDone.get(), done));
+                if (done >= 2 && cancelledAtDone.get() < 0) {
+                    cancelledAtDone.set(done);
                 }
             }
 
             @Override
             public boolean isCancelled() {
-                return cancelAt.get() != 0;
+                return cancelledAtDone.get() >= 0;
             }
         };
+        // one point per block (no merging), so that every block reports one point done
         RoadblockSimulator sim = new RoadblockSimulator(w, new EdgeLocator(index),
-                SimTestGraphs.settings(5, 30, PenaltyModel.KNOWN, DetourMethod.NAIVE, 2).withMergeRuns(false));
+                SimTestGraphs.settings(5, 30, PenaltyModel.KNOWN, DetourMethod.FAST, threads).withMergeRuns(false));
         assertThatThrownBy(() -> sim.simulate(route, p)).isInstanceOf(Progress.CancelledException.class);
-        double stoppedAfterS = (System.nanoTime() - cancelAt.get()) / 1e9;
-        assertThat(cancelAt.get()).isNotZero();
-        assertThat(stoppedAfterS).isLessThan(1.0);
+        assertThat(cancelledAtDone.get()).isGreaterThanOrEqualTo(2);
+        assertThat(total.get()).as("points of the run").isGreaterThan(100);
+        // no block starts after the cancel: at most the one each other worker was searching finishes
+        assertThat(maxDone.get()).isLessThanOrEqualTo(cancelledAtDone.get() + threads - 1);
     }
 
     /** @return a route between points near opposite corners of the grid (random grids have one-way dead ends) */
