@@ -2,7 +2,6 @@ package org.robustroute.app.cli;
 
 import java.nio.file.Path;
 import org.robustroute.graph.routing.EdgePath;
-import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.robustroute.graph.ConfigSource;
@@ -10,6 +9,7 @@ import org.robustroute.graph.DataException;
 import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeParams;
@@ -92,8 +92,8 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
 
         String oursName = maxStretch == null && maxShare == null ? "defaults" : "custom";
         Router router = new Router(w, AlgorithmKind.BIDIJKSTRA);
-        Stats[] settings = {new Stats(oursName, new AlternativeRoutes(w, ours), queries.size()),
-                new Stats("graphhopper", new AlternativeRoutes(w, gh), queries.size())};
+        Stats[] settings = {new Stats(oursName, new AlternativeRoutes(w, ours), w, queries.size()),
+                new Stats("graphhopper", new AlternativeRoutes(w, gh), w, queries.size())};
         int warm = Math.min(200, queries.size());
         for (int i = 0; i < warm; i++) {
             router.route(queries.get(i)[0], queries.get(i)[1]);
@@ -149,6 +149,7 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         final String name;
         final AlternativeRoutes alt;
         final AlternativeParams params;
+        final Weighting weighting;
         final double[] ms;
         final boolean[] reachable;
         int found;
@@ -167,9 +168,10 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         long sharing;
         long local;
 
-        Stats(String name, AlternativeRoutes alt, int pairs) {
+        Stats(String name, AlternativeRoutes alt, Weighting weighting, int pairs) {
             this.name = name;
             this.alt = alt;
+            this.weighting = weighting;
             this.params = alt.params();
             this.ms = new double[pairs];
             this.reachable = new boolean[pairs];
@@ -190,16 +192,16 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
             local += set.rejectedLocal();
             withOne += set.alternativeCount() >= 1 ? 1 : 0;
             withTwo += set.alternativeCount() >= 2 ? 1 : 0;
+            List<EdgePath> paths = set.routes().stream().map(Alternative::path).toList();
+            // the limits are checked from the returned edges, not from the figures the algorithm reports
+            boolean[] bad = AdmissibilityCheck.inadmissible(weighting, paths, params);
             for (int k = 1; k < set.routes().size(); k++) {
                 Alternative a = set.routes().get(k);
                 routes++;
                 stretchSum += a.stretch();
                 shareSum += a.sharingWithBest();
                 maxSeenStretch = Math.max(maxSeenStretch, a.stretch());
-                int[] nodes = a.path().nodes();
-                boolean loop = Arrays.stream(nodes).distinct().count() != nodes.length;
-                if (loop || a.stretch() > params.maxStretch() + 1e-9 || a.sharingWithBest() > params.maxShare() + 1e-9
-                        || (params.requireLocalOptimality() && !a.locallyOptimal())) {
+                if (bad[k] || (params.requireLocalOptimality() && !a.locallyOptimal())) {
                     inadmissible++;
                 }
             }

@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -34,8 +35,17 @@ class BenchAlternativesCommandTest {
                         + "\"max_stretch\":1.4000")
                 .contains("\"metric\":\"success\",\"setting\":\"graphhopper\",\"ranking\":\"PLATEAU\","
                         + "\"max_stretch\":1.2500")
-                .contains("\"ratio_to_bidijkstra_median\"")
-                .doesNotContain("\"inadmissible\":1").contains("\"inadmissible\":0");
+                .contains("\"ratio_to_bidijkstra_median\"");
+        // the bench checks every alternative against the limits from its edges (AdmissibilityCheck), not from
+        // the stretch and sharing the algorithm reports: both settings found alternatives and none breaks a limit
+        List<String> quality = r.out().lines().filter(l -> l.contains("\"metric\":\"quality\"")).toList();
+        assertThat(quality).hasSize(2);
+        for (String line : quality) {
+            java.util.regex.Matcher m = java.util.regex.Pattern.compile("\"alternatives\":(\\d+)").matcher(line);
+            assertThat(m.find()).as(line).isTrue();
+            assertThat(Integer.parseInt(m.group(1))).as(line).isPositive();
+            assertThat(line).endsWith("\"inadmissible\":0}");
+        }
     }
 
     @Test
