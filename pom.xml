@@ -194,7 +194,9 @@
                         <systemPropertyVariables>
                             <robustroute.root>${rr.root}</robustroute.root>
                         </systemPropertyVariables>
-                        <argLine>-Xmx2g</argLine>
+                        <!-- AssertJ Swing's timer monitor reads java.util.TimerTask's fields by reflection: without
+                             the opened package every GUI test logs an InaccessibleObjectException warning -->
+                        <argLine>-Xmx2g --add-opens java.base/java.util=ALL-UNNAMED</argLine>
                     </configuration>
                 </plugin>
                 <plugin>
