@@ -138,8 +138,8 @@ class ConfigLoadingTest {
     void misspelledFieldIsRefusedNotIgnored() throws IOException {
         Path p = write("w.yaml", "season_moisture_pct: 20\nrain_24h: 3\nrain_24h_mm: 0\ntemperature_c: 10\n");
         assertThatThrownBy(() -> WeatherLoader.load(TestConfig.source(), p.toString()))
-                .hasMessageStartingWith(p + ": unknown field 'rain_24h'; allowed fields here: name,"
-                        + " season_moisture_pct, rain_24h_mm");
+                .hasMessageStartingWith(p + ": unknown field 'rain_24h' at line 2; did you mean rain_24h_mm? Allowed"
+                        + " fields here: name, season_moisture_pct, rain_24h_mm");
     }
 
     @Test
@@ -203,8 +203,8 @@ class ConfigLoadingTest {
                 .replace("  ice:", "  mud:      { mu_dry: 0.3, mu_wet: 0.2 }\n  ice:");
         ConfigSource src = overriding("surfaces.yaml", text);
         assertThatThrownBy(() -> ModelSettings.load(src))
-                .hasMessage(tmp.resolve("surfaces.yaml") + ": unknown field 'friction.mud'; allowed fields here:"
-                        + " asphalt, concrete, gravel, offroad, snow, ice");
+                .hasMessage(tmp.resolve("surfaces.yaml") + ": unknown field 'friction.mud' at line 9; allowed fields"
+                        + " here: asphalt, concrete, gravel, offroad, snow, ice");
     }
 
     @Test
