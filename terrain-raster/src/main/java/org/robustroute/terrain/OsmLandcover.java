@@ -1,17 +1,11 @@
 package org.robustroute.terrain;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
 import crosby.binary.osmosis.OsmosisReader;
-import java.io.IOException;
-import java.io.InputStream;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.HashMap;
 import java.util.HashSet;
-import java.util.Iterator;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -35,6 +29,8 @@ import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.config.ConfigFiles;
+import org.robustroute.graph.config.ConfigNode;
 import org.robustroute.graph.osm.OsmFormat;
 
 /**
@@ -92,68 +88,25 @@ public final class OsmLandcover {
 
     /** Loads {@code landcover.yaml}. */
     public static OsmLandcover load(ConfigSource config) {
-        String where = config.describe(FILE);
-        try (InputStream in = config.open(FILE)) {
-            JsonNode root = new ObjectMapper(new YAMLFactory()).readTree(in);
-            if (root == null || !root.isObject()) {
-                throw new DataException(where + ": expected a mapping with pixel_m, base_class and steps");
-            }
-            JsonNode px = root.get("pixel_m");
-            if (px == null || !px.isNumber() || px.asDouble() < 0.1 || px.asDouble() > 1000) {
-                throw new DataException(where + ": 'pixel_m' must be a number of metres between 0.1 and 1000");
-            }
-            int base = code(root.get("base_class"), where, "base_class");
-            JsonNode st = root.get("steps");
-            if (st == null || !st.isArray() || st.isEmpty()) {
-                throw new DataException(where + ": 'steps' must be a non-empty list of burn steps");
-            }
-            List<Step> steps = new ArrayList<>();
-            for (int i = 0; i < st.size(); i++) {
-                JsonNode s = st.get(i);
-                String at = "step " + (i + 1);
-                int code = code(s.get("class"), where, at + " class");
-                String geom = s.path("geometry").asText("");
-                if (!geom.equals("area") && !geom.equals("line")) {
-                    throw new DataException(where + ": " + at + " geometry must be 'area' or 'line', not '" + geom
-                            + "'");
-                }
-                Map<String, Set<String>> tags = tagMap(s.get("tags"), where, at + " tags", true);
-                Map<String, Set<String>> exclude = tagMap(s.get("exclude"), where, at + " exclude", false);
-                steps.add(new Step(code, geom.equals("area"), s.path("all_touched").asBoolean(false), tags,
-                        exclude));
-            }
-            return new OsmLandcover(px.asDouble(), base, List.copyOf(steps));
-        } catch (IOException e) {
-            throw new DataException(where + " is not valid YAML: " + e.getMessage(), e);
+        ConfigNode n = ConfigFiles.open(config, FILE);
+        n.allowOnly("pixel_m", "base_class", "steps");
+        double pixel = n.number("pixel_m", 0.1, 1000, "m");
+        int base = n.integer("base_class", 1, 255, "(LAS class code)");
+        List<Step> steps = new ArrayList<>();
+        for (ConfigNode s : n.children("steps")) {
+            s.allowOnly("class", "geometry", "all_touched", "tags", "exclude");
+            steps.add(new Step(s.integer("class", 1, 255, "(LAS class code)"), s.choice("geometry", "area", "line")
+                    .equals("area"), s.flag("all_touched", false), tagMap(s.child("tags")),
+                    s.has("exclude") ? tagMap(s.child("exclude")) : Map.of()));
         }
+        return new OsmLandcover(pixel, base, List.copyOf(steps));
     }
 
-    private static int code(JsonNode n, String where, String what) {
-        if (n == null || !n.isIntegralNumber() || n.asInt() < 1 || n.asInt() > 255) {
-            throw new DataException(where + ": " + what + " must be a LAS class code 1..255");
-        }
-        return n.asInt();
-    }
-
-    private static Map<String, Set<String>> tagMap(JsonNode n, String where, String what, boolean required) {
+    /** @return OSM key to the values that match ("*": any value but "no") */
+    private static Map<String, Set<String>> tagMap(ConfigNode n) {
         Map<String, Set<String>> out = new HashMap<>();
-        if (n == null || n.isNull()) {
-            if (required) {
-                throw new DataException(where + ": " + what + " missing: give key: [values]");
-            }
-            return out;
-        }
-        if (!n.isObject()) {
-            throw new DataException(where + ": " + what + " must map OSM keys to lists of values");
-        }
-        for (Iterator<Map.Entry<String, JsonNode>> it = n.fields(); it.hasNext(); ) {
-            Map.Entry<String, JsonNode> e = it.next();
-            if (!e.getValue().isArray() || e.getValue().isEmpty()) {
-                throw new DataException(where + ": " + what + " '" + e.getKey() + "' must be a list of values");
-            }
-            Set<String> vals = new HashSet<>();
-            e.getValue().forEach(v -> vals.add(v.asText()));
-            out.put(e.getKey(), vals);
+        for (String key : n.keys()) {
+            out.put(key, new HashSet<>(n.texts(key)));
         }
         return out;
     }

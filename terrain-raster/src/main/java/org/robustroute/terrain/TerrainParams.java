@@ -1,16 +1,13 @@
 package org.robustroute.terrain;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
-import java.io.IOException;
-import java.io.InputStream;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.robustroute.graph.BBox;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.config.ConfigFiles;
+import org.robustroute.graph.config.ConfigNode;
 
 /**
  * Settings of the terrain grid and its merge with the road graph, loaded from {@code config/terrain.yaml}.
@@ -58,26 +55,17 @@ public final class TerrainParams {
 
     /** Loads {@code terrain.yaml} from the config source. */
     public static TerrainParams load(ConfigSource config) {
-        String where = config.describe(FILE);
-        try (InputStream in = config.open(FILE)) {
-            JsonNode root = new ObjectMapper(new YAMLFactory()).readTree(in);
-            if (root == null || !root.isObject()) {
-                throw new DataException(where + ": expected a mapping of settings");
-            }
-            double spacing = number(root, "spacing_m", where);
-            int neighbours = (int) number(root, "neighbours", where);
-            int[] buildable = codes(root, "buildable_classes", where);
-            int[] water = codes(root, "water_classes", where);
-            int[] known = codes(root, "known_classes", where);
-            int[] order = codes(root, "restrictiveness_order", where);
-            int linkMax = (int) number(root, "link_max_per_road_node", where);
-            double radius = number(root, "link_radius_diagonals", where);
-            double cacheMb = number(root, "tile_cache_mb", where);
-            return create(spacing, neighbours, buildable, water, known, order, linkMax, radius,
-                    (long) (cacheMb * (1 << 20)), null, where);
-        } catch (IOException e) {
-            throw new DataException(where + " is not valid YAML: " + e.getMessage(), e);
-        }
+        ConfigNode n = ConfigFiles.open(config, FILE);
+        n.allowOnly("spacing_m", "neighbours", "buildable_classes", "water_classes", "known_classes",
+                "restrictiveness_order", "link_max_per_road_node", "link_radius_diagonals", "tile_cache_mb");
+        return create(n.number("spacing_m"), n.integer("neighbours"), classCodes(n, "buildable_classes"),
+                classCodes(n, "water_classes"), classCodes(n, "known_classes"), classCodes(n, "restrictiveness_order"),
+                n.integer("link_max_per_road_node"), n.number("link_radius_diagonals"),
+                (long) (n.number("tile_cache_mb", 1, 1 << 20, "MB") * (1 << 20)), null, n.file());
+    }
+
+    private static int[] classCodes(ConfigNode n, String key) {
+        return n.integers(key, 0, 255, "(LAS class code)");
     }
 
     /**
@@ -133,32 +121,6 @@ public final class TerrainParams {
             }
         }
         return false;
-    }
-
-    private static double number(JsonNode root, String key, String where) {
-        JsonNode n = root.get(key);
-        if (n == null || !n.isNumber()) {
-            throw new DataException(where + ": '" + key + "' must be a number" + (n == null ? " (missing)" : ""));
-        }
-        return n.asDouble();
-    }
-
-    private static int[] codes(JsonNode root, String key, String where) {
-        JsonNode n = root.get(key);
-        if (n == null || !n.isArray()) {
-            throw new DataException(where + ": '" + key + "' must be a list of class codes"
-                    + (n == null ? " (missing)" : ""));
-        }
-        int[] out = new int[n.size()];
-        for (int i = 0; i < n.size(); i++) {
-            JsonNode v = n.get(i);
-            if (!v.canConvertToInt() || v.asInt() < 0 || v.asInt() > 255 || !v.isIntegralNumber()) {
-                throw new DataException(where + ": '" + key + "' item " + (i + 1) + " (" + v
-                        + ") is not a class code 0..255");
-            }
-            out[i] = v.asInt();
-        }
-        return out;
     }
 
     /** @return grid spacing, metres */

@@ -118,7 +118,7 @@ class OsmLandcoverTest {
         Files.writeString(dir.resolve("landcover.yaml"), "pixel_m: 10\nbase_class: 2\nsteps:\n"
                 + "  - class: 3\n    geometry: polygon\n    tags: {landuse: [meadow]}\n");
         assertThatThrownBy(() -> OsmLandcover.load(new ConfigSource(dir))).isInstanceOf(DataException.class)
-                .hasMessageContaining("landcover.yaml").hasMessageContaining("step 1 geometry must be 'area' or"
-                        + " 'line', not 'polygon'");
+                .hasMessageContaining("landcover.yaml").hasMessageContaining(": field 'steps[0].geometry' is"
+                        + " 'polygon'; allowed values: area, line");
     }
 }

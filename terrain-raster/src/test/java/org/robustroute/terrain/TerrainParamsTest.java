@@ -52,7 +52,8 @@ class TerrainParamsTest {
         Files.writeString(dir.resolve("terrain.yaml"), defaults().replace("water_classes: [9]",
                 "water_classes: [9, 300]"));
         assertThatThrownBy(() -> TerrainParams.load(new ConfigSource(dir))).isInstanceOf(DataException.class)
-                .hasMessageContaining("'water_classes' item 2 (300) is not a class code 0..255");
+                .hasMessageContaining(": field 'water_classes[1]' is 300, outside the allowed range 0 .. 255 (LAS class"
+                        + " code)");
     }
 
     @Test

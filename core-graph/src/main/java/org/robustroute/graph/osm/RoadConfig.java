@@ -1,14 +1,10 @@
 package org.robustroute.graph.osm;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
-import java.io.IOException;
-import java.io.InputStream;
+import java.util.ArrayList;
 import java.util.EnumMap;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.robustroute.graph.ConfigSource;
@@ -16,6 +12,8 @@ import org.robustroute.graph.DataException;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.Surface;
+import org.robustroute.graph.config.ConfigFiles;
+import org.robustroute.graph.config.ConfigNode;
 
 /**
  * Loads {@code config/roads.yaml}: the drivable highway classes with their typical speed (km/h), the speeds
@@ -27,6 +25,7 @@ public final class RoadConfig {
     public static final String FILE = "roads.yaml";
     /** Largest speed accepted in the file, km/h: anything above is a typo. */
     private static final double MAX_PLAUSIBLE_KMH = 300;
+    private static final String[] SECTIONS = {"highways", "implicit_maxspeed_kmh", "osm_surfaces"};
 
     private RoadConfig() {
     }
@@ -42,8 +41,7 @@ public final class RoadConfig {
      * @throws DataException when the file is missing, not YAML, or a field is missing or out of range
      */
     public static RoadSpeeds load(ConfigSource source) {
-        String where = source.describe(FILE);
-        return parse(read(source, where), where);
+        return parse(ConfigFiles.open(source, FILE));
     }
 
     /**
@@ -53,142 +51,102 @@ public final class RoadConfig {
      * @throws DataException when the file is missing, not YAML, or a field is missing or unknown
      */
     public static SurfaceRules loadSurfaces(ConfigSource source) {
-        String where = source.describe(FILE);
-        return parseSurfaces(read(source, where), where);
+        return parseSurfaces(ConfigFiles.open(source, FILE));
     }
 
-    private static JsonNode read(ConfigSource source, String where) {
-        try (InputStream in = source.open(FILE)) {
-            return new ObjectMapper(new YAMLFactory()).readTree(in);
-        } catch (JsonProcessingException e) {
-            String pos = e.getLocation() == null ? ""
-                    : " at line " + e.getLocation().getLineNr() + ", column " + e.getLocation().getColumnNr();
-            throw new DataException(where + " is not valid YAML" + pos + ": " + e.getOriginalMessage()
-                    + ". Fix the file or remove it to use the packaged defaults.", e);
-        } catch (IOException e) {
-            throw new DataException("cannot read " + where + ": " + e.getMessage(), e);
-        }
-    }
-
-    static SurfaceRules parseSurfaces(JsonNode root, String where) {
-        if (root == null || !root.isObject()) {
-            throw new DataException(where + ": expected a mapping with 'highways' and 'osm_surfaces'");
-        }
-        JsonNode surfaces = root.get("osm_surfaces");
-        if (surfaces == null || !surfaces.isObject()) {
-            throw new DataException(where + ": field 'osm_surfaces' is missing; it must map each friction category ("
-                    + categories() + ") to a list of OSM surface values");
-        }
-        Map<String, Surface> byValue = new HashMap<>();
-        for (Map.Entry<String, JsonNode> e : surfaces.properties()) {
-            String field = "osm_surfaces." + e.getKey();
-            Surface category = category(e.getKey(), where, field);
-            if (!e.getValue().isArray()) {
-                throw new DataException(where + ": field '" + field + "' must be a list of OSM surface values");
+    /** Both loaders read the same file, so both refuse the same unknown keys. */
+    private static void checkKeys(ConfigNode root) {
+        root.allowOnly(SECTIONS);
+        ConfigNode highways = root.optionalChild("highways");
+        if (highways != null) {
+            highways.allowOnly(knownClasses());
+            for (String k : highways.keys()) {
+                highways.child(k).allowOnly("speed_kmh", "default_surface");
             }
-            for (JsonNode v : e.getValue()) {
-                String value = v.asText().trim().toLowerCase(Locale.ROOT);
+        }
+    }
+
+    static SurfaceRules parseSurfaces(ConfigNode root) {
+        checkKeys(root);
+        if (!root.has("osm_surfaces")) {
+            throw new DataException(root.file() + ": field 'osm_surfaces' is missing; it must map each friction"
+                    + " category (" + String.join(", ", categories()) + ") to a list of OSM surface values");
+        }
+        ConfigNode surfaces = root.child("osm_surfaces");
+        surfaces.allowOnly(categories());
+        Map<String, Surface> byValue = new HashMap<>();
+        for (String name : surfaces.keys()) {
+            Surface category = category(name);
+            for (String v : surfaces.texts(name)) {
+                String value = v.trim().toLowerCase(Locale.ROOT);
                 Surface before = byValue.put(value, category);
                 if (before != null && before != category) {
-                    throw new DataException(where + ": field '" + field + "': surface '" + value + "' is also listed"
-                            + " under osm_surfaces." + before.configName() + "; list it once");
+                    throw surfaces.error(name, "lists surface '" + value + "' that is also listed under"
+                            + " osm_surfaces." + before.configName() + "; list it once");
                 }
             }
         }
         Map<RoadClass, Surface> classDefault = new EnumMap<>(RoadClass.class);
-        JsonNode highways = root.get("highways");
-        if (highways != null && highways.isObject()) {
-            for (Map.Entry<String, JsonNode> e : highways.properties()) {
-                RoadClass c = RoadClass.fromOsm(e.getKey());
-                JsonNode d = e.getValue() == null ? null : e.getValue().get("default_surface");
-                if (c != null && d != null && !d.isNull()) {
-                    classDefault.put(c, category(d.asText(), where, "highways." + e.getKey() + ".default_surface"));
+        ConfigNode highways = root.optionalChild("highways");
+        if (highways != null) {
+            for (String k : highways.keys()) {
+                RoadClass c = RoadClass.fromOsm(k);
+                ConfigNode h = highways.child(k);
+                String d = h.choiceOr("default_surface", null, categories().toArray(String[]::new));
+                if (c != null && d != null) {
+                    classDefault.put(c, category(d));
                 }
             }
         }
         return new SurfaceRules(byValue, classDefault);
     }
 
-    private static Surface category(String name, String where, String field) {
+    private static Surface category(String name) {
         for (Surface s : Surface.values()) {
             if (s.configName().equals(name)) {
                 return s;
             }
         }
-        throw new DataException(where + ": field '" + field + "': unknown surface category '" + name
-                + "'; known categories are " + categories());
+        throw new IllegalStateException("checked category " + name);
     }
 
-    private static String categories() {
-        StringBuilder sb = new StringBuilder();
+    private static List<String> categories() {
+        List<String> out = new ArrayList<>();
         for (Surface s : Surface.values()) {
-            sb.append(sb.length() == 0 ? "" : ", ").append(s.configName());
+            out.add(s.configName());
         }
-        return sb.toString();
+        return out;
     }
 
-    /**
-     * @param root  the parsed YAML tree
-     * @param where the file name used in messages
-     * @return the validated speeds
-     */
-    static RoadSpeeds parse(JsonNode root, String where) {
-        if (root == null || !root.isObject()) {
-            throw new DataException(where + ": expected a mapping with 'highways' and 'implicit_maxspeed_kmh'");
-        }
-        JsonNode highways = root.get("highways");
-        if (highways == null || !highways.isObject() || highways.isEmpty()) {
-            throw new DataException(where + ": field 'highways' is missing or empty; it must map each drivable"
+    /** @return the validated speeds of the parsed {@code roads.yaml} */
+    static RoadSpeeds parse(ConfigNode root) {
+        checkKeys(root);
+        ConfigNode highways = root.has("highways") ? root.child("highways") : null;
+        if (highways == null || highways.keys().isEmpty()) {
+            throw new DataException(root.file() + ": field 'highways' is missing or empty; it must map each drivable"
                     + " OSM highway class to { speed_kmh: N }");
         }
         Map<RoadClass, Double> byClass = new EnumMap<>(RoadClass.class);
-        for (Map.Entry<String, JsonNode> e : highways.properties()) {
-            String field = "highways." + e.getKey();
-            RoadClass c = RoadClass.fromOsm(e.getKey());
-            if (c == null) {
-                throw new DataException(where + ": field '" + field + "': unknown highway class; known classes are "
-                        + knownClasses());
-            }
-            JsonNode speed = e.getValue() == null ? null : e.getValue().get("speed_kmh");
-            byClass.put(c, speed(speed, where, field + ".speed_kmh"));
+        for (String k : highways.keys()) {
+            byClass.put(RoadClass.fromOsm(k), highways.child(k).number("speed_kmh", 1, MAX_PLAUSIBLE_KMH, "km/h"));
         }
         Map<String, Double> codes = new LinkedHashMap<>();
-        JsonNode implicit = root.get("implicit_maxspeed_kmh");
-        if (implicit != null && !implicit.isNull()) {
-            if (!implicit.isObject()) {
-                throw new DataException(where + ": field 'implicit_maxspeed_kmh' must map codes such as DE:urban"
-                        + " to a speed in km/h");
-            }
-            for (Map.Entry<String, JsonNode> e : implicit.properties()) {
-                codes.put(e.getKey(), speed(e.getValue(), where, "implicit_maxspeed_kmh." + e.getKey()));
+        ConfigNode implicit = root.optionalChild("implicit_maxspeed_kmh");
+        if (implicit != null) {
+            for (String code : implicit.keys()) {
+                codes.put(code, implicit.number(code, 1, MAX_PLAUSIBLE_KMH, "km/h"));
             }
         }
         return new RoadSpeeds(byClass, codes);
     }
 
-    private static double speed(JsonNode n, String where, String field) {
-        if (n == null || n.isNull()) {
-            throw new DataException(where + ": field '" + field + "' is missing; give a speed in km/h");
-        }
-        if (!n.isNumber()) {
-            throw new DataException(where + ": field '" + field + "' must be a number of km/h, not '"
-                    + n.asText() + "'");
-        }
-        double v = n.doubleValue();
-        if (!(v > 0 && v <= MAX_PLAUSIBLE_KMH)) {
-            throw new DataException(where + ": field '" + field + "' is " + n.asText()
-                    + " km/h; it must be above 0 and at most " + (int) MAX_PLAUSIBLE_KMH);
-        }
-        return v;
-    }
-
-    private static String knownClasses() {
-        StringBuilder sb = new StringBuilder();
+    private static List<String> knownClasses() {
+        List<String> out = new ArrayList<>();
         for (RoadClass c : RoadClass.values()) {
             if (c != RoadClass.NONE) {
-                sb.append(sb.length() == 0 ? "" : ", ").append(c.osmValue());
+                out.add(c.osmValue());
             }
         }
-        return sb.toString();
+        return out;
     }
 }

@@ -1,12 +1,9 @@
 package org.robustroute.graph.routing;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.dataformat.yaml.YAMLFactory;
-import java.io.IOException;
-import java.io.InputStream;
+import java.util.Arrays;
 import org.robustroute.graph.ConfigSource;
-import org.robustroute.graph.DataException;
+import org.robustroute.graph.config.ConfigFiles;
+import org.robustroute.graph.config.ConfigNode;
 
 /**
  * Defaults of plain routing, from {@code config/routing.yaml}.
@@ -20,45 +17,17 @@ public record RoutingConfig(AlgorithmKind algorithm, double topSpeedKmh, double 
                             double snapMaxDistanceM) {
     /** The file name inside the config directory. */
     public static final String FILE = "routing.yaml";
+    /** Fastest speed a road or vehicle plausibly allows, km/h: anything above is a typo. */
+    private static final double MAX_KMH = 300;
 
     /** @return the config read from the source, validated */
     public static RoutingConfig load(ConfigSource source) {
-        String where = source.describe(FILE);
-        try (InputStream in = source.open(FILE)) {
-            JsonNode root = new ObjectMapper(new YAMLFactory()).readTree(in);
-            if (root == null || !root.isObject()) {
-                throw new DataException(where + ": expected a mapping of settings");
-            }
-            AlgorithmKind alg;
-            try {
-                alg = AlgorithmKind.parse(text(root, "algorithm", where));
-            } catch (IllegalArgumentException e) {
-                throw new DataException(where + ": field 'algorithm': " + e.getMessage());
-            }
-            return new RoutingConfig(alg, positive(root, "top_speed_kmh", where),
-                    positive(root, "offroad_speed_kmh", where), positive(root, "snap_max_distance_m", where));
-        } catch (IOException e) {
-            throw new DataException(where + ": not valid YAML: " + e.getMessage(), e);
-        }
-    }
-
-    private static String text(JsonNode root, String field, String where) {
-        JsonNode n = root.get(field);
-        if (n == null || !n.isTextual()) {
-            throw new DataException(where + ": field '" + field + "' is missing or not text");
-        }
-        return n.asText();
-    }
-
-    private static double positive(JsonNode root, String field, String where) {
-        JsonNode n = root.get(field);
-        if (n == null || !n.isNumber()) {
-            throw new DataException(where + ": field '" + field + "' is missing or not a number");
-        }
-        double v = n.asDouble();
-        if (!(v > 0) || Double.isInfinite(v)) {
-            throw new DataException(where + ": field '" + field + "' must be a positive number, got " + v);
-        }
-        return v;
+        ConfigNode n = ConfigFiles.open(source, FILE);
+        n.allowOnly("algorithm", "top_speed_kmh", "offroad_speed_kmh", "snap_max_distance_m");
+        AlgorithmKind alg = AlgorithmKind.parse(n.choice("algorithm",
+                Arrays.stream(AlgorithmKind.values()).map(AlgorithmKind::cliName).toArray(String[]::new)));
+        return new RoutingConfig(alg, n.number("top_speed_kmh", 1, MAX_KMH, "km/h"),
+                n.number("offroad_speed_kmh", 0.1, MAX_KMH, "km/h"),
+                n.number("snap_max_distance_m", 1, 1_000_000, "m"));
     }
 }

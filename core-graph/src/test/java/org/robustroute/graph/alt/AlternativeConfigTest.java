@@ -34,7 +34,7 @@ class AlternativeConfigTest {
     void missingAndUnknownFieldsAreNamed() throws IOException {
         Files.writeString(dir.resolve(AlternativeConfig.FILE), "max_stretch: 1.4\n");
         assertThatThrownBy(() -> AlternativeConfig.load(new ConfigSource(dir)))
-                .hasMessage(dir.resolve(AlternativeConfig.FILE) + ": field 'ranking' is missing");
+                .hasMessage(dir.resolve(AlternativeConfig.FILE) + ": missing field 'ranking' (one of plateau, cost)");
         Files.writeString(dir.resolve(AlternativeConfig.FILE), "max_strech: 1.4\n");
         assertThatThrownBy(() -> AlternativeConfig.load(new ConfigSource(dir)))
                 .hasMessageStartingWith(dir.resolve(AlternativeConfig.FILE) + ": unknown field 'max_strech'");

@@ -55,31 +55,36 @@ class RoadConfigTest {
         assertThatThrownBy(() -> loadOverride("highways:\n  footway: { speed_kmh: 5 }\n"))
                 .isInstanceOf(DataException.class)
                 .hasMessageContaining(dir.resolve("roads.yaml").toString())
-                .hasMessageContaining("field 'highways.footway': unknown highway class; known classes are motorway,");
+                .hasMessageContaining(": unknown field 'highways.footway' at line 2; allowed fields here: motorway,");
     }
 
     @Test
     void missingSpeedNamesTheField() {
+        assertThatThrownBy(() -> loadOverride("highways:\n  primary: { default_surface: asphalt }\n"))
+                .isInstanceOf(DataException.class)
+                .hasMessageContaining(": missing field 'highways.primary.speed_kmh' (1 .. 300 km/h)");
         assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed: 50 }\n"))
                 .isInstanceOf(DataException.class)
-                .hasMessageContaining("field 'highways.primary.speed_kmh' is missing; give a speed in km/h");
+                .hasMessageContaining(": unknown field 'highways.primary.speed' at line 2; did you mean speed_kmh?");
     }
 
     @Test
     void nonNumericSpeedIsRefused() {
         assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: fast }\n"))
                 .isInstanceOf(DataException.class)
-                .hasMessageContaining("field 'highways.primary.speed_kmh' must be a number of km/h, not 'fast'");
+                .hasMessageContaining("field 'highways.primary.speed_kmh' must be a number (1 .. 300 km/h), got"
+                        + " 'fast'");
     }
 
     @Test
     void negativeOrHugeSpeedIsRefused() {
         assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: -5 }\n"))
-                .hasMessageContaining("field 'highways.primary.speed_kmh' is -5 km/h; it must be above 0 and at most"
-                        + " 300");
+                .hasMessageContaining("field 'highways.primary.speed_kmh' is -5, outside the allowed range 1 .. 300"
+                        + " km/h");
         assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: 50 }\n"
                 + "implicit_maxspeed_kmh:\n  \"DE:urban\": 5000\n"))
-                .hasMessageContaining("field 'implicit_maxspeed_kmh.DE:urban' is 5000 km/h");
+                .hasMessageContaining("field 'implicit_maxspeed_kmh.DE:urban' is 5000, outside the allowed range 1"
+                        + " .. 300 km/h");
     }
 
     @Test
@@ -93,7 +98,7 @@ class RoadConfigTest {
     void yamlSyntaxErrorNamesLine() {
         assertThatThrownBy(() -> loadOverride("highways:\n  primary: { speed_kmh: 50\n  secondary: [\n"))
                 .isInstanceOf(DataException.class)
-                .hasMessageContaining(dir.resolve("roads.yaml") + " is not valid YAML at line");
+                .hasMessageContaining(dir.resolve("roads.yaml") + ": not valid YAML at line 3, column 12: ");
     }
 
     @Test
@@ -123,8 +128,8 @@ class RoadConfigTest {
             RoadConfig.loadSurfaces(new ConfigSource(dir));
         }).isInstanceOf(DataException.class)
                 .hasMessageContaining(dir.resolve("roads.yaml").toString())
-                .hasMessageContaining("field 'osm_surfaces.tarmac': unknown surface category 'tarmac'; known"
-                        + " categories are asphalt, concrete, gravel, offroad");
+                .hasMessageContaining(": unknown field 'osm_surfaces.tarmac' at line 4; allowed fields here: asphalt,"
+                        + " concrete, gravel, offroad");
     }
 
     @Test
@@ -133,7 +138,7 @@ class RoadConfigTest {
             Files.writeString(dir.resolve("roads.yaml"), "highways:\n  primary: { speed_kmh: 50 }\n"
                     + "osm_surfaces:\n  asphalt: [paved]\n  gravel: [paved]\n");
             RoadConfig.loadSurfaces(new ConfigSource(dir));
-        }).hasMessageContaining("field 'osm_surfaces.gravel': surface 'paved' is also listed under"
+        }).hasMessageContaining("field 'osm_surfaces.gravel' lists surface 'paved' that is also listed under"
                 + " osm_surfaces.asphalt; list it once");
     }
 
@@ -143,7 +148,8 @@ class RoadConfigTest {
             Files.writeString(dir.resolve("roads.yaml"), "highways:\n  track: { speed_kmh: 15, default_surface: mud }\n"
                     + "osm_surfaces:\n  asphalt: [paved]\n");
             RoadConfig.loadSurfaces(new ConfigSource(dir));
-        }).hasMessageContaining("field 'highways.track.default_surface': unknown surface category 'mud'");
+        }).hasMessageContaining("field 'highways.track.default_surface' is 'mud'; allowed values: asphalt,"
+                + " concrete, gravel, offroad");
         assertThatThrownBy(() -> {
             Files.writeString(dir.resolve("roads.yaml"), "highways:\n  track: { speed_kmh: 15 }\n");
             RoadConfig.loadSurfaces(new ConfigSource(dir));

@@ -1,6 +1,8 @@
 package org.robustroute.robustness.exposure;
 
+import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
@@ -12,6 +14,7 @@ import java.util.List;
 import java.util.Locale;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.config.ConfigNode;
+import org.robustroute.graph.config.Spelling;
 
 /**
  * Reads threats from a GeoJSON FeatureCollection. Points carry {@code kind} (eye-linear, eye-exponential,
@@ -19,7 +22,11 @@ import org.robustroute.graph.config.ConfigNode;
  * Polygons and MultiPolygons carry {@code mode} (no-go or penalty) and, for penalty zones, {@code penalty_s_per_s}.
  */
 public final class ThreatReader {
-    private static final ObjectMapper JSON = new ObjectMapper();
+    private static final ObjectMapper JSON = new ObjectMapper(JsonFactory.builder()
+            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION).build());
+    private static final List<String> POINT_PROPERTIES = List.of("name", "kind", "range_m", "rate_per_min",
+            "height_m");
+    private static final List<String> ZONE_PROPERTIES = List.of("name", "mode", "penalty_s_per_s");
 
     private final double defaultHeightM;
 
@@ -87,7 +94,20 @@ public final class ThreatReader {
         return new Threats(points, zones, name);
     }
 
+    /** Refuses a property that is not read, so that a misspelled one is not silently replaced by a default. */
+    private static void allowOnly(String at, JsonNode props, List<String> allowed) {
+        for (String k : (Iterable<String>) props::fieldNames) {
+            if (!allowed.contains(k)) {
+                String near = Spelling.nearest(k, allowed);
+                throw new DataException(at + ": unknown property '" + k + "'"
+                        + (near == null ? "" : "; did you mean " + near + "?") + " Allowed properties: "
+                        + String.join(", ", allowed));
+            }
+        }
+    }
+
     private PointThreat point(String at, JsonNode coords, JsonNode props, String label) {
+        allowOnly(at, props, POINT_PROPERTIES);
         double[] ll = position(at, coords);
         String k = props.path("kind").asText(null);
         if (k == null) {
@@ -106,6 +126,7 @@ public final class ThreatReader {
     }
 
     private ThreatZone zone(String at, List<JsonNode> polygon, JsonNode props, String label) {
+        allowOnly(at, props, ZONE_PROPERTIES);
         String m = props.path("mode").asText(null);
         if (m == null) {
             throw new DataException(at + ": missing property 'mode' (no-go or penalty)");

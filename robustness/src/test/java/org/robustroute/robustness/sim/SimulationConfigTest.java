@@ -57,7 +57,7 @@ class SimulationConfigTest {
         String where = dir.resolve(SimulationConfig.FILE).toString();
         assertThatThrownBy(() -> load(GOOD.replace("model: discovered", "model: psychic")))
                 .isInstanceOf(DataException.class)
-                .hasMessage(where + ": field 'model': unknown penalty model 'psychic'; use discovered or known");
+                .hasMessage(where + ": field 'model' is 'psychic'; allowed values: known, discovered");
     }
 
     @Test
@@ -72,12 +72,17 @@ class SimulationConfigTest {
     void missingAndMistypedFieldsAreNamed() {
         String where = dir.resolve(SimulationConfig.FILE).toString();
         assertThatThrownBy(() -> load(GOOD.replace("spacing_m: 50\n", "")))
-                .hasMessage(where + ": field 'spacing_m' is missing or not a number");
+                .hasMessage(where + ": missing field 'spacing_m' (a number)");
         assertThatThrownBy(() -> load(GOOD.replace("threads: 0", "threads: many")))
-                .hasMessage(where + ": field 'threads' is missing or not a whole number");
+                .hasMessage(where + ": field 'threads' must be a number, got 'many'");
+        assertThatThrownBy(() -> load(GOOD.replace("threads: 0", "threads: 1.5")))
+                .hasMessage(where + ": field 'threads' must be a whole number, got 1.5");
         assertThatThrownBy(() -> load(GOOD + "spacing: 3\n"))
-                .hasMessageStartingWith(where + ": unknown field 'spacing'; known fields: confidence_z, ");
-        assertThatThrownBy(() -> load("- a\n- b\n")).hasMessage(where + ": expected a mapping of settings");
-        assertThatThrownBy(() -> load("spacing_m: [1\n")).hasMessageStartingWith(where + ": not valid YAML: ");
+                .hasMessageStartingWith(where + ": unknown field 'spacing' at line 11; did you mean spacing_m? Allowed"
+                        + " fields here: spacing_m, random_points, ");
+        assertThatThrownBy(() -> load("- a\n- b\n")).hasMessage(where + ": expected a YAML mapping of settings at the"
+                + " top level");
+        assertThatThrownBy(() -> load("spacing_m: [1\n")).hasMessage(where + ": not valid YAML at line 2, column 1:"
+                + " while parsing a flow sequence, expected ',' or ']', but got <stream end>");
     }
 }

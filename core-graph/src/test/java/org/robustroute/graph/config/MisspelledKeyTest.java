@@ -1,0 +1,76 @@
+package org.robustroute.graph.config;
+
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.alt.AlternativeConfig;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.graph.routing.RoutingConfig;
+
+/** Every core-graph config loader refuses a misspelled key with the file, its line and the key meant. */
+class MisspelledKeyTest {
+    @TempDir
+    Path dir;
+
+    /**
+     * Writes the packaged config file into the override directory with the first {@code find} replaced.
+     *
+     * @return the line of the replaced text, counted in the packaged file
+     */
+    static int misspell(Path dir, String file, String find, String replace) throws IOException {
+        String text;
+        try (InputStream in = ConfigSource.defaults().open(file)) {
+            text = new String(in.readAllBytes(), StandardCharsets.UTF_8);
+        }
+        int at = text.indexOf(find);
+        if (at < 0) {
+            throw new IllegalArgumentException("'" + find + "' not in " + file);
+        }
+        Path f = dir.resolve(file);
+        Files.createDirectories(f.getParent());
+        Files.writeString(f, text.substring(0, at) + replace + text.substring(at + find.length()));
+        return 1 + (int) text.substring(0, at).chars().filter(c -> c == '\n').count();
+    }
+
+    @Test
+    void routingConfigNamesLineAndSuggestion() throws IOException {
+        int line = misspell(dir, RoutingConfig.FILE, "top_speed_kmh:", "top_sped_kmh:");
+        assertThatThrownBy(() -> RoutingConfig.load(new ConfigSource(dir))).isInstanceOf(DataException.class)
+                .hasMessageStartingWith(dir.resolve(RoutingConfig.FILE) + ": unknown field 'top_sped_kmh' at line "
+                        + line + "; did you mean top_speed_kmh? Allowed fields here: algorithm, top_speed_kmh,");
+    }
+
+    @Test
+    void alternativeConfigNamesLineAndSuggestion() throws IOException {
+        int line = misspell(dir, AlternativeConfig.FILE, "max_candidate_checks:", "max_candidate_check:");
+        assertThatThrownBy(() -> AlternativeConfig.load(new ConfigSource(dir))).isInstanceOf(DataException.class)
+                .hasMessageStartingWith(dir.resolve(AlternativeConfig.FILE) + ": unknown field 'max_candidate_check'"
+                        + " at line " + line + "; did you mean max_candidate_checks?");
+    }
+
+    @Test
+    void roadConfigNamesLineAndSuggestionInsideAHighwayClass() throws IOException {
+        int line = misspell(dir, RoadConfig.FILE, "{ speed_kmh: 70 }", "{ sped_kmh: 70 }");
+        String expected = dir.resolve(RoadConfig.FILE) + ": unknown field 'highways.primary.sped_kmh' at line " + line
+                + "; did you mean speed_kmh? Allowed fields here: speed_kmh, default_surface";
+        assertThatThrownBy(() -> RoadConfig.load(new ConfigSource(dir))).isInstanceOf(DataException.class)
+                .hasMessage(expected);
+        assertThatThrownBy(() -> RoadConfig.loadSurfaces(new ConfigSource(dir))).hasMessage(expected);
+    }
+
+    @Test
+    void misspelledHighwayClassIsSuggestedTheClass() throws IOException {
+        int line = misspell(dir, RoadConfig.FILE, "secondary:", "secundary:");
+        assertThatThrownBy(() -> RoadConfig.load(new ConfigSource(dir)))
+                .hasMessageStartingWith(dir.resolve(RoadConfig.FILE) + ": unknown field 'highways.secundary' at line "
+                        + line + "; did you mean secondary? Allowed fields here: motorway,");
+    }
+}
