@@ -32,7 +32,6 @@
         <jqwik.version>1.9.3</jqwik.version>
         <osmosis.version>0.49.2</osmosis.version>
         <geographiclib.version>2.0</geographiclib.version>
-        <jts.version>1.20.0</jts.version>
         <picocli.version>4.7.7</picocli.version>
         <jackson.version>2.20.1</jackson.version>
         <sis.version>1.6</sis.version>
@@ -95,11 +94,6 @@
                 <groupId>net.sf.geographiclib</groupId>
                 <artifactId>GeographicLib-Java</artifactId>
                 <version>${geographiclib.version}</version>
-            </dependency>
-            <dependency>
-                <groupId>org.locationtech.jts</groupId>
-                <artifactId>jts-core</artifactId>
-                <version>${jts.version}</version>
             </dependency>
             <dependency>
                 <groupId>info.picocli</groupId>

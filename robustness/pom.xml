@@ -13,7 +13,6 @@
 
     <dependencies>
         <dependency><groupId>org.robustroute</groupId><artifactId>core-graph</artifactId></dependency>
-        <dependency><groupId>com.fasterxml.jackson.dataformat</groupId><artifactId>jackson-dataformat-yaml</artifactId></dependency>
         <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId></dependency>
     </dependencies>
 

@@ -16,7 +16,6 @@
         <dependency><groupId>org.apache.sis.storage</groupId><artifactId>sis-geotiff</artifactId></dependency>
         <dependency><groupId>org.apache.sis.non-free</groupId><artifactId>sis-embedded-data</artifactId><scope>runtime</scope></dependency>
         <dependency><groupId>org.apache.derby</groupId><artifactId>derby</artifactId><scope>runtime</scope></dependency>
-        <dependency><groupId>org.locationtech.jts</groupId><artifactId>jts-core</artifactId></dependency>
     </dependencies>
 
     <build>
