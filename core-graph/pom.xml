@@ -29,6 +29,18 @@
                 <targetPath>config</targetPath>
             </resource>
         </resources>
+        <plugins>
+            <!-- Test support shared with the other modules' tests: ReferenceDijkstra, ConfigFixtures. -->
+            <plugin>
+                <groupId>org.apache.maven.plugins</groupId>
+                <artifactId>maven-jar-plugin</artifactId>
+                <executions>
+                    <execution>
+                        <goals><goal>test-jar</goal></goals>
+                    </execution>
+                </executions>
+            </plugin>
+        </plugins>
     </build>
 
 </project>

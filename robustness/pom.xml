@@ -13,6 +13,7 @@
 
     <dependencies>
         <dependency><groupId>org.robustroute</groupId><artifactId>core-graph</artifactId></dependency>
+        <dependency><groupId>org.robustroute</groupId><artifactId>core-graph</artifactId><version>${project.version}</version><type>test-jar</type><scope>test</scope></dependency>
         <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId></dependency>
     </dependencies>
 

@@ -13,6 +13,7 @@
 
     <dependencies>
         <dependency><groupId>org.robustroute</groupId><artifactId>core-graph</artifactId></dependency>
+        <dependency><groupId>org.robustroute</groupId><artifactId>core-graph</artifactId><version>${project.version}</version><type>test-jar</type><scope>test</scope></dependency>
         <dependency><groupId>org.apache.sis.storage</groupId><artifactId>sis-geotiff</artifactId></dependency>
         <dependency><groupId>org.apache.sis.non-free</groupId><artifactId>sis-embedded-data</artifactId><scope>runtime</scope></dependency>
         <dependency><groupId>org.apache.derby</groupId><artifactId>derby</artifactId><scope>runtime</scope></dependency>

@@ -3,29 +3,20 @@ package org.robustroute.terrain;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.io.IOException;
-import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.config.ConfigFixtures;
 
 /** The terrain config loaders refuse a misspelled key with the file, its line and the key meant. */
 class MisspelledKeyTest {
     @TempDir
     Path dir;
 
-    /** Writes the packaged file with {@code find} replaced; @return the line of the replaced text */
     private int misspell(String file, String find, String replace) throws IOException {
-        String text;
-        try (InputStream in = ConfigSource.defaults().open(file)) {
-            text = new String(in.readAllBytes(), StandardCharsets.UTF_8);
-        }
-        int at = text.indexOf(find);
-        Files.writeString(dir.resolve(file), text.substring(0, at) + replace + text.substring(at + find.length()));
-        return 1 + (int) text.substring(0, at).chars().filter(c -> c == '\n').count();
+        return ConfigFixtures.writeChanged(dir, file, find, replace);
     }
 
     @Test

@@ -3,9 +3,6 @@ package org.robustroute.graph.config;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.io.IOException;
-import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -20,24 +17,8 @@ class MisspelledKeyTest {
     @TempDir
     Path dir;
 
-    /**
-     * Writes the packaged config file into the override directory with the first {@code find} replaced.
-     *
-     * @return the line of the replaced text, counted in the packaged file
-     */
-    static int misspell(Path dir, String file, String find, String replace) throws IOException {
-        String text;
-        try (InputStream in = ConfigSource.defaults().open(file)) {
-            text = new String(in.readAllBytes(), StandardCharsets.UTF_8);
-        }
-        int at = text.indexOf(find);
-        if (at < 0) {
-            throw new IllegalArgumentException("'" + find + "' not in " + file);
-        }
-        Path f = dir.resolve(file);
-        Files.createDirectories(f.getParent());
-        Files.writeString(f, text.substring(0, at) + replace + text.substring(at + find.length()));
-        return 1 + (int) text.substring(0, at).chars().filter(c -> c == '\n').count();
+    private int misspell(Path dir, String file, String find, String replace) throws IOException {
+        return ConfigFixtures.writeChanged(dir, file, find, replace);
     }
 
     @Test

@@ -4,14 +4,13 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.config.ConfigFixtures;
 import org.robustroute.robustness.exposure.ThreatReader;
 import org.robustroute.robustness.sim.SimulationConfig;
 
@@ -20,17 +19,8 @@ class MisspelledKeyTest {
     @TempDir
     Path dir;
 
-    /** Writes the packaged file with {@code find} replaced; @return the line of the replaced text */
     private int misspell(String file, String find, String replace) throws IOException {
-        String text;
-        try (InputStream in = ConfigSource.defaults().open(file)) {
-            text = new String(in.readAllBytes(), StandardCharsets.UTF_8);
-        }
-        int at = text.indexOf(find);
-        Path f = dir.resolve(file);
-        Files.createDirectories(f.getParent());
-        Files.writeString(f, text.substring(0, at) + replace + text.substring(at + find.length()));
-        return 1 + (int) text.substring(0, at).chars().filter(c -> c == '\n').count();
+        return ConfigFixtures.writeChanged(dir, file, find, replace);
     }
 
     private String unknown(String file, String field, int line, String meant) {
