@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -162,5 +163,66 @@ class CommandLineTest {
         assertThat(r.exit()).isEqualTo(2);
         assertThat(r.err()).contains("the North Bayreuth data set was not found; looked in [" + dir.resolve("empty"))
                 .contains("Pass --data DIR or set ROBUSTROUTE_DATA");
+    }
+
+    @Test
+    void routeAlternativesAreAdmissibleAndWrittenWithTheirFigures() throws IOException {
+        Path gj = dir.resolve("alt.geojson");
+        CliRun.Run r = run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+                DemoCommand.DESTINATION, "--alternatives", "2", "--geojson", gj.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile(
+                "(?m)^(best|alternative \\d): [^,]+, [^,]+, stretch ([0-9.]+), sharing with best (\\d+) %")
+                .matcher(r.out());
+        List<String> labels = new java.util.ArrayList<>();
+        while (m.find()) {
+            labels.add(m.group(1));
+            double stretch = Double.parseDouble(m.group(2));
+            int sharing = Integer.parseInt(m.group(3));
+            if (m.group(1).equals("best")) {
+                assertThat(stretch).isEqualTo(1.0);
+                assertThat(sharing).isEqualTo(100);
+            } else {
+                assertThat(stretch).isGreaterThan(1.0).isLessThanOrEqualTo(1.4);
+                assertThat(sharing).isLessThanOrEqualTo(60);
+            }
+        }
+        assertThat(labels).containsExactly("best", "alternative 1", "alternative 2");
+        assertThat(r.out()).contains("2 alternative(s) within stretch 1.40 and sharing 0.60");
+        com.fasterxml.jackson.databind.JsonNode fc = new com.fasterxml.jackson.databind.ObjectMapper()
+                .readTree(gj.toFile());
+        assertThat(fc.get("features")).hasSize(3);
+        assertThat(fc.get("features").get(2).get("properties").get("label").asText()).isEqualTo("alternative 2");
+        assertThat(fc.get("features").get(2).get("properties").get("stretch").asDouble()).isBetween(1.0, 1.4);
+    }
+
+    @Test
+    void benchRoutingPrintsTheGraphAndEveryAlgorithmOnTheSamePairs() throws IOException {
+        CliRun.Run r = run("bench", "routing", "--graph", graph.toString(), "--pairs", "20", "--seed", "3");
+        assertThat(r.exit()).as(r.err()).isZero();
+        com.fasterxml.jackson.databind.ObjectMapper json = new com.fasterxml.jackson.databind.ObjectMapper();
+        java.util.Map<String, com.fasterxml.jackson.databind.JsonNode> figure = new java.util.HashMap<>();
+        java.util.Map<String, Double> settled = new java.util.HashMap<>();
+        java.util.Set<Integer> found = new java.util.HashSet<>();
+        for (String line : r.out().strip().split("\\R")) {
+            com.fasterxml.jackson.databind.JsonNode n = json.readTree(line);
+            assertThat(n.get("bench").asText()).isEqualTo("routing");
+            figure.put(n.get("metric").asText(), n);
+            if (n.get("metric").asText().equals("settled_nodes_mean")) {
+                settled.put(n.get("algorithm").asText(), n.get("value").asDouble());
+                found.add(n.get("found").asInt());
+            } else if (n.get("metric").asText().startsWith("query_ms")) {
+                assertThat(n.get("pairs").asInt()).isEqualTo(20);
+            }
+        }
+        assertThat(figure.get("nodes").get("value").asInt()).isEqualTo(2344);
+        int edges = figure.get("edges").get("value").asInt();
+        assertThat(figure.get("file_bytes_per_edge").get("value").asDouble())
+                .isCloseTo((double) Files.size(graph) / edges, org.assertj.core.api.Assertions.within(1e-3));
+        assertThat(settled).containsOnlyKeys("dijkstra", "bidijkstra", "astar", "biastar");
+        // every algorithm finds the same pairs routable, and A*'s heuristic settles no more than Dijkstra
+        assertThat(found).hasSize(1);
+        assertThat(found.iterator().next()).isPositive();
+        assertThat(settled.get("astar")).isLessThanOrEqualTo(settled.get("dijkstra"));
     }
 }

@@ -257,4 +257,30 @@ class SimulateCommandTest {
         assertThat(lines).anyMatch(l -> l.contains("\"metric\":\"speedup\""));
         assertThat(lines).anyMatch(l -> l.contains("\"metric\":\"fast_threads_s\",\"threads\":2"));
     }
+
+    @Test
+    void alternativesAreSimulatedEachWithItsOwnPointsAndFigures() throws IOException {
+        Path report = dir.resolve("alternatives.json");
+        // from F to G the two bridges give two routes of 1800 m each, sharing no street: E-G and the far bridge F-K
+        CliRun.Run r = run("simulate", "--graph", graph.toString(), "--from", ll(2000, 300), "--to", ll(500, 0),
+                "--config", ROOT.resolve("config").toString(), "--alternatives", "2", "--out", report.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        JsonNode routes = JSON.readTree(report.toFile()).get("routes");
+        List<String> labels = new ArrayList<>();
+        routes.forEach(x -> labels.add(x.get("label").asText()));
+        assertThat(labels).as(r.out()).containsExactly("best", "alternative 1");
+        double bestCost = routes.get(0).get("cost_s").asDouble();
+        for (JsonNode x : routes) {
+            assertThat(x.get("cost_s").asDouble()).isCloseTo(bestCost, org.assertj.core.api.Assertions.within(1.0));
+            assertThat(x.get("length_m").asDouble()).isCloseTo(1800, org.assertj.core.api.Assertions.within(20.0));
+            // a point every 50 m along the route's own length
+            double lengthM = x.get("length_m").asDouble();
+            assertThat(x.get("points").asInt()).isEqualTo((int) Math.max(1, Math.ceil(lengthM / 50 - 1e-9)));
+            assertThat(x.get("samples")).hasSize(x.get("points").asInt());
+            assertThat(r.out()).contains(x.get("label").asText() + ": ");
+        }
+        // half way (925 m along) one route runs on F-E, 300 m north of the other on K-H: different bridges
+        assertThat(routes.get(0).get("samples").get(18).get("lat").asDouble())
+                .isNotEqualTo(routes.get(1).get("samples").get(18).get("lat").asDouble());
+    }
 }
