@@ -32,7 +32,7 @@ class SharedOptionsTest {
     void everyCommandThatReadsConfigurationTakesConfig() {
         String[][] commands = {{"import"}, {"preprocess"}, {"route"}, {"simulate"}, {"export"}, {"trafficability"},
                 {"demo"}, {"gui"}, {"bench", "routing"}, {"bench", "preprocess"}, {"bench", "alternatives"},
-                {"bench", "weighting"}, {"bench", "simulate"}};
+                {"bench", "weighting"}, {"bench", "simulate"}, {"bench", "scale"}};
         for (String[] c : commands) {
             List<String> args = new ArrayList<>(List.of(c));
             args.add("--help");
@@ -78,7 +78,7 @@ class SharedOptionsTest {
     }
 
     /** A config directory whose only file is the default truck with another mass, kg (three equal axle loads). */
-    private static Path truckConfig(Path dir, int massKg) throws IOException {
+    static Path truckConfig(Path dir, int massKg) throws IOException {
         String yaml = Files.readString(ROOT.resolve("config/vehicles/radar-truck.yaml"))
                 .replace("mass_kg: 15000", "mass_kg: " + massKg)
                 .replace("axle_loads_kg: [5000, 5000, 5000]", "axle_loads_kg: [" + massKg / 3 + ", " + massKg / 3
