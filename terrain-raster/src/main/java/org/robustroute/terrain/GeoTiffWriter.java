@@ -1,19 +1,16 @@
 package org.robustroute.terrain;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
-import java.nio.file.StandardOpenOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.zip.Deflater;
+import org.robustroute.graph.util.AtomicFiles;
 
 /**
  * Writes a single-band GeoTIFF (classic TIFF, little-endian) block by block, so rasters far larger than the heap
@@ -173,24 +170,17 @@ public final class GeoTiffWriter {
         });
     }
 
-    /** Writes the raster, asking the source for one block at a time. */
+    /**
+     * Writes the raster, asking the source for one block at a time, through {@link AtomicFiles}: the file is
+     * replaced only once it is complete.
+     *
+     * @throws org.robustroute.graph.DataException naming the file when it cannot be written
+     */
     public void write(Path out, PixelSource source) {
-        Path tmp = out.resolveSibling(out.getFileName() + ".tmp" + System.nanoTime());
-        try {
-            writeTo(tmp, source);
-            Files.move(tmp, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + out + ": " + e.getMessage(), e);
-        } finally {
-            try {
-                Files.deleteIfExists(tmp);
-            } catch (IOException ignored) {
-                // the temporary file is gone or was moved
-            }
-        }
+        AtomicFiles.writeChannel(out, "GeoTIFF file", ch -> writeTo(ch, source));
     }
 
-    private void writeTo(Path tmp, PixelSource source) throws IOException {
+    private void writeTo(FileChannel ch, PixelSource source) throws IOException {
         int bw = tileSize > 0 ? tileSize : width;
         int bh = tileSize > 0 ? tileSize : Math.min(rowsPerStrip, height);
         int across = (width + bw - 1) / bw;
@@ -198,73 +188,70 @@ public final class GeoTiffWriter {
         int blocks = across * down;
         long[] offsets = new long[blocks];
         long[] counts = new long[blocks];
-        try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.CREATE, StandardOpenOption.WRITE,
-                StandardOpenOption.TRUNCATE_EXISTING)) {
-            ByteBuffer header = ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN);
-            header.put((byte) 'I').put((byte) 'I').putShort((short) 42).putInt(0);
-            header.flip();
-            ch.write(header, 0);
-            long pos = 8;
-            double[] buf = new double[bw * bh];
-            ByteBuffer raw = ByteBuffer.allocate(bw * bh * type.bytes).order(ByteOrder.LITTLE_ENDIAN);
-            byte[] packed = new byte[raw.capacity() + 1024];
-            Deflater deflater = new Deflater(deflateLevel);
-            for (int by = 0; by < down; by++) {
-                for (int bx = 0; bx < across; bx++) {
-                    int x0 = bx * bw;
-                    int y0 = by * bh;
-                    // strips at the bottom are shorter; tiles are always full size (padding past the edge)
-                    int w = tileSize > 0 ? bw : width;
-                    int h = tileSize > 0 ? bh : Math.min(bh, height - y0);
-                    int fw = Math.min(w, width - x0);
-                    int fh = Math.min(h, height - y0);
-                    java.util.Arrays.fill(buf, 0, w * h, Double.isNaN(nodata) ? 0 : nodata);
-                    double[] part = fw == w ? buf : new double[fw * fh];
-                    source.fill(x0, y0, fw, fh, part);
-                    if (part != buf) {
-                        for (int y = 0; y < fh; y++) {
-                            System.arraycopy(part, y * fw, buf, y * w, fw);
-                        }
-                    }
-                    raw.clear();
-                    encode(buf, w, h, raw);
-                    raw.flip();
-                    ByteBuffer data = raw;
-                    if (deflate) {
-                        deflater.reset();
-                        deflater.setInput(raw.array(), 0, raw.limit());
-                        deflater.finish();
-                        int n = 0;
-                        while (!deflater.finished()) {
-                            if (n == packed.length) {
-                                packed = java.util.Arrays.copyOf(packed, packed.length * 2);
-                            }
-                            n += deflater.deflate(packed, n, packed.length - n);
-                        }
-                        data = ByteBuffer.wrap(packed, 0, n);
-                    }
-                    int b = by * across + bx;
-                    offsets[b] = pos;
-                    counts[b] = data.remaining();
-                    while (data.hasRemaining()) {
-                        pos += ch.write(data, pos);
+        ByteBuffer header = ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN);
+        header.put((byte) 'I').put((byte) 'I').putShort((short) 42).putInt(0);
+        header.flip();
+        ch.write(header, 0);
+        long pos = 8;
+        double[] buf = new double[bw * bh];
+        ByteBuffer raw = ByteBuffer.allocate(bw * bh * type.bytes).order(ByteOrder.LITTLE_ENDIAN);
+        byte[] packed = new byte[raw.capacity() + 1024];
+        Deflater deflater = new Deflater(deflateLevel);
+        for (int by = 0; by < down; by++) {
+            for (int bx = 0; bx < across; bx++) {
+                int x0 = bx * bw;
+                int y0 = by * bh;
+                // strips at the bottom are shorter; tiles are always full size (padding past the edge)
+                int w = tileSize > 0 ? bw : width;
+                int h = tileSize > 0 ? bh : Math.min(bh, height - y0);
+                int fw = Math.min(w, width - x0);
+                int fh = Math.min(h, height - y0);
+                java.util.Arrays.fill(buf, 0, w * h, Double.isNaN(nodata) ? 0 : nodata);
+                double[] part = fw == w ? buf : new double[fw * fh];
+                source.fill(x0, y0, fw, fh, part);
+                if (part != buf) {
+                    for (int y = 0; y < fh; y++) {
+                        System.arraycopy(part, y * fw, buf, y * w, fw);
                     }
                 }
+                raw.clear();
+                encode(buf, w, h, raw);
+                raw.flip();
+                ByteBuffer data = raw;
+                if (deflate) {
+                    deflater.reset();
+                    deflater.setInput(raw.array(), 0, raw.limit());
+                    deflater.finish();
+                    int n = 0;
+                    while (!deflater.finished()) {
+                        if (n == packed.length) {
+                            packed = java.util.Arrays.copyOf(packed, packed.length * 2);
+                        }
+                        n += deflater.deflate(packed, n, packed.length - n);
+                    }
+                    data = ByteBuffer.wrap(packed, 0, n);
+                }
+                int b = by * across + bx;
+                offsets[b] = pos;
+                counts[b] = data.remaining();
+                while (data.hasRemaining()) {
+                    pos += ch.write(data, pos);
+                }
             }
-            deflater.end();
-            if (pos > 0xFFFF_FFF0L) {
-                throw new IOException("raster too large for a classic TIFF (" + pos + " bytes of data)");
-            }
-            if ((pos & 1) == 1) {
-                pos++;
-            }
-            long ifd = pos;
-            ByteBuffer dir = directory(ifd, offsets, counts, bw, bh);
-            ch.write(dir, ifd);
-            ByteBuffer ptr = ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN).putInt((int) ifd);
-            ptr.flip();
-            ch.write(ptr, 4);
         }
+        deflater.end();
+        if (pos > 0xFFFF_FFF0L) {
+            throw new IOException("raster too large for a classic TIFF (" + pos + " bytes of data)");
+        }
+        if ((pos & 1) == 1) {
+            pos++;
+        }
+        long ifd = pos;
+        ByteBuffer dir = directory(ifd, offsets, counts, bw, bh);
+        ch.write(dir, ifd);
+        ByteBuffer ptr = ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN).putInt((int) ifd);
+        ptr.flip();
+        ch.write(ptr, 4);
     }
 
     private void encode(double[] buf, int w, int h, ByteBuffer raw) {
