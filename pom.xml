@@ -142,7 +142,7 @@
             </dependency>
             <dependency>
                 <groupId>org.assertj</groupId>
-                <artifactId>assertj-swing-junit</artifactId>
+                <artifactId>assertj-swing</artifactId>
                 <version>${assertj-swing.version}</version>
             </dependency>
         </dependencies>

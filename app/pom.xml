@@ -19,7 +19,7 @@
         <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-core</artifactId></dependency>
         <dependency><groupId>org.jfree</groupId><artifactId>jfreechart</artifactId></dependency>
         <dependency><groupId>com.formdev</groupId><artifactId>flatlaf</artifactId></dependency>
-        <dependency><groupId>org.assertj</groupId><artifactId>assertj-swing-junit</artifactId><scope>test</scope></dependency>
+        <dependency><groupId>org.assertj</groupId><artifactId>assertj-swing</artifactId><scope>test</scope></dependency>
     </dependencies>
 
     <build>
