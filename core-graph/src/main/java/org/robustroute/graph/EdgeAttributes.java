@@ -24,6 +24,8 @@ public final class EdgeAttributes {
     public long osmWayId;
     /** Road name and ref as shown to users, for example "B 2 Bayreuther Straße"; null when none. */
     public String name;
+    /** Id of the edge's road rules in the builder's {@link org.robustroute.graph.rules.RoadRules}; 0 for none. */
+    public int ruleId;
 
     /** Resets every field to its default so the object can describe the next edge. */
     public EdgeAttributes reset() {
@@ -38,6 +40,7 @@ public final class EdgeAttributes {
         flags = 0;
         osmWayId = 0;
         name = null;
+        ruleId = 0;
         return this;
     }
 }

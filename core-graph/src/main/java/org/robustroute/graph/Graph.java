@@ -1,8 +1,10 @@
 package org.robustroute.graph;
 
+import java.util.Arrays;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.robustroute.graph.rules.RoadRules;
 
 /**
  * The immutable road + off-road graph. Nodes and directed edges are ids into parallel primitive arrays; the
@@ -42,6 +44,12 @@ public final class Graph {
     final int[] firstInEdge;      // nodeCount + 1
     final int[] inEdges;
     final Map<String, String> metadata;
+    // road rules: a rule id per edge into the rule table (0 = none)
+    final int[] ruleId;
+    final RoadRules rules;
+    // turn-state copies of junctions (see TurnExpansion): sorted copy ids and the junction each copies
+    final int[] turnNodes;
+    final int[] turnBase;
     private final BBox bounds;
 
     Graph(double[] lat, double[] lon, float[] elevation, byte[] nodeKind, int[] firstEdge, int[] edgeSource,
@@ -49,6 +57,23 @@ public final class Graph {
           float[] grade, float[] crossSlope, byte[] landClass, int[] flags, long[] wayId, int[] nameId,
           String[] names, int[] geomStart, double[] geomLat, double[] geomLon, int[] firstInEdge, int[] inEdges,
           Map<String, String> metadata) {
+        this(lat, lon, elevation, nodeKind, firstEdge, edgeSource, edgeTarget, edgeLength, edgeKind, roadClass,
+                surface, speed, grade, crossSlope, landClass, flags, wayId, nameId, names, geomStart, geomLat, geomLon,
+                firstInEdge, inEdges, metadata, new int[edgeTarget.length], RoadRules.EMPTY, new int[0], new int[0]);
+    }
+
+    Graph(double[] lat, double[] lon, float[] elevation, byte[] nodeKind, int[] firstEdge, int[] edgeSource,
+          int[] edgeTarget, double[] edgeLength, byte[] edgeKind, byte[] roadClass, byte[] surface, float[] speed,
+          float[] grade, float[] crossSlope, byte[] landClass, int[] flags, long[] wayId, int[] nameId,
+          String[] names, int[] geomStart, double[] geomLat, double[] geomLon, int[] firstInEdge, int[] inEdges,
+          Map<String, String> metadata, int[] ruleId, RoadRules rules, int[] turnNodes, int[] turnBase) {
+        if (ruleId.length != edgeTarget.length || turnNodes.length != turnBase.length) {
+            throw new IllegalArgumentException("rule ids or turn copies disagree with the graph in length");
+        }
+        this.ruleId = ruleId;
+        this.rules = rules;
+        this.turnNodes = turnNodes;
+        this.turnBase = turnBase;
         this.lat = lat;
         this.lon = lon;
         this.elevation = elevation;
@@ -247,15 +272,136 @@ public final class Graph {
      * @return the edge running the opposite way over the same geometry (same way, same length), or -1
      */
     public int reverseEdge(int edge) {
-        int s = edgeSource[edge];
-        int t = edgeTarget[edge];
+        // at turn-state copies the reverse starts at the junction itself and may end at a copy of the source
+        int s = baseNode(edgeSource[edge]);
+        int t = baseNode(edgeTarget[edge]);
         for (int e = firstEdge[t]; e < firstEdge[t + 1]; e++) {
-            if (edgeTarget[e] == s && wayId[e] == wayId[edge] && Math.abs(edgeLength[e] - edgeLength[edge]) < 1e-6
-                    && pointCount(e) == pointCount(edge)) {
+            if (baseNode(edgeTarget[e]) == s && wayId[e] == wayId[edge]
+                    && Math.abs(edgeLength[e] - edgeLength[edge]) < 1e-6 && pointCount(e) == pointCount(edge)) {
                 return e;
             }
         }
         return -1;
+    }
+
+    /** @return the id of the edge's road rules in {@link #rules()}; 0 when it has none */
+    public int ruleId(int edge) {
+        return ruleId[edge];
+    }
+
+    /** @return the table of road rules (limits, access, barriers, turn bans) the edges' rule ids index */
+    public RoadRules rules() {
+        return rules;
+    }
+
+    /** @return number of turn-state copies of junctions (0 in a graph without turn restrictions) */
+    public int turnCopyCount() {
+        return turnNodes.length;
+    }
+
+    /**
+     * @return the junction a turn-state copy stands for, or the node itself when it is none. A copy is the same
+     * place as its junction, reached over an edge after which some turns are banned; its outgoing edges are
+     * copies of the junction's.
+     */
+    public int baseNode(int node) {
+        if (turnNodes.length == 0 || nodeKind[node] != NodeKind.TURN.ordinal()) {
+            return node;
+        }
+        return turnBase[Arrays.binarySearch(turnNodes, node)];
+    }
+
+    /** @return the turn-state copies of a junction, empty for most nodes (a linear scan: few copies exist) */
+    public int[] turnCopies(int node) {
+        int c = 0;
+        for (int b : turnBase) {
+            c += b == node ? 1 : 0;
+        }
+        int[] out = new int[c];
+        c = 0;
+        for (int i = 0; i < turnBase.length; i++) {
+            if (turnBase[i] == node) {
+                out[c++] = turnNodes[i];
+            }
+        }
+        return out;
+    }
+
+    /**
+     * @return the node's junction and every turn-state copy of it: where a search must be allowed to end to reach
+     * the place in whatever turn state it arrives
+     */
+    public int[] arrivals(int node) {
+        int base = baseNode(node);
+        int[] copies = turnCopies(base);
+        int[] out = Arrays.copyOf(copies, copies.length + 1);
+        System.arraycopy(copies, 0, out, 1, copies.length);
+        out[0] = base;
+        return out;
+    }
+
+    /** @return the sorted ids of the turn-state copies, for the graph file (do not modify) */
+    public int[] turnNodeArray() {
+        return turnNodes;
+    }
+
+    /** @return the junction of each turn-state copy, parallel to {@link #turnNodeArray()} (do not modify) */
+    public int[] turnBaseArray() {
+        return turnBase;
+    }
+
+    /** @return the per-edge rule ids, for the graph file (do not modify) */
+    public int[] ruleIdArray() {
+        return ruleId;
+    }
+
+    /**
+     * @return the edge of the junction's own adjacency this edge copies (same way, same length, leaving the base
+     * junction), or the edge itself when it leaves a node that is no copy
+     */
+    public int baseEdge(int edge) {
+        int s = edgeSource[edge];
+        if (baseNode(s) == s) {
+            return edge;
+        }
+        int b = baseNode(s);
+        for (int e = firstEdge[b]; e < firstEdge[b + 1]; e++) {
+            if (isTwin(e, edge)) {
+                return e;
+            }
+        }
+        return edge;
+    }
+
+    /**
+     * @return the edge and every copy of it leaving a turn-state copy of its source (the same road stretch entered
+     * in another turn state); just the edge where its source has no copies
+     */
+    public int[] edgeTwins(int edge) {
+        int base = baseEdge(edge);
+        int[] copies = turnCopies(baseNode(edgeSource[base]));
+        if (copies.length == 0) {
+            return new int[]{base};
+        }
+        int[] out = new int[copies.length + 1];
+        int c = 0;
+        out[c++] = base;
+        for (int n : copies) {
+            for (int e = firstEdge[n]; e < firstEdge[n + 1]; e++) {
+                if (isTwin(e, base)) {
+                    out[c++] = e;
+                    break;
+                }
+            }
+        }
+        return Arrays.copyOf(out, c);
+    }
+
+    private boolean isTwin(int a, int b) {
+        return baseNode(edgeTarget[a]) == baseNode(edgeTarget[b]) && wayId[a] == wayId[b]
+                && Math.abs(edgeLength[a] - edgeLength[b]) < 1e-6 && pointCount(a) == pointCount(b)
+                && geomStart[a + 1] - geomStart[a] == geomStart[b + 1] - geomStart[b]
+                && (pointCount(a) == 2 || geomLat[geomStart[a]] == geomLat[geomStart[b]]);
     }
 
     /** @return the box holding every node, degrees */

@@ -8,6 +8,7 @@ import org.robustroute.graph.util.DoubleList;
 import org.robustroute.graph.util.FloatList;
 import org.robustroute.graph.util.IntList;
 import org.robustroute.graph.util.LongList;
+import org.robustroute.graph.rules.RoadRules;
 
 /**
  * Collects nodes and directed edges and turns them into an immutable {@link Graph}.
@@ -39,6 +40,10 @@ public final class GraphBuilder {
     private final IntList geomCount = new IntList();
     private final DoubleList geomLat = new DoubleList();
     private final DoubleList geomLon = new DoubleList();
+    private final IntList ruleId = new IntList();
+    private RoadRules rules = RoadRules.EMPTY;
+    private final IntList turnNodes = new IntList();
+    private final IntList turnBase = new IntList();
 
     private final Map<String, Integer> nameIndex = new HashMap<>();
     private final java.util.List<String> names = new java.util.ArrayList<>();
@@ -80,6 +85,7 @@ public final class GraphBuilder {
             a.flags = g.flags(e);
             a.osmWayId = g.osmWayId(e);
             a.name = g.name(e);
+            a.ruleId = g.ruleId(e);
             int inner = g.pointCount(e) - 2;
             double[] geom = new double[2 * inner];
             for (int i = 0; i < inner; i++) {
@@ -89,6 +95,13 @@ public final class GraphBuilder {
             b.addEdge(s, t, a, geom);
         }
         b.metadata.putAll(g.metadata());
+        b.rules = g.rules();
+        for (int n = 0; n < g.nodeCount(); n++) {
+            int base = g.baseNode(n);
+            if (base != n && newId[n] >= 0 && newId[base] >= 0) {
+                b.markTurnCopy(newId[n], newId[base]);
+            }
+        }
         return b;
     }
 
@@ -157,6 +170,7 @@ public final class GraphBuilder {
         flags.add(a.flags);
         wayId.add(a.osmWayId);
         nameId.add(internName(a.name));
+        ruleId.add(a.ruleId);
         return source.size() - 1;
     }
 
@@ -259,6 +273,37 @@ public final class GraphBuilder {
         return i > inner ? lon.get(target.get(edge)) : geomLon.get(geomStart.get(edge) + i - 1);
     }
 
+    /** Sets the rule table the edges' {@link EdgeAttributes#ruleId} index. */
+    public void setRules(RoadRules table) {
+        this.rules = table;
+    }
+
+    /** @return the rule table the edges' rule ids index */
+    public RoadRules rules() {
+        return rules;
+    }
+
+    /** @return the rule id of the edge */
+    public int edgeRule(int edge) {
+        return ruleId.get(edge);
+    }
+
+    /** Sets the rule id of the edge. */
+    public void setEdgeRule(int edge, int rule) {
+        ruleId.set(edge, rule);
+    }
+
+    /** @return the OSM way id of the edge */
+    public long edgeWayId(int edge) {
+        return wayId.get(edge);
+    }
+
+    /** Records that node {@code copy} (of kind {@link NodeKind#TURN}) is a turn-state copy of {@code base}. */
+    public void markTurnCopy(int copy, int base) {
+        turnNodes.add(copy);
+        turnBase.add(base);
+    }
+
     /** Records a build parameter or source checksum, kept in the graph and its file. */
     public GraphBuilder putMetadata(String key, String value) {
         metadata.put(key, value);
@@ -299,6 +344,7 @@ public final class GraphBuilder {
         int[] flg = new int[m];
         long[] way = new long[m];
         int[] nid = new int[m];
+        int[] rid = new int[m];
         int[] gStart = new int[m + 1];
         int totalGeom = geomLat.size();
         double[] gLat = new double[totalGeom];
@@ -319,6 +365,7 @@ public final class GraphBuilder {
             flg[ne] = flags.get(e);
             way[ne] = wayId.get(e);
             nid[ne] = nameId.get(e);
+            rid[ne] = ruleId.get(e);
             gStart[ne] = gPos;
             int s = geomStart.get(e);
             int c = geomCount.get(e);
@@ -343,6 +390,37 @@ public final class GraphBuilder {
         }
         return new Graph(lat.toArray(), lon.toArray(), elevation.toArray(), nodeKind.toArray(), firstEdge, src, tgt,
                 len, kind, rc, surf, spd, grd, cross, land, flg, way, nid, names.toArray(new String[0]), gStart, gLat,
-                gLon, firstIn, in, metadata);
+                gLon, firstIn, in, metadata, rid, rules, sortedTurnNodes(), sortedTurnBase());
+    }
+
+    private int[] turnOrder() {
+        Integer[] idx = new Integer[turnNodes.size()];
+        for (int i = 0; i < idx.length; i++) {
+            idx[i] = i;
+        }
+        java.util.Arrays.sort(idx, (x, y) -> Integer.compare(turnNodes.get(x), turnNodes.get(y)));
+        int[] out = new int[idx.length];
+        for (int i = 0; i < idx.length; i++) {
+            out[i] = idx[i];
+        }
+        return out;
+    }
+
+    private int[] sortedTurnNodes() {
+        int[] o = turnOrder();
+        int[] out = new int[o.length];
+        for (int i = 0; i < o.length; i++) {
+            out[i] = turnNodes.get(o[i]);
+        }
+        return out;
+    }
+
+    private int[] sortedTurnBase() {
+        int[] o = turnOrder();
+        int[] out = new int[o.length];
+        for (int i = 0; i < o.length; i++) {
+            out[i] = turnBase.get(o[i]);
+        }
+        return out;
     }
 }

@@ -5,7 +5,12 @@ public enum NodeKind {
     /** An OSM junction or way end. */
     ROAD,
     /** A cell centre of the off-road terrain grid. */
-    TERRAIN;
+    TERRAIN,
+    /**
+     * A turn-state copy of a road junction: the same place, reached over an edge after which some turns are banned
+     * ({@link Graph#baseNode(int)}). Searches treat it as any node; ends of routes are placed at the junction.
+     */
+    TURN;
 
     private static final NodeKind[] VALUES = values();
 

@@ -87,7 +87,7 @@ public final class AlternativeRoutes {
 
     /** @return the best route and the admissible alternatives between two nodes */
     public AlternativeSet find(int fromNode, int toNode) {
-        return find(RouteEnds.of(fromNode, toNode));
+        return find(RouteEnds.of(graph, fromNode, toNode));
     }
 
     private record Candidate(int via, int start, int end, double plateau) {

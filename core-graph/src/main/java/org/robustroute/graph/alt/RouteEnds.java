@@ -39,16 +39,20 @@ final class RouteEnds {
     private record Root(int node, double cost, EdgePath.Segment segment) {
     }
 
-    static RouteEnds of(int from, int to) {
-        return new RouteEnds(List.of(new Root(from, 0, null)), List.of(new Root(to, 0, null)),
+    static RouteEnds of(Graph g, int from, int to) {
+        List<Root> dst = new ArrayList<>();
+        for (int n : g.arrivals(to)) {
+            dst.add(new Root(n, 0, null));
+        }
+        return new RouteEnds(List.of(new Root(g.baseNode(from), 0, null)), dst,
                 from == to ? List.of() : null, from == to ? 0 : Double.POSITIVE_INFINITY);
     }
 
     static RouteEnds of(Weighting w, Snap a, Snap b) {
         Graph g = w.graph();
-        int ea = a.edge();
+        int ea = g.baseEdge(a.edge());
         int eaRev = g.reverseEdge(ea);
-        int eb = b.edge();
+        int eb = g.baseEdge(b.edge());
         int ebRev = g.reverseEdge(eb);
         double fa = a.fraction();
         double fb = b.fraction();
@@ -60,11 +64,18 @@ final class RouteEnds {
             addRoot(src, g.source(ea), 0, null);
         }
         List<Root> dst = new ArrayList<>();
-        addRoot(dst, g.source(eb), fb * w.weight(eb), new EdgePath.Segment(eb, 0, fb));
+        // the destination edge may be entered in any turn state: each twin is a target
+        for (int t : g.edgeTwins(eb)) {
+            addRoot(dst, g.source(t), fb * w.weight(t), new EdgePath.Segment(t, 0, fb));
+        }
         if (ebRev >= 0) {
-            addRoot(dst, g.source(ebRev), (1 - fb) * w.weight(ebRev), new EdgePath.Segment(ebRev, 0, 1 - fb));
+            for (int t : g.edgeTwins(ebRev)) {
+                addRoot(dst, g.source(t), (1 - fb) * w.weight(t), new EdgePath.Segment(t, 0, 1 - fb));
+            }
         } else if (fb >= 1) {
-            addRoot(dst, g.target(eb), 0, null);
+            for (int n : g.arrivals(g.target(eb))) {
+                addRoot(dst, n, 0, null);
+            }
         }
         List<EdgePath.Segment> direct = null;
         double directCost = Double.POSITIVE_INFINITY;

@@ -334,6 +334,25 @@ public final class ConfigNode {
         return out;
     }
 
+    /** @return the optional list of words (YAML strings), empty when absent */
+    public List<String> words(String key) {
+        List<String> out = new ArrayList<>();
+        if (!has(key)) {
+            return out;
+        }
+        JsonNode v = node.get(key);
+        if (!v.isArray()) {
+            throw error(key, "must be a list of words, for example [hgv, goods]");
+        }
+        for (int i = 0; i < v.size(); i++) {
+            if (!v.get(i).isTextual() || v.get(i).asText().isBlank()) {
+                throw error(key + "[" + i + "]", "must be a word, got '" + v.get(i).asText() + "'");
+            }
+            out.add(v.get(i).asText().trim());
+        }
+        return out;
+    }
+
     /** @return a list of number lists, for tables such as [[w, c, phi], ...]; checked by the caller */
     public List<double[]> rows(String key, int width) {
         if (!has(key) || !node.get(key).isArray() || node.get(key).isEmpty()) {

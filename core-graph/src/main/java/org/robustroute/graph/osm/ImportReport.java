@@ -17,12 +17,14 @@ import java.util.Locale;
  * @param warningCount     number of repairs made (missing nodes, unreadable maxspeed, ...)
  * @param warnings         the first warning messages (at most {@link ImportWarnings#DEFAULT_KEPT})
  * @param seconds          wall-clock time of the whole import, seconds
+ * @param rules            lines counting the limits, access tags, barriers and turn restrictions read and applied
  */
 public record ImportReport(String source, OsmFormat format, long waysRead, long roadWaysKept, int nodes, int edges,
                            int droppedNodes, int droppedEdges, long warningCount, List<String> warnings,
-                           double seconds) {
+                           double seconds, List<String> rules) {
     public ImportReport {
         warnings = List.copyOf(warnings);
+        rules = List.copyOf(rules);
     }
 
     /** @return a few lines for the command line */
@@ -35,6 +37,9 @@ public record ImportReport(String source, OsmFormat format, long waysRead, long 
         sb.append(String.format(Locale.ROOT,
                 "  dropped outside the largest strongly connected component: %d nodes, %d edges%n",
                 droppedNodes, droppedEdges));
+        for (String r : rules) {
+            sb.append("  ").append(r).append(System.lineSeparator());
+        }
         sb.append(String.format(Locale.ROOT, "  warnings: %d%n", warningCount));
         for (String w : warnings) {
             sb.append("    ").append(w).append(System.lineSeparator());

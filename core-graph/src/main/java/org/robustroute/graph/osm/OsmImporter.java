@@ -10,6 +10,9 @@ import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.StronglyConnectedComponents;
+import org.robustroute.graph.rules.AccessConfig;
+import org.robustroute.graph.rules.RoadRules;
+import org.robustroute.graph.rules.TurnExpansion;
 import org.robustroute.graph.util.Checksums;
 
 /**
@@ -19,7 +22,7 @@ import org.robustroute.graph.util.Checksums;
  */
 public final class OsmImporter {
     /** Version of the reading rules, recorded in the graph metadata; raise it when the import changes. */
-    public static final String READER_VERSION = "1";
+    public static final String READER_VERSION = "2";
 
     private OsmImporter() {
     }
@@ -48,7 +51,8 @@ public final class OsmImporter {
      * @return the graph and a report
      */
     public static ImportResult importFile(Path osm, ConfigSource config, Progress progress) {
-        return importFile(osm, RoadConfig.load(config), RoadConfig.loadSurfaces(config), progress);
+        return importFile(osm, RoadConfig.load(config), RoadConfig.loadSurfaces(config), AccessConfig.load(config),
+                progress);
     }
 
     /**
@@ -59,9 +63,22 @@ public final class OsmImporter {
      * @return the graph and a report
      */
     public static ImportResult importFile(Path osm, RoadSpeeds speeds, SurfaceRules surfaces, Progress progress) {
+        return importFile(osm, speeds, surfaces, AccessConfig.load(), progress);
+    }
+
+    /**
+     * @param osm      the OSM file
+     * @param speeds   drivable classes and implicit maxspeed codes
+     * @param surfaces friction category of OSM surface values ({@link RoadConfig#loadSurfaces})
+     * @param access   which access tags, limits and barriers are read ({@code config/access.yaml})
+     * @param progress receives the stages; may cancel
+     * @return the graph (with the junctions that turn restrictions and barriers pass split) and a report
+     */
+    public static ImportResult importFile(Path osm, RoadSpeeds speeds, SurfaceRules surfaces, AccessConfig access,
+                                          Progress progress) {
         long t0 = System.nanoTime();
         ImportWarnings warnings = new ImportWarnings();
-        OsmRoadReader reader = new OsmRoadReader(speeds, surfaces, warnings, progress);
+        OsmRoadReader reader = new OsmRoadReader(speeds, surfaces, access, warnings, progress);
         GraphBuilder all = reader.read(osm);
         progress.checkCancelled();
         progress.update("building graph", 0, 1);
@@ -70,7 +87,8 @@ public final class OsmImporter {
         progress.checkCancelled();
         progress.update("connectivity", 0, 1);
         StronglyConnectedComponents scc = StronglyConnectedComponents.of(full);
-        GraphBuilder kept = GraphBuilder.from(full, scc.largestMask());
+        boolean[] mask = scc.largestMask();
+        GraphBuilder kept = GraphBuilder.from(full, mask);
         progress.update("connectivity", 1, 1);
         progress.checkCancelled();
         String sha = Checksums.sha256(osm, "OSM file");
@@ -82,12 +100,41 @@ public final class OsmImporter {
                 + ", " + reader.format().description());
         kept.putMetadata("import.ways.read", Long.toString(reader.waysRead()));
         kept.putMetadata("import.ways.kept", Long.toString(reader.roadWaysKept()));
+        // turn bans need the edge ids of the connected graph; the expansion then adds the junction copies
+        Graph connected = kept.build();
+        RoadRules.Builder table = new RoadRules.Builder(connected.rules());
+        RestrictionResolver resolver = resolve(connected, reader, mask, table, access, warnings);
+        RuleCounts counts = reader.ruleCounts();
         kept.putMetadata("import.warnings", Long.toString(warnings.count()));
-        Graph graph = kept.build();
+        counts.metadata().forEach(kept::putMetadata);
+        kept.putMetadata(RuleCounts.PREFIX + "turn_bans", Integer.toString(resolver.bans().size()));
+        Graph graph = TurnExpansion.apply(kept.build(), resolver.bans(), table);
         ImportReport report = new ImportReport(osm.getFileName().toString(), reader.format(), reader.waysRead(),
-                reader.roadWaysKept(), graph.nodeCount(), graph.edgeCount(), full.nodeCount() - graph.nodeCount(),
-                full.edgeCount() - graph.edgeCount(), warnings.count(), warnings.first(),
-                (System.nanoTime() - t0) / 1e9);
+                reader.roadWaysKept(), graph.nodeCount(), graph.edgeCount(), full.nodeCount() - connected.nodeCount(),
+                full.edgeCount() - connected.edgeCount(), warnings.count(), warnings.first(),
+                (System.nanoTime() - t0) / 1e9, RuleCounts.lines(graph.metadata()));
         return new ImportResult(graph, report);
+    }
+
+    private static RestrictionResolver resolve(Graph connected, OsmRoadReader reader, boolean[] mask,
+                                               RoadRules.Builder table, AccessConfig access,
+                                               ImportWarnings warnings) {
+        int[] newId = new int[mask.length];
+        int next = 0;
+        for (int i = 0; i < mask.length; i++) {
+            newId[i] = mask[i] ? next++ : -1;
+        }
+        RestrictionResolver resolver = new RestrictionResolver(connected, table, access, reader.ruleCounts(),
+                warnings);
+        for (RestrictionRelation r : reader.restrictions()) {
+            int b = r.viaNode() != 0 ? reader.builderNode(r.viaNode()) : -1;
+            resolver.restriction(r, b >= 0 ? newId[b] : -1);
+        }
+        reader.barrierNodes().forEach((node, items) -> {
+            if (newId[node] >= 0) {
+                resolver.barrier(newId[node], items);
+            }
+        });
+        return resolver;
     }
 }

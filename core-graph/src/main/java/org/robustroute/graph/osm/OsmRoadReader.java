@@ -1,34 +1,18 @@
 package org.robustroute.graph.osm;
 
-import crosby.binary.osmosis.OsmosisReader;
-import java.io.BufferedInputStream;
-import java.io.FilterInputStream;
-import java.io.IOException;
-import java.io.InputStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.BitSet;
-import java.util.Collections;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.function.Consumer;
-import java.util.zip.GZIPInputStream;
-import javax.xml.parsers.SAXParser;
-import org.openstreetmap.osmosis.core.container.v0_6.EntityContainer;
 import org.openstreetmap.osmosis.core.domain.v0_6.Entity;
 import org.openstreetmap.osmosis.core.domain.v0_6.Node;
+import org.openstreetmap.osmosis.core.domain.v0_6.Relation;
 import org.openstreetmap.osmosis.core.domain.v0_6.Tag;
 import org.openstreetmap.osmosis.core.domain.v0_6.Way;
 import org.openstreetmap.osmosis.core.domain.v0_6.WayNode;
-import org.openstreetmap.osmosis.core.task.v0_6.RunnableSource;
-import org.openstreetmap.osmosis.core.task.v0_6.Sink;
-import org.openstreetmap.osmosis.xml.common.CompressionActivator;
-import org.openstreetmap.osmosis.xml.common.CompressionMethod;
-import org.openstreetmap.osmosis.xml.common.SaxParserFactory;
-import org.openstreetmap.osmosis.xml.v0_6.impl.OsmHandler;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.EdgeAttributes;
@@ -41,9 +25,9 @@ import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.Surface;
+import org.robustroute.graph.rules.AccessConfig;
+import org.robustroute.graph.rules.RoadRules;
 import org.robustroute.graph.util.IntList;
-import org.xml.sax.Locator;
-import org.xml.sax.SAXException;
 
 /**
  * Reads the drivable road network of an OSM file ({@code .osm}, {@code .osm.gz}, {@code .osm.bz2}, {@code .pbf})
@@ -57,8 +41,10 @@ import org.xml.sax.SAXException;
  * them become edge geometry. A two-way stretch gives two directed edges (same geometry, reversed), a one-way
  * stretch one edge with {@link EdgeFlags#ONEWAY}. Lengths are geodesic.
  * <p>
- * Access: the most specific of {@code motorcar}, {@code motor_vehicle}, {@code vehicle}, {@code access} that is
- * present decides; {@code no} and {@code private} close the way, any other value leaves it open. {@code area=yes}
+ * Road rules ({@link RuleTags}, {@code config/access.yaml}): limits and access tags become the edge's rule id;
+ * a way is left out only when every access tag says {@code no} (a private or forestry-only way stays, for the
+ * weighting to close for vehicles without the permit). Barrier nodes and the via nodes of turn restrictions become
+ * graph nodes, so that {@link OsmImporter} can ban passing them. {@code area=yes}
  * ways are left out. Without {@code maxspeed}, an implicit code in {@code maxspeed:type}, {@code source:maxspeed}
  * or {@code zone:maxspeed} gives the speed; {@code maxspeed:forward/backward} override it per direction.
  * <p>
@@ -72,8 +58,6 @@ import org.xml.sax.SAXException;
  * is no self-loop; edges of zero length (two nodes at one place) are dropped.
  */
 public final class OsmRoadReader {
-    /** Check for cancellation and report progress every this many OSM entities. */
-    private static final int PROGRESS_EVERY = 1 << 14;
     /** OSM coordinates are integers of 1e-7 degrees. */
     private static final double OSM_UNITS_PER_DEGREE = 1e7;
 
@@ -82,6 +66,12 @@ public final class OsmRoadReader {
     private final ImportWarnings warnings;
     private final Progress progress;
     private final MaxSpeedParser maxSpeed;
+    private final RoadRules.Builder rules = new RoadRules.Builder();
+    private final RuleCounts ruleCounts = new RuleCounts();
+    private final RuleTags ruleTags;
+    private final List<RestrictionRelation> restrictions = new ArrayList<>();
+    private final Map<Integer, List<RoadRules.Item>> barriers = new HashMap<>();
+    private int[] graphNode;
 
     // pass 1: kept ways and the nodes they use
     private final List<KeptWay> ways = new ArrayList<>();
@@ -120,6 +110,19 @@ public final class OsmRoadReader {
      * @param progress receives the stages "reading OSM ways", "reading OSM nodes", "building edges"; cancels
      */
     public OsmRoadReader(RoadSpeeds speeds, SurfaceRules surfaces, ImportWarnings warnings, Progress progress) {
+        this(speeds, surfaces, AccessConfig.load(), warnings, progress);
+    }
+
+    /**
+     * @param speeds   the drivable classes and implicit maxspeed codes
+     * @param surfaces the friction category of OSM surface values
+     * @param access   which access tags, limits and barriers are read ({@code config/access.yaml})
+     * @param warnings receives the repairs made and the rules not understood
+     * @param progress receives the stages "reading OSM ways", "reading OSM nodes", "building edges"; cancels
+     */
+    public OsmRoadReader(RoadSpeeds speeds, SurfaceRules surfaces, AccessConfig access, ImportWarnings warnings,
+                         Progress progress) {
+        this.ruleTags = new RuleTags(access, rules, ruleCounts, warnings);
         this.speeds = speeds;
         this.surfaces = surfaces;
         this.warnings = warnings;
@@ -140,18 +143,20 @@ public final class OsmRoadReader {
         if (format == OsmFormat.PBF) {
             PbfStructure.check(file);
         }
-        long entities = run(file, "reading OSM ways", this::acceptWay, -1);
+        OsmEntityStream stream = new OsmEntityStream(file, format, progress);
+        long entities = stream.run("reading OSM ways", this::acceptWay, -1);
         nodeLat = new double[nodeUse.size()];
         nodeLon = new double[nodeUse.size()];
         Arrays.fill(nodeLat, Double.NaN);
         Arrays.fill(nodeLon, Double.NaN);
         // the first pass counted the entities, so the second can report how far it is
-        run(file, "reading OSM nodes", this::acceptNode, entities);
+        stream.run("reading OSM nodes", this::acceptNode, entities);
         if (nodesRead == 0 && waysRead == 0) {
             throw new DataException("OSM file " + file + " holds no OSM nodes or ways (is it"
                     + " an OSM extract at all?); give an OpenStreetMap extract of the area.");
         }
         GraphBuilder b = buildEdges();
+        b.setRules(rules.build());
         if (b.edgeCount() == 0) {
             throw new DataException("OSM file " + file + " holds " + waysRead + " ways but no"
                     + " road a vehicle may drive (highway classes of config/roads.yaml without access=no/private);"
@@ -190,137 +195,36 @@ public final class OsmRoadReader {
         return degenerateDropped;
     }
 
+    /** @return the counts of limits, access tags, barriers and restrictions read so far */
+    public RuleCounts ruleCounts() {
+        return ruleCounts;
+    }
+
+    /** @return the turn restriction relations read */
+    List<RestrictionRelation> restrictions() {
+        return restrictions;
+    }
+
+    /** @return the barrier items per builder node id, for the barrier nodes on roads */
+    Map<Integer, List<RoadRules.Item>> barrierNodes() {
+        Map<Integer, List<RoadRules.Item>> out = new HashMap<>();
+        barriers.forEach((idx, items) -> {
+            if (graphNode[idx] >= 0) {
+                out.put(graphNode[idx], items);
+            }
+        });
+        return out;
+    }
+
+    /** @return the builder node id of an OSM node, or -1 when it is no graph node */
+    int builderNode(long osmNodeId) {
+        int idx = nodeIndex.get(osmNodeId);
+        return idx < 0 || graphNode == null ? -1 : graphNode[idx];
+    }
+
     /** @return number of way node references to nodes missing from the file */
     public long missingNodeRefs() {
         return missingNodeRefs;
-    }
-
-    /** @return the number of entities (nodes, ways, relations, bounds) in the file */
-    private long run(Path file, String stage, Consumer<Entity> consumer, long expected) {
-        progress.update(stage, 0, expected);
-        EntitySink sink = new EntitySink(stage, consumer, expected);
-        if (format == OsmFormat.PBF) {
-            RunnableSource source = new OsmosisReader(file.toFile());
-            source.setSink(sink);
-            try {
-                source.run();
-            } catch (RuntimeException | Error e) {
-                throw OsmErrors.translate(e, file, format, null);
-            }
-            return sink.seen;
-        }
-        // osmosis' XmlReader answers any XML syntax error by retrying the file as gzip, which hides the line and
-        // column of the error; so the XML is parsed here with osmosis' own handler.
-        LocatedHandler handler = new LocatedHandler(sink);
-        FailureRecorder recorder = null;
-        try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
-            recorder = new FailureRecorder(decompress(raw));
-            sink.initialize(Collections.emptyMap());
-            SAXParser parser = SaxParserFactory.createParser();
-            parser.parse(new BufferedInputStream(recorder, 1 << 16), handler);
-            sink.complete();
-        } catch (IOException | SAXException | RuntimeException | Error e) {
-            // the XML parser reports a read failure of the stream (gzip cut short) as "premature end of file"
-            Throwable cause = recorder != null && recorder.failure != null ? recorder.failure : e;
-            throw OsmErrors.translate(cause, file, format, handler.locator);
-        } finally {
-            sink.close();
-        }
-        return sink.seen;
-    }
-
-    /**
-     * Gzip goes through the JDK's stream, which reports a file cut short (osmosis' stream ends quietly there);
-     * bzip2 through osmosis' (commons-compress).
-     */
-    private InputStream decompress(InputStream raw) throws IOException {
-        switch (format) {
-            case XML_GZIP:
-                return new GZIPInputStream(raw, 1 << 16);
-            case XML_BZIP2:
-                return new CompressionActivator(CompressionMethod.BZip2).createCompressionInputStream(raw);
-            default:
-                return raw;
-        }
-    }
-
-    /** Remembers the first read failure of the decompressed stream, which the XML parser hides. */
-    private static final class FailureRecorder extends FilterInputStream {
-        IOException failure;
-
-        FailureRecorder(InputStream in) {
-            super(in);
-        }
-
-        @Override
-        public int read() throws IOException {
-            try {
-                return super.read();
-            } catch (IOException e) {
-                failure = failure == null ? e : failure;
-                throw e;
-            }
-        }
-
-        @Override
-        public int read(byte[] b, int off, int len) throws IOException {
-            try {
-                return super.read(b, off, len);
-            } catch (IOException e) {
-                failure = failure == null ? e : failure;
-                throw e;
-            }
-        }
-    }
-
-    /** Osmosis' XML handler that remembers where the parser is, for error messages. */
-    private static final class LocatedHandler extends OsmHandler {
-        Locator locator;
-
-        LocatedHandler(Sink sink) {
-            super(sink, false);
-        }
-
-        @Override
-        public void setDocumentLocator(Locator l) {
-            super.setDocumentLocator(l);
-            this.locator = l;
-        }
-    }
-
-    private final class EntitySink implements Sink {
-        private final String stage;
-        private final Consumer<Entity> consumer;
-        private final long expected;
-        private long seen;
-
-        EntitySink(String stage, Consumer<Entity> consumer, long expected) {
-            this.stage = stage;
-            this.consumer = consumer;
-            this.expected = expected;
-        }
-
-        @Override
-        public void process(EntityContainer container) {
-            if (++seen % PROGRESS_EVERY == 0) {
-                progress.checkCancelled();
-                progress.update(stage, seen, expected);
-            }
-            consumer.accept(container.getEntity());
-        }
-
-        @Override
-        public void initialize(Map<String, Object> metaData) {
-        }
-
-        @Override
-        public void complete() {
-            progress.update(stage, seen, seen);
-        }
-
-        @Override
-        public void close() {
-        }
     }
 
     private void acceptNode(Entity e) {
@@ -335,9 +239,23 @@ public final class OsmRoadReader {
         Node n = (Node) e;
         nodeLat[i] = toOsmPrecision(n.getLatitude());
         nodeLon[i] = toOsmPrecision(n.getLongitude());
+        Map<String, String> tags = null;
         for (Tag t : n.getTags()) {
             if (t.getKey().equals("ford") && WayTags.isSet(t.getValue())) {
                 fordNodes.set(i);
+            }
+            if (t.getKey().equals("barrier")) {
+                tags = new HashMap<>();
+            }
+        }
+        if (tags != null) {
+            for (Tag t : n.getTags()) {
+                tags.put(t.getKey(), t.getValue());
+            }
+            List<RoadRules.Item> items = ruleTags.barrierItems(tags, n.getId());
+            if (!items.isEmpty()) {
+                barriers.put(i, items);
+                nodeUse.set(i, 2); // the barrier becomes a graph node so that passing it is a turn
             }
         }
     }
@@ -351,6 +269,10 @@ public final class OsmRoadReader {
     }
 
     private void acceptWay(Entity e) {
+        if (e instanceof Relation) {
+            acceptRelation((Relation) e);
+            return;
+        }
         if (!(e instanceof Way)) {
             return;
         }
@@ -371,7 +293,7 @@ public final class OsmRoadReader {
         for (Tag t : w.getTags()) {
             tags.put(t.getKey(), t.getValue());
         }
-        if (WayTags.accessDenied(tags) || WayTags.isArea(tags)) {
+        if (ruleTags.closedToAll(tags) || WayTags.isArea(tags)) {
             return;
         }
         WayTags.Direction dir = WayTags.direction(tags, c);
@@ -395,6 +317,7 @@ public final class OsmRoadReader {
         k.flags = WayTags.flags(tags);
         k.surface = surfaces.surface(tags.get("surface"), c);
         k.name = WayTags.name(tags);
+        k.rule = rules.intern(ruleTags.wayItems(tags, k.id));
         String ms = tags.get("maxspeed");
         String msKey = "maxspeed";
         if (ms == null) {
@@ -426,13 +349,26 @@ public final class OsmRoadReader {
         ways.add(k);
     }
 
+    /** Relations follow the ways in an OSM file, so the via node of a restriction on a kept road is known here. */
+    private void acceptRelation(Relation r) {
+        RestrictionRelation rr = RestrictionRelation.read(r, RestrictionRelation.tags(r), ruleCounts, warnings);
+        if (rr == null) {
+            return;
+        }
+        restrictions.add(rr);
+        int idx = rr.viaNode() != 0 ? nodeIndex.get(rr.viaNode()) : -1;
+        if (idx >= 0) {
+            nodeUse.set(idx, 2); // the via node must be a junction of the graph even mid-way (no_u_turn)
+        }
+    }
+
     private long osmNodeId(int idx) {
         return ((long) osmNodeIdsHigh.get(idx) << 32) | (osmNodeIdsLow.get(idx) & 0xFFFFFFFFL);
     }
 
     private GraphBuilder buildEdges() {
         GraphBuilder b = new GraphBuilder();
-        int[] graphNode = new int[nodeUse.size()];
+        graphNode = new int[nodeUse.size()];
         Arrays.fill(graphNode, -1);
         EdgeAttributes a = new EdgeAttributes();
         IntList seg = new IntList();
@@ -561,6 +497,7 @@ public final class OsmRoadReader {
         a.flags = flags;
         a.osmWayId = w.id;
         a.name = w.name;
+        a.ruleId = w.rule;
     }
 
     /** What the first pass keeps of a road way. */
@@ -571,6 +508,7 @@ public final class OsmRoadReader {
         int flags;
         Surface surface;
         String name;
+        int rule;
         float speedForward;
         float speedBackward;
         int[] nodes;

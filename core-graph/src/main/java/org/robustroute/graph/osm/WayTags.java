@@ -6,32 +6,14 @@ import org.robustroute.graph.EdgeFlags;
 import org.robustroute.graph.RoadClass;
 
 /**
- * How the OSM tags of a way are read: whether a truck may use it, in which direction, on which surface, and under
+ * How the OSM tags of a way are read: whether it is an area, in which direction, on which surface, and under
  * which name. These are OSM tagging conventions (wiki.openstreetmap.org), not tunable parameters.
  */
 final class WayTags {
     /** Travel directions a way allows, relative to its node order. */
     enum Direction { BOTH, FORWARD, BACKWARD, NONE }
 
-    /**
-     * Access keys from the most specific to the most general for a motor vehicle: the first one present
-     * decides, so {@code access=no + motor_vehicle=yes} is open and {@code access=yes + motorcar=no} closed.
-     */
-    private static final String[] ACCESS_KEYS = {"motorcar", "motor_vehicle", "vehicle", "access"};
-
     private WayTags() {
-    }
-
-    /** @return true when an access tag closes the way to motor vehicles ({@code no} or {@code private}) */
-    static boolean accessDenied(Map<String, String> tags) {
-        for (String k : ACCESS_KEYS) {
-            String v = tags.get(k);
-            if (v != null) {
-                String s = v.trim().toLowerCase(Locale.ROOT);
-                return s.equals("no") || s.equals("private");
-            }
-        }
-        return false;
     }
 
     /** @return true for {@code area=yes}: a square or parking lot outline, not a road line */

@@ -29,9 +29,10 @@ public final class Router {
     /** @return the fastest (cheapest) path from a to b, or null when b cannot be reached from a */
     public EdgePath route(Snap a, Snap b) {
         Graph g = weighting.graph();
-        int ea = a.edge();
+        // a snap may land on a turn-state copy of an edge (same geometry): start from the edge itself
+        int ea = g.baseEdge(a.edge());
         int eaRev = g.reverseEdge(ea);
-        int eb = b.edge();
+        int eb = g.baseEdge(b.edge());
         int ebRev = g.reverseEdge(eb);
         double fa = a.fraction();
         double fb = b.fraction();
@@ -45,10 +46,23 @@ public final class Router {
         int[] srcNodes = {g.target(ea), eaRev >= 0 ? g.target(eaRev) : g.source(ea)};
         double[] srcW = {(1 - fa) * weighting.weight(ea),
                 eaRev >= 0 ? fa * weighting.weight(eaRev) : (fa == 0 ? 0 : Double.POSITIVE_INFINITY)};
-        // targets: 0 = enter eb at its source, 1 = enter its reverse at eb's target
-        int[] dstNodes = {g.source(eb), ebRev >= 0 ? g.source(ebRev) : g.target(eb)};
-        double[] dstW = {fb * weighting.weight(eb),
-                ebRev >= 0 ? (1 - fb) * weighting.weight(ebRev) : (fb == 1 ? 0 : Double.POSITIVE_INFINITY)};
+        // targets: enter eb at its source, or its reverse at eb's target; each in every turn state (edge twins)
+        int[] fwdTwins = g.edgeTwins(eb);
+        int[] revTwins = ebRev >= 0 ? g.edgeTwins(ebRev) : g.arrivals(g.target(eb));
+        int[] dstNodes = new int[fwdTwins.length + revTwins.length];
+        double[] dstW = new double[dstNodes.length];
+        int[] dstEdge = new int[dstNodes.length];
+        for (int i = 0; i < fwdTwins.length; i++) {
+            dstNodes[i] = g.source(fwdTwins[i]);
+            dstW[i] = fb * weighting.weight(fwdTwins[i]);
+            dstEdge[i] = fwdTwins[i];
+        }
+        for (int i = 0; i < revTwins.length; i++) {
+            int k = fwdTwins.length + i;
+            dstNodes[k] = ebRev >= 0 ? g.source(revTwins[i]) : revTwins[i];
+            dstW[k] = ebRev >= 0 ? (1 - fb) * weighting.weight(revTwins[i]) : (fb == 1 ? 0 : Double.POSITIVE_INFINITY);
+            dstEdge[k] = ebRev >= 0 ? revTwins[i] : -1;
+        }
         SearchResult r = algorithm.search(new SearchEnds(srcNodes, srcW, dstNodes, dstW));
         if (!r.found() || !(r.weight() < Double.POSITIVE_INFINITY)) {
             return direct;
@@ -65,10 +79,11 @@ public final class Router {
         for (int e : r.edges()) {
             segs.add(new EdgePath.Segment(e, 0, 1));
         }
-        if (r.targetIndex() == 0) {
-            segs.add(new EdgePath.Segment(eb, 0, fb));
-        } else if (ebRev >= 0) {
-            segs.add(new EdgePath.Segment(ebRev, 0, 1 - fb));
+        int last = dstEdge[r.targetIndex()];
+        if (r.targetIndex() < fwdTwins.length) {
+            segs.add(new EdgePath.Segment(last, 0, fb));
+        } else if (last >= 0) {
+            segs.add(new EdgePath.Segment(last, 0, 1 - fb));
         }
         segs.removeIf(s -> s.share() <= 0);
         return EdgePath.of(weighting, segs, r.visited());
@@ -121,7 +136,10 @@ public final class Router {
 
     /** @return the cheapest node-to-node path, or null when unreachable */
     public EdgePath route(int from, int to) {
-        SearchResult r = algorithm.search(from, to);
+        Graph g = weighting.graph();
+        int[] targets = g.arrivals(to);
+        SearchResult r = algorithm.search(new SearchEnds(new int[]{g.baseNode(from)}, new double[]{0}, targets,
+                new double[targets.length]));
         return r.found() ? EdgePath.ofEdges(weighting, r.edges(), r.visited()) : null;
     }
 }

@@ -40,7 +40,7 @@ class AlternativeRoutesPropertyTest {
                 ShortestPathTree b = ShortestPathTree.backward(w, t);
                 double d = f.weight(t);
                 double c = 1 + r.nextDouble();
-                search.run(RouteEnds.of(s, t), c, s == t ? 0 : Double.POSITIVE_INFINITY);
+                search.run(RouteEnds.of(g, s, t), c, s == t ? 0 : Double.POSITIVE_INFINITY);
                 if (Double.isInfinite(d)) {
                     assertThat(search.best()).isInfinite();
                     continue;

@@ -40,12 +40,22 @@ class NorthBayreuthImportTest {
     void pbfImportCountsArePinned() {
         ImportReport r = pbf.report();
         assertThat(r.waysRead()).isEqualTo(7801);
-        assertThat(r.roadWaysKept()).isEqualTo(1707);
-        assertThat(r.nodes()).isEqualTo(2344);
-        assertThat(r.edges()).isEqualTo(5634);
-        assertThat(r.droppedNodes()).isEqualTo(108);
-        assertThat(r.droppedEdges()).isEqualTo(124);
-        assertThat(r.warningCount()).as("the extract is referentially complete").isZero();
+        // private, destination and forestry ways are kept for the weighting to close (1707 when they were dropped)
+        assertThat(r.roadWaysKept()).isEqualTo(1772);
+        // junction copies of the turn restrictions and barriers included
+        assertThat(r.nodes()).isEqualTo(2533);
+        assertThat(r.edges()).isEqualTo(6113);
+        assertThat(r.droppedNodes()).isEqualTo(93);
+        assertThat(r.droppedEdges()).isEqualTo(106);
+        // the extract is referentially complete: the only warnings are restrictions whose ways are not roads here
+        assertThat(r.warningCount()).isEqualTo(5);
+        assertThat(r.warnings()).allMatch(w -> w.startsWith("relation ") && w.contains("not applied"));
+        assertThat(pbf.graph().metadata()).containsEntry("rules.restriction.read", "40")
+                .containsEntry("rules.restriction.applied", "35")
+                .containsEntry("rules.restriction.not_applied", "5")
+                .containsEntry("rules.limit.maxweight", "6")
+                .containsEntry("rules.limit.maxheight", "1")
+                .containsEntry("rules.barrier.applied", "18");
         assertThat(pbf.graph().nodeCount()).isEqualTo(r.nodes());
         assertThat(pbf.graph().edgeCount()).isEqualTo(r.edges());
     }
@@ -83,8 +93,19 @@ class NorthBayreuthImportTest {
     }
 
     @Test
-    void resultIsOneStronglyConnectedComponent() {
-        assertThat(StronglyConnectedComponents.of(pbf.graph()).count()).isEqualTo(1);
+    void resultIsOneStronglyConnectedComponentButForJunctionsEnteredOnlyInTurnStates() {
+        Graph g = pbf.graph();
+        boolean[] largest = StronglyConnectedComponents.of(g).largestMask();
+        int startOnly = 0;
+        for (int n = 0; n < g.nodeCount(); n++) {
+            if (!largest[n]) {
+                // every edge into it starts a turn ban, so it is entered only as one of its turn-state copies
+                assertThat(g.inEdgesFromEnd(n) - g.inEdgesFrom(n)).as("in-degree of node %d", n).isZero();
+                assertThat(g.turnCopies(n)).as("copies of node %d", n).isNotEmpty();
+                startOnly++;
+            }
+        }
+        assertThat(startOnly).isEqualTo(18);
     }
 
     @Test
@@ -114,6 +135,7 @@ class NorthBayreuthImportTest {
                 assertThat(g.hasFlag(e, EdgeFlags.ONEWAY)).as("motorway edge %d", e).isTrue();
             }
         }
-        assertThat(oneway).isEqualTo(60);
+        // 60 one-way edges, and 12 copies of them leaving turn-state copies of junctions
+        assertThat(oneway).isEqualTo(72);
     }
 }

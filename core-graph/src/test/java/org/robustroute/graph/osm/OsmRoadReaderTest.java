@@ -166,11 +166,12 @@ class OsmRoadReaderTest {
     }
 
     @Test
-    void accessNoOrPrivateAreaAndNonRoadsAreLeftOut() {
+    void onlyAreasNonRoadsAndWaysClosedToEveryVehicleAreLeftOut() {
         Graph g = read("access.osm");
-        assertThat(keptWays(g)).containsExactly(400L, 404L, 407L, 409L);
-        assertThat(reader.roadWaysKept()).isEqualTo(4);
-        assertThat(reader.waysRead()).isEqualTo(11);
+        // private, destination and category-closed ways stay for the weighting to decide per vehicle
+        assertThat(keptWays(g)).containsExactly(400L, 401L, 402L, 403L, 404L, 405L, 407L, 409L, 410L, 411L);
+        assertThat(reader.roadWaysKept()).isEqualTo(10);
+        assertThat(reader.waysRead()).isEqualTo(13);
     }
 
     @Test

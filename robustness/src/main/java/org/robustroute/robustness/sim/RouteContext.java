@@ -109,7 +109,8 @@ final class RouteContext {
     }
 
     private SearchEndpoints startEnds(EdgePath.Segment first) {
-        int e = first.edge();
+        // the route starts on the edge itself, not on a turn-state copy of it
+        int e = graph.baseEdge(first.edge());
         double f = first.from();
         List<Integer> nodes = new ArrayList<>();
         List<Double> costs = new ArrayList<>();
@@ -131,14 +132,21 @@ final class RouteContext {
         List<Integer> nodes = new ArrayList<>();
         List<Double> costs = new ArrayList<>();
         List<EdgePath.Segment> pieces = new ArrayList<>();
+        // a detour may reach the destination in any turn state: every turn-state twin of the edge is an end
         if (t >= 1) {
-            add(nodes, costs, pieces, graph.target(e), 0, null);
+            for (int n : graph.arrivals(graph.target(e))) {
+                add(nodes, costs, pieces, n, 0, null);
+            }
         }
-        add(nodes, costs, pieces, graph.source(e), t * weighting.weight(e), new EdgePath.Segment(e, 0, t));
+        for (int twin : graph.edgeTwins(e)) {
+            add(nodes, costs, pieces, graph.source(twin), t * weighting.weight(twin), new EdgePath.Segment(twin, 0, t));
+        }
         int rev = graph.reverseEdge(e);
         if (rev >= 0 && t < 1) {
-            add(nodes, costs, pieces, graph.source(rev), (1 - t) * weighting.weight(rev),
-                    new EdgePath.Segment(rev, 0, 1 - t));
+            for (int twin : graph.edgeTwins(rev)) {
+                add(nodes, costs, pieces, graph.source(twin), (1 - t) * weighting.weight(twin),
+                        new EdgePath.Segment(twin, 0, 1 - t));
+            }
         }
         return toEndpoints(nodes, costs, pieces);
     }

@@ -1,0 +1,172 @@
+package org.robustroute.graph.osm;
+
+import crosby.binary.osmosis.OsmosisReader;
+import java.io.BufferedInputStream;
+import java.io.FilterInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Collections;
+import java.util.Map;
+import java.util.function.Consumer;
+import java.util.zip.GZIPInputStream;
+import javax.xml.parsers.SAXParser;
+import org.openstreetmap.osmosis.core.container.v0_6.EntityContainer;
+import org.openstreetmap.osmosis.core.domain.v0_6.Entity;
+import org.openstreetmap.osmosis.core.task.v0_6.RunnableSource;
+import org.openstreetmap.osmosis.core.task.v0_6.Sink;
+import org.openstreetmap.osmosis.xml.common.CompressionActivator;
+import org.openstreetmap.osmosis.xml.common.CompressionMethod;
+import org.openstreetmap.osmosis.xml.common.SaxParserFactory;
+import org.openstreetmap.osmosis.xml.v0_6.impl.OsmHandler;
+import org.robustroute.graph.Progress;
+import org.xml.sax.Locator;
+import org.xml.sax.SAXException;
+
+/**
+ * One pass over the entities of an OSM file with osmosis (its PBF reader, or its XML handler on a parser of ours
+ * that keeps the line and column for error messages), with progress and cancellation.
+ */
+final class OsmEntityStream {
+    /** Check for cancellation and report progress every this many OSM entities. */
+    private static final int PROGRESS_EVERY = 1 << 14;
+
+    private final Path file;
+    private final OsmFormat format;
+    private final Progress progress;
+
+    OsmEntityStream(Path file, OsmFormat format, Progress progress) {
+        this.file = file;
+        this.format = format;
+        this.progress = progress;
+    }
+
+    /** @return the number of entities (nodes, ways, relations, bounds) in the file */
+    long run(String stage, Consumer<Entity> consumer, long expected) {
+        progress.update(stage, 0, expected);
+        EntitySink sink = new EntitySink(stage, consumer, expected);
+        if (format == OsmFormat.PBF) {
+            RunnableSource source = new OsmosisReader(file.toFile());
+            source.setSink(sink);
+            try {
+                source.run();
+            } catch (RuntimeException | Error e) {
+                throw OsmErrors.translate(e, file, format, null);
+            }
+            return sink.seen;
+        }
+        // osmosis' XmlReader answers any XML syntax error by retrying the file as gzip, which hides the line and
+        // column of the error; so the XML is parsed here with osmosis' own handler.
+        LocatedHandler handler = new LocatedHandler(sink);
+        FailureRecorder recorder = null;
+        try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
+            recorder = new FailureRecorder(decompress(raw));
+            sink.initialize(Collections.emptyMap());
+            SAXParser parser = SaxParserFactory.createParser();
+            parser.parse(new BufferedInputStream(recorder, 1 << 16), handler);
+            sink.complete();
+        } catch (IOException | SAXException | RuntimeException | Error e) {
+            // the XML parser reports a read failure of the stream (gzip cut short) as "premature end of file"
+            Throwable cause = recorder != null && recorder.failure != null ? recorder.failure : e;
+            throw OsmErrors.translate(cause, file, format, handler.locator);
+        } finally {
+            sink.close();
+        }
+        return sink.seen;
+    }
+
+    /**
+     * Gzip goes through the JDK's stream, which reports a file cut short (osmosis' stream ends quietly there);
+     * bzip2 through osmosis' (commons-compress).
+     */
+    private InputStream decompress(InputStream raw) throws IOException {
+        switch (format) {
+            case XML_GZIP:
+                return new GZIPInputStream(raw, 1 << 16);
+            case XML_BZIP2:
+                return new CompressionActivator(CompressionMethod.BZip2).createCompressionInputStream(raw);
+            default:
+                return raw;
+        }
+    }
+
+    /** Remembers the first read failure of the decompressed stream, which the XML parser hides. */
+    private static final class FailureRecorder extends FilterInputStream {
+        IOException failure;
+
+        FailureRecorder(InputStream in) {
+            super(in);
+        }
+
+        @Override
+        public int read() throws IOException {
+            try {
+                return super.read();
+            } catch (IOException e) {
+                failure = failure == null ? e : failure;
+                throw e;
+            }
+        }
+
+        @Override
+        public int read(byte[] b, int off, int len) throws IOException {
+            try {
+                return super.read(b, off, len);
+            } catch (IOException e) {
+                failure = failure == null ? e : failure;
+                throw e;
+            }
+        }
+    }
+
+    /** Osmosis' XML handler that remembers where the parser is, for error messages. */
+    private static final class LocatedHandler extends OsmHandler {
+        Locator locator;
+
+        LocatedHandler(Sink sink) {
+            super(sink, false);
+        }
+
+        @Override
+        public void setDocumentLocator(Locator l) {
+            super.setDocumentLocator(l);
+            this.locator = l;
+        }
+    }
+
+    private final class EntitySink implements Sink {
+        private final String stage;
+        private final Consumer<Entity> consumer;
+        private final long expected;
+        private long seen;
+
+        EntitySink(String stage, Consumer<Entity> consumer, long expected) {
+            this.stage = stage;
+            this.consumer = consumer;
+            this.expected = expected;
+        }
+
+        @Override
+        public void process(EntityContainer container) {
+            if (++seen % PROGRESS_EVERY == 0) {
+                progress.checkCancelled();
+                progress.update(stage, seen, expected);
+            }
+            consumer.accept(container.getEntity());
+        }
+
+        @Override
+        public void initialize(Map<String, Object> metaData) {
+        }
+
+        @Override
+        public void complete() {
+            progress.update(stage, seen, seen);
+        }
+
+        @Override
+        public void close() {
+        }
+    }
+}

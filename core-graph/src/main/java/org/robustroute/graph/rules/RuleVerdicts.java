@@ -1,0 +1,216 @@
+package org.robustroute.graph.rules;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.robustroute.graph.Graph;
+
+/**
+ * What the road rules of one graph say for one vehicle: per rule, open, closed or destination-only, decided once
+ * when the verdicts are made so that a weighting pays one array read per edge. Also says why in words.
+ * Immutable and safe to share between threads.
+ */
+public final class RuleVerdicts {
+    public static final byte OPEN = 0;
+    /** Open only at the start or end of a route. */
+    public static final byte DESTINATION = 1;
+    public static final byte CLOSED = 2;
+
+    private final Graph graph;
+    private final RoadRules rules;
+    private final AccessConfig config;
+    private final VehicleProfile vehicle;
+    private final byte[] verdict;
+
+    public RuleVerdicts(Graph graph, AccessConfig config, VehicleProfile vehicle) {
+        this.graph = graph;
+        this.rules = graph.rules();
+        this.config = config;
+        this.vehicle = vehicle;
+        this.verdict = new byte[rules.ruleCount()];
+        for (int r = 0; r < verdict.length; r++) {
+            verdict[r] = decide(r, null);
+        }
+    }
+
+    public Graph graph() {
+        return graph;
+    }
+
+    public VehicleProfile vehicle() {
+        return vehicle;
+    }
+
+    /** @return {@link #OPEN}, {@link #DESTINATION} or {@link #CLOSED} for the edge */
+    public byte verdict(int edge) {
+        return verdict[graph.ruleId(edge)];
+    }
+
+    /** @return true when no rule of the graph closes anything or restricts to destination for this vehicle */
+    public boolean allOpen() {
+        for (byte b : verdict) {
+            if (b != OPEN) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * @return why the vehicle may not use the edge, for example "maxweight 7.5 t < vehicle 15 t on way 14178505",
+     * or the empty string when it may
+     */
+    public String explain(int edge) {
+        List<String> why = new ArrayList<>();
+        decide(graph.ruleId(edge), why);
+        if (why.isEmpty()) {
+            return "";
+        }
+        long way = graph.osmWayId(edge);
+        String where = way != 0 ? " on way " + way : "";
+        return String.join("; ", why) + where;
+    }
+
+    /**
+     * @return every limit of the edge that binds the vehicle, with its margin ("maxweight 30 t, vehicle 15 t"),
+     * and every limit that could not be read ("maxheight not readable")
+     */
+    public List<String> limits(int edge) {
+        List<String> out = new ArrayList<>();
+        int rule = graph.ruleId(edge);
+        for (int i = rules.itemsFrom(rule); i < rules.itemsEnd(rule); i++) {
+            byte t = rules.type(i);
+            if (t == RoadRules.LIMIT_UNREAD) {
+                out.add(LimitKind.of(rules.key(i)).key() + " could not be read (check the sign)");
+                continue;
+            }
+            if (t != RoadRules.LIMIT && t != RoadRules.LIMIT_BELOW) {
+                continue;
+            }
+            LimitKind k = LimitKind.of(rules.key(i));
+            double have = vehicle.measure(k);
+            if (!vehicle.limits().contains(k) || Double.isNaN(have)
+                    || !Condition.holds(rules.condition(i), rules.conditionValue(i), vehicle)) {
+                continue;
+            }
+            String limit = t == RoadRules.LIMIT_BELOW ? "below_default (< " + LimitText.value(k, rules.value(i)) + ")"
+                    : LimitText.value(k, rules.value(i));
+            out.add(k.key() + " " + limit + ", vehicle " + LimitText.value(k, have));
+        }
+        return out;
+    }
+
+    /** Decides a rule; when {@code why} is given, adds the reasons it is not open. */
+    private byte decide(int rule, List<String> why) {
+        byte result = OPEN;
+        String accessTag = null;
+        AccessValue access = null;
+        int accessRank = Integer.MAX_VALUE;
+        boolean accessConditional = false;
+        int from = rules.itemsFrom(rule);
+        int end = rules.itemsEnd(rule);
+        for (int i = from; i < end; i++) {
+            byte t = rules.type(i);
+            boolean holds = Condition.holds(rules.condition(i), rules.conditionValue(i), vehicle);
+            if (t == RoadRules.LIMIT || t == RoadRules.LIMIT_BELOW) {
+                LimitKind k = LimitKind.of(rules.key(i));
+                double have = vehicle.measure(k);
+                if (!holds || !vehicle.limits().contains(k) || Double.isNaN(have)) {
+                    continue;
+                }
+                boolean over = t == RoadRules.LIMIT ? have > rules.value(i) : have >= rules.value(i);
+                if (over) {
+                    result = CLOSED;
+                    if (why != null) {
+                        String lim = t == RoadRules.LIMIT ? LimitText.value(k, rules.value(i))
+                                : "below_default (< " + LimitText.value(k, rules.value(i)) + ")";
+                        why.add(k.key() + " " + lim + " < vehicle " + LimitText.value(k, have));
+                    }
+                }
+            } else if (t == RoadRules.ACCESS && holds) {
+                String tag = rules.string(rules.key(i));
+                int rank = vehicle.accessChain().indexOf(tag);
+                boolean conditional = rules.condition(i) != Condition.NONE;
+                // the most specific tag decides; at equal rank a conditional value that holds beats the plain one
+                if (rank >= 0 && (rank < accessRank || rank == accessRank && conditional && !accessConditional)) {
+                    accessRank = rank;
+                    accessTag = tag + (conditional ? ":conditional" : "");
+                    access = AccessValue.of((int) rules.value(i));
+                    accessConditional = conditional;
+                }
+            } else if (t == RoadRules.BARRIER) {
+                if (!barrier(i, end, why)) {
+                    result = CLOSED;
+                }
+            } else if (t == RoadRules.TURN) {
+                if (turnApplies(i, end)) {
+                    result = CLOSED;
+                    if (why != null) {
+                        why.add(rules.string(rules.key(i)) + " (turn restriction, relation " + rules.ref(i) + ")");
+                    }
+                }
+            }
+        }
+        if (access != null) {
+            byte a = accessVerdict(access);
+            if (a != OPEN && why != null) {
+                why.add(accessTag + "=" + access.osm() + (a == DESTINATION ? " (only to reach a destination)"
+                        : " for " + vehicle.name()));
+            }
+            result = (byte) Math.max(result, a);
+        }
+        return result;
+    }
+
+    private byte accessVerdict(AccessValue v) {
+        switch (v) {
+            case YES:
+                return OPEN;
+            case DESTINATION:
+                return DESTINATION;
+            case DELIVERY:
+                return vehicle.counts("goods") ? DESTINATION : CLOSED;
+            case NO:
+                return CLOSED;
+            default:
+                return vehicle.permits().contains(v) ? OPEN : CLOSED;
+        }
+    }
+
+    /** @return true when the vehicle passes the barrier at item {@code i} (its access items follow it) */
+    private boolean barrier(int i, int end, List<String> why) {
+        String type = rules.string(rules.key(i));
+        boolean pass = config.barrierPassable(type, vehicle);
+        int best = Integer.MAX_VALUE;
+        String decidedBy = null;
+        for (int j = i + 1; j < end && rules.type(j) == RoadRules.BARRIER_ACCESS; j++) {
+            String tag = rules.string(rules.key(j));
+            int rank = vehicle.accessChain().indexOf(tag);
+            if (rank >= 0 && rank < best) {
+                best = rank;
+                AccessValue v = AccessValue.of((int) rules.value(j));
+                pass = accessVerdict(v) != CLOSED;
+                decidedBy = tag + "=" + v.osm();
+            }
+        }
+        if (!pass && why != null) {
+            why.add("barrier=" + type + (decidedBy != null ? " with " + decidedBy : "") + " at node " + rules.ref(i));
+        }
+        return pass;
+    }
+
+    /** @return true when the turn ban at item {@code i} binds the vehicle ({@code restriction:CAT}, {@code except}) */
+    private boolean turnApplies(int i, int end) {
+        boolean applies = true;
+        for (int j = i + 1; j < end; j++) {
+            byte t = rules.type(j);
+            if (t == RoadRules.TURN_FOR) {
+                applies &= vehicle.counts(rules.string(rules.key(j)));
+            } else if (t == RoadRules.TURN_EXCEPT) {
+                applies &= !vehicle.counts(rules.string(rules.key(j)));
+            } else {
+                break;
+            }
+        }
+        return applies;
+    }
+}

@@ -1,0 +1,134 @@
+package org.robustroute.graph.rules;
+
+import java.util.ArrayDeque;
+import java.util.BitSet;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Weighting;
+
+/**
+ * A weighting that closes (+Infinity) every edge the vehicle may not use under the road rules: a limit below its
+ * size or mass, an access tag closed to it, a barrier it cannot pass, a banned turn. Destination-only edges are
+ * open only in the zones around the ends of a route ({@link #withEnds}): the destination-only edges connected to
+ * the start or end edge through other destination-only edges, as GraphHopper and OSRM treat them. Everything else
+ * costs what the wrapped weighting says. Immutable.
+ */
+public final class RulesWeighting implements Weighting {
+    private final Weighting base;
+    private final RuleVerdicts verdicts;
+    private final BitSet openDestination;
+
+    public RulesWeighting(Weighting base, RuleVerdicts verdicts) {
+        this(base, verdicts, new BitSet());
+    }
+
+    private RulesWeighting(Weighting base, RuleVerdicts verdicts, BitSet openDestination) {
+        if (base.graph() != verdicts.graph()) {
+            throw new IllegalArgumentException("the weighting and the rule verdicts are for different graphs");
+        }
+        this.base = base;
+        this.verdicts = verdicts;
+        this.openDestination = openDestination;
+    }
+
+    /** @return the weighting the rules wrap */
+    public Weighting base() {
+        return base;
+    }
+
+    public RuleVerdicts verdicts() {
+        return verdicts;
+    }
+
+    /**
+     * @param endEdges the edges a route starts or ends on (the edges of its snapped points)
+     * @return this weighting with the destination-only zones around those edges open
+     */
+    public RulesWeighting withEnds(int... endEdges) {
+        Graph g = graph();
+        BitSet open = new BitSet();
+        ArrayDeque<Integer> queue = new ArrayDeque<>();
+        for (int e : endEdges) {
+            for (int t : g.edgeTwins(e)) {
+                if (verdicts.verdict(t) == RuleVerdicts.DESTINATION && !open.get(t)) {
+                    open.set(t);
+                    queue.add(t);
+                }
+            }
+            int r = g.reverseEdge(e);
+            if (r >= 0) {
+                for (int t : g.edgeTwins(r)) {
+                    if (verdicts.verdict(t) == RuleVerdicts.DESTINATION && !open.get(t)) {
+                        open.set(t);
+                        queue.add(t);
+                    }
+                }
+            }
+        }
+        // spread over destination-only edges meeting at a node, in either direction
+        while (!queue.isEmpty()) {
+            int e = queue.poll();
+            for (int node : new int[]{g.baseNode(g.source(e)), g.baseNode(g.target(e))}) {
+                spread(g, node, open, queue);
+                for (int c : g.turnCopies(node)) {
+                    spread(g, c, open, queue);
+                }
+            }
+        }
+        return new RulesWeighting(base, verdicts, open);
+    }
+
+    private void spread(Graph g, int node, BitSet open, ArrayDeque<Integer> queue) {
+        for (int f = g.edgesFrom(node); f < g.edgesFromEnd(node); f++) {
+            if (verdicts.verdict(f) == RuleVerdicts.DESTINATION && !open.get(f)) {
+                open.set(f);
+                queue.add(f);
+            }
+        }
+        for (int i = g.inEdgesFrom(node); i < g.inEdgesFromEnd(node); i++) {
+            int f = g.inEdge(i);
+            if (verdicts.verdict(f) == RuleVerdicts.DESTINATION && !open.get(f)) {
+                open.set(f);
+                queue.add(f);
+            }
+        }
+    }
+
+    @Override
+    public Graph graph() {
+        return base.graph();
+    }
+
+    /** @return true when the rules let the vehicle use the edge (destination zones as set by {@link #withEnds}) */
+    public boolean allowed(int edge) {
+        byte v = verdicts.verdict(edge);
+        return v == RuleVerdicts.OPEN || v == RuleVerdicts.DESTINATION && openDestination.get(edge);
+    }
+
+    @Override
+    public double weight(int edge) {
+        return allowed(edge) ? base.weight(edge) : Double.POSITIVE_INFINITY;
+    }
+
+    @Override
+    public double time(int edge) {
+        return allowed(edge) ? base.time(edge) : Double.POSITIVE_INFINITY;
+    }
+
+    @Override
+    public double minWeightPerMetre() {
+        return base.minWeightPerMetre();
+    }
+
+    @Override
+    public String name() {
+        return base.name();
+    }
+
+    /**
+     * @return why the vehicle may not use the edge ("maxweight 7.5 t < vehicle 15 t on way 14178505"), or the
+     * empty string when the rules allow it
+     */
+    public String explain(int edge) {
+        return allowed(edge) ? "" : verdicts.explain(edge);
+    }
+}
