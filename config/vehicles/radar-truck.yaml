@@ -26,3 +26,9 @@ land_classes:
   9: 0.5                      # water: on thick ice only
   11: 1.0                     # road surface
   17: 1.0                     # bridge deck
+# Road rules (config/access.yaml): the OSM access categories the vehicle counts as, most specific first (hgv=no
+# closes a road to it, motorcar=no does not), and the permits it holds: private, agricultural, forestry, emergency.
+# None by default: an operator adds them per vehicle (a military or emergency vehicle may use forestry tracks).
+# Limits compare mass_kg, the heaviest of axle_loads_kg, height_m, width_m and length_m.
+access_categories: [hgv, goods]
+access_permits: []

@@ -21,3 +21,9 @@ land_classes:
   9: 0.5                      # water: on thick ice only
   11: 1.0
   17: 1.0
+# Road rules (config/access.yaml): access categories it counts as and permits it holds (none by default).
+# A tracked vehicle has no axles: maxaxleload limits compare its whole mass. military_load_class is compared with
+# maxweight:military (STANAG 2021; about 13 for the M113 family).
+access_categories: [hgv]
+access_permits: []
+military_load_class: 13

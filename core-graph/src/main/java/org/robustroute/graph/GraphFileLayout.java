@@ -40,8 +40,23 @@ final class GraphFileLayout {
         }
     }
 
+    /**
+     * Sizes of the road-rule sections, written in the header after the name counts (format version 2).
+     *
+     * @param rules       rules in the rule table, the empty rule 0 included
+     * @param items       rule items over all rules
+     * @param strings     strings of the rule table (tags, barrier and restriction types)
+     * @param stringBytes UTF-8 bytes of those strings
+     * @param turnCopies  turn-state copies of junctions
+     */
+    record RuleSizes(int rules, int items, int strings, int stringBytes, int turnCopies) {
+        boolean anyNegative() {
+            return rules < 1 || items < 0 || strings < 0 || stringBytes < 0 || turnCopies < 0;
+        }
+    }
+
     /** The arrays of the graph in file order, with the element count each must have. */
-    static List<Section> sections(int n, int m, int geom, int names, int nameBytes) {
+    static List<Section> sections(int n, int m, int geom, int names, int nameBytes, RuleSizes r) {
         List<Section> s = new ArrayList<>();
         s.add(new Section("nodeLat", 'D', n));
         s.add(new Section("nodeLon", 'D', n));
@@ -68,6 +83,19 @@ final class GraphFileLayout {
         s.add(new Section("inEdges", 'I', m));
         s.add(new Section("nameOffsets", 'I', names + 1L));
         s.add(new Section("nameBytes", 'B', nameBytes));
+        // road rules: a rule id per edge into the rule table, and the junction copies of turn restrictions
+        s.add(new Section("edgeRule", 'I', m));
+        s.add(new Section("ruleStart", 'I', r.rules() + 1L));
+        s.add(new Section("ruleType", 'B', r.items()));
+        s.add(new Section("ruleKey", 'I', r.items()));
+        s.add(new Section("ruleValue", 'F', r.items()));
+        s.add(new Section("ruleCond", 'B', r.items()));
+        s.add(new Section("ruleCondValue", 'F', r.items()));
+        s.add(new Section("ruleRef", 'J', r.items()));
+        s.add(new Section("ruleStringOffsets", 'I', r.strings() + 1L));
+        s.add(new Section("ruleStringBytes", 'B', r.stringBytes()));
+        s.add(new Section("turnNode", 'I', r.turnCopies()));
+        s.add(new Section("turnBase", 'I', r.turnCopies()));
         return s;
     }
 

@@ -22,7 +22,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.zip.CRC32;
+import org.robustroute.graph.GraphFileLayout.RuleSizes;
 import org.robustroute.graph.GraphFileLayout.Section;
+import org.robustroute.graph.rules.RoadRules;
 
 /**
  * Reads and checks the header, then the sections of {@link GraphFileLayout} through one direct buffer, then the
@@ -36,6 +38,7 @@ final class GraphFileReader {
     private long expectedSize = -1;
     private GraphFile.Header header;
     private int nameByteCount;
+    private RuleSizes ruleSizes;
     private ByteBuffer buf;
     private final CRC32 crc = new CRC32();
 
@@ -133,7 +136,8 @@ final class GraphFileReader {
         int geom = h.getInt();
         int names = h.getInt();
         int nameBytes = h.getInt();
-        if (n < 0 || m < 0 || geom < 0 || names < 0 || nameBytes < 0) {
+        RuleSizes rs = new RuleSizes(h.getInt(), h.getInt(), h.getInt(), h.getInt(), h.getInt());
+        if (n < 0 || m < 0 || geom < 0 || names < 0 || nameBytes < 0 || rs.anyNegative()) {
             throw damaged("header has a negative count");
         }
         BBox box = new BBox(h.getDouble(), h.getDouble(), h.getDouble(), h.getDouble());
@@ -144,7 +148,7 @@ final class GraphFileReader {
             meta.put(key, getString(h));
         }
         int sectionCount = h.getInt();
-        List<Section> layout = sections(n, m, geom, names, nameBytes);
+        List<Section> layout = sections(n, m, geom, names, nameBytes, rs);
         if (sectionCount != layout.size()) {
             throw damaged("header lists " + sectionCount + " sections, expected " + layout.size());
         }
@@ -156,6 +160,7 @@ final class GraphFileReader {
             throw damaged("header counts give " + sum + " bytes, but the header says " + fileLength);
         }
         nameByteCount = nameBytes;
+        ruleSizes = rs;
         header = new GraphFile.Header(version, fileLength, n, m, geom, names, box, Collections.unmodifiableMap(meta));
     }
 
@@ -175,7 +180,7 @@ final class GraphFileReader {
     Graph readSections() throws IOException {
         GraphFile.Header hd = header;
         List<Section> layout = sections(hd.nodeCount(), hd.edgeCount(), hd.geometryPointCount(),
-                hd.nameCount(), nameByteCount);
+                hd.nameCount(), nameByteCount, ruleSizes);
         long largest = 0;
         for (Section s : layout) {
             largest = Math.max(largest, s.dataBytes());
@@ -218,6 +223,20 @@ final class GraphFileReader {
         checkOffsets("geomStart", (int[]) a.get("geomStart"), hd.geometryPointCount());
         checkOffsets("firstInEdge", (int[]) a.get("firstInEdge"), m);
         checkIds("inEdges", (int[]) a.get("inEdges"), m, "edge");
+        RoadRules rules = checkedRules(a);
+        int[] edgeRule = (int[]) a.get("edgeRule");
+        checkIds("edgeRule", edgeRule, rules.ruleCount(), "rule");
+        int[] turnNode = (int[]) a.get("turnNode");
+        int[] turnBase = (int[]) a.get("turnBase");
+        byte[] kinds = (byte[]) a.get("nodeKind");
+        checkIds("turnBase", turnBase, n, "node");
+        checkIds("turnNode", turnNode, n, "node");
+        for (int i = 0; i < turnNode.length; i++) {
+            if (kinds[turnNode[i]] != NodeKind.TURN.ordinal() || i > 0 && turnNode[i] <= turnNode[i - 1]) {
+                throw damaged("section 'turnNode' holds " + turnNode[i] + " at index " + i
+                        + ", not the next turn-state copy in id order");
+            }
+        }
         return new Graph((double[]) a.get("nodeLat"), (double[]) a.get("nodeLon"), (float[]) a.get("nodeElevation"),
                 (byte[]) a.get("nodeKind"), (int[]) a.get("firstEdge"), (int[]) a.get("edgeSource"),
                 (int[]) a.get("edgeTarget"), (double[]) a.get("edgeLength"), (byte[]) a.get("edgeKind"),
@@ -225,7 +244,35 @@ final class GraphFileReader {
                 (float[]) a.get("grade"), (float[]) a.get("crossSlope"), (byte[]) a.get("landClass"),
                 (int[]) a.get("flags"), (long[]) a.get("wayId"), nameId, names, (int[]) a.get("geomStart"),
                 (double[]) a.get("geomLat"), (double[]) a.get("geomLon"), (int[]) a.get("firstInEdge"),
-                (int[]) a.get("inEdges"), hd.metadata());
+                (int[]) a.get("inEdges"), hd.metadata(), edgeRule, rules, turnNode, turnBase);
+    }
+
+    /** Checks the rule table's offsets, item types and string ids, then builds it. */
+    private RoadRules checkedRules(Map<String, Object> a) {
+        int[] offsets = (int[]) a.get("ruleStringOffsets");
+        byte[] bytes = (byte[]) a.get("ruleStringBytes");
+        checkOffsets("ruleStringOffsets", offsets, bytes.length);
+        String[] strings = new String[offsets.length - 1];
+        for (int i = 0; i < strings.length; i++) {
+            strings[i] = new String(bytes, offsets[i], offsets[i + 1] - offsets[i], StandardCharsets.UTF_8);
+        }
+        byte[] type = (byte[]) a.get("ruleType");
+        int[] key = (int[]) a.get("ruleKey");
+        checkOffsets("ruleStart", (int[]) a.get("ruleStart"), type.length);
+        for (int i = 0; i < type.length; i++) {
+            if (type[i] < RoadRules.LIMIT || type[i] > RoadRules.TURN_EXCEPT) {
+                throw damaged("section 'ruleType' holds code " + type[i] + " at index " + i + ", known codes are "
+                        + RoadRules.LIMIT + ".." + RoadRules.TURN_EXCEPT);
+            }
+            boolean limit = type[i] <= RoadRules.LIMIT_UNREAD;
+            int bound = limit ? org.robustroute.graph.rules.LimitKind.values().length : strings.length;
+            if (key[i] < 0 || key[i] >= bound) {
+                throw damaged("section 'ruleKey' holds " + key[i] + " at index " + i + ", not a "
+                        + (limit ? "limit kind" : "rule string") + " id (0.." + (bound - 1) + ")");
+            }
+        }
+        return new RoadRules((int[]) a.get("ruleStart"), type, key, (float[]) a.get("ruleValue"),
+                (byte[]) a.get("ruleCond"), (float[]) a.get("ruleCondValue"), (long[]) a.get("ruleRef"), strings);
     }
 
     private Object readSection(Section s) throws IOException {

@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.zip.CRC32;
+import org.robustroute.graph.GraphFileLayout.RuleSizes;
 import org.robustroute.graph.GraphFileLayout.Section;
 
 /** Writes the header and the sections of {@link GraphFileLayout} through one direct buffer. */
@@ -44,7 +45,20 @@ final class GraphFileWriter {
             System.arraycopy(encoded[i], 0, nameBytes, nameOffsets[i], encoded[i].length);
         }
         int geom = g.geomLat.length;
-        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length);
+        String[] ruleStrings = g.rules.stringArray();
+        int[] ruleStringOffsets = new int[ruleStrings.length + 1];
+        byte[][] encodedRules = new byte[ruleStrings.length][];
+        for (int i = 0; i < ruleStrings.length; i++) {
+            encodedRules[i] = ruleStrings[i].getBytes(StandardCharsets.UTF_8);
+            ruleStringOffsets[i + 1] = Math.addExact(ruleStringOffsets[i], encodedRules[i].length);
+        }
+        byte[] ruleStringBytes = new byte[ruleStringOffsets[ruleStrings.length]];
+        for (int i = 0; i < encodedRules.length; i++) {
+            System.arraycopy(encodedRules[i], 0, ruleStringBytes, ruleStringOffsets[i], encodedRules[i].length);
+        }
+        RuleSizes rs = new RuleSizes(g.rules.ruleCount(), g.rules.itemCount(), ruleStrings.length,
+                ruleStringBytes.length, g.turnNodes.length);
+        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length, rs);
         Map<String, Object> arrays = Map.ofEntries(
                 Map.entry("nodeLat", g.lat), Map.entry("nodeLon", g.lon), Map.entry("nodeElevation", g.elevation),
                 Map.entry("nodeKind", g.nodeKind), Map.entry("firstEdge", g.firstEdge),
@@ -56,9 +70,15 @@ final class GraphFileWriter {
                 Map.entry("nameId", g.nameId), Map.entry("geomStart", g.geomStart), Map.entry("geomLat", g.geomLat),
                 Map.entry("geomLon", g.geomLon), Map.entry("firstInEdge", g.firstInEdge),
                 Map.entry("inEdges", g.inEdges), Map.entry("nameOffsets", nameOffsets),
-                Map.entry("nameBytes", nameBytes));
+                Map.entry("nameBytes", nameBytes), Map.entry("edgeRule", g.ruleId),
+                Map.entry("ruleStart", g.rules.ruleStartArray()), Map.entry("ruleType", g.rules.typeArray()),
+                Map.entry("ruleKey", g.rules.keyArray()), Map.entry("ruleValue", g.rules.valueArray()),
+                Map.entry("ruleCond", g.rules.conditionArray()),
+                Map.entry("ruleCondValue", g.rules.conditionValueArray()), Map.entry("ruleRef", g.rules.refArray()),
+                Map.entry("ruleStringOffsets", ruleStringOffsets), Map.entry("ruleStringBytes", ruleStringBytes),
+                Map.entry("turnNode", g.turnNodes), Map.entry("turnBase", g.turnBase));
 
-        byte[] header = header(g, geom, g.names.length, nameBytes.length, layout);
+        byte[] header = header(g, geom, g.names.length, nameBytes.length, rs, layout);
         total = header.length + 4L;
         for (Section s : layout) {
             total += s.totalBytes();
@@ -75,10 +95,11 @@ final class GraphFileWriter {
     }
 
     /** @return the header without its CRC; the file length field is filled in by the caller */
-    private static byte[] header(Graph g, int geom, int names, int nameBytes, List<Section> layout) {
+    private static byte[] header(Graph g, int geom, int names, int nameBytes, RuleSizes rs, List<Section> layout) {
         ByteBuffer b = ByteBuffer.allocate(4096).order(ByteOrder.LITTLE_ENDIAN);
         b.put(MAGIC).putInt(GraphFile.FORMAT_VERSION).putLong(0).putInt(0);
         b.putInt(g.nodeCount()).putInt(g.edgeCount()).putInt(geom).putInt(names).putInt(nameBytes);
+        b.putInt(rs.rules()).putInt(rs.items()).putInt(rs.strings()).putInt(rs.stringBytes()).putInt(rs.turnCopies());
         BBox box = g.bounds();
         b.putDouble(box.minLon()).putDouble(box.minLat()).putDouble(box.maxLon()).putDouble(box.maxLat());
         b.putInt(g.metadata.size());

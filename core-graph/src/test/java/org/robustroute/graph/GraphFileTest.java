@@ -28,6 +28,10 @@ class GraphFileTest {
             "firstInEdge", "inEdges", "nameOffsets", "nameBytes");
 
     static void assertSameGraph(Graph a, Graph b) {
+        assertThat(b.rules).as("rule table").isEqualTo(a.rules);
+        assertThat(b.ruleId).as("rule ids").isEqualTo(a.ruleId);
+        assertThat(b.turnNodes).isEqualTo(a.turnNodes);
+        assertThat(b.turnBase).isEqualTo(a.turnBase);
         assertThat(b.lat).isEqualTo(a.lat);
         assertThat(b.lon).isEqualTo(a.lon);
         assertThat(Arrays.equals(b.elevation, a.elevation)).as("elevation incl. NaN").isTrue();

@@ -24,5 +24,8 @@ class NorthBayreuthGraphFileTest {
         GraphFile.Header h = GraphFile.readHeader(f);
         assertThat(h.nodeCount()).isEqualTo(g.nodeCount());
         assertThat(h.edgeCount()).isEqualTo(g.edgeCount());
+        // the road rules travel with the file: limits, barriers and turn-state copies
+        assertThat(back.rules().ruleCount()).isGreaterThan(10);
+        assertThat(back.turnCopyCount()).isEqualTo(g.turnCopyCount()).isPositive();
     }
 }

@@ -7,6 +7,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.LasClass;
 import org.robustroute.graph.RiskWeighting;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.rules.RuleVerdicts;
 import org.robustroute.robustness.config.ModelSettings;
 import org.robustroute.robustness.config.SoilCatalog;
 import org.robustroute.robustness.exposure.EdgeExposure;
@@ -29,7 +30,9 @@ import org.robustroute.robustness.model.SuccessProbability;
  * An edge is closed (+Infinity) when its road class is not drivable, its land class is impassable for the vehicle,
  * it crosses water without ice thick enough by Gold's formula, its grade reaches the climbing limit atan(mu), its
  * cross-slope reaches the tipping angle, the soil does not carry the vehicle, a factor's success probability is
- * below {@code edges.min_success_probability}, or it touches a no-go zone. Otherwise its time is
+ * below {@code edges.min_success_probability}, it touches a no-go zone, or a road rule closes it to the vehicle (a
+ * limit below its size or mass, an access tag, a barrier, a banned turn: {@link RuleVerdicts}; destination-only
+ * roads stay open here and are limited to the ends of a route by {@link org.robustroute.graph.rules.RulesWeighting}). Otherwise its time is
  * {@code length / v} with {@code v = v0 cos(pi/2 theta / theta_max)}, and its cost adds the penalty-zone seconds.
  * <p>
  * {@link #risk} is {@code -ln} of the edge's success probability combined over the slope, bearing and exposure
@@ -51,6 +54,7 @@ public final class ConditionsWeighting implements RiskWeighting {
     private final GroundFriction friction;
     private final BearingAssessment[] bearingByClass = new BearingAssessment[256];
     private final EdgeExposure exposure;
+    private final RuleVerdicts rules;
     private final double[] weight;
     private final double[] time;
     private final float[] pSlope;
@@ -77,6 +81,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         ModelSettings s = conditions.settings();
         this.flat = new FastestWeighting(graph, speeds, v.topSpeedKmh(), v.offRoadSpeedKmh());
         this.friction = new GroundFriction(s, conditions.weather());
+        this.rules = v.roadRules() == null ? null : new RuleVerdicts(graph, v.roadRules());
         BearingModel bearing = new BearingModel(s, v);
         SoilCatalog soils = s.soils();
         for (int c = 0; c < 256; c++) {
@@ -218,6 +223,9 @@ public final class ConditionsWeighting implements RiskWeighting {
         if (closed == null && exposure.noGo(e)) {
             closed = "inside a no-go zone";
         }
+        if (closed == null && rules != null && rules.verdict(e) == RuleVerdicts.CLOSED) {
+            closed = explain ? rules.explain(e) : CLOSED;
+        }
         // ground the vehicle cannot cross at all fails the bearing factor, and a no-go zone the exposure factor,
         // so that the index of a route scored under other conditions shows them
         if (impassable) {
@@ -296,6 +304,11 @@ public final class ConditionsWeighting implements RiskWeighting {
     /** @return why the edge is open or closed and every factor's probability, worked out again */
     public EdgeState explain(int edge) {
         return compute(edge, true);
+    }
+
+    /** @return the road rules decided for the vehicle, or null when it has no road-rule profile */
+    public RuleVerdicts roadRules() {
+        return rules;
     }
 
     /** @return the bearing assessment of the soil under a LAS class for this weather and vehicle */

@@ -4,6 +4,7 @@ import java.util.Collections;
 import java.util.Map;
 import java.util.TreeMap;
 import org.robustroute.graph.LasClass;
+import org.robustroute.graph.rules.VehicleProfile;
 import org.robustroute.robustness.model.ContactPressure;
 import org.robustroute.robustness.model.SlopeLimits;
 import org.robustroute.robustness.model.WheelPressure;
@@ -18,12 +19,15 @@ import org.robustroute.robustness.model.WheelPressure;
  * @param trackWidthM          lateral distance between the wheels or tracks used for the tipping angle, metres
  * @param comHeightM           height of the centre of mass, metres
  * @param landClassFactors     LAS class to off-road speed factor; a class not listed is impassable
+ * @param roadRules            what the road rules see of the vehicle: its size and mass in tonnes and metres, the
+ *                             OSM access categories it counts as, its permits and the barriers it passes
+ *                             ({@code config/access.yaml})
  */
 public record Vehicle(String name, Kind kind, double massKg, double[] axleLoadsKg, int wheelsPerAxle,
                       double tyreRadiusM, double tyreWidthM, double tyrePressureKpa, double trackContactLengthM,
                       double trackBeltWidthM, PressureModel pressureModel, double widthM, double trackWidthM,
                       double heightM, double comHeightM, double lengthM, double topSpeedKmh, double offRoadSpeedKmh,
-                      Map<Integer, Double> landClassFactors) {
+                      Map<Integer, Double> landClassFactors, VehicleProfile roadRules) {
 
     /** Standard gravity, m/s2. */
     public static final double G = 9.80665;

@@ -6,6 +6,7 @@ import java.util.Map;
 import java.util.TreeMap;
 import org.robustroute.graph.EdgeFlags;
 import org.robustroute.graph.EdgeKind;
+import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.Progress;
@@ -141,7 +142,7 @@ final class RoadTerrainLinker {
         return new Links(linkEdges, rejected);
     }
 
-    /** @return per road node: whether it lies on a road edge that is neither bridge nor tunnel */
+    /** @return per road node: whether it lies on a road edge that is neither bridge nor tunnel, and is no turn copy */
     private boolean[] linkableNodes() {
         boolean[] linkable = new boolean[roads.nodeCount()];
         for (int e = 0; e < roads.edgeCount(); e++) {
@@ -150,6 +151,11 @@ final class RoadTerrainLinker {
                 linkable[roads.source(e)] = true;
                 linkable[roads.target(e)] = true;
             }
+        }
+        // a turn-state copy of a junction (turn restriction, barrier) stands for "arrived over one edge": a link
+        // into it would skip that edge and with it the ban, so only the junction itself is linked
+        for (int n = 0; n < linkable.length; n++) {
+            linkable[n] &= roads.nodeKind(n) != NodeKind.TURN;
         }
         return linkable;
     }

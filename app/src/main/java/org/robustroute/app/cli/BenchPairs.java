@@ -34,7 +34,9 @@ final class BenchPairs {
             }
             int a = r.nextInt(g.nodeCount());
             int b = r.nextInt(g.nodeCount());
-            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)) {
+            // a turn-state copy of a junction is no place of its own: draw again
+            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)
+                    || g.baseNode(a) != a || g.baseNode(b) != b) {
                 continue;
             }
             out.add(new Snap[]{Snap.atSource(g, g.edgesFrom(a)), Snap.atSource(g, g.edgesFrom(b))});

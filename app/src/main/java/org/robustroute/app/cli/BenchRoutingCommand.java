@@ -12,6 +12,11 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.Weighting;
+import org.robustroute.graph.rules.RoadRules;
+import org.robustroute.graph.rules.RuleVerdicts;
+import org.robustroute.graph.rules.RulesWeighting;
+import org.robustroute.robustness.config.VehicleLoader;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
@@ -84,7 +89,14 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         BenchJson.of("routing", "load_ms_median").with("runs", loadMs.length).with("value",
                 BenchJson.quantile(loadMs, 0.5)).print();
 
-        FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
+        BenchJson.of("routing", "turn_copies").with("value", g.turnCopyCount()).print();
+        BenchJson.of("routing", "rules").with("value", g.rules().ruleCount()).print();
+        BenchJson.of("routing", "rule_bytes_per_edge").with("value", ruleBytes(g) / Math.max(1, g.edgeCount()))
+                .print();
+        // the default vehicle's road rules bind every query, as they bind every route
+        RuleVerdicts verdicts = new RuleVerdicts(g, VehicleLoader.load(cs, VehicleLoader.DEFAULT).roadRules());
+        Weighting w = new RulesWeighting(new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh()),
+                verdicts);
         List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(g, pairs, seed, graph);
         for (AlgorithmKind kind : AlgorithmKind.values()) {
             Router router = new Router(w, kind);
@@ -111,5 +123,17 @@ public final class BenchRoutingCommand implements Callable<Integer> {
                     .with("value", found == 0 ? 0.0 : (double) settled / found).print();
         }
         return 0;
+    }
+
+    /** @return bytes the road rules add to the graph: rule ids per edge, the rule table, the turn-copy index */
+    static double ruleBytes(Graph g) {
+        RoadRules r = g.rules();
+        long strings = 0;
+        for (String x : r.stringArray()) {
+            strings += 4 + x.getBytes(java.nio.charset.StandardCharsets.UTF_8).length;
+        }
+        // per item: type 1, key 4, value 4, condition 1, condition value 4, ref 8 bytes
+        return 4.0 * g.edgeCount() + 4.0 * (r.ruleCount() + 1) + 22.0 * r.itemCount() + strings
+                + 8.0 * g.turnCopyCount();
     }
 }

@@ -5,6 +5,7 @@ import java.util.Map;
 import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.NodeKind;
+import org.robustroute.graph.osm.RuleCounts;
 
 /** A human-readable summary of a graph: counts per kind, bounding box, build parameters. */
 final class GraphInfo {
@@ -13,11 +14,20 @@ final class GraphInfo {
 
     static String describe(Graph g) {
         StringBuilder sb = new StringBuilder();
-        sb.append(String.format(Locale.ROOT, "nodes: %d (road %d, terrain %d)%n", g.nodeCount(),
-                g.countNodes(NodeKind.ROAD), g.countNodes(NodeKind.TERRAIN)));
+        sb.append(String.format(Locale.ROOT, "nodes: %d (road %d, terrain %d, turn-state copies %d)%n", g.nodeCount(),
+                g.countNodes(NodeKind.ROAD), g.countNodes(NodeKind.TERRAIN), g.countNodes(NodeKind.TURN)));
         sb.append(String.format(Locale.ROOT, "edges: %d (road %d, terrain %d, link %d)%n", g.edgeCount(),
                 g.countEdges(EdgeKind.ROAD), g.countEdges(EdgeKind.TERRAIN), g.countEdges(EdgeKind.LINK)));
         sb.append("bounding box (minlon,minlat,maxlon,maxlat): ").append(g.bounds()).append('\n');
+        int withRules = 0;
+        for (int e = 0; e < g.edgeCount(); e++) {
+            withRules += g.ruleId(e) != 0 ? 1 : 0;
+        }
+        sb.append(String.format(Locale.ROOT, "road rules: %d distinct rules on %d edges%n",
+                g.rules().ruleCount() - 1, withRules));
+        for (String line : RuleCounts.lines(g.metadata())) {
+            sb.append("    ").append(line).append('\n');
+        }
         if (!g.metadata().isEmpty()) {
             sb.append("build parameters:\n");
             for (Map.Entry<String, String> e : g.metadata().entrySet()) {

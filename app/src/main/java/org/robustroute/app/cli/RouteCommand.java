@@ -12,6 +12,10 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.ShortestWeighting;
 import org.robustroute.graph.Weighting;
+import org.robustroute.graph.rules.RouteRules;
+import org.robustroute.graph.rules.RuleVerdicts;
+import org.robustroute.graph.rules.RulesWeighting;
+import org.robustroute.robustness.config.VehicleLoader;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeParams;
@@ -82,20 +86,26 @@ public final class RouteCommand implements Callable<Integer> {
     /** The conditions weighting when --vehicle, --weather or --threats is given, else null. */
     private org.robustroute.robustness.ConditionsWeighting conditions;
 
+    /** The road rules decided for the vehicle. */
+    private RuleVerdicts verdicts;
+
     @Override
     public Integer call() {
         Graph g = graph.load();
         ConfigSource cs = config.source();
         RoutingConfig rc = RoutingConfig.load(cs);
-        Weighting w = weighting(g, cs, rc);
+        RulesWeighting rules = new RulesWeighting(weighting(g, cs, rc), roadRules(g, cs));
         AlgorithmKind kind = algorithm != null ? AlgorithmKind.parse(algorithm) : rc.algorithm();
         LocationIndex index = new LocationIndex(g);
         List<Snap> points = new ArrayList<>();
-        points.add(snap(index, w, "--from", endpoints.from(), rc));
+        // a route may start or end on a destination-only street: the ends are placed with those open
+        Weighting placing = rules.withAllDestinationsOpen();
+        points.add(snap(index, placing, "--from", endpoints.from(), rc));
         for (String v : via) {
-            points.add(snap(index, w, "--via", v, rc));
+            points.add(snap(index, placing, "--via", v, rc));
         }
-        points.add(snap(index, w, "--to", endpoints.to(), rc));
+        points.add(snap(index, placing, "--to", endpoints.to(), rc));
+        Weighting w = rules.withEnds(points.stream().mapToInt(Snap::edge).toArray());
         if (pareto) {
             if (!via.isEmpty() || alternatives > 0) {
                 throw new DataException("--pareto cannot be combined with --via or --alternatives: the front is "
@@ -123,6 +133,7 @@ public final class RouteCommand implements Callable<Integer> {
                 CliSupport.formatLength(p.lengthM()), CliSupport.formatDuration(p.timeS()), p.visitedNodes());
         System.out.print(RouteDescription.format(p));
         System.out.print(RouteConditions.describe(conditions, p));
+        System.out.print(rulesOf(p));
         RouteExports.write(List.of(p), List.of("route"), geojson, gpx);
         return 0;
     }
@@ -149,6 +160,7 @@ public final class RouteCommand implements Callable<Integer> {
                     r.probability(), r.lambda());
             System.out.print(RouteDescription.format(r.path()));
             System.out.print(RouteConditions.describe(conditions, r.path()));
+            System.out.print(rulesOf(r.path()));
             paths.add(r.path());
             labels.add(label);
             java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
@@ -186,6 +198,7 @@ public final class RouteCommand implements Callable<Integer> {
                     alt.stretch(), 100 * alt.sharingWithBest(), alt.locallyOptimal() ? "yes" : "no");
             System.out.print(RouteDescription.format(alt.path()));
             System.out.print(RouteConditions.describe(conditions, alt.path()));
+            System.out.print(rulesOf(alt.path()));
             paths.add(alt.path());
             labels.add(label);
             java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
@@ -212,6 +225,29 @@ public final class RouteCommand implements Callable<Integer> {
             case "shortest" -> new ShortestWeighting(time);
             default -> throw new DataException("--weighting '" + weighting + "': use fastest or shortest");
         };
+    }
+
+    /** The road rules of the vehicle (--vehicle, default radar-truck): they bind every route, with or without the model. */
+    private RuleVerdicts roadRules(Graph g, ConfigSource cs) {
+        org.robustroute.robustness.Vehicle v = conditions != null ? conditions.conditions().vehicle()
+                : VehicleLoader.load(cs, conditionOptions.vehicle() != null ? conditionOptions.vehicle()
+                : VehicleLoader.DEFAULT);
+        verdicts = new RuleVerdicts(g, v.roadRules());
+        return verdicts;
+    }
+
+    /** @return the limits the route passes with their margins, and the warnings, indented; empty when none */
+    private String rulesOf(EdgePath p) {
+        List<String> lines = RouteRules.describe(verdicts, p);
+        StringBuilder sb = new StringBuilder();
+        if (!lines.isEmpty()) {
+            sb.append("  road rules on the route for ").append(verdicts.vehicle().name()).append(':')
+                    .append(System.lineSeparator());
+        }
+        for (String l : lines) {
+            sb.append("    ").append(l).append(System.lineSeparator());
+        }
+        return sb.toString();
     }
 
     static Snap snap(LocationIndex index, Weighting w, String option, String text, RoutingConfig rc) {

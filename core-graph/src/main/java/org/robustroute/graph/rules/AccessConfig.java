@@ -172,7 +172,7 @@ public final class AccessConfig {
         }
         Set<String> pass = new HashSet<>(passable);
         pass.addAll(barriers);
-        return new VehicleProfile(name, massT, axleLoadT, heightM, widthM, lengthM, militaryClass, chain, permits,
+        return new VehicleProfile(this, name, massT, axleLoadT, heightM, widthM, lengthM, militaryClass, chain, permits,
                 pass, binding);
     }
 

@@ -21,10 +21,11 @@ public final class RuleVerdicts {
     private final VehicleProfile vehicle;
     private final byte[] verdict;
 
-    public RuleVerdicts(Graph graph, AccessConfig config, VehicleProfile vehicle) {
+    /** Decides every rule of the graph for the vehicle, under the access config its profile was made with. */
+    public RuleVerdicts(Graph graph, VehicleProfile vehicle) {
         this.graph = graph;
         this.rules = graph.rules();
-        this.config = config;
+        this.config = vehicle.config();
         this.vehicle = vehicle;
         this.verdict = new byte[rules.ruleCount()];
         for (int r = 0; r < verdict.length; r++) {

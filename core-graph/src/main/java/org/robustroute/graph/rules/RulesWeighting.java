@@ -40,6 +40,21 @@ public final class RulesWeighting implements Weighting {
     }
 
     /**
+     * @return this weighting with every destination-only edge open: for placing the ends of a route (a destination
+     * street may be where it starts or ends), not for searching
+     */
+    public RulesWeighting withAllDestinationsOpen() {
+        Graph g = graph();
+        BitSet open = new BitSet();
+        for (int e = 0; e < g.edgeCount(); e++) {
+            if (verdicts.verdict(e) == RuleVerdicts.DESTINATION) {
+                open.set(e);
+            }
+        }
+        return new RulesWeighting(base, verdicts, open);
+    }
+
+    /**
      * @param endEdges the edges a route starts or ends on (the edges of its snapped points)
      * @return this weighting with the destination-only zones around those edges open
      */

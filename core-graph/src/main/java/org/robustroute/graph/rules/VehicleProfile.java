@@ -9,6 +9,7 @@ import java.util.Set;
  * specific first, as {@link AccessConfig#profile} derives them from the categories it counts as), the permits it
  * holds, the barriers it may pass and the limit kinds that bind it.
  *
+ * @param config           the rules of {@code config/access.yaml} the profile was made with
  * @param name             vehicle name, for messages
  * @param massT            total mass, tonnes
  * @param axleLoadT        heaviest axle load, tonnes
@@ -23,7 +24,7 @@ import java.util.Set;
  * @param passableBarriers barrier types the vehicle passes unless the barrier's access tags say otherwise
  * @param limits           limit kinds that apply to the vehicle
  */
-public record VehicleProfile(String name, double massT, double axleLoadT, double heightM, double widthM,
+public record VehicleProfile(AccessConfig config, String name, double massT, double axleLoadT, double heightM, double widthM,
                              double lengthM, double militaryClass, List<String> accessChain,
                              Set<AccessValue> permits, Set<String> passableBarriers, Set<LimitKind> limits) {
 

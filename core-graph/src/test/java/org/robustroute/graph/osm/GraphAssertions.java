@@ -12,6 +12,10 @@ final class GraphAssertions {
     static void assertSameGraph(Graph a, Graph b) {
         assertThat(a.nodeCount()).as("node count").isEqualTo(b.nodeCount());
         assertThat(a.edgeCount()).as("edge count").isEqualTo(b.edgeCount());
+        assertThat(a.rules()).as("rule table").isEqualTo(b.rules());
+        assertThat(a.ruleIdArray()).as("rule ids").isEqualTo(b.ruleIdArray());
+        assertThat(a.turnNodeArray()).as("turn-state copies").isEqualTo(b.turnNodeArray());
+        assertThat(a.turnBaseArray()).as("junctions of the copies").isEqualTo(b.turnBaseArray());
         for (int n = 0; n < a.nodeCount(); n++) {
             assertThat(Double.doubleToLongBits(a.lat(n))).as("lat of node %d", n)
                     .isEqualTo(Double.doubleToLongBits(b.lat(n)));

@@ -40,7 +40,7 @@ class RoadRulesFixtureTest {
     }
 
     static RulesWeighting rules(Graph g, VehicleProfile v) {
-        return new RulesWeighting(metres(g), new RuleVerdicts(g, Profiles.CONFIG, v));
+        return new RulesWeighting(metres(g), new RuleVerdicts(g, v));
     }
 
     static ShortestWeighting metres(Graph g) {
@@ -192,7 +192,7 @@ class RoadRulesFixtureTest {
         assertThat(rules(g, Profiles.truck(15, 3.5)).explain(underpass))
                 .isEqualTo("maxheight 3.2 m < vehicle 3.5 m on way 14");
         assertThat(rules(g, Profiles.truck(3.5, 2.9)).explain(bridge)).isEmpty();
-        assertThat(new RuleVerdicts(g, Profiles.CONFIG, Profiles.truck(3.5, 2.9)).limits(bridge))
+        assertThat(new RuleVerdicts(g, Profiles.truck(3.5, 2.9)).limits(bridge))
                 .containsExactly("maxweight 7.5 t, vehicle 3.5 t");
     }
 

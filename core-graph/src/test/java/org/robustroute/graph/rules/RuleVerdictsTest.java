@@ -16,7 +16,7 @@ class RuleVerdictsTest {
             .read(Path.of(System.getProperty("robustroute.root"), "testdata", "osm", "access.osm")).build();
 
     static byte verdict(VehicleProfile v, long way) {
-        RuleVerdicts r = new RuleVerdicts(G, Profiles.CONFIG, v);
+        RuleVerdicts r = new RuleVerdicts(G, v);
         for (int e = 0; e < G.edgeCount(); e++) {
             if (G.osmWayId(e) == way) {
                 return r.verdict(e);
@@ -56,7 +56,7 @@ class RuleVerdictsTest {
 
     @Test
     void explainNamesTheTagTheValueAndTheWay() {
-        RuleVerdicts r = new RuleVerdicts(G, Profiles.CONFIG, Profiles.truck(15, 2.9));
+        RuleVerdicts r = new RuleVerdicts(G, Profiles.truck(15, 2.9));
         for (int e = 0; e < G.edgeCount(); e++) {
             if (G.osmWayId(e) == 410) {
                 assertThat(r.explain(e)).isEqualTo("motor_vehicle=private for truck on way 410");

@@ -89,9 +89,20 @@ class TurnRestrictionPropertyTest {
 
     static List<Ban> randomBans(Graph g, Random r) {
         List<Ban> bans = new ArrayList<>();
-        int count = g.edgeCount() == 0 ? 0 : r.nextInt(10);
+        int count = g.edgeCount() == 0 ? 0 : r.nextInt(16);
         for (int i = 0; i < count; i++) {
             int len = 2 + (r.nextInt(3) == 0 ? 1 + r.nextInt(2) : 0);
+            if (r.nextBoolean()) {
+                // a window of a shortest path, so that the ban changes some distances
+                EdgePath sp = new Router(new Metres(g), AlgorithmKind.DIJKSTRA).route(r.nextInt(g.nodeCount()),
+                        r.nextInt(g.nodeCount()));
+                if (sp != null && sp.edges().length >= len) {
+                    int from = r.nextInt(sp.edges().length - len + 1);
+                    bans.add(new Ban(Arrays.copyOfRange(sp.edges(), from, from + len),
+                            Binds.values()[r.nextInt(Binds.values().length)]));
+                    continue;
+                }
+            }
             int[] seq = new int[len];
             seq[0] = r.nextInt(g.edgeCount());
             boolean ok = true;
@@ -225,10 +236,16 @@ class TurnRestrictionPropertyTest {
                         binding.add(b.edges());
                     }
                 }
-                RulesWeighting w = new RulesWeighting(new Metres(x), new RuleVerdicts(x, Profiles.CONFIG, v));
+                RulesWeighting w = new RulesWeighting(new Metres(x), new RuleVerdicts(x, v));
                 for (int q = 0; q < 6; q++) {
                     int s = r.nextInt(g.nodeCount());
                     int t = r.nextInt(g.nodeCount());
+                    if (!bans.isEmpty() && r.nextBoolean()) {
+                        // from the start of a ban to its end, where the ban matters most
+                        int[] b = bans.get(r.nextInt(bans.size())).edges();
+                        s = g.source(b[0]);
+                        t = g.target(b[b.length - 1]);
+                    }
                     double ref = reference(g, binding, s, t);
                     double free = reference(g, List.of(), s, t);
                     restrictedDiffers += ref != free ? 1 : 0;

@@ -2,11 +2,18 @@ package org.robustroute.robustness.config;
 
 import org.robustroute.graph.config.ConfigFiles;
 import org.robustroute.graph.config.ConfigNode;
+import java.util.EnumSet;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.LasClass;
+import org.robustroute.graph.rules.AccessConfig;
+import org.robustroute.graph.rules.AccessValue;
+import org.robustroute.graph.rules.VehicleProfile;
 import org.robustroute.robustness.Vehicle;
 
 /** Reads a vehicle from {@code config/vehicles/NAME.yaml} or a YAML file, validating every field. */
@@ -23,14 +30,15 @@ public final class VehicleLoader {
      */
     public static Vehicle load(ConfigSource source, String nameOrPath) {
         ConfigNode n = ConfigFiles.open(source, "vehicles", nameOrPath, "vehicle");
-        return read(n, ConfigFiles.baseName(nameOrPath));
+        return read(n, ConfigFiles.baseName(nameOrPath), AccessConfig.load(source));
     }
 
-    static Vehicle read(ConfigNode n, String defaultName) {
+    static Vehicle read(ConfigNode n, String defaultName, AccessConfig access) {
         n.allowOnly("name", "kind", "mass_kg", "axles", "axle_loads_kg", "wheels_per_axle", "tyre_radius_m",
                 "tyre_width_m", "tyre_pressure_kpa", "pressure_model", "track_contact_length_m",
                 "track_belt_width_m", "width_m", "track_width_m", "height_m", "com_height_m", "length_m",
-                "top_speed_kmh", "offroad_speed_kmh", "land_classes");
+                "top_speed_kmh", "offroad_speed_kmh", "land_classes", "access_categories", "access_permits",
+                "passable_barriers", "military_load_class");
         String name = n.text("name", defaultName);
         Vehicle.Kind kind = n.choice("kind", "wheeled", "tracked").equals("tracked")
                 ? Vehicle.Kind.TRACKED : Vehicle.Kind.WHEELED;
@@ -100,7 +108,50 @@ public final class VehicleLoader {
             }
             classes.put(cls, lc.number(k, 0.01, 1, "(speed factor)"));
         }
+        VehicleProfile rules = roadRules(n, name, mass, axleLoads, height, width, length, access);
         return new Vehicle(name, kind, mass, axleLoads, wheels, radius, tyreWidth, tyrePressure, contactLength,
-                beltWidth, model, width, trackWidth, height, com, length, top, offRoad, classes);
+                beltWidth, model, width, trackWidth, height, com, length, top, offRoad, classes, rules);
+    }
+
+    /**
+     * The road-rule profile: {@code access_categories} (default [hgv, goods]; checked against config/access.yaml),
+     * {@code access_permits} (private, agricultural, forestry, emergency; none by default),
+     * {@code passable_barriers} beyond the passable ones of config/access.yaml, and the optional
+     * {@code military_load_class}.
+     */
+    private static VehicleProfile roadRules(ConfigNode n, String name, double massKg, double[] axleLoadsKg,
+                                            double height, double width, double length, AccessConfig access) {
+        List<String> categories = n.has("access_categories") ? n.words("access_categories")
+                : List.of("hgv", "goods");
+        if (categories.isEmpty()) {
+            throw n.error("access_categories", "is empty; name the OSM access categories the vehicle counts as,"
+                    + " for example [hgv, goods]");
+        }
+        for (String c : categories) {
+            if (!access.isCategory(c)) {
+                throw n.error("access_categories", "names '" + c + "', which is no category of config/access.yaml ("
+                        + String.join(", ", access.categories()) + ")");
+            }
+        }
+        Set<AccessValue> permits = EnumSet.noneOf(AccessValue.class);
+        for (String p : n.words("access_permits")) {
+            AccessValue v = AccessValue.parse(p);
+            if (v != AccessValue.PRIVATE && v != AccessValue.AGRICULTURAL && v != AccessValue.FORESTRY
+                    && v != AccessValue.EMERGENCY) {
+                throw n.error("access_permits", "names '" + p + "'; allowed permits: private, agricultural,"
+                        + " forestry, emergency");
+            }
+            permits.add(v);
+        }
+        double heaviestAxleKg = massKg;
+        if (axleLoadsKg != null) {
+            heaviestAxleKg = 0;
+            for (double a : axleLoadsKg) {
+                heaviestAxleKg = Math.max(heaviestAxleKg, a);
+            }
+        }
+        double mlc = n.number("military_load_class", 1, 150, "(STANAG 2021 class)", Double.NaN);
+        return access.profile(name, massKg / 1000, heaviestAxleKg / 1000, height, width, length, mlc, categories,
+                permits, new HashSet<>(n.words("passable_barriers")));
     }
 }
