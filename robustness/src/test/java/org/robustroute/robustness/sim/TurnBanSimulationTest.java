@@ -88,6 +88,16 @@ class TurnBanSimulationTest {
             for (int e : r.verdict().closedEdges()) {
                 closed.add(x.baseEdge(e));
             }
+            // as the simulator does: an end inside the block may still be left or entered along its own edge
+            int[] edges = route.edges();
+            if (inside(r, radiusM, g.lat(s), g.lon(s))) {
+                closed.remove(x.baseEdge(edges[0]));
+                closed.remove(g.reverseEdge(x.baseEdge(edges[0])));
+            }
+            if (inside(r, radiusM, g.lat(t), g.lon(t))) {
+                closed.remove(x.baseEdge(edges[edges.length - 1]));
+                closed.remove(g.reverseEdge(x.baseEdge(edges[edges.length - 1])));
+            }
             double blocked = reference(g, open, bans, closed, s, t);
             if (Double.isInfinite(blocked)) {
                 assertThat(r.verdict().cut()).as("cut at %.0f m", r.point().alongM()).isTrue();
@@ -101,6 +111,10 @@ class TurnBanSimulationTest {
         FastMatchesNaiveTest.assertSame(new RoadblockSimulator(w, locator, discovered).simulate(route, Progress.NONE)
                 .samples(), new RoadblockSimulator(w, locator, discovered.withMethod(DetourMethod.NAIVE))
                 .simulate(route, Progress.NONE).samples());
+    }
+
+    static boolean inside(SampleResult r, double radiusM, double lat, double lon) {
+        return org.robustroute.graph.GeoMath.distance(r.point().lat(), r.point().lon(), lat, lon) <= radiusM;
     }
 
     /** Dijkstra over (node, last edges) of the original graph, refusing closed edges and banned sequences. */
