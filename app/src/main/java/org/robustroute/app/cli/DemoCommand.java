@@ -126,6 +126,10 @@ public final class DemoCommand implements Callable<Integer> {
                     alt.stretch(), 100 * alt.sharingWithBest(), CliSupport.formatLength(offRoadM(alt.path())));
             System.out.print(RouteDescription.format(alt.path()));
             System.out.println("    crosses the river on: " + bridges(alt.path()));
+            List<String> rules = w.roadRules() == null ? List.of()
+                    : org.robustroute.graph.rules.RouteRules.describe(w.roadRules(), alt.path());
+            System.out.println("    road rules: " + (rules.isEmpty() ? "no limit, barrier or restriction on the route"
+                    : String.join("; ", rules)));
             paths.add(alt.path());
             labels.add(label);
         }

@@ -257,7 +257,11 @@ public final class SimulateCommand implements Callable<Integer> {
                 Conditions c = options.load(cs);
                 return new Setup(new ConditionsWeighting(g, RoadConfig.load(cs), c), rc, true);
             }
-            return new Setup(new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh()),
+            // the default vehicle's road rules bind plain routing too (limits, access, barriers, turn bans)
+            org.robustroute.graph.rules.VehicleProfile rules = org.robustroute.robustness.config.VehicleLoader
+                    .load(cs, org.robustroute.robustness.config.VehicleLoader.DEFAULT).roadRules();
+            return new Setup(new org.robustroute.graph.rules.RulesWeighting(new FastestWeighting(g, RoadConfig.load(cs),
+                    rc.topSpeedKmh(), rc.offRoadSpeedKmh()), new org.robustroute.graph.rules.RuleVerdicts(g, rules)),
                     rc, false);
         }
     }
