@@ -31,7 +31,7 @@ public final class RouteRules {
                 lines.add((limit.contains("could not be read") ? "warning: " : "") + where + ": " + limit);
             }
             if (verdicts.verdict(e) == RuleVerdicts.DESTINATION) {
-                lines.add(where + ": destination only (used at an end of the route)");
+                lines.add(where + ": destination only");
             }
         }
         return new ArrayList<>(lines);
