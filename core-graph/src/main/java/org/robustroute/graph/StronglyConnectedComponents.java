@@ -16,6 +16,11 @@ public final class StronglyConnectedComponents {
 
     /** @return the components of the graph's edges (every edge counts, whatever its kind) */
     public static StronglyConnectedComponents of(Graph g) {
+        return of(g, e -> true);
+    }
+
+    /** @return the components of the edges the filter accepts (for example those a vehicle may use) */
+    public static StronglyConnectedComponents of(Graph g, java.util.function.IntPredicate edgeUsable) {
         int n = g.nodeCount();
         int[] index = new int[n];
         int[] low = new int[n];
@@ -41,7 +46,11 @@ public final class StronglyConnectedComponents {
             while (cp > 0) {
                 int v = call[cp - 1];
                 if (nextEdge[v] < g.edgesFromEnd(v)) {
-                    int w = g.target(nextEdge[v]++);
+                    int edge = nextEdge[v]++;
+                    if (!edgeUsable.test(edge)) {
+                        continue;
+                    }
+                    int w = g.target(edge);
                     if (index[w] < 0) {
                         index[w] = low[w] = counter++;
                         stack[sp++] = w;

@@ -20,6 +20,7 @@ public final class RuleVerdicts {
     private final AccessConfig config;
     private final VehicleProfile vehicle;
     private final byte[] verdict;
+    private final java.util.BitSet island;
 
     /** Decides every rule of the graph for the vehicle, under the access config its profile was made with. */
     public RuleVerdicts(Graph graph, VehicleProfile vehicle) {
@@ -31,6 +32,34 @@ public final class RuleVerdicts {
         for (int r = 0; r < verdict.length; r++) {
             verdict[r] = decide(r, null);
         }
+        this.island = islands();
+    }
+
+    /**
+     * Edges the vehicle cannot reach or leave the main network from, because every way there is closed to it (a
+     * track connected only over a private road, a yard behind a bollard): closed too, so that no route end is
+     * placed where no route can go. A junction counts as reachable when it or any of its turn-state copies is.
+     */
+    private java.util.BitSet islands() {
+        java.util.BitSet out = new java.util.BitSet();
+        boolean anyClosed = false;
+        for (byte b : verdict) {
+            anyClosed |= b == CLOSED;
+        }
+        // only in a graph whose junctions all connect (an import keeps its largest component): elsewhere the
+        // pieces are the caller's business
+        if (!anyClosed || !allJunctionsIn(org.robustroute.graph.StronglyConnectedComponents.of(graph).largestMask())) {
+            return out;
+        }
+        boolean[] largest = org.robustroute.graph.StronglyConnectedComponents
+                .of(graph, e -> verdict[graph.ruleId(e)] != CLOSED).largestMask();
+        boolean[] main = junctionsIn(largest);
+        for (int e = 0; e < graph.edgeCount(); e++) {
+            if (!main[graph.baseNode(graph.source(e))] || !main[graph.baseNode(graph.target(e))]) {
+                out.set(e);
+            }
+        }
+        return out;
     }
 
     public Graph graph() {
@@ -41,9 +70,27 @@ public final class RuleVerdicts {
         return vehicle;
     }
 
+    private boolean[] junctionsIn(boolean[] mask) {
+        boolean[] main = new boolean[mask.length];
+        for (int n = 0; n < mask.length; n++) {
+            main[graph.baseNode(n)] |= mask[n];
+        }
+        return main;
+    }
+
+    private boolean allJunctionsIn(boolean[] mask) {
+        boolean[] main = junctionsIn(mask);
+        for (int n = 0; n < main.length; n++) {
+            if (graph.baseNode(n) == n && !main[n]) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     /** @return {@link #OPEN}, {@link #DESTINATION} or {@link #CLOSED} for the edge */
     public byte verdict(int edge) {
-        return verdict[graph.ruleId(edge)];
+        return island.get(edge) ? CLOSED : verdict[graph.ruleId(edge)];
     }
 
     /** @return true when no rule of the graph closes anything or restricts to destination for this vehicle */
@@ -63,6 +110,9 @@ public final class RuleVerdicts {
     public String explain(int edge) {
         List<String> why = new ArrayList<>();
         decide(graph.ruleId(edge), why);
+        if (why.isEmpty() && island.get(edge)) {
+            why.add("reachable only over roads closed to " + vehicle.name());
+        }
         if (why.isEmpty()) {
             return "";
         }

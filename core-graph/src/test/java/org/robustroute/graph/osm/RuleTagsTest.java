@@ -97,4 +97,21 @@ class RuleTagsTest {
         assertThat(WARNINGS.first()).contains("way 607: maxweight='heavy' is not a readable limit (units t, kg, lbs,"
                 + " st); routes over it are warned");
     }
+
+    @Test
+    void malformedTurnRestrictionsAreCountedAndNamedAndTimedOnesAppliedAlways() {
+        assertThat(READER.ruleCounts().get("restriction.malformed")).isEqualTo(3);
+        assertThat(READER.ruleCounts().get("restriction.read")).isEqualTo(1);
+        assertThat(READER.ruleCounts().get("not_understood.conditional_restriction")).isEqualTo(1);
+        assertThat(WARNINGS.first()).contains(
+                "relation 951: turn restriction lacks a from or to way; it is left out",
+                "relation 952: turn restriction restriction='give_way' is neither no_* nor only_*; it is left out",
+                "relation 953: turn restriction needs exactly one via node or one or more via ways; it is left out",
+                "relation 954: the restriction holds at certain times only (restriction:conditional, day_on, hour_on);"
+                        + " RobustRoute applies it always");
+        assertThat(READER.restrictions()).singleElement().satisfies(r -> {
+            assertThat(r.id()).isEqualTo(954);
+            assertThat(r.type()).isEqualTo("no_left_turn");
+        });
+    }
 }

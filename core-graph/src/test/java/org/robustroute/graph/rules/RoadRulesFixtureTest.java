@@ -217,7 +217,8 @@ class RoadRulesFixtureTest {
             }
         }
         assertThat(why).containsOnly("barrier=bollard at node 3 on way 20",
-                "barrier=gate with access=private at node 11 on way 23");
+                "barrier=gate with access=private at node 11 on way 23",
+                "reachable only over roads closed to truck on way 23");
     }
 
     @Test

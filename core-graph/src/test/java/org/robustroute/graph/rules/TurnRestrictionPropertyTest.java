@@ -13,6 +13,7 @@ import java.util.Random;
 import org.junit.jupiter.api.Test;
 import org.robustroute.graph.EdgeAttributes;
 import org.robustroute.graph.Graph;
+import org.robustroute.graph.RiskWeighting;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.RoadClass;
@@ -21,6 +22,9 @@ import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
+import org.robustroute.graph.alt.ParetoRoute;
+import org.robustroute.graph.alt.ParetoRoutes;
+import org.robustroute.graph.routing.Snap;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
@@ -49,6 +53,35 @@ class TurnRestrictionPropertyTest {
         @Override
         public String name() {
             return "metres";
+        }
+    }
+
+    /** The rules weighting with a risk per edge that differs from its length, so the front has several routes. */
+    record Risky(RulesWeighting rules) implements RiskWeighting {
+        @Override
+        public Graph graph() {
+            return rules.graph();
+        }
+
+        @Override
+        public double weight(int edge) {
+            return rules.weight(edge);
+        }
+
+        @Override
+        public double risk(int edge) {
+            long way = graph().osmWayId(edge);
+            return rules.allowed(edge) ? (way % 7) * 0.01 : Double.POSITIVE_INFINITY;
+        }
+
+        @Override
+        public double minWeightPerMetre() {
+            return 1;
+        }
+
+        @Override
+        public String name() {
+            return "risky";
         }
     }
 
@@ -261,6 +294,20 @@ class TurnRestrictionPropertyTest {
                         assertThat(pathMetres(p)).as(what).isCloseTo(ref, within(1e-6));
                         assertThat(drivesNoBan(x, p, binding)).as(what).isTrue();
                         checked++;
+                    }
+                    if (s != t && g.edgesFrom(s) < g.edgesFromEnd(s) && g.edgesFrom(t) < g.edgesFromEnd(t)) {
+                        // the Pareto front and via points run through the router: every route keeps the bans
+                        Snap a = Snap.atSource(x, x.edgesFrom(s));
+                        Snap b = Snap.atSource(x, x.edgesFrom(t));
+                        for (ParetoRoute pr : new ParetoRoutes(new Risky(w)).front(a, b)) {
+                            assertThat(drivesNoBan(x, pr.path(), binding)).as("Pareto route, round %d", round).isTrue();
+                        }
+                        EdgePath via = new Router(w, AlgorithmKind.BIASTAR).routeVia(List.of(a, b, a));
+                        if (via != null) {
+                            for (EdgePath leg : new Router(w, AlgorithmKind.BIASTAR).routeLegs(List.of(a, b, a))) {
+                                assertThat(drivesNoBan(x, leg, binding)).as("via leg, round %d", round).isTrue();
+                            }
+                        }
                     }
                     AlternativeSet alts = new AlternativeRoutes(w, AlternativeParams.defaults()).find(s, t);
                     if (Double.isInfinite(ref)) {
