@@ -29,21 +29,24 @@ public final class RuleVerdicts {
         this.config = vehicle.config();
         this.vehicle = vehicle;
         this.verdict = new byte[rules.ruleCount()];
+        byte[] withoutTurns = new byte[verdict.length];
         for (int r = 0; r < verdict.length; r++) {
-            verdict[r] = decide(r, null);
+            verdict[r] = decide(r, null, true);
+            withoutTurns[r] = decide(r, null, false);
         }
-        this.island = islands();
+        this.island = islands(withoutTurns);
     }
 
     /**
      * Edges the vehicle cannot reach or leave the main network from, because every way there is closed to it (a
      * track connected only over a private road, a yard behind a bollard): closed too, so that no route end is
      * placed where no route can go. A junction counts as reachable when it or any of its turn-state copies is.
+     * Turn bans are left out of this: they forbid sequences, not places, and a search honours them exactly.
      */
-    private java.util.BitSet islands() {
+    private java.util.BitSet islands(byte[] withoutTurns) {
         java.util.BitSet out = new java.util.BitSet();
         boolean anyClosed = false;
-        for (byte b : verdict) {
+        for (byte b : withoutTurns) {
             anyClosed |= b == CLOSED;
         }
         // only in a graph whose junctions all connect (an import keeps its largest component): elsewhere the
@@ -52,7 +55,7 @@ public final class RuleVerdicts {
             return out;
         }
         boolean[] largest = org.robustroute.graph.StronglyConnectedComponents
-                .of(graph, e -> verdict[graph.ruleId(e)] != CLOSED).largestMask();
+                .of(graph, e -> withoutTurns[graph.ruleId(e)] != CLOSED).largestMask();
         boolean[] main = junctionsIn(largest);
         for (int e = 0; e < graph.edgeCount(); e++) {
             if (!main[graph.baseNode(graph.source(e))] || !main[graph.baseNode(graph.target(e))]) {
@@ -109,7 +112,7 @@ public final class RuleVerdicts {
      */
     public String explain(int edge) {
         List<String> why = new ArrayList<>();
-        decide(graph.ruleId(edge), why);
+        decide(graph.ruleId(edge), why, true);
         if (why.isEmpty() && island.get(edge)) {
             why.add("reachable only over roads closed to " + vehicle.name());
         }
@@ -151,7 +154,7 @@ public final class RuleVerdicts {
     }
 
     /** Decides a rule; when {@code why} is given, adds the reasons it is not open. */
-    private byte decide(int rule, List<String> why) {
+    private byte decide(int rule, List<String> why, boolean turns) {
         byte result = OPEN;
         String accessTag = null;
         AccessValue access = null;
@@ -192,7 +195,7 @@ public final class RuleVerdicts {
                 if (!barrier(i, end, why)) {
                     result = CLOSED;
                 }
-            } else if (t == RoadRules.TURN) {
+            } else if (t == RoadRules.TURN && turns) {
                 if (turnApplies(i, end)) {
                     result = CLOSED;
                     if (why != null) {
