@@ -31,14 +31,16 @@ class CommandLineTest {
         graph = dir.resolve("nb.rrg");
         CliRun.Run r = run("import", "--osm", OSM.toString(), "--out", graph.toString());
         assertThat(r.exit()).as(r.err()).isZero();
-        assertThat(r.out()).contains("2344 nodes").contains("wrote");
+        // 2462 junctions and 71 turn-state copies of those that turn restrictions and barriers pass
+        assertThat(r.out()).contains("2533 nodes").contains("turn restrictions: read 40").contains("wrote");
     }
 
     @Test
     void infoPrintsCountsBoxAndSourceChecksum() {
         CliRun.Run r = run("info", "--graph", graph.toString());
         assertThat(r.exit()).isZero();
-        assertThat(r.out()).contains("nodes: 2344 (road 2344, terrain 0)")
+        assertThat(r.out()).contains("nodes: 2533 (road 2462, terrain 0, turn-state copies 71)")
+                .contains("road rules: 75 distinct rules on 380 edges")
                 .contains("source.osm.sha256 = ff9ef030cd5d2eeef466496e93668599024399721aa847a1bb2f9fd010439391");
     }
 
@@ -215,7 +217,7 @@ class CommandLineTest {
                 assertThat(n.get("pairs").asInt()).isEqualTo(20);
             }
         }
-        assertThat(figure.get("nodes").get("value").asInt()).isEqualTo(2344);
+        assertThat(figure.get("nodes").get("value").asInt()).isEqualTo(2533);
         int edges = figure.get("edges").get("value").asInt();
         assertThat(figure.get("file_bytes_per_edge").get("value").asDouble())
                 .isCloseTo((double) Files.size(graph) / edges, org.assertj.core.api.Assertions.within(1e-3));
