@@ -1,10 +1,32 @@
-# Robustness index and success probabilities (MODELS.md sections 1, 2, 8, 9).
+# Robustness index and success probabilities (MODELS.md sections 1, 2, 8, 9). See robustness/README.md.
+
+# reliability: P = Phi(beta), bearing beta = ln(C_design / D) / sqrt(ln(1 + V^2)) (V per soil, config/soils.yaml
+#   capacity_cov), slope beta = (theta_max - theta) / sigma_theta, ice beta = (h - h_needed) / sigma_h.
+# study: the study's P = erf(max(0, margin) / (sigma sqrt 2)) with the bearing sigma below; for its figures only.
+probability_form: reliability
 
 sigma:
-  slope_deg: 1.0                    # standard deviation of a measured slope, degrees
-  bearing_moisture_delta_pct: 2     # the bearing sigma is the change of q_f caused by +-2 % moisture ...
-  bearing_temperature_delta_c: 2    # ... and +-2 degrees C (study 3.1.2.8) ...
-  bearing_min_relative: 0.05        # ... but never below 5 % of q_f
+  slope_deg: 1.0                    # standard deviation of a measured slope, degrees (both forms; grows with
+                                    # the DEM's pixel: about 1 deg for 30 m SRTM on gentle ground)
+  bearing_moisture_delta_pct: 2     # reliability: C_design is the lowest q_f over w +- this; study: the sigma is
+                                    # the change of q_f caused by +-this moisture ...
+  bearing_temperature_delta_c: 2    # ... and +-2 degrees C (study 3.1.2.8; study form only) ...
+  bearing_min_relative: 0.05        # ... but never below 5 % of q_f (study form only)
+
+# Along a route the uncertainty is shared over space (MODELS.md section 2): a ground unit of length l counts as
+# 1 + l / L_c independent trials of its weakest edge. Searches use (l_e / L_c) * (-ln P_e) per edge.
+correlation_length_m:
+  slope: 100                        # one DEM error covers a slope, m
+  bearing: 250                      # one moisture error covers a field, m
+
+# Mean maximum pressure (MODELS.md section 3), the default ground pressure of config/vehicles/*.yaml.
+# Wheels, Larminie (J. Terramechanics 29(2), 1992): MMP = K W / (n b^0.85 d^1.15 sqrt(delta / d)),
+# W kN, b tyre width m, d tyre diameter m, delta deflection m, n wheels -> kPa; K per number of axles.
+# Tracks, Rowland (1972): MMP = K_t W / (2 n_r b sqrt(p d)), n_r road wheels per track, b belt width m,
+# p track pitch m, d road wheel diameter m -> kPa.
+ground_pressure:
+  mmp_wheeled_k_by_axles: { 2: 3.65, 3: 3.90, 4: 4.35 }
+  mmp_tracked_k: 1.26
 
 combination:
   method: geometric_mean            # product | geometric_mean (weighted, eq. 3.2-3.3) | minimum

@@ -2,10 +2,22 @@
 # q_f = c * Nc + 0.5 * B * gamma * Ngamma (Terzaghi, Oloo et al. form at depth 0).
 
 top_layer_m: 0.1              # d_T, depth of the top layer whose moisture rain raises (study eq. 3.18), m
+capacity_cov: 0.3             # coefficient of variation V of q_f (MODELS.md 1; 0.2-0.4 usual), unless a soil has its own
+specific_gravity: 2.65        # G_s of the solids, for the saturation moisture w_sat = 100 (rho_w / rho_d - 1 / G_s)
 
+# Frost (MODELS.md section 7). depth: frost depth z = k sqrt(F), F the freezing index in C days (weather
+# freezing_index_c_days, else days_below_zero * -temperature_c); frost deeper than bearing_depth_m carries with
+# frozen_strength_kpa; a thaw (temperature above 0 with a freezing index) multiplies q_f by thaw_capacity_factor.
+# study: the study's frozen cohesion = cohesion_factor * cohesion after days_below_zero_min days below 0 C.
 frost:
-  days_below_zero_min: 3      # days below 0 C after which the ground counts as frozen
-  cohesion_factor: 10         # cohesion of frozen ground = factor * unfrozen cohesion (the study cites 10-100)
+  form: depth
+  days_below_zero_min: 3      # days below 0 C after which the ground counts as frozen (study form; also snow friction)
+  cohesion_factor: 10         # study form: cohesion of frozen ground = factor * unfrozen cohesion (the study cites 10-100)
+  bearing_depth_m: 0.3        # frost shallower than this does not carry the wheel load, m
+  frozen_strength_kpa: 3000   # bearing capacity of frozen ground, kPa (frozen silts and clays at a few degrees below 0
+                              # have an unconfined strength of 2-10 MPa, Andersland and Ladanyi; the careful end)
+  thaw_capacity_factor: 0.5   # q_f share left during a thaw after frost: melt water cannot drain through the frost below
+  stefan_k_cm_per_sqrt_c_day: 4   # Stefan coefficient k, cm per sqrt(C day) (about 2-5; the middle), unless a soil has its own
 
 soils:
   # Black soil of north-east China, Dong et al. (study eq. 3.7), built in as its fitted formulas.

@@ -9,7 +9,10 @@ wheels_per_axle: 2
 tyre_radius_m: 0.55
 tyre_width_m: 0.37
 tyre_pressure_kpa: 350        # inflation pressure, kPa
-pressure_model: pca           # pca (Oloo et al. PCA contact area, default) | mellgren (nominal ground pressure)
+pressure_model: mmp           # mmp (mean maximum pressure, Larminie; default) | mellgren (nominal ground pressure) |
+                              # pca (Oloo et al. PCA contact area, corrected b = 0.6 L: the tyre pressure)
+# tyre_deflection_m: 0.035    # optional: tyre deflection under load for the MMP, m; default from the wheel load and
+                              # tyre pressure (membrane estimate, 35 mm here)
 width_m: 2.5                  # vehicle width, m; also the track width for the tipping angle unless track_width_m
 height_m: 2.9                 # m; the centre of mass sits at half the height unless com_height_m is given
 length_m: 8.0

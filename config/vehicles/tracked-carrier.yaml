@@ -4,6 +4,10 @@ kind: tracked
 mass_kg: 12300
 track_contact_length_m: 2.67  # length of one track on the ground, m
 track_belt_width_m: 0.38      # width of one track belt, m
+pressure_model: mmp           # mmp (Rowland's mean maximum pressure, default) | nominal (weight over the two prints)
+road_wheels_per_track: 5      # M113: five road wheels a side
+track_pitch_m: 0.152          # track pitch, m (6 in)
+road_wheel_diameter_m: 0.61   # road wheel diameter, m (24 in)
 width_m: 2.69
 track_width_m: 2.3            # distance between the track centres, m (for the tipping angle)
 height_m: 2.5

@@ -3,21 +3,36 @@ package org.robustroute.robustness;
 import org.robustroute.robustness.config.ModelSettings;
 import org.robustroute.robustness.model.BearingCapacity;
 import org.robustroute.robustness.model.ContactPressure;
+import org.robustroute.robustness.model.Frost;
+import org.robustroute.robustness.model.ProbabilityForm;
 import org.robustroute.robustness.model.Soil;
 import org.robustroute.robustness.model.SoilMoisture;
+import org.robustroute.robustness.model.SoilProperties;
 import org.robustroute.robustness.model.SuccessProbability;
 
 /**
- * Bearing capacity of a soil against the vehicle's contact pressure, with moisture from rain (eq. 3.18), frost
- * (cohesion factor) and the study's sigma: the change of q_f under moisture +-delta_w and temperature +-delta_T
- * (3.1.2.8), never below a share of q_f.
+ * Bearing capacity of a soil against the vehicle's ground pressure (MODELS.md sections 1, 5-7): moisture from rain
+ * (eq. 3.18, capped at saturation; snow adds none), frost, and the success probability in the configured form.
+ * <p>
+ * Reliability form (default): the design capacity is the lowest q_f over {@code w - dw .. w + dw}, so the moisture
+ * uncertainty is a design value and not a sigma (the study's sigma, the largest change of q_f under the deltas,
+ * exceeds q_f itself on the steep dry branch of c(w) and made P 0.27 at 50 times the pressure);
+ * {@code P = Phi(ln(C_design / D) / sqrt(ln(1 + V^2)))} with V the soil's coefficient of variation. The lowest q_f
+ * over the range is found on a fine sample of it (every 1/20 of the range and both ends), which catches the
+ * cohesion peak of a soil strongest inside the range.
+ * <p>
+ * Study form: {@code P = erf(max(0, q_f - D) / (sigma sqrt 2))} with sigma the largest change of q_f under
+ * moisture +-dw and temperature +-dT, never below a share of q_f (3.1.2.8).
  */
 public final class BearingModel {
+    /** Samples of the design moisture range on each side of the moisture. */
+    private static final int DESIGN_SAMPLES = 10;
+
     private final ModelSettings settings;
     private final ContactPressure contact;
 
     public BearingModel(ModelSettings settings, Vehicle vehicle) {
-        this(settings, vehicle.contactPressure());
+        this(settings, vehicle.contactPressure(settings.mmp()));
     }
 
     public BearingModel(ModelSettings settings, ContactPressure contact) {
@@ -30,48 +45,126 @@ public final class BearingModel {
         return contact;
     }
 
-    /** @return the soil's moisture under the weather, percent */
-    public double moisture(Soil soil, Weather w) {
-        return SoilMoisture.moisture(w.seasonMoisturePct(), w.rain24hMm(), settings.soils().topLayerM(),
-                soil.dryDensityKgM3());
+    private Frost frost() {
+        return settings.soils().frost();
     }
 
-    /** @return q_f of the soil at that moisture and temperature, with frost when the days below zero allow it */
-    public double qf(Soil soil, double moisturePct, double temperatureC, double daysBelowZero) {
-        double w = Math.max(0, Math.min(100, moisturePct));
-        double c = soil.cohesionKpa(w);
-        if (temperatureC < 0 && daysBelowZero >= settings.soils().frostMinDays()) {
-            c *= settings.soils().frostCohesionFactor();
+    /** @return the soil's saturation moisture, percent */
+    public double saturationPct(Soil soil) {
+        return settings.soils().properties(soil).saturationPct(soil.dryDensityKgM3());
+    }
+
+    /** @return the soil's moisture under the weather, percent: snow below 0 C adds none; capped at saturation */
+    public double moisture(Soil soil, Weather w) {
+        double rain = w.precipitationIsSnow() ? 0 : w.rain24hMm();
+        return SoilMoisture.moisture(w.seasonMoisturePct(), rain, settings.soils().topLayerM(),
+                soil.dryDensityKgM3(), saturationPct(soil));
+    }
+
+    /** @return the frost depth under the weather (Stefan), metres; 0 without a freezing index */
+    public double frostDepthM(Soil soil, Weather w) {
+        double f = Frost.freezingIndex(w.temperatureC(), w.daysBelowZero(), w.freezingIndexCDays());
+        return Frost.depthM(settings.soils().properties(soil).frostKCm(), f);
+    }
+
+    /** The frost state of a soil under a weather. */
+    private enum FrostState { NONE, FROZEN, SHALLOW, THAW }
+
+    private FrostState frostState(Soil soil, Weather w) {
+        Frost f = frost();
+        if (f.form() == Frost.Form.STUDY) {
+            return w.temperatureC() < 0 && w.daysBelowZero() >= f.minDays() ? FrostState.FROZEN : FrostState.NONE;
         }
-        return BearingCapacity.qf(c, soil.phiDeg(w), contact.widthM(), soil.unitWeightKnM3());
+        double z = frostDepthM(soil, w);
+        if (!(z > 0)) {
+            return FrostState.NONE;
+        }
+        if (w.temperatureC() > 0) {
+            return FrostState.THAW;
+        }
+        return z >= f.bearingDepthM() ? FrostState.FROZEN : FrostState.SHALLOW;
+    }
+
+    /** @return unfrozen q_f of the soil at that moisture (clamped to 0 .. 100 %), kPa */
+    public double qf(Soil soil, double moisturePct) {
+        double w = Math.max(0, Math.min(100, moisturePct));
+        return BearingCapacity.qf(soil.cohesionKpa(w), soil.phiDeg(w), contact.widthM(), soil.unitWeightKnM3());
+    }
+
+    /** @return the capacity at that moisture with the frost state, kPa */
+    private double capacity(Soil soil, double moisturePct, FrostState state) {
+        Frost f = frost();
+        if (f.form() == Frost.Form.STUDY) {
+            if (state != FrostState.FROZEN) {
+                return qf(soil, moisturePct);
+            }
+            double w = Math.max(0, Math.min(100, moisturePct));
+            return BearingCapacity.qf(soil.cohesionKpa(w) * f.cohesionFactor(), soil.phiDeg(w), contact.widthM(),
+                    soil.unitWeightKnM3());
+        }
+        double q = qf(soil, moisturePct);
+        return switch (state) {
+            case FROZEN -> Math.max(q, f.frozenStrengthKpa());
+            case THAW -> q * f.thawCapacityFactor();
+            default -> q;
+        };
     }
 
     /** @return the assessment of the soil under the weather */
     public BearingAssessment assess(Soil soil, Weather w) {
-        double m = moisture(soil, w);
-        return assessAt(soil, m, w);
+        return assessAt(soil, moisture(soil, w), w);
     }
 
     /** @return the assessment at a given moisture (percent), other conditions from the weather */
     public BearingAssessment assessAt(Soil soil, double moisturePct, Weather w) {
-        double t = w.temperatureC();
-        double days = w.daysBelowZero();
-        boolean frozen = t < 0 && days >= settings.soils().frostMinDays();
-        double q = qf(soil, moisturePct, t, days);
+        FrostState state = frostState(soil, w);
+        double q = capacity(soil, moisturePct, state);
+        double p = contact.pressureKpa();
+        double dw = settings.bearingMoistureDeltaPct();
+        double wc = Math.max(0, Math.min(100, moisturePct));
+        double c = soil.cohesionKpa(wc);
+        if (state == FrostState.FROZEN && frost().form() == Frost.Form.STUDY) {
+            c *= frost().cohesionFactor();
+        }
+        SoilProperties props = settings.soils().properties(soil);
+        double design;
+        double sigma;
+        double prob;
+        if (settings.probabilityForm() == ProbabilityForm.STUDY) {
+            design = q;
+            sigma = studySigma(soil, moisturePct, w, q);
+            prob = sigma > 0 ? SuccessProbability.of(q - p, sigma) : (q > p ? 1 : 0);
+        } else {
+            design = q;
+            // the design range never reaches past saturation: no weather makes the soil wetter than that
+            double hi = Math.min(moisturePct + dw, Math.max(moisturePct, saturationPct(soil)));
+            double lo = moisturePct - dw;
+            for (int i = 0; i <= 2 * DESIGN_SAMPLES; i++) {
+                double x = lo + (hi - lo) * i / (2.0 * DESIGN_SAMPLES);
+                design = Math.min(design, capacity(soil, x, state));
+            }
+            sigma = Double.NaN;
+            prob = SuccessProbability.lognormal(design, p, props.capacityCov());
+        }
+        return new BearingAssessment(soil.name(), moisturePct, state == FrostState.FROZEN,
+                state == FrostState.THAW, frostDepthM(soil, w), c, soil.phiDeg(wc), q, design, sigma,
+                props.capacityCov(), p, prob);
+    }
+
+    /** The study's sigma: the largest change of q_f under moisture +-dw and temperature +-dT. */
+    private double studySigma(Soil soil, double moisturePct, Weather w, double q) {
         double dw = settings.bearingMoistureDeltaPct();
         double dt = settings.bearingTemperatureDeltaC();
         double sigma = settings.bearingMinRelativeSigma() * q;
         for (int i = -1; i <= 1; i++) {
             for (int j = -1; j <= 1; j++) {
                 if (i != 0 || j != 0) {
-                    sigma = Math.max(sigma, Math.abs(qf(soil, moisturePct + i * dw, t + j * dt, days) - q));
+                    Weather shifted = w.withTemperature(w.temperatureC() + j * dt);
+                    double qi = capacity(soil, moisturePct + i * dw, frostState(soil, shifted));
+                    sigma = Math.max(sigma, Math.abs(qi - q));
                 }
             }
         }
-        double p = contact.pressureKpa();
-        double prob = sigma > 0 ? SuccessProbability.of(q - p, sigma) : (q > p ? 1 : 0);
-        double wc = Math.max(0, Math.min(100, moisturePct));
-        double c = soil.cohesionKpa(wc) * (frozen ? settings.soils().frostCohesionFactor() : 1);
-        return new BearingAssessment(soil.name(), moisturePct, frozen, c, soil.phiDeg(wc), q, sigma, p, prob);
+        return sigma;
     }
 }

@@ -13,10 +13,9 @@ import org.robustroute.robustness.exposure.EdgeExposure;
 import org.robustroute.robustness.exposure.ElevationModel;
 import org.robustroute.robustness.exposure.GridElevationModel;
 import org.robustroute.robustness.exposure.LineOfSight;
-import org.robustroute.robustness.index.CombinationMethod;
-import org.robustroute.robustness.index.CombinationRule;
 import org.robustroute.robustness.model.FrictionSurface;
 import org.robustroute.robustness.model.GoldIce;
+import org.robustroute.robustness.model.ProbabilityForm;
 import org.robustroute.robustness.model.SlopeLimits;
 import org.robustroute.robustness.model.SlopeSpeed;
 import org.robustroute.robustness.model.SuccessProbability;
@@ -28,14 +27,23 @@ import org.robustroute.robustness.model.SuccessProbability;
  * <p>
  * An edge is closed (+Infinity) when its road class is not drivable, its land class is impassable for the vehicle,
  * it crosses water without ice thick enough by Gold's formula, its grade reaches the climbing limit atan(mu), its
- * cross-slope reaches the tipping angle, the soil does not carry the vehicle, a factor's success probability is
- * below {@code edges.min_success_probability}, or it touches a no-go zone. Otherwise its time is
- * {@code length / v} with {@code v = v0 cos(pi/2 theta / theta_max)}, and its cost adds the penalty-zone seconds.
+ * cross-slope reaches the smaller of the tipping angle and the sliding angle atan(mu), the soil does not carry the
+ * vehicle, a factor's success probability is below {@code edges.min_success_probability}, or it touches a no-go
+ * zone. Otherwise its time is {@code length / v} with {@code v = v0 cos(pi/2 theta / theta_max)}, and its cost adds
+ * the penalty-zone seconds.
  * <p>
- * {@link #risk} is {@code -ln} of the edge's success probability combined over the slope, bearing and exposure
- * factors: the sum of the three {@code -ln P} for the product rule, their weighted mean for the geometric mean
- * (so that the risk of a path is additive and equals {@code -ln} of its index over these factors); the minimum
- * rule is not additive and uses the product.
+ * {@link #risk} is the edge-additive search cost of MODELS.md section 2 for the success probability (product of
+ * slope, bearing and exposure): {@code (l_e / L_slope)(-ln P_slope) + (l_e / L_bearing)(-ln P_bearing)
+ * - ln P_exposure}. Slope and bearing uncertainties are shared over a correlation length, so an edge counts as
+ * the share l_e / L_c of one independent trial; exposure is already an integral over time. The exact route figure
+ * ({@link org.robustroute.robustness.index.RouteRobustness}) adds the per-unit term, so a path's risk sum is a lower
+ * bound of its -ln success probability, used only to find candidates.
+ * <p>
+ * {@link #groundUnit} names the ground of an edge for the ground units of MODELS.md section 2: what carries the
+ * vehicle and shares one moisture or DEM error. Decision: terrain edges are grouped by soil (land classes over the
+ * same soil share the moisture error; the land class only sets the speed), road edges by surface (gravel, asphalt,
+ * ...), water crossings on their own. The weather is the same for the whole graph, so the wetness state needs no
+ * key of its own.
  */
 public final class ConditionsWeighting implements RiskWeighting {
     /** Factor names of the index. */
@@ -57,10 +65,8 @@ public final class ConditionsWeighting implements RiskWeighting {
     private final float[] pBearing;
     private final float[] pExposure;
     private final double[] risk;
+    private final int[] ground;
     private final double minWeightPerMetre;
-    private final double wSlope;
-    private final double wBearing;
-    private final double wExposure;
 
     /** Binds conditions to a graph, with line of sight over the elevations of the graph's nodes. */
     public ConditionsWeighting(Graph graph, RoadSpeeds speeds, Conditions conditions) {
@@ -90,22 +96,10 @@ public final class ConditionsWeighting implements RiskWeighting {
             exposure = new EdgeExposure(graph, conditions.threats(), v.widthM(), v.lengthM(), s.targetHeightM(),
                     new LineOfSight(model, s.lineOfSightStepM()), s.edgeSampleStepM());
         }
-        CombinationRule rule = s.combination();
-        boolean mean = rule.method() == CombinationMethod.GEOMETRIC_MEAN;
-        double ws = mean ? rule.weight(SLOPE) : 1;
-        double wb = mean ? rule.weight(BEARING) : 1;
-        double we = mean ? rule.weight(EXPOSURE) : 1;
-        double sum = ws + wb + we;
-        if (sum <= 0) {
-            ws = 1;
-            wb = 1;
-            we = 1;
-            sum = 3;
+        java.util.Map<String, Integer> soilIndex = new java.util.HashMap<>();
+        for (String name : soils.soils().keySet()) {
+            soilIndex.put(name, soilIndex.size());
         }
-        wSlope = mean ? ws / sum : 1;
-        wBearing = mean ? wb / sum : 1;
-        wExposure = mean ? we / sum : 1;
-
         int m = graph.edgeCount();
         weight = new double[m];
         time = new double[m];
@@ -113,6 +107,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         pBearing = new float[m];
         pExposure = new float[m];
         risk = new double[m];
+        ground = new int[m];
         double minPerMetre = Double.POSITIVE_INFINITY;
         for (int e = 0; e < m; e++) {
             EdgeState st = compute(e, false);
@@ -122,8 +117,9 @@ public final class ConditionsWeighting implements RiskWeighting {
             pBearing[e] = (float) st.pBearing();
             pExposure[e] = (float) st.pExposure();
             // from the stored (float) probabilities, so that path risk and route index agree exactly
-            risk[e] = st.open() ? riskOf(pSlope[e], pBearing[e], pExposure[e]) : Double.POSITIVE_INFINITY;
             double len = graph.length(e);
+            risk[e] = st.open() ? riskOf(len, pSlope[e], pBearing[e], pExposure[e]) : Double.POSITIVE_INFINITY;
+            ground[e] = groundKey(e, soilIndex);
             if (len > 0 && st.weight() < Double.POSITIVE_INFINITY) {
                 minPerMetre = Math.min(minPerMetre, st.weight() / len);
             }
@@ -132,8 +128,40 @@ public final class ConditionsWeighting implements RiskWeighting {
         this.minWeightPerMetre = minPerMetre == Double.POSITIVE_INFINITY ? 0 : minPerMetre;
     }
 
-    private double riskOf(double ps, double pb, double pe) {
-        return -(wSlope * Math.log(ps) + wBearing * Math.log(pb) + wExposure * Math.log(pe));
+    private double riskOf(double lengthM, double ps, double pb, double pe) {
+        ModelSettings s = conditions.settings();
+        // a certain factor adds exactly 0 (never 0 * Infinity for a zero-length edge)
+        double r = 0;
+        if (ps < 1) {
+            r -= lengthM / s.slopeCorrelationM() * Math.log(ps);
+        }
+        if (pb < 1) {
+            r -= lengthM / s.bearingCorrelationM() * Math.log(pb);
+        }
+        if (pe < 1) {
+            r -= Math.log(pe);
+        }
+        return r;
+    }
+
+    /** Ground key of an edge: 0 water, 1 + 2 * soil for terrain, 2 + 2 * surface for roads. */
+    private int groundKey(int e, java.util.Map<String, Integer> soilIndex) {
+        EdgeKind kind = graph.edgeKind(e);
+        boolean offRoad = kind.isOffRoad();
+        int landClass = graph.landClass(e);
+        if (offRoad && landClass == LasClass.NONE) {
+            landClass = LasClass.UNCLASSIFIED;
+        }
+        boolean water = !graph.hasFlag(e, EdgeFlags.BRIDGE)
+                && (graph.hasFlag(e, EdgeFlags.WATER) || (offRoad && landClass == LasClass.WATER));
+        if (water) {
+            return 0;
+        }
+        if (offRoad) {
+            Integer soil = soilIndex.get(conditions.settings().soils().soilFor(landClass).name());
+            return 1 + 2 * (soil == null ? 0 : soil);
+        }
+        return 2 + 2 * graph.surface(e).ordinal();
     }
 
     /** Works out one edge from scratch; used to fill the arrays and to explain an edge. */
@@ -153,14 +181,19 @@ public final class ConditionsWeighting implements RiskWeighting {
         FrictionSurface surface = water ? FrictionSurface.ICE : friction.effective(stored);
         double mu = water ? s.friction().dry(FrictionSurface.ICE) : friction.mu(stored);
         double climbMax = SlopeLimits.climbAngle(mu);
-        double tip = v.tippingAngleRad();
+        // the cross-slope limit is the smaller of tipping and sliding sideways on the same friction (MODELS.md 3)
+        double tipAngle = v.tippingAngleRad();
+        double slideAngle = SlopeLimits.climbAngle(mu);
+        boolean slides = slideAngle < tipAngle;
+        double tip = Math.min(tipAngle, slideAngle);
         float g = graph.grade(e);
         float cs = graph.crossSlope(e);
         double theta = Float.isNaN(g) ? 0 : SlopeLimits.angleOf(g);
         double phi = Float.isNaN(cs) ? 0 : SlopeLimits.angleOf(cs);
         double sigma = s.slopeSigmaDeg();
-        double ps = SuccessProbability.of(Math.toDegrees(climbMax - theta), sigma)
-                * SuccessProbability.of(Math.toDegrees(tip - phi), sigma);
+        ProbabilityForm form = s.probabilityForm();
+        double ps = SuccessProbability.additive(form, Math.toDegrees(climbMax - theta), sigma)
+                * SuccessProbability.additive(form, Math.toDegrees(tip - phi), sigma);
 
         String closed = null;
         boolean impassable = false;
@@ -186,7 +219,7 @@ public final class ConditionsWeighting implements RiskWeighting {
             iceNeeded = GoldIce.requiredThicknessCm(v.massKg(), s.goldAKgPerCm2());
             // the ice thickness is the weather's statement about the lakes (MODELS.md section 7)
             double h = w.iceThicknessCm();
-            pb = SuccessProbability.of(h - iceNeeded, s.iceSigmaCm());
+            pb = h <= 0 ? 0 : SuccessProbability.additive(s.probabilityForm(), h - iceNeeded, s.iceSigmaCm());
             if (closed == null && !(h >= iceNeeded)) {
                 closed = !explain ? CLOSED : h <= 0 ? "open water" : String.format(java.util.Locale.ROOT,
                         "ice %.1f cm is thinner than the %.1f cm the vehicle needs", h, iceNeeded);
@@ -194,8 +227,9 @@ public final class ConditionsWeighting implements RiskWeighting {
         } else if (stored == FrictionSurface.OFFROAD && (offRoad || s.bearingOnUnpavedRoads())) {
             bearing = bearingByClass[offRoad ? landClass : LasClass.NONE];
             pb = bearing.probability();
-            if (closed == null && pb <= 0) {
-                closed = explain ? "soil does not carry the vehicle: " + bearing.reason() : CLOSED;
+            if (closed == null && (pb <= 0 || pb < s.minEdgeProbability())) {
+                closed = !explain ? CLOSED : String.format(java.util.Locale.ROOT,
+                        "soil does not carry the vehicle (P %.4f): %s", pb, bearing.reason());
             }
         }
 
@@ -206,8 +240,8 @@ public final class ConditionsWeighting implements RiskWeighting {
         }
         if (closed == null && phi >= tip) {
             closed = !explain ? CLOSED : String.format(java.util.Locale.ROOT,
-                    "cross-slope %.1f deg reaches the tipping angle %.1f deg",
-                    Math.toDegrees(phi), Math.toDegrees(tip));
+                    "cross-slope %.1f deg reaches the %s angle %.1f deg",
+                    Math.toDegrees(phi), slides ? "sliding" : "tipping", Math.toDegrees(tip));
         }
         double minP = s.minEdgeProbability();
         if (closed == null && (ps < minP || pb < minP)) {
@@ -266,6 +300,20 @@ public final class ConditionsWeighting implements RiskWeighting {
     @Override
     public double risk(int edge) {
         return risk[edge];
+    }
+
+    /** @return the ground key of the edge: edges of one key in a row form one ground unit (MODELS.md section 2) */
+    public int groundUnit(int edge) {
+        return ground[edge];
+    }
+
+    /** @return the correlation length L_c of a factor (slope or bearing), metres; 0 for exposure (not grouped) */
+    public double correlationLengthM(String factor) {
+        return switch (factor) {
+            case SLOPE -> conditions.settings().slopeCorrelationM();
+            case BEARING -> conditions.settings().bearingCorrelationM();
+            default -> 0;
+        };
     }
 
     /** @return the edge's slope success probability (grade and cross-slope) */

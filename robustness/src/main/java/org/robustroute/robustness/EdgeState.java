@@ -11,6 +11,7 @@ import org.robustroute.robustness.model.FrictionSurface;
  * @param closedReason   null when the edge is open, else why it is closed
  * @param surface        the surface as the weather makes it (snow, ice, ...)
  * @param mu             friction coefficient used
+ * @param tippingDeg     the cross-slope limit: the smaller of the tipping angle and the sliding angle atan(mu)
  * @param flatSpeedKmh   speed on the flat before slope, km/h (0 when the edge cannot be driven)
  * @param speedKmh       speed after the slope model, km/h
  * @param timeS          travel time, seconds (+Infinity when closed)
@@ -34,7 +35,7 @@ public record EdgeState(int edge, String closedReason, FrictionSurface surface, 
     /** @return the slope factor's reason for people */
     public String slopeReason() {
         return String.format(Locale.ROOT, "grade %.1f deg vs max %.1f deg on %s (mu %.2f); cross-slope %.1f deg vs"
-                + " tipping %.1f deg", gradeDeg, climbMaxDeg, surface.configName(), mu, crossSlopeDeg, tippingDeg);
+                + " max %.1f deg (tipping or sliding)", gradeDeg, climbMaxDeg, surface.configName(), mu, crossSlopeDeg, tippingDeg);
     }
 
     /** @return the bearing factor's reason for people */

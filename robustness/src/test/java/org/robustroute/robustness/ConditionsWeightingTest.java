@@ -126,12 +126,17 @@ class ConditionsWeightingTest {
         RobustnessIndex iDry = RouteRobustness.evaluate(pDry, wDry);
         RobustnessIndex iRain = RouteRobustness.evaluate(pDry, wRain);
         assertThat(iDry.value()).isGreaterThan(0.99);
-        assertThat(iRain.value()).isZero();
+        // saturated black soil: design q_f 47.8 kPa against the MMP 1119 kPa, P = Phi(-10.7) = 3e-27 on the edge,
+        // closed; the 600 m unit counts (1 + 600 / 250) times
+        assertThat(iRain.value()).isLessThan(1e-20);
         Factor weak = iRain.factor(ConditionsWeighting.BEARING);
-        assertThat(weak.value()).isZero();
+        assertThat(weak.value()).isCloseTo(Math.pow(wRain.bearingProbability(pDry.edges()[0]), 1 + 600 / 250.0),
+                org.assertj.core.api.Assertions.withinPercentage(1e-6));
+        assertThat(weak.value()).isLessThan(1e-60);
         assertThat(weak.edge()).isEqualTo(pDry.edges()[0]);
         assertThat(weak.lat()).isCloseTo(LAT0 + 300 / GeoMath.metresPerDegreeLat(), within(1e-6));
-        assertThat(weak.reason()).contains("closed: soil does not carry the vehicle").contains("black-soil at 37.5 %");
+        assertThat(weak.reason()).contains("closed: soil does not carry the vehicle").contains("black-soil at 37.5 %")
+                .contains("weakest unit 600 m from 0 m along");
         assertThat(iRain.weakest().name()).isEqualTo(ConditionsWeighting.BEARING);
     }
 
@@ -235,8 +240,8 @@ class ConditionsWeightingTest {
         assertThat(weighting(g, dry).weight(0)).isInfinite();
         assertThat(weighting(g, dry).explain(0).closedReason()).isEqualTo("open water");
         Weather base = WeatherLoader.load(TestConfig.source(), "frozen");
-        // 15 t at A = 3.5 needs 65.47 cm; just above it the ice's success probability (sigma 2 cm) is still
-        // below edges.min_success_probability 0.05, which erf(x / (2 sqrt 2)) passes at x = 0.18 cm
+        // 15 t at A = 3.5 needs 65.47 cm: thinner ice is closed whatever its P; from there P = Phi((h - 65.47) / 2)
+        // starts at 0.5, above edges.min_success_probability 0.05
         for (double h = 0; h <= 100; h += 0.25) {
             ConditionsWeighting w = weighting(g, frozen.withWeather(base.withIce(h)));
             boolean open = w.weight(0) < Double.POSITIVE_INFINITY;
@@ -247,9 +252,9 @@ class ConditionsWeightingTest {
                 assertThat(open).as("ice %s cm", h).isTrue();
             }
         }
-        // 70 cm: P = erf((70 - 65.465) / (2 sqrt 2)) = 0.97663; ice at class-9 factor 0.5: 15 km/h -> 120 s
+        // 70 cm: P = Phi((70 - 65.465) / 2) = Phi(2.2674) = 0.98832; ice at class-9 factor 0.5: 15 km/h -> 120 s
         ConditionsWeighting w = weighting(g, frozen);
-        assertThat(w.bearingProbability(0)).isCloseTo(0.97663, within(1e-5));
+        assertThat(w.bearingProbability(0)).isCloseTo(0.98832, within(1e-5));
         assertThat(w.weight(0)).isCloseTo(120, within(1e-9));
         // a bridge over the water is a road, not ice
         EdgeAttributes bridge = road(500);
@@ -265,10 +270,12 @@ class ConditionsWeightingTest {
                 0.06, 2)), List.of(), "test");
         ConditionsWeighting w = weighting(single(terrain(1000, 2, 0)), dry.withThreats(t));
         assertThat(w.exposureProbability(0)).isCloseTo(0.88692, within(1e-4));
-        // geometric mean of (1, bearing, 0.88692): risk = -(ln P_s + ln P_b + ln P_e) / 3
-        double expected = -(Math.log(w.slopeProbability(0)) + Math.log(w.bearingProbability(0))
-                + Math.log(w.exposureProbability(0))) / 3;
+        // search cost of the success probability: slope and bearing per correlation length (100 m, 250 m), exposure
+        // whole: risk = 10 (-ln P_s) + 4 (-ln P_b) - ln 0.88692 = 0.12 when the dry ground is certain
+        double expected = -(10 * Math.log(w.slopeProbability(0)) + 4 * Math.log(w.bearingProbability(0))
+                + Math.log(w.exposureProbability(0)));
         assertThat(w.risk(0)).isCloseTo(expected, within(1e-6));
+        assertThat(w.risk(0)).isCloseTo(0.12, within(1e-4));
         assertThat(w.explain(0).exposureReason()).isEqualTo("in view of op (eye-inverse, range 40000 m)");
     }
 
@@ -325,7 +332,8 @@ class ConditionsWeightingTest {
     @Test
     void explanationNamesEveryFactor() {
         String text = weighting(single(terrain(1000, 2, 0.1f)), rain).explain(0).describe();
-        assertThat(text).startsWith("edge 0: closed: soil does not carry the vehicle: black-soil at 37.5 % moisture");
+        assertThat(text).startsWith("edge 0: closed: soil does not carry the vehicle (P 0.0000): black-soil at 37.5 %"
+                + " moisture");
         assertThat(text).contains("slope    P 1.0000: grade 5.7 deg vs max 21.8 deg on offroad (mu 0.40)");
         assertThat(text).contains("bearing  P 0.0000");
         assertThat(text).contains("exposure P 1.0000: no threat in view");

@@ -31,4 +31,41 @@ public final class TestConfig {
     public static ModelSettings settings() {
         return ModelSettings.load(source());
     }
+
+    /**
+     * A copy of the repository's config/ with the study's forms selected, as a user would select them:
+     * {@code probability_form: study} (robustness.yaml), {@code frost.form: study} (soils.yaml) and
+     * {@code pressure_model: pca} for the radar truck.
+     *
+     * @param dir an empty directory to write the copy to
+     */
+    public static ConfigSource studyForms(Path dir) {
+        try {
+            Path src = root().resolve("config");
+            try (var files = Files.walk(src)) {
+                for (Path f : (Iterable<Path>) files::iterator) {
+                    Path to = dir.resolve(src.relativize(f).toString());
+                    if (Files.isDirectory(f)) {
+                        Files.createDirectories(to);
+                    } else {
+                        Files.copy(f, to);
+                    }
+                }
+            }
+            replace(dir.resolve("robustness.yaml"), "probability_form: reliability", "probability_form: study");
+            replace(dir.resolve("soils.yaml"), "  form: depth", "  form: study");
+            replace(dir.resolve("vehicles/radar-truck.yaml"), "pressure_model: mmp ", "pressure_model: pca ");
+            return new ConfigSource(dir);
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
+    private static void replace(Path file, String from, String to) throws java.io.IOException {
+        String text = Files.readString(file);
+        if (!text.contains(from)) {
+            throw new IllegalStateException(file + " no longer contains '" + from + "'");
+        }
+        Files.writeString(file, text.replace(from, to));
+    }
 }

@@ -49,15 +49,16 @@ public final class TrafficabilityCommand implements Callable<Integer> {
         Conditions c = Conditions.load(cs, vehicleWeather.vehicle(), vehicleWeather.weather(), null);
         Vehicle v = c.vehicle();
         Weather w = c.weather();
-        ContactPressure cp = v.contactPressure();
+        ContactPressure cp = v.contactPressure(c.settings().mmp());
         System.out.printf(Locale.ROOT, "vehicle %s: %s, %.0f kg, ground pressure %.1f kPa over a %.3f m contact (%s),"
                         + " tipping angle %.1f deg, ice needed %.1f cm (Gold, A = %.1f kg/cm2)%n", v.name(),
                 v.kind().name().toLowerCase(Locale.ROOT), v.massKg(), cp.pressureKpa(), cp.widthM(),
-                v.kind() == Vehicle.Kind.TRACKED ? "tracks" : v.pressureModel().name().toLowerCase(Locale.ROOT),
+                (v.kind() == Vehicle.Kind.TRACKED ? "tracks, " : "") + v.pressureModel().configName(),
                 Math.toDegrees(v.tippingAngleRad()), GoldIce.requiredThicknessCm(v.massKg(),
                         c.settings().goldAKgPerCm2()), c.settings().goldAKgPerCm2());
         GroundFriction f = new GroundFriction(c.settings(), w);
         boolean frozen = GroundFriction.isFrozenGround(w, c.settings().soils().frostMinDays());
+        double minP = c.settings().minEdgeProbability();
         System.out.printf(Locale.ROOT, "weather %s: season moisture %.1f %%, rain %.1f mm in 24 h, %.1f C, %.0f days"
                         + " below 0, ice %.1f cm; surfaces %s, ground %s%n%n", w.name(), w.seasonMoisturePct(),
                 w.rain24hMm(), w.temperatureC(), w.daysBelowZero(), w.iceThicknessCm(),
@@ -79,13 +80,17 @@ public final class TrafficabilityCommand implements Callable<Integer> {
         }
 
         BearingModel bm = new BearingModel(c.settings(), v);
+        boolean study = c.settings().probabilityForm() == org.robustroute.robustness.model.ProbabilityForm.STUDY;
+        System.out.printf(Locale.ROOT, "%nbearing: %s form, an edge closes below P %.2f%n",
+                c.settings().probabilityForm().configName(), minP);
         for (Soil soil : c.settings().soils().soils().values()) {
             BearingAssessment now = bm.assess(soil, w);
-            System.out.printf(Locale.ROOT, "%nsoil %s: now %.1f %% moisture%s, q_f %.0f kPa, P %.3f -> %s%n",
-                    soil.name(), now.moisturePct(), now.frozen() ? " (frozen)" : "", now.qfKpa(),
-                    now.probability(), now.probability() >= c.settings().minEdgeProbability() ? "open" : "closed");
+            System.out.printf(Locale.ROOT, "%nsoil %s: now %.1f %% moisture (saturation %.1f %%)%s, frost depth %.0f cm,"
+                            + " q_f %.0f kPa, P %.3f -> %s%n", soil.name(), now.moisturePct(), bm.saturationPct(soil),
+                    now.frozen() ? " (frozen)" : now.thawing() ? " (thawing)" : "", 100 * now.frostDepthM(),
+                    now.qfKpa(), now.probability(), now.probability() >= minP ? "open" : "closed");
             System.out.printf(Locale.ROOT, "%8s %8s %7s %10s %10s %7s %9s%n", "w %", "c kPa", "phi", "q_f kPa",
-                    "sigma kPa", "P", "sink m");
+                    study ? "sigma kPa" : "design kPa", "P", "sink m");
             double lastOpen = Double.NaN;
             double firstClosedAfterOpen = Double.NaN;
             for (double m = 0; m <= maxMoisture + 1e-9; m += step) {
@@ -94,28 +99,33 @@ public final class TrafficabilityCommand implements Callable<Integer> {
                 double sink = BearingCapacity.sinkageM(cp.pressureKpa(), a.cohesionKpa(), a.phiDeg(), cp.widthM(),
                         soil.unitWeightKnM3());
                 System.out.printf(Locale.ROOT, "%8.1f %8.1f %7.2f %10.0f %10.0f %7.3f %9.3f%n", m, a.cohesionKpa(),
-                        a.phiDeg(), a.qfKpa(), a.sigmaKpa(), a.probability(), sink);
-                if (a.probability() > 0) {
+                        a.phiDeg(), a.qfKpa(), study ? a.sigmaKpa() : a.designQfKpa(), a.probability(), sink);
+                if (open(a.probability(), minP)) {
                     lastOpen = m;
                 } else if (!Double.isNaN(lastOpen) && Double.isNaN(firstClosedAfterOpen)) {
                     firstClosedAfterOpen = m;
                 }
             }
             if (!Double.isNaN(firstClosedAfterOpen)) {
-                System.out.printf(Locale.ROOT, "  stops carrying %s at %.2f %% moisture%n", v.name(),
-                        cutOff(bm, soil, w, lastOpen, firstClosedAfterOpen));
+                System.out.printf(Locale.ROOT, "  stops carrying %s at %.2f %% moisture (Terzaghi, P below %.2f)%n",
+                        v.name(), cutOff(bm, soil, w, lastOpen, firstClosedAfterOpen, minP), minP);
             }
         }
         return 0;
     }
 
-    /** @return the moisture where P reaches 0 between an open and a closed moisture, by bisection */
-    private static double cutOff(BearingModel bm, Soil soil, Weather w, double open, double closed) {
+    /** @return true when the weighting leaves ground of that bearing probability open */
+    private static boolean open(double p, double minP) {
+        return p > 0 && p >= minP;
+    }
+
+    /** @return the moisture where the edge closes between an open and a closed moisture, by bisection */
+    private static double cutOff(BearingModel bm, Soil soil, Weather w, double open, double closed, double minP) {
         double lo = open;
         double hi = closed;
         for (int i = 0; i < 60; i++) {
             double mid = (lo + hi) / 2;
-            if (bm.assessAt(soil, mid, w).probability() > 0) {
+            if (open(bm.assessAt(soil, mid, w).probability(), minP)) {
                 lo = mid;
             } else {
                 hi = mid;

@@ -89,10 +89,11 @@ class ConditionsNorthBayreuthTest {
         RobustnessIndex iDry = RouteRobustness.evaluate(pDry, dry);
         RobustnessIndex iWet = RouteRobustness.evaluate(pDry, wet);
         assertThat(iDry.value()).isGreaterThan(0.9);
-        assertThat(iWet.value()).isLessThan(iDry.value()).isZero();
+        // saturated black soil under the MMP: P = Phi(-10.7) per edge, practically 0
+        assertThat(iWet.value()).isLessThan(iDry.value()).isLessThan(1e-20);
         Factor bearing = iWet.factor(ConditionsWeighting.BEARING);
         assertThat(iWet.weakest().name()).isEqualTo(ConditionsWeighting.BEARING);
-        assertThat(bearing.value()).isZero();
+        assertThat(bearing.value()).isLessThan(1e-20);
         assertThat(graph.edgeKind(bearing.edge())).isNotEqualTo(EdgeKind.ROAD);
         assertThat(NeudrossenfeldGraph.AREA.contains(bearing.lat(), bearing.lon())).isTrue();
         assertThat(bearing.reason()).contains("soil does not carry the vehicle").contains("black-soil");

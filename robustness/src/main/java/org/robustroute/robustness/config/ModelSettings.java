@@ -10,6 +10,8 @@ import org.robustroute.robustness.index.CombinationMethod;
 import org.robustroute.robustness.index.CombinationRule;
 import org.robustroute.robustness.model.FrictionSurface;
 import org.robustroute.robustness.model.FrictionTable;
+import org.robustroute.robustness.model.MmpConstants;
+import org.robustroute.robustness.model.ProbabilityForm;
 import org.robustroute.robustness.model.Wetness;
 
 /**
@@ -32,13 +34,26 @@ import org.robustroute.robustness.model.Wetness;
  * @param targetHeightM            height of the vehicle for line of sight, metres
  * @param lineOfSightStepM         step of the terrain check between threat and vehicle, metres
  * @param edgeSampleStepM          largest distance between exposure samples along an edge, metres
+ * @param probabilityForm          reliability index (default) or the study's erf form
+ * @param slopeCorrelationM        correlation length L_c of the slope factor along a route, metres
+ * @param bearingCorrelationM      correlation length L_c of the bearing factor along a route, metres
+ * @param mmp                      constants of the mean maximum pressure formulas
  */
 public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog soils, double goldAKgPerCm2,
                             double iceSigmaCm, double slopeSigmaDeg, double bearingMoistureDeltaPct,
                             double bearingTemperatureDeltaC, double bearingMinRelativeSigma,
                             CombinationRule combination, double minEdgeProbability, boolean bearingOnUnpavedRoads,
                             double threatHeightM, double targetHeightM, double lineOfSightStepM,
-                            double edgeSampleStepM) {
+                            double edgeSampleStepM, ProbabilityForm probabilityForm, double slopeCorrelationM,
+                            double bearingCorrelationM, MmpConstants mmp) {
+
+    /** @return the same settings with another probability form (for the study's reference figures) */
+    public ModelSettings withProbabilityForm(ProbabilityForm form) {
+        return new ModelSettings(friction, wetness, soils, goldAKgPerCm2, iceSigmaCm, slopeSigmaDeg,
+                bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
+                minEdgeProbability, bearingOnUnpavedRoads, threatHeightM, targetHeightM, lineOfSightStepM,
+                edgeSampleStepM, form, slopeCorrelationM, bearingCorrelationM, mmp);
+    }
 
     /** @return the settings of the config source, every file validated */
     public static ModelSettings load(ConfigSource source) {
@@ -72,7 +87,32 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
         double iceSigma = ice.number("thickness_sigma_cm", 0.1, 100, "cm");
 
         ConfigNode r = ConfigFiles.open(source, "robustness.yaml");
-        r.allowOnly("sigma", "combination", "edges", "exposure");
+        r.allowOnly("probability_form", "sigma", "correlation_length_m", "ground_pressure",
+                "combination", "edges", "exposure");
+        ProbabilityForm form = ProbabilityForm.parse(r.choiceOr("probability_form", "reliability", "reliability",
+                "study"));
+        ConfigNode cl = r.child("correlation_length_m");
+        cl.allowOnly("slope", "bearing");
+        ConfigNode gp = r.child("ground_pressure");
+        gp.allowOnly("mmp_wheeled_k_by_axles", "mmp_tracked_k");
+        ConfigNode kn = gp.child("mmp_wheeled_k_by_axles");
+        Map<Integer, Double> ks = new LinkedHashMap<>();
+        for (String k : kn.keys()) {
+            int axles;
+            try {
+                axles = Integer.parseInt(k.trim());
+            } catch (NumberFormatException ex) {
+                throw kn.error(k, "is not an axle count (1 .. 12)");
+            }
+            if (axles < 1 || axles > 12) {
+                throw kn.error(k, "is not an axle count (1 .. 12)");
+            }
+            ks.put(axles, kn.number(k, 0.1, 20, ""));
+        }
+        if (ks.isEmpty()) {
+            throw gp.error("mmp_wheeled_k_by_axles", "lists no axle count; give K for at least one (Larminie 1992)");
+        }
+        MmpConstants mmp = new MmpConstants(ks, gp.number("mmp_tracked_k", 0.1, 20, ""));
         ConfigNode sg = r.child("sigma");
         sg.allowOnly("slope_deg", "bearing_moisture_delta_pct", "bearing_temperature_delta_c",
                 "bearing_min_relative");
@@ -103,6 +143,7 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
                 x.number("threat_height_m", 0, 1000, "m"),
                 x.number("target_height_m", 0, 100, "m"),
                 x.number("line_of_sight_step_m", 1, 1000, "m"),
-                x.number("edge_sample_step_m", 1, 1000, "m"));
+                x.number("edge_sample_step_m", 1, 1000, "m"),
+                form, cl.number("slope", 1, 100_000, "m"), cl.number("bearing", 1, 100_000, "m"), mmp);
     }
 }

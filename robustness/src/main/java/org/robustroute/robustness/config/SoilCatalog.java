@@ -9,7 +9,9 @@ import java.util.Map;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.robustness.model.DongBlackSoil;
+import org.robustroute.robustness.model.Frost;
 import org.robustroute.robustness.model.Soil;
+import org.robustroute.robustness.model.SoilProperties;
 import org.robustroute.robustness.model.TableSoil;
 
 /**
@@ -20,17 +22,35 @@ import org.robustroute.robustness.model.TableSoil;
  * @param classSoil           soil name per LAS class
  * @param defaultSoil         soil of classes not listed and of unpaved roads
  * @param topLayerM           depth of the top layer whose moisture rain raises, metres (eq. 3.18)
- * @param frostMinDays        days below 0 C after which the ground counts as frozen
- * @param frostCohesionFactor factor on the cohesion of frozen ground (the study cites 10-100)
+ * @param frost               how frost enters the bearing capacity
+ * @param properties          capacity spread, saturation and frost coefficient per soil name
  */
 public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoil, String defaultSoil,
-                          double topLayerM, double frostMinDays, double frostCohesionFactor) {
+                          double topLayerM, Frost frost, Map<String, SoilProperties> properties) {
     /** The file name inside the config directory. */
     public static final String FILE = "soils.yaml";
+    /** Coefficient of variation of a soil's capacity when neither the soil nor the file gives one (MODELS.md 1). */
+    public static final double DEFAULT_CAPACITY_COV = 0.3;
 
     public SoilCatalog {
         soils = Collections.unmodifiableMap(new LinkedHashMap<>(soils));
         classSoil = Map.copyOf(classSoil);
+        properties = Map.copyOf(properties);
+    }
+
+    /** @return days below 0 C after which the study's frost form counts the ground as frozen */
+    public double frostMinDays() {
+        return frost.minDays();
+    }
+
+    /** @return the properties of the soil (every soil of the catalog has them) */
+    public SoilProperties properties(Soil soil) {
+        SoilProperties p = properties.get(soil.name());
+        if (p == null) {
+            // a soil built outside the catalog (tests): the file's defaults
+            return new SoilProperties(DEFAULT_CAPACITY_COV, 2.65, frost.defaultKCm());
+        }
+        return p;
     }
 
     /** @return the soil under the LAS class (the default soil when the class is not listed) */
@@ -50,16 +70,39 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
     }
 
     static SoilCatalog read(ConfigNode n) {
-        n.allowOnly("top_layer_m", "frost", "soils", "land_class_soil");
+        n.allowOnly("top_layer_m", "capacity_cov", "specific_gravity", "frost", "soils", "land_class_soil");
         double top = n.number("top_layer_m", 0.01, 2, "m");
+        double cov = n.number("capacity_cov", 0.01, 2, "(coefficient of variation)", DEFAULT_CAPACITY_COV);
+        double gs = n.number("specific_gravity", 1.5, 4, "(G_s of the solids)", 2.65);
         ConfigNode frost = n.child("frost");
-        frost.allowOnly("days_below_zero_min", "cohesion_factor");
-        double days = frost.number("days_below_zero_min", 0, 366, "days");
-        double factor = frost.number("cohesion_factor", 1, 1000, "(times the unfrozen cohesion)");
+        frost.allowOnly("form", "days_below_zero_min", "cohesion_factor", "bearing_depth_m", "frozen_strength_kpa",
+                "thaw_capacity_factor", "stefan_k_cm_per_sqrt_c_day");
+        Frost.Form form = frost.choiceOr("form", "depth", "depth", "study").equals("study")
+                ? Frost.Form.STUDY : Frost.Form.DEPTH;
+        Frost f = new Frost(form,
+                frost.number("days_below_zero_min", 0, 366, "days"),
+                frost.number("cohesion_factor", 1, 1000, "(times the unfrozen cohesion)"),
+                frost.number("bearing_depth_m", 0.01, 5, "m"),
+                frost.number("frozen_strength_kpa", 10, 100_000, "kPa"),
+                frost.number("thaw_capacity_factor", 0.01, 1, "(share of the unfrozen capacity)"),
+                frost.number("stefan_k_cm_per_sqrt_c_day", 0.1, 20, "cm per sqrt(C day)"));
         Map<String, Soil> soils = new LinkedHashMap<>();
+        Map<String, SoilProperties> props = new LinkedHashMap<>();
         ConfigNode s = n.child("soils");
         for (String name : s.keys()) {
-            soils.put(name, readSoil(s.child(name), name));
+            ConfigNode sn = s.child(name);
+            Soil soil = readSoil(sn, name);
+            SoilProperties p = new SoilProperties(
+                    sn.number("capacity_cov", 0.01, 2, "(coefficient of variation)", cov),
+                    sn.number("specific_gravity", 1.5, 4, "(G_s of the solids)", gs),
+                    sn.number("stefan_k_cm_per_sqrt_c_day", 0.1, 20, "cm per sqrt(C day)", f.defaultKCm()));
+            if (!(p.saturationPct(soil.dryDensityKgM3()) > 0)) {
+                throw sn.error("dry_density_kg_m3", "and specific_gravity leave no pore space (saturation moisture "
+                        + ConfigNode.fmt(p.saturationPct(soil.dryDensityKgM3())) + " %); the dry density must be"
+                        + " below 1000 * G_s kg/m3");
+            }
+            soils.put(name, soil);
+            props.put(name, p);
         }
         if (soils.isEmpty()) {
             throw new DataException(n.file() + ": section 'soils' lists no soil");
@@ -87,7 +130,7 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
             throw new DataException(n.file() + ": missing field 'land_class_soil.default' (one of "
                     + String.join(", ", soils.keySet()) + ")");
         }
-        return new SoilCatalog(soils, byClass, dflt, top, days, factor);
+        return new SoilCatalog(soils, byClass, dflt, top, f, props);
     }
 
     private static Soil readSoil(ConfigNode n, String name) {
@@ -95,10 +138,12 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
         double gamma = n.number("unit_weight_kn_m3", 5, 30, "kN/m3");
         double rho = n.number("dry_density_kg_m3", 500, 3000, "kg/m3");
         if (model.equals("dong-black-soil")) {
-            n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3");
+            n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3", "capacity_cov", "specific_gravity",
+                    "stefan_k_cm_per_sqrt_c_day");
             return new DongBlackSoil(name, gamma, rho);
         }
-        n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3", "points");
+        n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3", "points", "capacity_cov", "specific_gravity",
+                "stefan_k_cm_per_sqrt_c_day");
         List<double[]> rows = n.rows("points", 3);
         double[] w = new double[rows.size()];
         double[] c = new double[rows.size()];

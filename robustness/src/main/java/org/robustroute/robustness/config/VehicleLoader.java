@@ -28,8 +28,8 @@ public final class VehicleLoader {
 
     static Vehicle read(ConfigNode n, String defaultName) {
         n.allowOnly("name", "kind", "mass_kg", "axles", "axle_loads_kg", "wheels_per_axle", "tyre_radius_m",
-                "tyre_width_m", "tyre_pressure_kpa", "pressure_model", "track_contact_length_m",
-                "track_belt_width_m", "width_m", "track_width_m", "height_m", "com_height_m", "length_m",
+                "tyre_width_m", "tyre_pressure_kpa", "tyre_deflection_m", "pressure_model", "track_contact_length_m",
+                "track_belt_width_m", "road_wheels_per_track", "track_pitch_m", "road_wheel_diameter_m", "width_m", "track_width_m", "height_m", "com_height_m", "length_m",
                 "top_speed_kmh", "offroad_speed_kmh", "land_classes");
         String name = n.text("name", defaultName);
         Vehicle.Kind kind = n.choice("kind", "wheeled", "tracked").equals("tracked")
@@ -42,7 +42,11 @@ public final class VehicleLoader {
         double tyrePressure = Double.NaN;
         double contactLength = Double.NaN;
         double beltWidth = Double.NaN;
-        Vehicle.PressureModel model = Vehicle.PressureModel.PCA;
+        double deflection = Double.NaN;
+        int roadWheels = 0;
+        double pitch = Double.NaN;
+        double roadWheelDiameter = Double.NaN;
+        Vehicle.PressureModel model;
         if (kind == Vehicle.Kind.WHEELED) {
             int axles = n.integer("axles", 1, 12, "axles");
             if (n.has("axle_loads_kg")) {
@@ -67,11 +71,19 @@ public final class VehicleLoader {
             radius = n.number("tyre_radius_m", 0.1, 2.0, "m");
             tyreWidth = n.number("tyre_width_m", 0.05, 1.5, "m");
             tyrePressure = n.number("tyre_pressure_kpa", 50, 1500, "kPa");
-            model = n.choiceOr("pressure_model", "pca", "pca", "mellgren").equals("mellgren")
-                    ? Vehicle.PressureModel.MELLGREN : Vehicle.PressureModel.PCA;
+            model = pressureModel(n.choiceOr("pressure_model", "mmp", "mmp", "mellgren", "pca"));
+            if (n.has("tyre_deflection_m")) {
+                deflection = n.number("tyre_deflection_m", 0.001, radius, "m (at most tyre_radius_m)");
+            }
         } else {
             contactLength = n.number("track_contact_length_m", 0.3, 10, "m");
             beltWidth = n.number("track_belt_width_m", 0.1, 2.0, "m");
+            model = pressureModel(n.choiceOr("pressure_model", "mmp", "mmp", "nominal"));
+            if (model == Vehicle.PressureModel.MMP) {
+                roadWheels = n.integer("road_wheels_per_track", 2, 20, "wheels");
+                pitch = n.number("track_pitch_m", 0.05, 1, "m");
+                roadWheelDiameter = n.number("road_wheel_diameter_m", 0.1, 2, "m");
+            }
         }
         double width = n.number("width_m", 0.5, 6, "m");
         double trackWidth = n.number("track_width_m", 0.3, width, "m (at most width_m)", width);
@@ -101,6 +113,11 @@ public final class VehicleLoader {
             classes.put(cls, lc.number(k, 0.01, 1, "(speed factor)"));
         }
         return new Vehicle(name, kind, mass, axleLoads, wheels, radius, tyreWidth, tyrePressure, contactLength,
-                beltWidth, model, width, trackWidth, height, com, length, top, offRoad, classes);
+                beltWidth, model, width, trackWidth, height, com, length, top, offRoad, classes, deflection, roadWheels, pitch,
+                roadWheelDiameter);
+    }
+
+    private static Vehicle.PressureModel pressureModel(String name) {
+        return Vehicle.PressureModel.valueOf(name.toUpperCase(java.util.Locale.ROOT));
     }
 }

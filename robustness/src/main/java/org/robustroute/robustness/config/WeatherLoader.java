@@ -26,7 +26,7 @@ public final class WeatherLoader {
 
     static Weather read(ConfigNode n, String defaultName) {
         n.allowOnly("name", "season_moisture_pct", "rain_24h_mm", "temperature_c", "days_below_zero",
-                "ice_thickness_cm", "wetness_model");
+                "ice_thickness_cm", "wetness_model", "freezing_index_c_days");
         String wm = n.choiceOr("wetness_model", null, "threshold", "continuous");
         return new Weather(n.text("name", defaultName),
                 n.number("season_moisture_pct", 0, 100, "%"),
@@ -34,7 +34,8 @@ public final class WeatherLoader {
                 n.number("temperature_c", -70, 60, "C"),
                 n.number("days_below_zero", 0, 366, "days", 0),
                 n.number("ice_thickness_cm", 0, 1000, "cm", 0),
-                wm == null ? null : Wetness.Model.parse(wm));
+                wm == null ? null : Wetness.Model.parse(wm),
+                n.number("freezing_index_c_days", 0, 10_000, "C days", Double.NaN));
     }
 
     /**
@@ -48,6 +49,9 @@ public final class WeatherLoader {
         check("temperature_c", w.temperatureC(), -70, 60, "C");
         check("days_below_zero", w.daysBelowZero(), 0, 366, "days");
         check("ice_thickness_cm", w.iceThicknessCm(), 0, 1000, "cm");
+        if (!Double.isNaN(w.freezingIndexCDays())) {
+            check("freezing_index_c_days", w.freezingIndexCDays(), 0, 10_000, "C days");
+        }
         return w;
     }
 

@@ -11,6 +11,9 @@ import java.util.Locale;
  * added with {@link #with(Factor)}.
  */
 public final class RobustnessIndex {
+    /** The factors whose product is the success probability. */
+    public static final List<String> SUCCESS_FACTORS = List.of("slope", "bearing", "exposure");
+
     private final List<Factor> factors;
     private final CombinationRule rule;
     private final double value;
@@ -55,6 +58,24 @@ public final class RobustnessIndex {
         return value;
     }
 
+    /**
+     * The headline figure for an operator (MODELS.md section 2): the chance to arrive without being stopped by the
+     * ground, a slope or a threat, the product of the slope, bearing and exposure factors. Re-routability is a share
+     * of length, not a probability, so it is in the index but not here. The geometric mean of the index hides a real
+     * no-go (bearing 0.1 still scores 0.56), which is why both are shown.
+     *
+     * @return the product of the {@link #SUCCESS_FACTORS} present, in [0, 1]; 1 without any
+     */
+    public double successProbability() {
+        double p = 1;
+        for (Factor f : factors) {
+            if (SUCCESS_FACTORS.contains(f.name())) {
+                p *= f.value();
+            }
+        }
+        return p;
+    }
+
     /** @return the factors in order */
     public List<Factor> factors() {
         return factors;
@@ -89,7 +110,8 @@ public final class RobustnessIndex {
     /** @return a multi-line summary: the index, then one line per factor with its weakest place */
     public String describe() {
         StringBuilder sb = new StringBuilder();
-        sb.append(String.format(Locale.ROOT, "robustness index %.3f (%s)", value, rule.method().configName()));
+        sb.append(String.format(Locale.ROOT, "success probability %.3f, robustness index %.3f (%s)",
+                successProbability(), value, rule.method().configName()));
         for (Factor f : factors) {
             sb.append(String.format(Locale.ROOT, "%n  %-9s %.3f", f.name(), f.value()));
             if (f.hasPlace()) {

@@ -21,8 +21,12 @@ public final class SoilMoisture {
         return 100 * (rainMm / 1000) * WATER_DENSITY_KG_M3 / (topLayerM * dryDensityKgM3);
     }
 
-    /** @return {@code w0 + rise}, percent, capped at 100 */
-    public static double moisture(double seasonMoisturePct, double rainMm, double topLayerM, double dryDensityKgM3) {
-        return Math.min(100, seasonMoisturePct + rise(rainMm, topLayerM, dryDensityKgM3));
+    /**
+     * @param saturationPct the soil's moisture at saturation, percent ({@link SoilProperties#saturationPct})
+     * @return {@code w0 + rise}, percent, capped at saturation: the pores hold no more water, the rest runs off
+     */
+    public static double moisture(double seasonMoisturePct, double rainMm, double topLayerM, double dryDensityKgM3,
+                                  double saturationPct) {
+        return Math.min(saturationPct, seasonMoisturePct + rise(rainMm, topLayerM, dryDensityKgM3));
     }
 }

@@ -44,7 +44,7 @@ class ConfigLoadingTest {
         assertThat(v.massKg()).isEqualTo(15000);
         assertThat(v.axleLoadsKg()).containsExactly(5000, 5000, 5000);
         assertThat(v.kind()).isEqualTo(Vehicle.Kind.WHEELED);
-        assertThat(v.pressureModel()).isEqualTo(Vehicle.PressureModel.PCA);
+        assertThat(v.pressureModel()).isEqualTo(Vehicle.PressureModel.MMP);
         assertThat(v.comHeightM()).isEqualTo(1.45);
         assertThat(v.trackWidthM()).isEqualTo(2.5);
         assertThat(v.topSpeedKmh()).isEqualTo(90);
@@ -55,15 +55,16 @@ class ConfigLoadingTest {
         assertThat(v.speedFactor(4)).isLessThan(v.speedFactor(2));
         assertThat(v.passable(5)).isFalse();
         assertThat(v.passable(6)).isFalse();
-        // PCA contact pressure of the 5000 kg axle: 401.73 kPa (see SoilModelsTest)
-        assertThat(v.contactPressure().pressureKpa()).isCloseTo(401.73, within(0.01));
+        // Larminie MMP of the 15 t 6x6 with the membrane deflection 34.95 mm: 1119.25 kPa (see SoilModelsTest)
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).pressureKpa()).isCloseTo(1119.25, within(0.01));
     }
 
     @Test
     void trackedVehicleLoadsByName() {
         Vehicle v = VehicleLoader.load(TestConfig.source(), "tracked-carrier");
         assertThat(v.kind()).isEqualTo(Vehicle.Kind.TRACKED);
-        assertThat(v.contactPressure().pressureKpa()).isCloseTo(59.44, within(0.01));
+        // Rowland MMP: 1.26 * 120.62 kN / (2 * 5 * 0.38 m * sqrt(0.152 m * 0.61 m)) = 131.35 kPa
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).pressureKpa()).isCloseTo(131.35, within(0.01));
         assertThat(v.passable(5)).isTrue();
     }
 
@@ -249,11 +250,11 @@ class ConfigLoadingTest {
     @Test
     void mellgrenPressureModelFromConfig() throws IOException {
         String text = Files.readString(TestConfig.root().resolve("config/vehicles/radar-truck.yaml"))
-                .replace("pressure_model: pca ", "pressure_model: mellgren ");
+                .replace("pressure_model: mmp ", "pressure_model: mellgren ");
         Vehicle v = VehicleLoader.load(TestConfig.source(), write("m.yaml", text).toString());
         // 24517 N per wheel / (0.55 m * 0.37 m) = 120.47 kPa over the tyre width
-        assertThat(v.contactPressure().pressureKpa()).isCloseTo(120.47, within(0.01));
-        assertThat(v.contactPressure().widthM()).isEqualTo(0.37);
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).pressureKpa()).isCloseTo(120.47, within(0.01));
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).widthM()).isEqualTo(0.37);
     }
 
     @Test

@@ -59,7 +59,8 @@ class RouteRobustnessTest {
     }
 
     @Test
-    void pathRiskIsMinusLogOfTheIndexOverThePhysicalFactors() {
+    void pathRiskIsALowerBoundOfMinusLogOfTheSuccessProbability() {
+        // the search cost sum (l_e / L_c)(-ln P_e) leaves out the per-unit term that the exact figure adds
         Threats t = new Threats(List.of(new PointThreat("op", ThreatKind.EYE_LINEAR, LAT0 + 0.01, LON0 + 0.02,
                 3000, 0.3, 2)), List.of(), "test");
         int uncertain = 0;
@@ -79,26 +80,128 @@ class RouteRobustnessTest {
                     risk += w.risk(e);
                 }
                 RobustnessIndex idx = RouteRobustness.evaluate(p, w);
-                if (idx.value() < 0.999) {
+                double success = idx.successProbability();
+                if (success < 0.999) {
                     uncertain++;
                 }
-                // geometric mean of three factors, weights 1: -ln I = sum over edges of the mean of -ln P_i
-                assertThat(-Math.log(idx.value())).as("seed %d", seed).isCloseTo(risk, within(1e-9 + 1e-9 * risk));
-                // each factor's value is the product of its edge probabilities and its weakest edge is the minimum
+                assertThat(risk).as("seed %d", seed).isLessThanOrEqualTo(-Math.log(success) + 1e-9);
+                // the success probability is the product of the three factors; each weakest edge is on the route
+                assertThat(success).isCloseTo(idx.factor("slope").value() * idx.factor("bearing").value()
+                        * idx.factor("exposure").value(), within(1e-15));
                 for (Factor f : idx.factors()) {
-                    double prod = 1;
+                    assertThat(p.edges()).contains(f.edge());
                     double min = 1;
                     for (int e : p.edges()) {
-                        prod *= w.factorProbability(f.name(), e);
                         min = Math.min(min, w.factorProbability(f.name(), e));
                     }
-                    assertThat(f.value()).isCloseTo(prod, within(1e-12));
-                    assertThat(w.factorProbability(f.name(), f.edge())).isEqualTo(min);
+                    // a factor is never better than its weakest edge alone
+                    assertThat(f.value()).isLessThanOrEqualTo(min + 1e-12);
                 }
             }
         }
         // the check means something only if some routes are not certain
         assertThat(uncertain).isGreaterThan(10);
+    }
+
+    /** A straight chain of edges east of (LAT0, LON0): lengths in m, grades, kinds (true = terrain class 2). */
+    static Graph chain(double[] lengths, float[] grades, boolean[] terrain) {
+        GraphBuilder b = new GraphBuilder();
+        double x = 0;
+        int prev = b.addNode(LAT0, LON0, 400, NodeKind.ROAD);
+        EdgeAttributes a = new EdgeAttributes();
+        for (int i = 0; i < lengths.length; i++) {
+            x += lengths[i];
+            int next = b.addNode(LAT0, LON0 + x / GeoMath.metresPerDegreeLon(LAT0), 400, NodeKind.ROAD);
+            a.reset();
+            a.kind = terrain[i] ? EdgeKind.TERRAIN : EdgeKind.ROAD;
+            a.roadClass = terrain[i] ? RoadClass.NONE : RoadClass.TERTIARY;
+            a.surface = terrain[i] ? Surface.OFFROAD : Surface.ASPHALT;
+            a.landClass = terrain[i] ? 2 : 0;
+            a.grade = grades[i];
+            a.crossSlope = 0;
+            a.lengthM = lengths[i];
+            b.addEdge(prev, next, a, null);
+            prev = next;
+        }
+        return b.build();
+    }
+
+    /** The same chain with every edge split into two halves of the same ground. */
+    static Graph split(double[] lengths, float[] grades, boolean[] terrain) {
+        int n = lengths.length;
+        double[] l = new double[2 * n];
+        float[] g = new float[2 * n];
+        boolean[] t = new boolean[2 * n];
+        for (int i = 0; i < n; i++) {
+            l[2 * i] = lengths[i] / 2;
+            l[2 * i + 1] = lengths[i] / 2;
+            g[2 * i] = grades[i];
+            g[2 * i + 1] = grades[i];
+            t[2 * i] = terrain[i];
+            t[2 * i + 1] = terrain[i];
+        }
+        return chain(l, g, t);
+    }
+
+    private static RobustnessIndex scoreWholeChain(Graph g, String weather) {
+        ConditionsWeighting w = new ConditionsWeighting(g, SPEEDS,
+                Conditions.load(TestConfig.source(), null, weather, null));
+        int[] edges = new int[g.edgeCount()];
+        for (int e = 0; e < edges.length; e++) {
+            edges[e] = e;
+        }
+        return RouteRobustness.evaluate(EdgePath.ofEdges(w, edges, 0), w);
+    }
+
+    @Test
+    void splittingEveryEdgeGivesIdenticalFactors() {
+        // terrain with grades near the 33.0 deg dry off-road limit (P_slope < 1), then road, then terrain again
+        double[] len = {40, 120, 60, 300, 80, 200};
+        float[] grade = {0.55f, 0.60f, 0.58f, 0.02f, 0.62f, 0.50f};
+        boolean[] terrain = {true, true, true, false, true, true};
+        for (String weather : List.of("dry-summer", "after-rain")) {
+            RobustnessIndex whole = scoreWholeChain(chain(len, grade, terrain), weather);
+            RobustnessIndex halves = scoreWholeChain(split(len, grade, terrain), weather);
+            for (Factor f : whole.factors()) {
+                double a = -Math.log(f.value());
+                double b = -Math.log(halves.factor(f.name()).value());
+                assertThat(b).as("%s %s", weather, f.name()).isCloseTo(a, within(1e-9 * Math.max(1, a)));
+            }
+        }
+        // the slope factor is really uncertain here, so the identity means something
+        assertThat(scoreWholeChain(chain(len, grade, terrain), "dry-summer").factor("slope").value())
+                .isBetween(0.01, 0.99);
+    }
+
+    @Test
+    void unitCountsItsWeakestEdgeOncePlusItsLengthOverTheCorrelationLength() {
+        // one terrain unit of 40 + 120 + 60 = 220 m whose steepest edge (grade 0.62 = 31.80 deg vs 33.02 deg dry
+        // off-road) has P_min = Phi(1.22); the road after it is certain; L_slope = 100 m:
+        // -ln P = (1 + 220 / 100)(-ln P_min)
+        Graph g = chain(new double[]{40, 120, 60, 500}, new float[]{0.55f, 0.62f, 0.58f, 0}, new boolean[]{true,
+            true, true, false});
+        ConditionsWeighting w = new ConditionsWeighting(g, SPEEDS,
+                Conditions.load(TestConfig.source(), null, "dry-summer", null));
+        double pMin = w.slopeProbability(1);
+        assertThat(pMin).isCloseTo(org.robustroute.robustness.model.SuccessProbability.phi(
+                Math.toDegrees(Math.atan(0.65) - Math.atan(0.62))), within(1e-6));
+        Factor slope = RouteRobustness.evaluate(EdgePath.ofEdges(w, new int[]{0, 1, 2, 3}, 0), w).factor("slope");
+        assertThat(-Math.log(slope.value())).isCloseTo(3.2 * -Math.log(pMin), within(1e-9));
+        assertThat(slope.edge()).isEqualTo(1);
+        assertThat(slope.reason()).startsWith("weakest unit 220 m from 0 m along, P_min " + String.format(
+                java.util.Locale.ROOT, "%.4f", pMin));
+    }
+
+    @Test
+    void aSingleShortBadSpotCountsFully() {
+        // a 20 m steep spot inside 2 km of flat road: the factor is at most the spot's own P
+        Graph g = chain(new double[]{1000, 20, 1000}, new float[]{0, 0.63f, 0}, new boolean[]{false, true, false});
+        ConditionsWeighting w = new ConditionsWeighting(g, SPEEDS,
+                Conditions.load(TestConfig.source(), null, "dry-summer", null));
+        Factor slope = RouteRobustness.evaluate(EdgePath.ofEdges(w, new int[]{0, 1, 2}, 0), w).factor("slope");
+        assertThat(w.slopeProbability(1)).isLessThan(0.9);
+        assertThat(slope.value()).isLessThanOrEqualTo(w.slopeProbability(1));
+        assertThat(slope.value()).isCloseTo(Math.pow(w.slopeProbability(1), 1.2), within(1e-9));
     }
 
     @Test

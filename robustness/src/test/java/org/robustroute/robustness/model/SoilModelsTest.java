@@ -8,12 +8,33 @@ import org.junit.jupiter.api.Test;
 class SoilModelsTest {
 
     @Test
-    void wheelPressureByPcaOfTheRadarTruckAxle() {
+    void wheelPressureByPcaOfTheRadarTruckAxleIsTheTyrePressure() {
         // axle 5000 kg * 9.80665 = 49033 N over 2 tyres at 350 kPa: A = 49033 / 700000 = 0.070048 m2,
-        // h = 0.8712 sqrt(A / 0.5227) = 0.31892 m, b = 0.6 h = 0.19135 m, p = P / (2 h b) = 401.73 kPa
+        // L = sqrt(A / 0.5227) = 0.36607 m, b = 0.6 L = 0.21964 m (not the study's 0.6 h = 0.19135 m),
+        // p = P / (2 * 0.8712 L * 0.6 L) = 349.99 kPa: the tyre pressure up to the rounding of 0.5227
         ContactPressure p = WheelPressure.pca(5000 * 9.80665, 2, 350);
-        assertThat(p.widthM()).isCloseTo(0.19135, within(1e-5));
-        assertThat(p.pressureKpa()).isCloseTo(401.73, within(0.01));
+        assertThat(p.widthM()).isCloseTo(0.21964, within(1e-5));
+        assertThat(p.pressureKpa()).isCloseTo(349.99, within(0.01));
+    }
+
+    @Test
+    void meanMaximumPressureOfTheRadarTruckByLarminie() {
+        // W = 147.10 kN on 6 wheels of b 0.37 m, d 1.1 m; membrane deflection 24517 N / (pi * 350 kPa *
+        // sqrt(0.37 * 1.1)) = 34.95 mm; MMP = 3.90 * 147.10 / (6 * 0.37^0.85 * 1.1^1.15 * sqrt(0.03495 / 1.1))
+        // = 573.69 / (6 * 0.42948 * 1.11578 * 0.17825) = 1119.25 kPa
+        double delta = WheelPressure.membraneDeflectionM(15000 * 9.80665 / 6, 350, 0.37, 1.1);
+        assertThat(delta).isCloseTo(0.03495, within(1e-5));
+        ContactPressure p = WheelPressure.mmpWheeled(15000 * 9.80665 / 1000, 6, 0.37, 1.1, delta, 3.90);
+        assertThat(p.pressureKpa()).isCloseTo(1119.25, within(0.01));
+        assertThat(p.widthM()).isEqualTo(0.37);
+    }
+
+    @Test
+    void meanMaximumPressureOfATrackByRowland() {
+        // 12300 kg: W = 120.62 kN; 1.26 W / (2 * 5 * 0.38 * sqrt(0.152 * 0.61)) = 151.98 / 1.1571 = 131.35 kPa
+        ContactPressure p = WheelPressure.mmpTracked(12300 * 9.80665 / 1000, 5, 0.38, 0.152, 0.61, 1.26);
+        assertThat(p.pressureKpa()).isCloseTo(131.35, within(0.01));
+        assertThat(p.widthM()).isEqualTo(0.38);
     }
 
     @Test
@@ -87,8 +108,12 @@ class SoilModelsTest {
     void rainRaisesTheTopLayerMoisture() {
         // 15 mm on a 0.1 m layer of dry density 1300: 100 * 0.015 * 1000 / (0.1 * 1300) = 11.538 %
         assertThat(SoilMoisture.rise(15, 0.1, 1300)).isCloseTo(11.538, within(1e-3));
-        assertThat(SoilMoisture.moisture(26, 15, 0.1, 1300)).isCloseTo(37.538, within(1e-3));
-        assertThat(SoilMoisture.moisture(95, 100, 0.1, 1300)).isEqualTo(100);
+        double wsat = new SoilProperties(0.3, 2.65, 4).saturationPct(1300);
+        // w_sat = 100 (1000 / 1300 - 1 / 2.65) = 39.187 %
+        assertThat(wsat).isCloseTo(39.187, within(1e-3));
+        assertThat(SoilMoisture.moisture(26, 15, 0.1, 1300, wsat)).isCloseTo(37.538, within(1e-3));
+        // 30 mm on 26 %: 26 + 23.1 = 49.1 % would be wetter than the pores hold
+        assertThat(SoilMoisture.moisture(26, 30, 0.1, 1300, wsat)).isEqualTo(wsat);
     }
 
     @Test
