@@ -60,3 +60,14 @@ osm_surfaces:
   concrete: [concrete]
   gravel:   [gravel, compacted, fine_gravel, pebblestone]
   offroad:  [unpaved, ground, dirt, earth, grass, grass_paver, mud, sand]
+
+# osm_track_types: the friction category of a track (any way) with an OSM tracktype=* but no known surface=*
+# (MODELS.md section 4; surface wins where both are tagged). grade1 is solid (paved or heavily compacted), grade2
+# mostly gravel, grade3 a mix of hard and soft material (counted as gravel: firm enough to carry, gravel
+# friction), grade4 and grade5 mostly soil and grass: off-road soil, checked for bearing capacity.
+osm_track_types:
+  grade1: asphalt
+  grade2: gravel
+  grade3: gravel
+  grade4: offroad
+  grade5: offroad

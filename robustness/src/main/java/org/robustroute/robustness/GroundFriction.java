@@ -6,9 +6,9 @@ import org.robustroute.robustness.model.FrictionTable;
 import org.robustroute.robustness.model.Wetness;
 
 /**
- * The friction a surface offers under a weather (MODELS.md sections 4 and 7): frozen ground turns off-road into
- * snow; below 0 C after precipitation, wet paved roads turn to ice; otherwise mu moves from dry to wet with the
- * wetness model.
+ * The friction a surface offers under a weather (MODELS.md sections 4 and 7): frozen ground, or precipitation
+ * below 0 C (snow), turns off-road into snow; below 0 C after precipitation, wet paved and gravel roads turn to
+ * ice; otherwise mu moves from dry to wet with the wetness model.
  */
 public final class GroundFriction {
     private final FrictionTable table;
@@ -38,10 +38,13 @@ public final class GroundFriction {
 
     /** @return what the weather makes of the stored surface */
     public FrictionSurface effective(FrictionSurface stored) {
-        if (stored == FrictionSurface.OFFROAD && frozenGround) {
+        boolean freezing = weather.temperatureC() < 0;
+        if (stored == FrictionSurface.OFFROAD && (frozenGround || weather.precipitationIsSnow())) {
             return FrictionSurface.SNOW;
         }
-        if (stored.isPaved() && weather.temperatureC() < 0 && weather.hadPrecipitation() && wetShare > 0) {
+        // wet gravel freezes as wet asphalt does (MODELS.md 7): a film of ice on the stones
+        if ((stored.isPaved() || stored == FrictionSurface.GRAVEL) && freezing && weather.hadPrecipitation()
+                && wetShare > 0) {
             return FrictionSurface.ICE;
         }
         return stored;

@@ -393,7 +393,7 @@ public final class OsmRoadReader {
         k.roadClass = c;
         k.direction = dir;
         k.flags = WayTags.flags(tags);
-        k.surface = surfaces.surface(tags.get("surface"), c);
+        k.surface = surfaces.surface(tags.get("surface"), tags.get("tracktype"), c);
         k.name = WayTags.name(tags);
         String ms = tags.get("maxspeed");
         String msKey = "maxspeed";

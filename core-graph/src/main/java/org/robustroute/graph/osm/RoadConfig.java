@@ -98,7 +98,19 @@ public final class RoadConfig {
                 }
             }
         }
-        return new SurfaceRules(byValue, classDefault);
+        Map<String, Surface> byTrackType = new HashMap<>();
+        JsonNode tracks = root.get("osm_track_types");
+        if (tracks != null && !tracks.isNull()) {
+            if (!tracks.isObject()) {
+                throw new DataException(where + ": field 'osm_track_types' must map OSM tracktype values (grade1 .."
+                        + " grade5) to friction categories (" + categories() + ")");
+            }
+            for (Map.Entry<String, JsonNode> e : tracks.properties()) {
+                byTrackType.put(e.getKey().trim().toLowerCase(Locale.ROOT),
+                        category(e.getValue().asText(), where, "osm_track_types." + e.getKey()));
+            }
+        }
+        return new SurfaceRules(byValue, classDefault, byTrackType);
     }
 
     private static Surface category(String name) {

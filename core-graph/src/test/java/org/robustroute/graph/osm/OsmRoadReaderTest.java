@@ -261,6 +261,16 @@ class OsmRoadReaderTest {
     }
 
     @Test
+    void trackSurfaceFollowsTracktypeUnlessSurfaceIsTagged() {
+        Graph g = read("tracktypes.osm");
+        assertThat(edgesOfWay(g, 801)).isNotEmpty().allSatisfy(e -> assertThat(g.surface(e)).isEqualTo(Surface.ASPHALT));
+        assertThat(edgesOfWay(g, 802)).isNotEmpty().allSatisfy(e -> assertThat(g.surface(e)).isEqualTo(Surface.GRAVEL));
+        assertThat(edgesOfWay(g, 803)).isNotEmpty().allSatisfy(e -> assertThat(g.surface(e)).isEqualTo(Surface.OFFROAD));
+        assertThat(edgesOfWay(g, 804)).as("surface=grass wins over grade1").isNotEmpty()
+                .allSatisfy(e -> assertThat(g.surface(e)).isEqualTo(Surface.OFFROAD));
+    }
+
+    @Test
     void missingNodeSplitsTheWayAndIsACountedWarning() {
         Graph g = read("missing-node.osm");
         List<Integer> es = edgesOfWay(g, 600);

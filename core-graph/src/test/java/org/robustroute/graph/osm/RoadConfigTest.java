@@ -121,6 +121,32 @@ class RoadConfigTest {
     }
 
     @Test
+    void trackWithoutSurfaceTakesItsTracktypeAndSurfaceWins() {
+        SurfaceRules r = RoadConfig.loadSurfaces(new ConfigSource(null));
+        // grade1 firm (paved-like), grade2 and grade3 gravel, grade4 and grade5 soil
+        assertThat(r.surface(null, "grade1", RoadClass.TRACK)).isEqualTo(Surface.ASPHALT);
+        assertThat(r.surface(null, "grade2", RoadClass.TRACK)).isEqualTo(Surface.GRAVEL);
+        assertThat(r.surface(null, "grade3", RoadClass.TRACK)).isEqualTo(Surface.GRAVEL);
+        assertThat(r.surface(null, "grade4", RoadClass.TRACK)).isEqualTo(Surface.OFFROAD);
+        assertThat(r.surface(null, "Grade5 ", RoadClass.TRACK)).isEqualTo(Surface.OFFROAD);
+        // surface says what the ground is and wins; an unknown tracktype gives the class default
+        assertThat(r.surface("grass", "grade1", RoadClass.TRACK)).isEqualTo(Surface.OFFROAD);
+        assertThat(r.surface("asphalt", "grade5", RoadClass.TRACK)).isEqualTo(Surface.ASPHALT);
+        assertThat(r.surface(null, "grade9", RoadClass.TRACK)).isEqualTo(Surface.OFFROAD);
+        assertThat(r.surface("unknown_value", "grade2", RoadClass.TRACK)).isEqualTo(Surface.GRAVEL);
+    }
+
+    @Test
+    void unknownTracktypeCategoryNamesFileAndField() {
+        assertThatThrownBy(() -> {
+            Files.writeString(dir.resolve("roads.yaml"), "highways:\n  primary: { speed_kmh: 50 }\n"
+                    + "osm_surfaces:\n  asphalt: [paved]\nosm_track_types:\n  grade1: tarmac\n");
+            RoadConfig.loadSurfaces(new ConfigSource(dir));
+        }).isInstanceOf(DataException.class)
+                .hasMessageContaining("field 'osm_track_types.grade1': unknown surface category 'tarmac'");
+    }
+
+    @Test
     void unknownSurfaceCategoryNamesFileAndField() {
         assertThatThrownBy(() -> {
             Files.writeString(dir.resolve("roads.yaml"), "highways:\n  primary: { speed_kmh: 50 }\n"
