@@ -72,11 +72,11 @@ class BearingModelTest {
 
     @Test
     void defaultTruckLosesBlackSoilBetween28And36Percent() {
-        // the weighting closes an edge below edges.min_success_probability (0.05): about 29.6 % moisture
+        // the weighting closes an edge below edges.min_success_probability (0.05): at 29.45 % moisture
         BearingModel m = new BearingModel(settings, truck);
         double cut = cutOff(m, black, mild, 20, 40, settings.minEdgeProbability());
         assertThat(cut).isBetween(28.0, 36.0);
-        assertThat(cut).isCloseTo(29.6, within(0.2));
+        assertThat(cut).isCloseTo(29.45, within(0.02));
         assertThat(m.assessAt(black, 36, mild).probability()).isLessThan(1e-9);
     }
 

@@ -23,13 +23,18 @@ class TrafficabilityCommandTest {
     void defaultTruckInDrySummer() {
         CliRun.Run r = run("trafficability", "--config", config());
         assertThat(r.exit()).as(r.err()).isZero();
-        assertThat(r.out()).contains("vehicle radar-truck: wheeled, 15000 kg, ground pressure 401.7 kPa")
+        // Larminie's MMP of the 6x6 (the default pressure model), see SoilModelsTest
+        assertThat(r.out()).contains("vehicle radar-truck: wheeled, 15000 kg, ground pressure 1119.2 kPa over a 0.370 m"
+                        + " contact (mmp)")
                 .contains("tipping angle 40.8 deg, ice needed 65.5 cm")
                 .contains("weather dry-summer")
                 // asphalt: atan(0.75) = 36.9 deg dry, atan(0.45) = 24.2 deg wet
                 .containsPattern("asphalt\\s+0\\.75\\s+36\\.9\\s+0\\.45\\s+24\\.2\\s+36\\.9 deg as asphalt")
                 .contains("soil black-soil: now 18.0 % moisture")
-                .contains("stops carrying radar-truck at 32.4")
+                .contains("bearing: reliability form, an edge closes below P 0.05")
+                .contains("soil black-soil: now 18.0 % moisture (saturation 39.2 %), frost depth 0 cm")
+                // the edge threshold 0.05 is crossed at 29.45 % (BearingModelTest)
+                .contains("stops carrying radar-truck at 29.45 % moisture (Terzaghi, P below 0.05)")
                 .contains("soil gypseous-soil");
     }
 
@@ -37,10 +42,13 @@ class TrafficabilityCommandTest {
     void frozenWeatherShowsSnowOffRoadAndFrozenGround() {
         CliRun.Run r = run("trafficability", "--config", config(), "--weather", "frozen", "--vehicle", "tracked-carrier");
         assertThat(r.exit()).as(r.err()).isZero();
-        assertThat(r.out()).contains("vehicle tracked-carrier: tracked, 12300 kg, ground pressure 59.4 kPa")
+        // Rowland's MMP of the tracks; 10 days at -8 C freeze 4 cm * sqrt(80) = 36 cm deep, below the 30 cm
+        // bearing depth: frozen ground carries with 3000 kPa
+        assertThat(r.out()).contains("vehicle tracked-carrier: tracked, 12300 kg, ground pressure 131.3 kPa")
                 .contains("ground frozen")
                 .containsPattern("offroad .* 8\\.5 deg as snow")
-                .contains("(frozen)");
+                .contains("soil black-soil: now 25.0 % moisture (saturation 39.2 %) (frozen), frost depth 36 cm, q_f 3000"
+                        + " kPa, P 1.000 -> open");
     }
 
     @Test
