@@ -28,6 +28,13 @@ ground_pressure:
   mmp_wheeled_k_by_axles: { 2: 3.65, 3: 3.90, 4: 4.35 }
   mmp_tracked_k: 1.26
 
+# The default route of `route --vehicle/--weather/--threats`, the demo and the GUI (MODELS.md section 2): the fastest
+# route whose success probability (slope x bearing x exposure) reaches min_success_probability, taken from the time
+# vs robustness front; where none does, the most robust candidate, with a message. `route --min-success P` overrides.
+default_route:
+  min_success_probability: 0.9
+  candidates: 8                     # routes of the front scored exactly, at most (fastest and most robust included)
+
 combination:
   method: geometric_mean            # product | geometric_mean (weighted, eq. 3.2-3.3) | minimum
   weights:                          # factor weights of the geometric mean (non-negative)

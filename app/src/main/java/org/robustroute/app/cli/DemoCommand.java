@@ -29,7 +29,9 @@ import org.robustroute.graph.alt.ParetoRoute;
 import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.index.RobustEnoughRoute;
 import org.robustroute.robustness.index.RobustnessIndex;
+import org.robustroute.robustness.index.RouteRobustness;
 import org.robustroute.robustness.sim.RouteSimulation;
 import org.robustroute.robustness.sim.EdgeLocator;
 import org.robustroute.robustness.sim.RoadblockSimulator;
@@ -118,9 +120,24 @@ public final class DemoCommand implements Callable<Integer> {
                 + "(south-west) ===%n", VEHICLE, weather, START, DESTINATION);
         List<EdgePath> paths = new ArrayList<>();
         List<String> labels = new ArrayList<>();
+        // the default route of `route --weather`: the fastest whose success probability reaches the target
+        RobustEnoughRoute.Choice choice = RobustEnoughRoute.choose(w, from, to);
+        System.out.println("default route: " + choice.message());
+        boolean defaultIsFastest = choice.chosen().path().edges().length == set.routes().get(0).path().edges().length
+                && java.util.Arrays.equals(choice.chosen().path().edges(), set.routes().get(0).path().edges());
+        if (!defaultIsFastest) {
+            EdgePath d = choice.chosen().path();
+            System.out.printf(Locale.ROOT, "%ndefault (robust enough): %s, %s, off-road %s%n",
+                    CliSupport.formatLength(d.lengthM()), CliSupport.formatDuration(d.timeS()),
+                    CliSupport.formatLength(offRoadM(d)));
+            System.out.print(RouteDescription.format(d));
+            System.out.println("    crosses the river on: " + bridges(d));
+            paths.add(d);
+            labels.add("default");
+        }
         for (int i = 0; i < set.routes().size(); i++) {
             Alternative alt = set.routes().get(i);
-            String label = i == 0 ? "fastest" : "alternative " + i;
+            String label = i == 0 ? (defaultIsFastest ? "fastest (default)" : "fastest") : "alternative " + i;
             System.out.printf(Locale.ROOT, "%n%s: %s, %s, stretch %.3f, sharing with fastest %.0f %%, off-road %s%n",
                     label, CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()),
                     alt.stretch(), 100 * alt.sharingWithBest(), CliSupport.formatLength(offRoadM(alt.path())));
@@ -140,8 +157,9 @@ public final class DemoCommand implements Callable<Integer> {
             RobustnessIndex ri = SimulateCommand.index(setup, cs, sim);
             routes.add(new SimulatedRoute(labels.get(i), sim, ri));
             RouteStatistics st = sim.statistics();
-            System.out.printf(Locale.ROOT, "    %-14s index %.3f (%s); %d blocks: mean %s, P90 %s, worst %s, "
-                            + "cut %.1f %% of the length%n", labels.get(i), ri.value(), factors(ri), st.points(),
+            System.out.printf(Locale.ROOT, "    %-14s success probability %.3f, index %.3f (%s); %d blocks: mean %s,"
+                            + " P90 %s, worst %s, cut %.1f %% of the length%n", labels.get(i),
+                    ri.successProbability(), ri.value(), factors(ri), st.points(),
                     CliSupport.formatDuration(st.mean()), st.p90() == Double.POSITIVE_INFINITY ? "cut"
                             : CliSupport.formatDuration(st.p90()), CliSupport.formatDuration(st.maxFinite()),
                     100 * st.cutShare());
@@ -149,6 +167,7 @@ public final class DemoCommand implements Callable<Integer> {
                 System.out.println("        weakest: " + ri.weakest().name() + " - " + ri.weakest().reason());
             }
             Map<String, Object> f = new LinkedHashMap<>();
+            f.put("success_probability", ri.successProbability());
             f.put("robustness_index", ri.value());
             f.put("penalty_mean_s", st.mean());
             f.put("penalty_p90_s", st.p90());
@@ -165,6 +184,7 @@ public final class DemoCommand implements Callable<Integer> {
         about.put("to", DESTINATION);
         about.put("vehicle", VEHICLE);
         about.put("weather", weather);
+        about.put("default_route", choice.message());
         about.put("penalty_unit", "s");
         RouteExports.write(RouteExports.of(paths, labels, figures), dir.resolve("routes.geojson"),
                 dir.resolve("routes.gpx"));
@@ -183,9 +203,10 @@ public final class DemoCommand implements Callable<Integer> {
         System.out.printf(Locale.ROOT, "%n=== time against robustness (%s, %s): %d route(s) on the front ===%n",
                 VEHICLE, WEATHERS.get(0), front.size());
         for (ParetoRoute r : front) {
+            // the exact figure (ground units), not the search's edge-additive estimate
             System.out.printf(Locale.ROOT, "    %-12s %7.1f s, success probability %.4f (lambda %.1f s)%n",
-                    r.kind().name().toLowerCase(Locale.ROOT).replace('_', '-'), r.timeS(), r.probability(),
-                    r.lambda());
+                    r.kind().name().toLowerCase(Locale.ROOT).replace('_', '-'), r.timeS(),
+                    RouteRobustness.evaluate(r.path(), w).successProbability(), r.lambda());
         }
     }
 

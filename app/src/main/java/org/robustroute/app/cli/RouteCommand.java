@@ -26,6 +26,7 @@ import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
+import org.robustroute.robustness.index.RobustEnoughRoute;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -73,6 +74,12 @@ public final class RouteCommand implements Callable<Integer> {
     @Mixin
     ConditionsOptions conditionOptions;
 
+    @Option(names = "--min-success", paramLabel = "P", description = "with the vehicle model: the success probability"
+            + " (slope x bearing x exposure) the default route must reach, 0 .. 1; the fastest route reaching it is"
+            + " taken, else the most robust (default: default_route.min_success_probability of"
+            + " config/robustness.yaml)")
+    Double minSuccess;
+
     @Option(names = "--pareto", description = "print the supported Pareto front of time against robustness: the "
             + "fastest, the most robust and the distinct trade-offs, no two closer than the gaps of "
             + "config/pareto.yaml (needs the vehicle and weather model; without --vehicle/--weather the defaults "
@@ -112,6 +119,10 @@ public final class RouteCommand implements Callable<Integer> {
             printAlternatives(w, cs, points.get(0), points.get(1));
             return 0;
         }
+        if (conditions != null && via.isEmpty() && weighting.equalsIgnoreCase("fastest")) {
+            printRobustEnough(points.get(0), points.get(1));
+            return 0;
+        }
         Router router = new Router(w, kind);
         EdgePath p = router.routeVia(points);
         if (p == null) {
@@ -125,6 +136,31 @@ public final class RouteCommand implements Callable<Integer> {
         System.out.print(RouteConditions.describe(conditions, p));
         RouteExports.write(List.of(p), List.of("route"), geojson, gpx);
         return 0;
+    }
+
+    /** The default route under conditions: the fastest whose success probability reaches the target. */
+    private void printRobustEnough(Snap a, Snap b) {
+        var s = conditions.conditions().settings();
+        double target = minSuccess != null ? minSuccess : s.defaultRouteMinSuccess();
+        if (!(target >= 0 && target <= 1)) {
+            throw new DataException("--min-success " + target + " is outside the allowed range 0 .. 1");
+        }
+        RobustEnoughRoute.Choice c = RobustEnoughRoute.choose(conditions, a, b, target, s.defaultRouteCandidates());
+        if (c == null) {
+            throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
+                    + graph.file() + " for this vehicle and weather");
+        }
+        EdgePath p = c.chosen().path();
+        System.out.printf(Locale.ROOT, "route (%s, robust enough): %s, %s%n", conditions.name(),
+                CliSupport.formatLength(p.lengthM()), CliSupport.formatDuration(p.timeS()));
+        System.out.println(c.message());
+        System.out.print(RouteDescription.format(p));
+        System.out.print(RouteConditions.describe(conditions, p));
+        java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
+        f.put("target_success_probability", target);
+        f.put("reaches_target", c.reachesTarget());
+        RouteConditions.addFigures(conditions, p, f);
+        RouteExports.write(RouteExports.of(List.of(p), List.of("route"), List.of(f)), geojson, gpx);
     }
 
     private void printPareto(Snap a, Snap b, ParetoGaps gaps) {
@@ -144,15 +180,17 @@ public final class RouteCommand implements Callable<Integer> {
                 case MOST_ROBUST -> "most robust";
                 case TRADE_OFF -> "trade-off " + (++tradeOff);
             };
+            // the exact success probability (ground units), not the search's edge-additive estimate
+            double success = org.robustroute.robustness.index.RouteRobustness.evaluate(r.path(), conditions)
+                    .successProbability();
             System.out.printf(Locale.ROOT, "%s: %s, %s (%.1f s), success probability %.4f, lambda %.1f s%n", label,
                     CliSupport.formatLength(r.path().lengthM()), CliSupport.formatDuration(r.timeS()), r.timeS(),
-                    r.probability(), r.lambda());
+                    success, r.lambda());
             System.out.print(RouteDescription.format(r.path()));
             System.out.print(RouteConditions.describe(conditions, r.path()));
             paths.add(r.path());
             labels.add(label);
             java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
-            f.put("success_probability", r.probability());
             f.put("lambda_s", r.lambda());
             RouteConditions.addFigures(conditions, r.path(), f);
             figures.add(f);
@@ -202,7 +240,7 @@ public final class RouteCommand implements Callable<Integer> {
 
     private Weighting weighting(Graph g, ConfigSource cs, RoutingConfig rc) {
         Weighting time = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        if (pareto || conditionOptions.requested()) {
+        if (pareto || conditionOptions.requested() || minSuccess != null) {
             conditions = new org.robustroute.robustness.ConditionsWeighting(g, RoadConfig.load(cs),
                     conditionOptions.load(cs));
             time = conditions;

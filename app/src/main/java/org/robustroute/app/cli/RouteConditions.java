@@ -30,6 +30,7 @@ final class RouteConditions {
             return;
         }
         org.robustroute.robustness.index.RobustnessIndex idx = RouteRobustness.evaluate(p, cw);
+        figures.put("success_probability", idx.successProbability());
         figures.put("robustness_index", idx.value());
         for (org.robustroute.robustness.index.Factor f : idx.factors()) {
             figures.put("robustness_" + f.name(), f.value());

@@ -225,12 +225,15 @@ public final class SimulateCommand implements Callable<Integer> {
         for (SimulatedRoute r : routes) {
             RouteStatistics st = r.simulation().statistics();
             System.out.printf(Locale.ROOT, "%s: %s, %s; %d points, mean penalty %s, P90 %s, max %s, cut at %d points;"
-                            + " re-routable within %.0f min: %.1f %% of the length; robustness index %.3f%n",
+                            + " re-routable within %.0f min: %.1f %% of the length; success probability %s,"
+                            + " robustness index %.3f%n",
                     r.label(), CliSupport.formatLength(r.simulation().lengthM()),
                     CliSupport.formatDuration(r.simulation().routeCost()), st.points(),
                     CliSupport.formatDuration(st.mean()), st.p90() == Double.POSITIVE_INFINITY ? "cut"
                             : CliSupport.formatDuration(st.p90()), CliSupport.formatDuration(st.maxFinite()),
                     st.cutPoints(), s.toleranceS() / 60, 100 * st.reroutability(),
+                    r.index() == null || r.index().factor("bearing") == null ? "n/a (no vehicle model)"
+                            : String.format(Locale.ROOT, "%.3f", r.index().successProbability()),
                     r.index() == null ? Double.NaN : r.index().value());
             if (!Double.isNaN(st.ciLow())) {
                 System.out.printf(Locale.ROOT, "  mean penalty 95 %% CI: %.1f .. %.1f s%n", st.ciLow(), st.ciHigh());

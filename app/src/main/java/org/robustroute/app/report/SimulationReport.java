@@ -81,6 +81,7 @@ public final class SimulationReport {
         if (r.index() != null) {
             ObjectNode idx = n.putObject("robustness_index");
             idx.put("value", r.index().value());
+            idx.put("success_probability", r.index().successProbability());
             ArrayNode fs = idx.putArray("factors");
             for (Factor f : r.index().factors()) {
                 ObjectNode fn = fs.addObject();

@@ -48,7 +48,8 @@ class RouteConditionsCommandTest {
         CliRun.Run wet = route("--weather", "after-rain");
         assertThat(dry.exit()).as(dry.err()).isZero();
         assertThat(wet.exit()).as(wet.err()).isZero();
-        assertThat(dry.out()).contains("conditions(radar-truck, dry-summer)").contains("robustness index 0.9")
+        // dry fields at 18 % carry the truck with design q_f 5 times its MMP: the route is certain
+        assertThat(dry.out()).contains("conditions(radar-truck, dry-summer)").contains("robustness index 1.000")
                 .contains("bearing").contains("slope").contains("exposure");
         assertThat(wet.out()).contains("conditions(radar-truck, after-rain)").contains("robustness index");
         // dry ground carries the truck across the fields; wet ground does not, so the wet route keeps to roads
@@ -85,6 +86,26 @@ class RouteConditionsCommandTest {
                 .matcher(out);
         assertThat(x.find()).as(name + " in " + out).isTrue();
         return Double.parseDouble(x.group(1));
+    }
+
+    @Test
+    void defaultRouteUnderConditionsIsTheFastestReachingTheTargetAndShowsItsSuccessProbability() throws Exception {
+        Path out = dir.resolve("default.geojson");
+        CliRun.Run r = route("--weather", "dry-summer", "--geojson", out.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("route (conditions(radar-truck, dry-summer), robust enough):")
+                .containsPattern("success probability 1\\.000 reaches the target 0\\.90")
+                .containsPattern("success probability 1\\.000, robustness index 1\\.000");
+        String json = java.nio.file.Files.readString(out);
+        assertThat(json).contains("\"success_probability\"").contains("\"robustness_index\"")
+                .contains("\"target_success_probability\"");
+    }
+
+    @Test
+    void minSuccessOutsideZeroToOneIsOneLine() {
+        CliRun.Run r = route("--weather", "dry-summer", "--min-success", "1.5");
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err().strip()).isEqualTo("error: --min-success 1.5 is outside the allowed range 0 .. 1");
     }
 
     @Test

@@ -38,6 +38,8 @@ import org.robustroute.robustness.model.Wetness;
  * @param slopeCorrelationM        correlation length L_c of the slope factor along a route, metres
  * @param bearingCorrelationM      correlation length L_c of the bearing factor along a route, metres
  * @param mmp                      constants of the mean maximum pressure formulas
+ * @param defaultRouteMinSuccess   success probability the default route under conditions must reach
+ * @param defaultRouteCandidates   routes of the time vs robustness front scored for the default route, at most
  */
 public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog soils, double goldAKgPerCm2,
                             double iceSigmaCm, double slopeSigmaDeg, double bearingMoistureDeltaPct,
@@ -45,14 +47,16 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
                             CombinationRule combination, double minEdgeProbability, boolean bearingOnUnpavedRoads,
                             double threatHeightM, double targetHeightM, double lineOfSightStepM,
                             double edgeSampleStepM, ProbabilityForm probabilityForm, double slopeCorrelationM,
-                            double bearingCorrelationM, MmpConstants mmp) {
+                            double bearingCorrelationM, MmpConstants mmp, double defaultRouteMinSuccess,
+                            int defaultRouteCandidates) {
 
     /** @return the same settings with another probability form (for the study's reference figures) */
     public ModelSettings withProbabilityForm(ProbabilityForm form) {
         return new ModelSettings(friction, wetness, soils, goldAKgPerCm2, iceSigmaCm, slopeSigmaDeg,
                 bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
                 minEdgeProbability, bearingOnUnpavedRoads, threatHeightM, targetHeightM, lineOfSightStepM,
-                edgeSampleStepM, form, slopeCorrelationM, bearingCorrelationM, mmp);
+                edgeSampleStepM, form, slopeCorrelationM, bearingCorrelationM, mmp, defaultRouteMinSuccess,
+                defaultRouteCandidates);
     }
 
     /** @return the settings of the config source, every file validated */
@@ -87,7 +91,7 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
         double iceSigma = ice.number("thickness_sigma_cm", 0.1, 100, "cm");
 
         ConfigNode r = ConfigFiles.open(source, "robustness.yaml");
-        r.allowOnly("probability_form", "sigma", "correlation_length_m", "ground_pressure",
+        r.allowOnly("probability_form", "sigma", "correlation_length_m", "ground_pressure", "default_route",
                 "combination", "edges", "exposure");
         ProbabilityForm form = ProbabilityForm.parse(r.choiceOr("probability_form", "reliability", "reliability",
                 "study"));
@@ -113,6 +117,8 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
             throw gp.error("mmp_wheeled_k_by_axles", "lists no axle count; give K for at least one (Larminie 1992)");
         }
         MmpConstants mmp = new MmpConstants(ks, gp.number("mmp_tracked_k", 0.1, 20, ""));
+        ConfigNode dr = r.child("default_route");
+        dr.allowOnly("min_success_probability", "candidates");
         ConfigNode sg = r.child("sigma");
         sg.allowOnly("slope_deg", "bearing_moisture_delta_pct", "bearing_temperature_delta_c",
                 "bearing_min_relative");
@@ -144,6 +150,7 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
                 x.number("target_height_m", 0, 100, "m"),
                 x.number("line_of_sight_step_m", 1, 1000, "m"),
                 x.number("edge_sample_step_m", 1, 1000, "m"),
-                form, cl.number("slope", 1, 100_000, "m"), cl.number("bearing", 1, 100_000, "m"), mmp);
+                form, cl.number("slope", 1, 100_000, "m"), cl.number("bearing", 1, 100_000, "m"), mmp,
+                dr.number("min_success_probability", 0, 1, ""), dr.integer("candidates", 2, 64, "routes"));
     }
 }

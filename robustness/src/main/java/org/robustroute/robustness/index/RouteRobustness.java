@@ -54,6 +54,21 @@ public final class RouteRobustness {
         return (1 + lengthM / correlationM) * -Math.log(pMin);
     }
 
+    /**
+     * @return true when a unit (risk r, weakest P p, length l) is weaker than the weakest so far: larger risk; on a
+     * tie (for example every unit certain) the lower P, then the longer unit, so that a certain route names its
+     * longest stretch rather than a sliver at the start
+     */
+    private static boolean weaker(double r, double p, double l, double worstRisk, double worstP, double worstLength) {
+        if (r != worstRisk) {
+            return r > worstRisk;
+        }
+        if (p != worstP) {
+            return p < worstP;
+        }
+        return l > worstLength;
+    }
+
     private static Factor factor(String name, EdgePath path, ConditionsWeighting w) {
         boolean grouped = !name.equals(ConditionsWeighting.EXPOSURE);
         double lc = w.correlationLengthM(name);
@@ -83,7 +98,7 @@ public final class RouteRobustness {
                 p = Math.pow(p, share);
                 double r = p >= 1 ? 0 : -Math.log(p);
                 risk += r;
-                if (r > worstRisk) {
+                if (weaker(r, p, len, worstRisk, worstP, worstLength)) {
                     worstRisk = r;
                     worstP = p;
                     worst = s;
@@ -97,7 +112,7 @@ public final class RouteRobustness {
             if (key != unitKey && unitWorst != null) {
                 double r = unitRisk(unitMin, unitLength, lc);
                 risk += r;
-                if (r > worstRisk) {
+                if (weaker(r, unitMin, unitLength, worstRisk, worstP, worstLength)) {
                     worstRisk = r;
                     worstP = unitMin;
                     worst = unitWorst;
@@ -122,7 +137,7 @@ public final class RouteRobustness {
         if (grouped && unitWorst != null) {
             double r = unitRisk(unitMin, unitLength, lc);
             risk += r;
-            if (r > worstRisk) {
+            if (weaker(r, unitMin, unitLength, worstRisk, worstP, worstLength)) {
                 worstP = unitMin;
                 worst = unitWorst;
                 worstLength = unitLength;
