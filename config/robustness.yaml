@@ -5,6 +5,11 @@
 # study: the study's P = erf(max(0, margin) / (sigma sqrt 2)) with the bearing sigma below; for its figures only.
 probability_form: reliability
 
+# What decides whether soft ground carries (MODELS.md section 5): terzaghi (q_f against the ground pressure, the
+# study's criterion) | cone_index (the soil's rating cone index RCI(w) of config/soils.yaml against the vehicle cone
+# index vehicle_cone_index_kpa of config/vehicles/*.yaml, NRMM go/no-go; same probability form and capacity_cov).
+bearing_criterion: terzaghi
+
 sigma:
   slope_deg: 1.0                    # standard deviation of a measured slope, degrees (both forms; grows with
                                     # the DEM's pixel: about 1 deg for 30 m SRTM on gentle ground)

@@ -25,6 +25,13 @@ soils:
     model: dong-black-soil
     unit_weight_kn_m3: 18     # gamma, kN/m3
     dry_density_kg_m3: 1300   # rho_T, kg/m3
+    # Rating cone index RCI (cone index x remoulding index) against moisture, [w %, RCI kPa], for
+    # bearing_criterion: cone_index (config/robustness.yaml). 1 NRMM cone index unit = 1 psi = 6.895 kPa.
+    cone_index:
+      source: "ILLUSTRATIVE: the falling shape of rating cone index against moisture of fine-grained soils in the
+        NRMM soil-strength relations (Rula and Nuttall, WES TR 3-726, 1971), placed so that it ends near this soil's
+        saturation; not measured for this soil. Replace with field cone-penetrometer data for real use."
+      points: [[10, 2400], [20, 1400], [26, 700], [30, 380], [34, 190], [39, 70]]
   # Table soils: points [moisture w %, cohesion c kPa, friction angle phi degrees], interpolated linearly,
   # constant beyond the first and last point. The two below are ILLUSTRATIVE: they reproduce the behaviour the
   # study reports (3.1.2.4) for the red soil of Zhang et al. (stronger than black soil, wider moisture window)
@@ -34,6 +41,11 @@ soils:
     model: table
     unit_weight_kn_m3: 17.5
     dry_density_kg_m3: 1350
+    cone_index:
+      source: "ILLUSTRATIVE: the falling shape of rating cone index against moisture of fine-grained soils in the
+        NRMM soil-strength relations (Rula and Nuttall, WES TR 3-726, 1971), placed so that it ends near this soil's
+        saturation; not measured for this soil. Replace with field cone-penetrometer data for real use."
+      points: [[10, 2800], [20, 1900], [30, 1000], [36, 450], [40, 150]]
     points:
       - [10, 120, 35]
       - [20, 95, 32]
@@ -45,6 +57,10 @@ soils:
     model: table
     unit_weight_kn_m3: 16
     dry_density_kg_m3: 1450
+    cone_index:
+      source: "ILLUSTRATIVE: low when too dry (loose gypsum sand), highest near 12 %, falling when wet, after the
+        behaviour the study reports (3.1.2.4); not measured. Replace with field data for real use."
+      points: [[3, 150], [8, 600], [12, 900], [16, 600], [22, 200], [28, 60]]
     points:
       - [3, 4, 30]
       - [8, 15, 32]

@@ -13,6 +13,9 @@ pressure_model: mmp           # mmp (mean maximum pressure, Larminie; default) |
                               # pca (Oloo et al. PCA contact area, corrected b = 0.6 L: the tyre pressure)
 # tyre_deflection_m: 0.035    # optional: tyre deflection under load for the MMP, m; default from the wheel load and
                               # tyre pressure (membrane estimate, 35 mm here)
+vehicle_cone_index_kpa: 310   # VCI1 for bearing_criterion: cone_index, kPa (45 NRMM cone index units): a value of the
+                              # class of 15 t 6x6 cross-country trucks; compute it from the NRMM mobility index for a
+                              # real vehicle
 width_m: 2.5                  # vehicle width, m; also the track width for the tipping angle unless track_width_m
 height_m: 2.9                 # m; the centre of mass sits at half the height unless com_height_m is given
 length_m: 8.0

@@ -8,6 +8,8 @@ pressure_model: mmp           # mmp (Rowland's mean maximum pressure, default) |
 road_wheels_per_track: 5      # M113: five road wheels a side
 track_pitch_m: 0.152          # track pitch, m (6 in)
 road_wheel_diameter_m: 0.61   # road wheel diameter, m (24 in)
+vehicle_cone_index_kpa: 180   # VCI1 for bearing_criterion: cone_index, kPa (26 NRMM units): the class of 12 t tracked
+                              # carriers; compute it from the NRMM mobility index for a real vehicle
 width_m: 2.69
 track_width_m: 2.3            # distance between the track centres, m (for the tipping angle)
 height_m: 2.5

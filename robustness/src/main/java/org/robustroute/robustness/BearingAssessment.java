@@ -19,15 +19,21 @@ import java.util.Locale;
  * @param capacityCov   coefficient of variation of the capacity (reliability form)
  * @param pressureKpa   the vehicle's ground pressure, kPa
  * @param probability   success probability in the configured form
+ * @param coneIndex     true under the cone index criterion: qfKpa and designQfKpa are then the rating cone index
+ *                      RCI and pressureKpa the vehicle cone index VCI
  */
 public record BearingAssessment(String soil, double moisturePct, boolean frozen, boolean thawing, double frostDepthM,
                                 double cohesionKpa, double phiDeg, double qfKpa, double designQfKpa, double sigmaKpa,
-                                double capacityCov, double pressureKpa, double probability) {
+                                double capacityCov, double pressureKpa, double probability, boolean coneIndex) {
 
     /** @return a one-line reason for people */
     public String reason() {
         String state = frozen ? String.format(Locale.ROOT, " (frozen %.0f cm deep)", 100 * frostDepthM)
                 : thawing ? " (thawing)" : "";
+        if (coneIndex) {
+            return String.format(Locale.ROOT, "%s at %.1f %% moisture%s: design RCI %.0f kPa (%.0f kPa at the"
+                    + " moisture) vs VCI %.0f kPa", soil, moisturePct, state, designQfKpa, qfKpa, pressureKpa);
+        }
         if (Double.isNaN(sigmaKpa)) {
             return String.format(Locale.ROOT, "%s at %.1f %% moisture%s: design q_f %.0f kPa (%.0f kPa at the"
                     + " moisture) vs %.0f kPa ground pressure (V %.2f)", soil, moisturePct, state, designQfKpa, qfKpa,

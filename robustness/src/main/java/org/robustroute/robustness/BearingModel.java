@@ -2,6 +2,7 @@ package org.robustroute.robustness;
 
 import org.robustroute.robustness.config.ModelSettings;
 import org.robustroute.robustness.model.BearingCapacity;
+import org.robustroute.robustness.model.BearingCriterion;
 import org.robustroute.robustness.model.ContactPressure;
 import org.robustroute.robustness.model.Frost;
 import org.robustroute.robustness.model.ProbabilityForm;
@@ -30,14 +31,47 @@ public final class BearingModel {
 
     private final ModelSettings settings;
     private final ContactPressure contact;
+    private final BearingCriterion criterion;
+    private final double vciKpa;
 
+    /** The vehicle's ground pressure (and cone index) under the criterion of the settings. */
     public BearingModel(ModelSettings settings, Vehicle vehicle) {
-        this(settings, vehicle.contactPressure(settings.mmp()));
+        this(settings, vehicle, settings.bearingCriterion());
     }
 
+    /**
+     * @param criterion Terzaghi or the cone index
+     * @throws org.robustroute.graph.DataException when the cone index criterion meets a vehicle without
+     *                                             {@code vehicle_cone_index_kpa}
+     */
+    public BearingModel(ModelSettings settings, Vehicle vehicle, BearingCriterion criterion) {
+        this.settings = settings;
+        this.contact = vehicle.contactPressure(settings.mmp());
+        this.criterion = criterion;
+        this.vciKpa = vehicle.vehicleConeIndexKpa();
+        if (criterion == BearingCriterion.CONE_INDEX && !(vciKpa > 0)) {
+            throw new org.robustroute.graph.DataException("vehicle '" + vehicle.name() + "' has no"
+                    + " vehicle_cone_index_kpa, which bearing_criterion: cone_index needs; give its VCI1 in the"
+                    + " vehicle file or choose terzaghi in robustness.yaml");
+        }
+    }
+
+    /** Terzaghi's criterion against a given contact (tests and tables). */
     public BearingModel(ModelSettings settings, ContactPressure contact) {
         this.settings = settings;
         this.contact = contact;
+        this.criterion = BearingCriterion.TERZAGHI;
+        this.vciKpa = Double.NaN;
+    }
+
+    /** @return the criterion in use */
+    public BearingCriterion criterion() {
+        return criterion;
+    }
+
+    /** @return the demand: the ground pressure (Terzaghi) or the vehicle cone index, kPa */
+    public double demandKpa() {
+        return criterion == BearingCriterion.CONE_INDEX ? vciKpa : contact.pressureKpa();
     }
 
     /** @return the vehicle contact used */
@@ -91,9 +125,19 @@ public final class BearingModel {
         return BearingCapacity.qf(soil.cohesionKpa(w), soil.phiDeg(w), contact.widthM(), soil.unitWeightKnM3());
     }
 
-    /** @return the capacity at that moisture with the frost state, kPa */
+    /** @return the capacity at that moisture with the frost state, kPa: q_f, or the rating cone index */
     private double capacity(Soil soil, double moisturePct, FrostState state) {
         Frost f = frost();
+        if (criterion == BearingCriterion.CONE_INDEX) {
+            double rci = settings.soils().properties(soil).coneIndex().rciKpa(Math.max(0, moisturePct));
+            // frost acts on the cone index as on q_f: deep frost carries, a thaw weakens (the study form's
+            // cohesion factor has no cone index counterpart and leaves it unchanged)
+            return switch (f.form() == Frost.Form.STUDY ? FrostState.NONE : state) {
+                case FROZEN -> Math.max(rci, f.frozenStrengthKpa());
+                case THAW -> rci * f.thawCapacityFactor();
+                default -> rci;
+            };
+        }
         if (f.form() == Frost.Form.STUDY) {
             if (state != FrostState.FROZEN) {
                 return qf(soil, moisturePct);
@@ -119,7 +163,7 @@ public final class BearingModel {
     public BearingAssessment assessAt(Soil soil, double moisturePct, Weather w) {
         FrostState state = frostState(soil, w);
         double q = capacity(soil, moisturePct, state);
-        double p = contact.pressureKpa();
+        double p = demandKpa();
         double dw = settings.bearingMoistureDeltaPct();
         double wc = Math.max(0, Math.min(100, moisturePct));
         double c = soil.cohesionKpa(wc);
@@ -148,7 +192,7 @@ public final class BearingModel {
         }
         return new BearingAssessment(soil.name(), moisturePct, state == FrostState.FROZEN,
                 state == FrostState.THAW, frostDepthM(soil, w), c, soil.phiDeg(wc), q, design, sigma,
-                props.capacityCov(), p, prob);
+                props.capacityCov(), p, prob, criterion == BearingCriterion.CONE_INDEX);
     }
 
     /** The study's sigma: the largest change of q_f under moisture +-dw and temperature +-dT. */

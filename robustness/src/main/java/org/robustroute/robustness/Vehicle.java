@@ -24,13 +24,14 @@ import org.robustroute.robustness.model.WheelPressure;
  * @param roadWheelsPerTrack   road wheels on one track (tracked MMP); 0 when not given
  * @param trackPitchM          track pitch (tracked MMP), metres; NaN when not given
  * @param roadWheelDiameterM   road wheel diameter (tracked MMP), metres; NaN when not given
+ * @param vehicleConeIndexKpa  vehicle cone index VCI1 for the cone index criterion (NRMM), kPa; NaN when not given
  */
 public record Vehicle(String name, Kind kind, double massKg, double[] axleLoadsKg, int wheelsPerAxle,
                       double tyreRadiusM, double tyreWidthM, double tyrePressureKpa, double trackContactLengthM,
                       double trackBeltWidthM, PressureModel pressureModel, double widthM, double trackWidthM,
                       double heightM, double comHeightM, double lengthM, double topSpeedKmh, double offRoadSpeedKmh,
                       Map<Integer, Double> landClassFactors, double tyreDeflectionM, int roadWheelsPerTrack,
-                      double trackPitchM, double roadWheelDiameterM) {
+                      double trackPitchM, double roadWheelDiameterM, double vehicleConeIndexKpa) {
 
     /** Standard gravity, m/s2. */
     public static final double G = 9.80665;

@@ -129,7 +129,8 @@ class BearingModelTest {
                 truck.trackContactLengthM(), truck.trackBeltWidthM(), truck.pressureModel(), truck.widthM(),
                 truck.trackWidthM(), truck.heightM(), truck.comHeightM(), truck.lengthM(), truck.topSpeedKmh(),
                 truck.offRoadSpeedKmh(), truck.landClassFactors(), truck.tyreDeflectionM(),
-                truck.roadWheelsPerTrack(), truck.trackPitchM(), truck.roadWheelDiameterM());
+                truck.roadWheelsPerTrack(), truck.trackPitchM(), truck.roadWheelDiameterM(),
+                truck.vehicleConeIndexKpa());
     }
 
     @Test
@@ -197,6 +198,25 @@ class BearingModelTest {
         // the lighter tracked carrier (MMP 131 kPa) is carried at the peak
         BearingModel tracked = new BearingModel(settings, VehicleLoader.load(TestConfig.source(), "tracked-carrier"));
         assertThat(tracked.assessAt(g, 12, mild).probability()).isGreaterThan(0.99);
+    }
+
+    @Test
+    void coneIndexCriterionComparesTheRatingConeIndexWithTheVehicleConeIndex() {
+        BearingModel m = new BearingModel(settings, truck, org.robustroute.robustness.model.BearingCriterion.CONE_INDEX);
+        // black soil at 30 %: design RCI = RCI(32 %) = 380 - 0.5 * 190 = 285 kPa against the truck's VCI1 310 kPa:
+        // P = Phi(ln(285 / 310) / sqrt(ln 1.09)) = Phi(-0.2863) = 0.3873
+        BearingAssessment a = m.assessAt(black, 30, mild);
+        assertThat(a.coneIndex()).isTrue();
+        assertThat(a.designQfKpa()).isCloseTo(285, within(1e-9));
+        assertThat(a.pressureKpa()).isEqualTo(310);
+        assertThat(a.probability()).isCloseTo(0.3873, within(1e-4));
+        assertThat(a.reason()).contains("design RCI 285 kPa").contains("vs VCI 310 kPa");
+        // the edge closes where RCI(w + 2) falls to 310 exp(-1.645 * 0.29356) = 191.6 kPa: w = 31.97 %
+        assertThat(cutOff(m, black, mild, 20, 40, settings.minEdgeProbability())).isCloseTo(31.97, within(0.02));
+        // the lighter tracked carrier (VCI1 180 kPa) goes on to wetter ground
+        BearingModel t = new BearingModel(settings, VehicleLoader.load(TestConfig.source(), "tracked-carrier"),
+                org.robustroute.robustness.model.BearingCriterion.CONE_INDEX);
+        assertThat(cutOff(t, black, mild, 20, 40, settings.minEdgeProbability())).isGreaterThan(34);
     }
 
     @Test

@@ -41,23 +41,37 @@ public final class TestConfig {
      */
     public static ConfigSource studyForms(Path dir) {
         try {
-            Path src = root().resolve("config");
-            try (var files = Files.walk(src)) {
-                for (Path f : (Iterable<Path>) files::iterator) {
-                    Path to = dir.resolve(src.relativize(f).toString());
-                    if (Files.isDirectory(f)) {
-                        Files.createDirectories(to);
-                    } else {
-                        Files.copy(f, to);
-                    }
-                }
-            }
+            copy(dir);
             replace(dir.resolve("robustness.yaml"), "probability_form: reliability", "probability_form: study");
             replace(dir.resolve("soils.yaml"), "  form: depth", "  form: study");
             replace(dir.resolve("vehicles/radar-truck.yaml"), "pressure_model: mmp ", "pressure_model: pca ");
             return new ConfigSource(dir);
         } catch (java.io.IOException e) {
             throw new java.io.UncheckedIOException(e);
+        }
+    }
+
+    /** @return a copy of the repository's config/ in the directory, to edit in a test */
+    public static ConfigSource copyOfConfig(Path dir) {
+        try {
+            copy(dir);
+            return new ConfigSource(dir);
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
+    private static void copy(Path dir) throws java.io.IOException {
+        Path src = root().resolve("config");
+        try (var files = Files.walk(src)) {
+            for (Path f : (Iterable<Path>) files::iterator) {
+                Path to = dir.resolve(src.relativize(f).toString());
+                if (Files.isDirectory(f)) {
+                    Files.createDirectories(to);
+                } else {
+                    Files.copy(f, to);
+                }
+            }
         }
     }
 

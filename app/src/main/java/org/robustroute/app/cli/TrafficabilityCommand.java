@@ -9,7 +9,10 @@ import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.GroundFriction;
 import org.robustroute.robustness.Vehicle;
 import org.robustroute.robustness.Weather;
+import java.util.ArrayList;
+import java.util.List;
 import org.robustroute.robustness.model.BearingCapacity;
+import org.robustroute.robustness.model.BearingCriterion;
 import org.robustroute.robustness.model.ContactPressure;
 import org.robustroute.robustness.model.FrictionSurface;
 import org.robustroute.robustness.model.GoldIce;
@@ -81,18 +84,25 @@ public final class TrafficabilityCommand implements Callable<Integer> {
 
         BearingModel bm = new BearingModel(c.settings(), v);
         boolean study = c.settings().probabilityForm() == org.robustroute.robustness.model.ProbabilityForm.STUDY;
-        System.out.printf(Locale.ROOT, "%nbearing: %s form, an edge closes below P %.2f%n",
-                c.settings().probabilityForm().configName(), minP);
+        System.out.printf(Locale.ROOT, "%nbearing: %s criterion, %s form, an edge closes below P %.2f%n",
+                bm.criterion().configName(), c.settings().probabilityForm().configName(), minP);
+        boolean rci = bm.criterion() == BearingCriterion.CONE_INDEX;
+        // the other criterion too, where the vehicle and every soil give its data
+        List<BearingModel> criteria = new ArrayList<>();
+        criteria.add(new BearingModel(c.settings(), v, BearingCriterion.TERZAGHI));
+        if (v.vehicleConeIndexKpa() > 0 && c.settings().soils().properties().values().stream()
+                .allMatch(p -> p.coneIndex() != null)) {
+            criteria.add(new BearingModel(c.settings(), v, BearingCriterion.CONE_INDEX));
+        }
         for (Soil soil : c.settings().soils().soils().values()) {
             BearingAssessment now = bm.assess(soil, w);
             System.out.printf(Locale.ROOT, "%nsoil %s: now %.1f %% moisture (saturation %.1f %%)%s, frost depth %.0f cm,"
-                            + " q_f %.0f kPa, P %.3f -> %s%n", soil.name(), now.moisturePct(), bm.saturationPct(soil),
+                            + " %s %.0f kPa, P %.3f -> %s%n", soil.name(), now.moisturePct(), bm.saturationPct(soil),
                     now.frozen() ? " (frozen)" : now.thawing() ? " (thawing)" : "", 100 * now.frostDepthM(),
-                    now.qfKpa(), now.probability(), now.probability() >= minP ? "open" : "closed");
-            System.out.printf(Locale.ROOT, "%8s %8s %7s %10s %10s %7s %9s%n", "w %", "c kPa", "phi", "q_f kPa",
+                    rci ? "RCI" : "q_f", now.qfKpa(), now.probability(), now.probability() >= minP ? "open" : "closed");
+            System.out.printf(Locale.ROOT, "%8s %8s %7s %10s %10s %7s %9s%n", "w %", "c kPa", "phi",
+                    rci ? "RCI kPa" : "q_f kPa",
                     study ? "sigma kPa" : "design kPa", "P", "sink m");
-            double lastOpen = Double.NaN;
-            double firstClosedAfterOpen = Double.NaN;
             for (double m = 0; m <= maxMoisture + 1e-9; m += step) {
                 BearingAssessment a = bm.assessAt(soil, m, w);
                 // sinkage of eq. 3.10, a diagnostic only
@@ -100,18 +110,32 @@ public final class TrafficabilityCommand implements Callable<Integer> {
                         soil.unitWeightKnM3());
                 System.out.printf(Locale.ROOT, "%8.1f %8.1f %7.2f %10.0f %10.0f %7.3f %9.3f%n", m, a.cohesionKpa(),
                         a.phiDeg(), a.qfKpa(), study ? a.sigmaKpa() : a.designQfKpa(), a.probability(), sink);
-                if (open(a.probability(), minP)) {
-                    lastOpen = m;
-                } else if (!Double.isNaN(lastOpen) && Double.isNaN(firstClosedAfterOpen)) {
-                    firstClosedAfterOpen = m;
-                }
             }
-            if (!Double.isNaN(firstClosedAfterOpen)) {
-                System.out.printf(Locale.ROOT, "  stops carrying %s at %.2f %% moisture (Terzaghi, P below %.2f)%n",
-                        v.name(), cutOff(bm, soil, w, lastOpen, firstClosedAfterOpen, minP), minP);
+            for (BearingModel m : criteria) {
+                double cut = cutOff(m, soil, w, minP);
+                String what = m.criterion() == BearingCriterion.CONE_INDEX
+                        ? String.format(Locale.ROOT, "cone index, RCI vs VCI %.0f kPa", m.demandKpa())
+                        : "Terzaghi";
+                if (!Double.isNaN(cut)) {
+                    System.out.printf(Locale.ROOT, "  stops carrying %s at %.2f %% moisture (%s, P below %.2f)%n",
+                            v.name(), cut, what, minP);
+                }
             }
         }
         return 0;
+    }
+
+    /** @return the first moisture where open ground closes, wetter than where it is open; NaN when none */
+    private double cutOff(BearingModel bm, Soil soil, Weather w, double minP) {
+        double lastOpen = Double.NaN;
+        for (double m = 0; m <= maxMoisture + 1e-9; m += 0.25) {
+            if (open(bm.assessAt(soil, m, w).probability(), minP)) {
+                lastOpen = m;
+            } else if (!Double.isNaN(lastOpen)) {
+                return cutOff(bm, soil, w, lastOpen, m, minP);
+            }
+        }
+        return Double.NaN;
     }
 
     /** @return true when the weighting leaves ground of that bearing probability open */

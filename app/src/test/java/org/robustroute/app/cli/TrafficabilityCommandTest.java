@@ -31,10 +31,12 @@ class TrafficabilityCommandTest {
                 // asphalt: atan(0.75) = 36.9 deg dry, atan(0.45) = 24.2 deg wet
                 .containsPattern("asphalt\\s+0\\.75\\s+36\\.9\\s+0\\.45\\s+24\\.2\\s+36\\.9 deg as asphalt")
                 .contains("soil black-soil: now 18.0 % moisture")
-                .contains("bearing: reliability form, an edge closes below P 0.05")
+                .contains("bearing: terzaghi criterion, reliability form, an edge closes below P 0.05")
                 .contains("soil black-soil: now 18.0 % moisture (saturation 39.2 %), frost depth 0 cm")
                 // the edge threshold 0.05 is crossed at 29.45 % (BearingModelTest)
                 .contains("stops carrying radar-truck at 29.45 % moisture (Terzaghi, P below 0.05)")
+                // both criteria: the cone index one from the soil's RCI(w) against the truck's VCI1 (BearingModelTest)
+                .contains("stops carrying radar-truck at 31.97 % moisture (cone index, RCI vs VCI 310 kPa, P below 0.05)")
                 .contains("soil gypseous-soil");
     }
 

@@ -9,6 +9,7 @@ import org.robustroute.graph.ConfigSource;
 import org.robustroute.robustness.index.CombinationMethod;
 import org.robustroute.robustness.index.CombinationRule;
 import org.robustroute.robustness.model.FrictionSurface;
+import org.robustroute.robustness.model.BearingCriterion;
 import org.robustroute.robustness.model.FrictionTable;
 import org.robustroute.robustness.model.MmpConstants;
 import org.robustroute.robustness.model.ProbabilityForm;
@@ -40,6 +41,7 @@ import org.robustroute.robustness.model.Wetness;
  * @param mmp                      constants of the mean maximum pressure formulas
  * @param defaultRouteMinSuccess   success probability the default route under conditions must reach
  * @param defaultRouteCandidates   routes of the time vs robustness front scored for the default route, at most
+ * @param bearingCriterion         Terzaghi's q_f against the ground pressure, or the cone index (NRMM)
  */
 public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog soils, double goldAKgPerCm2,
                             double iceSigmaCm, double slopeSigmaDeg, double bearingMoistureDeltaPct,
@@ -48,7 +50,7 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
                             double threatHeightM, double targetHeightM, double lineOfSightStepM,
                             double edgeSampleStepM, ProbabilityForm probabilityForm, double slopeCorrelationM,
                             double bearingCorrelationM, MmpConstants mmp, double defaultRouteMinSuccess,
-                            int defaultRouteCandidates) {
+                            int defaultRouteCandidates, BearingCriterion bearingCriterion) {
 
     /** @return the same settings with another probability form (for the study's reference figures) */
     public ModelSettings withProbabilityForm(ProbabilityForm form) {
@@ -56,7 +58,16 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
                 bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
                 minEdgeProbability, bearingOnUnpavedRoads, threatHeightM, targetHeightM, lineOfSightStepM,
                 edgeSampleStepM, form, slopeCorrelationM, bearingCorrelationM, mmp, defaultRouteMinSuccess,
-                defaultRouteCandidates);
+                defaultRouteCandidates, bearingCriterion);
+    }
+
+    /** @return the same settings with another bearing criterion */
+    public ModelSettings withBearingCriterion(BearingCriterion c) {
+        return new ModelSettings(friction, wetness, soils, goldAKgPerCm2, iceSigmaCm, slopeSigmaDeg,
+                bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
+                minEdgeProbability, bearingOnUnpavedRoads, threatHeightM, targetHeightM, lineOfSightStepM,
+                edgeSampleStepM, probabilityForm, slopeCorrelationM, bearingCorrelationM, mmp, defaultRouteMinSuccess,
+                defaultRouteCandidates, c);
     }
 
     /** @return the settings of the config source, every file validated */
@@ -91,7 +102,8 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
         double iceSigma = ice.number("thickness_sigma_cm", 0.1, 100, "cm");
 
         ConfigNode r = ConfigFiles.open(source, "robustness.yaml");
-        r.allowOnly("probability_form", "sigma", "correlation_length_m", "ground_pressure", "default_route",
+        r.allowOnly("probability_form", "bearing_criterion", "sigma", "correlation_length_m", "ground_pressure",
+                "default_route",
                 "combination", "edges", "exposure");
         ProbabilityForm form = ProbabilityForm.parse(r.choiceOr("probability_form", "reliability", "reliability",
                 "study"));
@@ -117,6 +129,17 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
             throw gp.error("mmp_wheeled_k_by_axles", "lists no axle count; give K for at least one (Larminie 1992)");
         }
         MmpConstants mmp = new MmpConstants(ks, gp.number("mmp_tracked_k", 0.1, 20, ""));
+        BearingCriterion criterion = BearingCriterion.parse(r.choiceOr("bearing_criterion", "terzaghi", "terzaghi",
+                "cone_index"));
+        if (criterion == BearingCriterion.CONE_INDEX) {
+            for (var e : soils.soils().keySet()) {
+                if (soils.properties().get(e).coneIndex() == null) {
+                    throw new org.robustroute.graph.DataException(source.describe("soils.yaml")
+                            + ": soil '" + e + "' has no cone_index, which bearing_criterion: cone_index of"
+                            + " robustness.yaml needs; give its points or choose terzaghi");
+                }
+            }
+        }
         ConfigNode dr = r.child("default_route");
         dr.allowOnly("min_success_probability", "candidates");
         ConfigNode sg = r.child("sigma");
@@ -151,6 +174,6 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
                 x.number("line_of_sight_step_m", 1, 1000, "m"),
                 x.number("edge_sample_step_m", 1, 1000, "m"),
                 form, cl.number("slope", 1, 100_000, "m"), cl.number("bearing", 1, 100_000, "m"), mmp,
-                dr.number("min_success_probability", 0, 1, ""), dr.integer("candidates", 2, 64, "routes"));
+                dr.number("min_success_probability", 0, 1, ""), dr.integer("candidates", 2, 64, "routes"), criterion);
     }
 }

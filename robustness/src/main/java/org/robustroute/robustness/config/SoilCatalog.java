@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Map;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
+import org.robustroute.robustness.model.ConeIndexCurve;
 import org.robustroute.robustness.model.DongBlackSoil;
 import org.robustroute.robustness.model.Frost;
 import org.robustroute.robustness.model.Soil;
@@ -95,7 +96,8 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
             SoilProperties p = new SoilProperties(
                     sn.number("capacity_cov", 0.01, 2, "(coefficient of variation)", cov),
                     sn.number("specific_gravity", 1.5, 4, "(G_s of the solids)", gs),
-                    sn.number("stefan_k_cm_per_sqrt_c_day", 0.1, 20, "cm per sqrt(C day)", f.defaultKCm()));
+                    sn.number("stefan_k_cm_per_sqrt_c_day", 0.1, 20, "cm per sqrt(C day)", f.defaultKCm()),
+                    sn.has("cone_index") ? readConeIndex(sn.child("cone_index")) : null);
             if (!(p.saturationPct(soil.dryDensityKgM3()) > 0)) {
                 throw sn.error("dry_density_kg_m3", "and specific_gravity leave no pore space (saturation moisture "
                         + ConfigNode.fmt(p.saturationPct(soil.dryDensityKgM3())) + " %); the dry density must be"
@@ -133,17 +135,46 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
         return new SoilCatalog(soils, byClass, dflt, top, f, props);
     }
 
+    private static ConeIndexCurve readConeIndex(ConfigNode n) {
+        n.allowOnly("source", "points");
+        String source = n.text("source", null);
+        if (source == null || source.isBlank()) {
+            throw n.error("source", "is missing; name where the cone index points come from");
+        }
+        List<double[]> rows = n.rows("points", 2);
+        double[] w = new double[rows.size()];
+        double[] rci = new double[rows.size()];
+        for (int i = 0; i < rows.size(); i++) {
+            double[] r = rows.get(i);
+            String f = "points[" + i + "]";
+            if (!(r[0] >= 0 && r[0] <= 100)) {
+                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + ", outside the allowed range 0 .. 100 %");
+            }
+            if (i > 0 && !(r[0] > w[i - 1])) {
+                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + " %, not above the previous point's "
+                        + ConfigNode.fmt(w[i - 1]) + " %; list points by increasing moisture");
+            }
+            if (!(r[1] >= 0 && r[1] <= 100_000)) {
+                throw n.error(f, "has cone index " + ConfigNode.fmt(r[1]) + ", outside the allowed range 0 .. 100000"
+                        + " kPa");
+            }
+            w[i] = r[0];
+            rci[i] = r[1];
+        }
+        return new ConeIndexCurve(w, rci, source);
+    }
+
     private static Soil readSoil(ConfigNode n, String name) {
         String model = n.choice("model", "dong-black-soil", "table");
         double gamma = n.number("unit_weight_kn_m3", 5, 30, "kN/m3");
         double rho = n.number("dry_density_kg_m3", 500, 3000, "kg/m3");
         if (model.equals("dong-black-soil")) {
             n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3", "capacity_cov", "specific_gravity",
-                    "stefan_k_cm_per_sqrt_c_day");
+                    "stefan_k_cm_per_sqrt_c_day", "cone_index");
             return new DongBlackSoil(name, gamma, rho);
         }
         n.allowOnly("model", "unit_weight_kn_m3", "dry_density_kg_m3", "points", "capacity_cov", "specific_gravity",
-                "stefan_k_cm_per_sqrt_c_day");
+                "stefan_k_cm_per_sqrt_c_day", "cone_index");
         List<double[]> rows = n.rows("points", 3);
         double[] w = new double[rows.size()];
         double[] c = new double[rows.size()];

@@ -29,7 +29,7 @@ public final class VehicleLoader {
     static Vehicle read(ConfigNode n, String defaultName) {
         n.allowOnly("name", "kind", "mass_kg", "axles", "axle_loads_kg", "wheels_per_axle", "tyre_radius_m",
                 "tyre_width_m", "tyre_pressure_kpa", "tyre_deflection_m", "pressure_model", "track_contact_length_m",
-                "track_belt_width_m", "road_wheels_per_track", "track_pitch_m", "road_wheel_diameter_m", "width_m", "track_width_m", "height_m", "com_height_m", "length_m",
+                "track_belt_width_m", "road_wheels_per_track", "track_pitch_m", "road_wheel_diameter_m", "vehicle_cone_index_kpa", "width_m", "track_width_m", "height_m", "com_height_m", "length_m",
                 "top_speed_kmh", "offroad_speed_kmh", "land_classes");
         String name = n.text("name", defaultName);
         Vehicle.Kind kind = n.choice("kind", "wheeled", "tracked").equals("tracked")
@@ -114,7 +114,7 @@ public final class VehicleLoader {
         }
         return new Vehicle(name, kind, mass, axleLoads, wheels, radius, tyreWidth, tyrePressure, contactLength,
                 beltWidth, model, width, trackWidth, height, com, length, top, offRoad, classes, deflection, roadWheels, pitch,
-                roadWheelDiameter);
+                roadWheelDiameter, n.number("vehicle_cone_index_kpa", 10, 5000, "kPa", Double.NaN));
     }
 
     private static Vehicle.PressureModel pressureModel(String name) {

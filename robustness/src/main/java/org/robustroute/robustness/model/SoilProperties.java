@@ -2,13 +2,19 @@ package org.robustroute.robustness.model;
 
 /**
  * What a soil of {@code config/soils.yaml} has besides its strength: the spread of its capacity, how much water it
- * holds and how deep frost enters it.
+ * holds, how deep frost enters it and its cone index.
  *
  * @param capacityCov      coefficient of variation V of the bearing capacity (MODELS.md section 1)
  * @param specificGravity  specific gravity of the solids G_s (2.65 for most mineral soils)
  * @param frostKCm         Stefan coefficient k of the frost depth, cm per sqrt(C day)
+ * @param coneIndex        rating cone index against moisture, or null when the soil has none
  */
-public record SoilProperties(double capacityCov, double specificGravity, double frostKCm) {
+public record SoilProperties(double capacityCov, double specificGravity, double frostKCm, ConeIndexCurve coneIndex) {
+
+    /** Properties without a cone index curve. */
+    public SoilProperties(double capacityCov, double specificGravity, double frostKCm) {
+        this(capacityCov, specificGravity, frostKCm, null);
+    }
 
     /**
      * @param dryDensityKgM3 dry density rho_d, kg/m3

@@ -248,6 +248,45 @@ class ConfigLoadingTest {
     }
 
     @Test
+    void coneIndexCriterionNeedsEverySoilsConeIndexAndTheVehicleCone(@org.junit.jupiter.api.io.TempDir Path d)
+            throws IOException {
+        org.robustroute.graph.ConfigSource cs = TestConfig.copyOfConfig(d);
+        Path r = d.resolve("robustness.yaml");
+        Files.writeString(r, Files.readString(r).replace("bearing_criterion: terzaghi", "bearing_criterion: cone_index"));
+        ModelSettings s = ModelSettings.load(cs);
+        assertThat(s.bearingCriterion()).isEqualTo(org.robustroute.robustness.model.BearingCriterion.CONE_INDEX);
+        assertThat(s.soils().properties().get("black-soil").coneIndex().source()).startsWith("ILLUSTRATIVE");
+        // a soil without its cone index is named
+        Path soils = d.resolve("soils.yaml");
+        String text = Files.readString(soils);
+        int at = text.indexOf("    cone_index:");
+        int end = text.indexOf("points:", at);
+        end = text.indexOf('\n', end) + 1;
+        Files.writeString(soils, text.substring(0, at) + text.substring(end));
+        assertThatThrownBy(() -> ModelSettings.load(cs)).hasMessage(soils + ": soil 'black-soil' has no cone_index,"
+                + " which bearing_criterion: cone_index of robustness.yaml needs; give its points or choose terzaghi");
+        // a vehicle without its cone index is named
+        Path v = write("novci.yaml", Files.readString(TestConfig.root().resolve("config/vehicles/radar-truck.yaml"))
+                .replaceAll("vehicle_cone_index_kpa: 310", "# no vci"));
+        Vehicle nv = VehicleLoader.load(TestConfig.source(), v.toString());
+        assertThatThrownBy(() -> new org.robustroute.robustness.BearingModel(TestConfig.settings()
+                .withBearingCriterion(org.robustroute.robustness.model.BearingCriterion.CONE_INDEX), nv))
+                .hasMessageStartingWith("vehicle 'radar-truck' has no vehicle_cone_index_kpa");
+    }
+
+    @Test
+    void coneIndexWithoutSourceIsRefused(@org.junit.jupiter.api.io.TempDir Path d) throws IOException {
+        org.robustroute.graph.ConfigSource cs = TestConfig.copyOfConfig(d);
+        Path soils = d.resolve("soils.yaml");
+        String text = Files.readString(soils);
+        int at = text.indexOf("      source:");
+        int end = text.indexOf("      points:", at);
+        Files.writeString(soils, text.substring(0, at) + text.substring(end));
+        assertThatThrownBy(() -> ModelSettings.load(cs)).hasMessage(soils + ": field 'soils.black-soil.cone_index."
+                + "source' is missing; name where the cone index points come from");
+    }
+
+    @Test
     void mellgrenPressureModelFromConfig() throws IOException {
         String text = Files.readString(TestConfig.root().resolve("config/vehicles/radar-truck.yaml"))
                 .replace("pressure_model: mmp ", "pressure_model: mellgren ");
