@@ -56,10 +56,12 @@ class RouteConditionsCommandTest {
         assertThat(offRoadM(dry.out())).isGreaterThan(100);
         assertThat(offRoadM(wet.out())).isZero();
         assertThat(km(wet.out())).isGreaterThan(km(dry.out()));
-        // on roads only, bearing no longer limits the route: its factor rises to 1 and with it the index
-        assertThat(factor(dry.out(), "bearing")).isLessThan(1.0);
+        // calibrated bearing (MODELS.md section 1): the dry fields carry with design q_f 5 times the MMP, P 1 - 2e-8
+        // per unit, so the dry route across them is as certain as the wet route on roads
+        assertThat(factor(dry.out(), "bearing")).isEqualTo(1.0);
         assertThat(factor(wet.out(), "bearing")).isEqualTo(1.0);
-        assertThat(factor(wet.out(), "robustness index")).isGreaterThan(factor(dry.out(), "robustness index"));
+        assertThat(factor(dry.out(), "success probability")).isEqualTo(1.0);
+        assertThat(factor(wet.out(), "success probability")).isEqualTo(1.0);
     }
 
     /** @return the metres of the "off-road" lines of a printed route */
