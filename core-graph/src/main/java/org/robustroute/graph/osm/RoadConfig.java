@@ -25,7 +25,7 @@ public final class RoadConfig {
     public static final String FILE = "roads.yaml";
     /** Largest speed accepted in the file, km/h: anything above is a typo. */
     private static final double MAX_PLAUSIBLE_KMH = 300;
-    private static final String[] SECTIONS = {"highways", "implicit_maxspeed_kmh", "osm_surfaces"};
+    private static final String[] SECTIONS = {"highways", "implicit_maxspeed_kmh", "osm_surfaces", "osm_track_types"};
 
     private RoadConfig() {
     }
@@ -99,15 +99,11 @@ public final class RoadConfig {
             }
         }
         Map<String, Surface> byTrackType = new HashMap<>();
-        JsonNode tracks = root.get("osm_track_types");
-        if (tracks != null && !tracks.isNull()) {
-            if (!tracks.isObject()) {
-                throw new DataException(where + ": field 'osm_track_types' must map OSM tracktype values (grade1 .."
-                        + " grade5) to friction categories (" + categories() + ")");
-            }
-            for (Map.Entry<String, JsonNode> e : tracks.properties()) {
-                byTrackType.put(e.getKey().trim().toLowerCase(Locale.ROOT),
-                        category(e.getValue().asText(), where, "osm_track_types." + e.getKey()));
+        ConfigNode tracks = root.optionalChild("osm_track_types");
+        if (tracks != null) {
+            for (String k : tracks.keys()) {
+                byTrackType.put(k.trim().toLowerCase(Locale.ROOT),
+                        category(tracks.choice(k, categories().toArray(String[]::new))));
             }
         }
         return new SurfaceRules(byValue, classDefault, byTrackType);

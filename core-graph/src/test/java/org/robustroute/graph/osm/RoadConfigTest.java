@@ -143,7 +143,9 @@ class RoadConfigTest {
                     + "osm_surfaces:\n  asphalt: [paved]\nosm_track_types:\n  grade1: tarmac\n");
             RoadConfig.loadSurfaces(new ConfigSource(dir));
         }).isInstanceOf(DataException.class)
-                .hasMessageContaining("field 'osm_track_types.grade1': unknown surface category 'tarmac'");
+                .hasMessageContaining(dir.resolve("roads.yaml").toString())
+                .hasMessageContaining("field 'osm_track_types.grade1' is 'tarmac'; allowed values: asphalt, concrete,"
+                        + " gravel, offroad");
     }
 
     @Test
