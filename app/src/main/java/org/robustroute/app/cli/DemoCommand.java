@@ -123,9 +123,21 @@ public final class DemoCommand implements Callable<Integer> {
         // the default route of `route --weather`: the fastest whose success probability reaches the target
         RobustEnoughRoute.Choice choice = RobustEnoughRoute.choose(w, from, to);
         System.out.println("default route: " + choice.message());
-        boolean defaultIsFastest = choice.chosen().path().edges().length == set.routes().get(0).path().edges().length
-                && java.util.Arrays.equals(choice.chosen().path().edges(), set.routes().get(0).path().edges());
-        if (!defaultIsFastest) {
+        // the default route is among the routes below unless it is another one, which is then added after them
+        boolean defaultListed = set.routes().stream().anyMatch(r -> java.util.Arrays.equals(r.path().edges(),
+                choice.chosen().path().edges()));
+        for (int i = 0; i < set.routes().size(); i++) {
+            Alternative alt = set.routes().get(i);
+            String label = i == 0 ? "fastest" : "alternative " + i;
+            System.out.printf(Locale.ROOT, "%n%s: %s, %s, stretch %.3f, sharing with fastest %.0f %%, off-road %s%n",
+                    label, CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()),
+                    alt.stretch(), 100 * alt.sharingWithBest(), CliSupport.formatLength(offRoadM(alt.path())));
+            System.out.print(RouteDescription.format(alt.path()));
+            System.out.println("    crosses the river on: " + bridges(alt.path()));
+            paths.add(alt.path());
+            labels.add(label);
+        }
+        if (!defaultListed) {
             EdgePath d = choice.chosen().path();
             System.out.printf(Locale.ROOT, "%ndefault (robust enough): %s, %s, off-road %s%n",
                     CliSupport.formatLength(d.lengthM()), CliSupport.formatDuration(d.timeS()),
@@ -134,17 +146,6 @@ public final class DemoCommand implements Callable<Integer> {
             System.out.println("    crosses the river on: " + bridges(d));
             paths.add(d);
             labels.add("default");
-        }
-        for (int i = 0; i < set.routes().size(); i++) {
-            Alternative alt = set.routes().get(i);
-            String label = i == 0 ? (defaultIsFastest ? "fastest (default)" : "fastest") : "alternative " + i;
-            System.out.printf(Locale.ROOT, "%n%s: %s, %s, stretch %.3f, sharing with fastest %.0f %%, off-road %s%n",
-                    label, CliSupport.formatLength(alt.lengthM()), CliSupport.formatDuration(alt.timeS()),
-                    alt.stretch(), 100 * alt.sharingWithBest(), CliSupport.formatLength(offRoadM(alt.path())));
-            System.out.print(RouteDescription.format(alt.path()));
-            System.out.println("    crosses the river on: " + bridges(alt.path()));
-            paths.add(alt.path());
-            labels.add(label);
         }
         SimulationRun run = new RoadblockSimulator(w, new EdgeLocator(index), settings).simulate(paths, progress);
         progress.finishLine();
