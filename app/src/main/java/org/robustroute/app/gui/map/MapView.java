@@ -7,10 +7,8 @@ import java.awt.Font;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
-import java.awt.Transparency;
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
-import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
@@ -25,9 +23,9 @@ import org.robustroute.graph.BBox;
 
 /**
  * The map component. It owns the one {@link MapViewState}; a pan or zoom replaces it and repaints. Layers are
- * painted in list order; the picture of each cacheable layer is kept off-screen until the state or the layer
- * changes. A layer that throws is skipped for that paint, its error is logged once and written at the bottom
- * of the map, and the other layers still show. A scale bar is drawn on top.
+ * painted in list order; the picture of each cacheable layer is drawn off the event thread and kept off-screen
+ * until the state or the layer changes ({@link LayerBuffers}). A layer that throws is skipped, its error is
+ * logged once and written at the bottom of the map, and the other layers still show. A scale bar is drawn on top.
  */
 public final class MapView extends JComponent {
     private static final Logger LOG = Logger.getLogger(MapView.class.getName());
@@ -35,13 +33,10 @@ public final class MapView extends JComponent {
 
     private transient MapViewState state = MapViewState.of(49.97, 11.58, 10, 800, 600);
     private final transient List<MapLayer> layers = new CopyOnWriteArrayList<>();
-    private final transient Map<MapLayer, Buffer> buffers = new HashMap<>();
+    private final transient LayerBuffers buffers = new LayerBuffers(this);
     private final transient Map<MapLayer, String> failures = new HashMap<>();
     private final transient List<Consumer<MapViewState>> stateListeners = new CopyOnWriteArrayList<>();
     private transient BBox home;
-
-    private record Buffer(MapViewState state, long version, BufferedImage image) {
-    }
 
     public MapView() {
         setPreferredSize(new Dimension(900, 650));
@@ -110,8 +105,13 @@ public final class MapView extends JComponent {
 
     /** Zooms so that the box fills the view with a margin. */
     public void zoomTo(BBox box) {
+        zoomTo(box, 30);
+    }
+
+    /** Zooms so that the box fills the view with the margin on every side, pixels. */
+    public void zoomTo(BBox box, int marginPx) {
         if (box != null && !box.isEmpty()) {
-            setState(state.withSize(Math.max(1, getWidth()), Math.max(1, getHeight())).zoomTo(box, 30));
+            setState(state.withSize(Math.max(1, getWidth()), Math.max(1, getHeight())).zoomTo(box, marginPx));
         }
     }
 
@@ -137,28 +137,23 @@ public final class MapView extends JComponent {
                 if (!layer.isVisible()) {
                     continue;
                 }
-                try {
-                    if (layer.cacheable()) {
-                        g.drawImage(bufferOf(layer, s), 0, 0, null);
-                    } else {
-                        Graphics2D lg = (Graphics2D) g.create();
-                        try {
-                            antialias(lg);
-                            layer.paint(lg, s);
-                        } finally {
-                            lg.dispose();
-                        }
+                if (layer.cacheable()) {
+                    buffers.draw(g, layer, s);
+                    if (failures.containsKey(layer)) {
+                        errors.add(failureText(layer));
                     }
+                    continue;
+                }
+                Graphics2D lg = (Graphics2D) g.create();
+                try {
+                    antialias(lg);
+                    layer.paint(lg, s);
                     failures.remove(layer);
                 } catch (RuntimeException | LinkageError e) {
-                    String msg = layer.name() + ": " + e;
-                    if (!msg.equals(failures.put(layer, msg))) {
-                        LOG.log(Level.WARNING, "layer '" + layer.name() + "' failed to paint; the others still show",
-                                e);
-                    }
-                    buffers.remove(layer);
-                    errors.add("Layer '" + layer.name() + "' could not be drawn (" + e.getMessage()
-                            + "); hide it in the View menu.");
+                    recordFailure(layer, e);
+                    errors.add(failureText(layer));
+                } finally {
+                    lg.dispose();
                 }
             }
             paintScaleBar(g, s);
@@ -176,28 +171,36 @@ public final class MapView extends JComponent {
         }
     }
 
-    private BufferedImage bufferOf(MapLayer layer, MapViewState s) {
-        Buffer b = buffers.get(layer);
-        if (b != null && b.state.equals(s) && b.version == layer.version()) {
-            return b.image;
+    private final transient Map<MapLayer, String> failureMessages = new HashMap<>();
+
+    private void recordFailure(MapLayer layer, Throwable e) {
+        String msg = layer.name() + ": " + e;
+        if (!msg.equals(failures.put(layer, msg))) {
+            LOG.log(Level.WARNING, "layer '" + layer.name() + "' failed to paint; the others still show", e);
         }
-        long v = layer.version();
-        BufferedImage img = b != null && b.image.getWidth() == s.width() && b.image.getHeight() == s.height()
-                ? b.image : getGraphicsConfiguration() != null
-                ? getGraphicsConfiguration().createCompatibleImage(s.width(), s.height(), Transparency.TRANSLUCENT)
-                : new BufferedImage(s.width(), s.height(), BufferedImage.TYPE_INT_ARGB);
-        Graphics2D ig = img.createGraphics();
-        try {
-            ig.setComposite(java.awt.AlphaComposite.Clear);
-            ig.fillRect(0, 0, img.getWidth(), img.getHeight());
-            ig.setComposite(java.awt.AlphaComposite.SrcOver);
-            antialias(ig);
-            layer.paint(ig, s);
-        } finally {
-            ig.dispose();
-        }
-        buffers.put(layer, new Buffer(s, v, img));
-        return img;
+        failureMessages.put(layer, String.valueOf(e.getMessage()));
+    }
+
+    private String failureText(MapLayer layer) {
+        return "Layer '" + layer.name() + "' could not be drawn (" + failureMessages.get(layer)
+                + "); hide it in the View menu.";
+    }
+
+    /** The renderer drew a cacheable layer's picture. Event thread. */
+    void layerPainted(MapLayer layer) {
+        failures.remove(layer);
+        repaint();
+    }
+
+    /** The renderer failed to draw a cacheable layer. Event thread. */
+    void layerFailed(MapLayer layer, Throwable e) {
+        recordFailure(layer, e);
+        repaint();
+    }
+
+    /** @return true while the picture of a layer is being drawn off the event thread (tests wait for it) */
+    public boolean isRendering() {
+        return buffers.isRendering();
     }
 
     private static void antialias(Graphics2D g) {

@@ -14,7 +14,7 @@ class MapViewTest {
         final Color color;
         final boolean fail;
         final boolean cache;
-        int paints;
+        volatile int paints;
 
         FillLayer(String name, Color color, boolean fail, boolean cache) {
             super(name, true);
@@ -51,6 +51,18 @@ class MapViewTest {
         return img;
     }
 
+    /** Paints, waits for the pictures drawn off the event thread to arrive, and paints again. */
+    private static BufferedImage settled(MapView v) throws Exception {
+        paint(v);
+        long end = System.currentTimeMillis() + 10_000;
+        do {
+            javax.swing.SwingUtilities.invokeAndWait(() -> { });
+        } while (v.isRendering() && System.currentTimeMillis() < end);
+        javax.swing.SwingUtilities.invokeAndWait(() -> { });
+        assertThat(v.isRendering()).as("pictures drawn within 10 s").isFalse();
+        return paint(v);
+    }
+
     private static MapView view() {
         MapView v = new MapView();
         v.setSize(200, 100);
@@ -83,28 +95,52 @@ class MapViewTest {
     }
 
     @Test
-    void cacheableLayerIsRepaintedOnlyWhenStateOrContentChanges() {
+    void cacheableLayerIsRepaintedOnlyWhenStateOrContentChanges() throws Exception {
         MapView v = view();
         FillLayer l = new FillLayer("roads", Color.BLUE, false, true);
         v.addLayer(l);
-        paint(v);
-        paint(v);
+        settled(v);
+        settled(v);
         assertThat(l.paints).isEqualTo(1);
         v.setState(v.state().panBy(5, 0));
-        paint(v);
+        settled(v);
         assertThat(l.paints).isEqualTo(2);
         l.touch();
-        BufferedImage img = paint(v);
+        BufferedImage img = settled(v);
         assertThat(l.paints).isEqualTo(3);
         assertThat(new Color(img.getRGB(10, 10), true)).isEqualTo(Color.BLUE);
     }
 
     @Test
-    void layersPaintInOrderTopLast() {
+    void untilTheNewPictureIsDrawnTheLastOneShowsMovedWithTheView() throws Exception {
+        MapView v = view();
+        FillLayer l = new FillLayer("roads", Color.BLUE, false, true);
+        v.addLayer(l);
+        settled(v);
+        // the layer fills the upper left quarter (100 x 50 px); panned 40 px right, the old picture moves along
+        v.setState(v.state().panBy(40, 0));
+        BufferedImage img = paint(v);
+        assertThat(new Color(img.getRGB(120, 10), true)).isEqualTo(Color.BLUE);
+        assertThat(new Color(img.getRGB(20, 10), true)).isEqualTo(v.getBackground());
+    }
+
+    @Test
+    void aFailingCacheableLayerIsReportedAndNotDrawnAgainForTheSameView() throws Exception {
+        MapView v = view();
+        FillLayer broken = new FillLayer("broken", Color.GREEN, true, true);
+        v.addLayer(broken);
+        settled(v);
+        settled(v);
+        assertThat(v.failureOf(broken)).contains("broken on purpose");
+        assertThat(broken.paints).isEqualTo(1);
+    }
+
+    @Test
+    void layersPaintInOrderTopLast() throws Exception {
         MapView v = view();
         v.addLayer(new FillLayer("a", Color.RED, false, false));
         v.addLayer(new FillLayer("b", Color.BLUE, false, true));
-        BufferedImage img = paint(v);
+        BufferedImage img = settled(v);
         assertThat(new Color(img.getRGB(10, 10), true)).isEqualTo(Color.BLUE);
     }
 
