@@ -15,15 +15,20 @@ import org.robustroute.app.gui.map.LatLon;
 import org.robustroute.app.gui.map.MapViewState;
 
 /**
- * Start (green S), destination (red D), the checkpoints of the route being edited or drawn (numbered white
- * circles), and the sample point the user clicked with its detour (dashed cyan) and penalty.
+ * Start (green pin with a dot), destination (red pin with a square), the checkpoints of the route being edited
+ * or drawn (numbered white circles), and the sample point the user clicked with its detour (dashed cyan) and penalty.
  */
 public final class MarkersLayer extends AbstractMapLayer {
     /** Radius of a checkpoint marker, pixels; clicks within it hit the checkpoint. */
     public static final int CHECKPOINT_RADIUS_PX = 7;
+    /** Colour of the start pin (a white dot in it). */
+    public static final Color START_COLOUR = new Color(0x2E7D32);
+    /** Colour of the destination pin (a white square in it). */
+    public static final Color DESTINATION_COLOUR = new Color(0xC62828);
     private final PlanningModel model;
     private volatile List<LatLon> checkpoints = List.of();
     private volatile SimulationView.Sample sample;
+    private volatile double[][] preview;
     private volatile Supplier<String> sampleLabel = () -> "";
 
     public MarkersLayer(PlanningModel model) {
@@ -47,6 +52,17 @@ public final class MarkersLayer extends AbstractMapLayer {
 
     public SimulationView.Sample sample() {
         return sample;
+    }
+
+    /** Shows the route through the edited checkpoints as last searched ({lats, lons}), or nothing for null. */
+    public void setPreview(double[][] line) {
+        preview = line;
+        changed();
+    }
+
+    /** @return the previewed route, or null */
+    public double[][] preview() {
+        return preview;
     }
 
     @Override
@@ -77,6 +93,15 @@ public final class MarkersLayer extends AbstractMapLayer {
             g.setColor(Color.BLACK);
             g.drawString(text, (int) x + 17, (int) y - 9);
         }
+        double[][] pv = preview;
+        if (pv != null && pv[0].length > 1 && !checkpoints.isEmpty()) {
+            Path2D.Float p = new Path2D.Float();
+            EdgePainter.append(p, pv[0], pv[1], s);
+            g.setStroke(new BasicStroke(5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND, 1f,
+                    new float[]{10f, 6f}, 0f));
+            g.setColor(new Color(0x15, 0x65, 0xC0, 200));
+            g.draw(p);
+        }
         List<LatLon> cps = checkpoints;
         for (int i = 0; i < cps.size(); i++) {
             LatLon c = cps.get(i);
@@ -92,11 +117,12 @@ public final class MarkersLayer extends AbstractMapLayer {
             String n = Integer.toString(i + 1);
             g.drawString(n, (float) (x - g.getFontMetrics().stringWidth(n) / 2.0), (float) (y + 3.5));
         }
-        pin(g, s, model.start(), new Color(0x2E7D32), "S");
-        pin(g, s, model.destination(), new Color(0xC62828), "D");
+        // symbols, not letters: the routes are lettered A, B, C, D, ...
+        pin(g, s, model.start(), START_COLOUR, false);
+        pin(g, s, model.destination(), DESTINATION_COLOUR, true);
     }
 
-    private static void pin(Graphics2D g, MapViewState s, LatLon p, Color c, String letter) {
+    private static void pin(Graphics2D g, MapViewState s, LatLon p, Color c, boolean square) {
         if (p == null) {
             return;
         }
@@ -112,7 +138,10 @@ public final class MarkersLayer extends AbstractMapLayer {
         g.setColor(Color.WHITE);
         g.setStroke(new BasicStroke(1.5f));
         g.draw(pin);
-        g.setFont(g.getFont().deriveFont(Font.BOLD, 11f));
-        g.drawString(letter, (float) (x - g.getFontMetrics().stringWidth(letter) / 2.0), (float) (y - 15));
+        if (square) {
+            g.fill(new java.awt.geom.Rectangle2D.Double(x - 3.5, y - 23.5, 7, 7));
+        } else {
+            g.fill(new Ellipse2D.Double(x - 4, y - 24, 8, 8));
+        }
     }
 }

@@ -13,10 +13,14 @@ import org.robustroute.app.gui.map.MapViewState;
 
 /**
  * The listed routes in their colours. When a route is selected the others are dimmed and it is drawn on top.
- * In penalty mode each simulated route is coloured piece by piece by the penalty of the nearest sample
- * ({@link PenaltyColours}); routes without a simulation stay in their own colour.
+ * In penalty mode the selected route is coloured piece by piece by the penalty of the nearest sample
+ * ({@link PenaltyColours}) and the others are grey, so that a road shared by two routes shows one route's
+ * penalties; with no route selected every simulated route is coloured. Routes without a simulation keep their
+ * own colour.
  */
 public final class RoutesLayer extends AbstractMapLayer {
+    /** Colour of the routes not selected while penalty colours are on. */
+    public static final Color OTHER_ROUTE_GREY = new Color(0x37474F);
     private final PlanningModel model;
     private volatile boolean penaltyMode;
 
@@ -66,18 +70,18 @@ public final class RoutesLayer extends AbstractMapLayer {
         g.setColor(new Color(255, 255, 255, dim ? 70 : 200));
         g.draw(path);
         SimulationView sim = r.simulation();
-        if (penaltyMode && sim != null && !sim.samples().isEmpty()) {
-            paintPenalties(g, s, pl, sim, width, dim, worstS);
+        if (penaltyMode && sim != null && !sim.samples().isEmpty() && !dim) {
+            paintPenalties(g, s, pl, sim, width, worstS);
             return;
         }
         g.setStroke(new BasicStroke(width, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
-        Color c = r.colour();
-        g.setColor(dim ? new Color(c.getRed(), c.getGreen(), c.getBlue(), 80) : c);
+        Color c = penaltyMode && dim ? OTHER_ROUTE_GREY : r.colour();
+        g.setColor(dim ? new Color(c.getRed(), c.getGreen(), c.getBlue(), penaltyMode ? 150 : 80) : c);
         g.draw(path);
     }
 
     private static void paintPenalties(Graphics2D g, MapViewState s, double[][] pl, SimulationView sim,
-                                       float width, boolean dim, double worstS) {
+                                       float width, double worstS) {
         List<SimulationView.Sample> samples = sim.samples();
         int k = 0;
         g.setStroke(new BasicStroke(width, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
@@ -89,8 +93,7 @@ public final class RoutesLayer extends AbstractMapLayer {
                     <= dist2(samples.get(k), midLat, midLon)) {
                 k++;
             }
-            Color c = PenaltyColours.of(samples.get(k).penaltyS(), worstS);
-            g.setColor(dim ? new Color(c.getRed(), c.getGreen(), c.getBlue(), 90) : c);
+            g.setColor(PenaltyColours.of(samples.get(k).penaltyS(), worstS));
             g.draw(new java.awt.geom.Line2D.Double(s.screenX(pl[1][i - 1]), s.screenY(pl[0][i - 1]),
                     s.screenX(pl[1][i]), s.screenY(pl[0][i])));
         }
