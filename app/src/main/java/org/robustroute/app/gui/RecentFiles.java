@@ -5,16 +5,26 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.prefs.Preferences;
 
-/** The graph files opened last, newest first, remembered in the user's preferences (java.util.prefs). */
+/** The graph (or plan) files opened last, newest first, remembered in the user's preferences (java.util.prefs). */
 public final class RecentFiles {
     /** How many files are remembered. */
     public static final int MAX = 8;
-    private static final String KEY = "recent.";
     private final Preferences prefs;
+    private final String key;
 
     /** @param prefs the node to store in (tests pass their own node) */
     public RecentFiles(Preferences prefs) {
+        this(prefs, "recent.");
+    }
+
+    private RecentFiles(Preferences prefs, String key) {
         this.prefs = prefs;
+        this.key = key;
+    }
+
+    /** @return the list of recent plan files, kept in the same node under other keys */
+    public RecentFiles plans() {
+        return new RecentFiles(prefs, "recent-plan.");
     }
 
     /** @return the default node of the application */
@@ -26,7 +36,7 @@ public final class RecentFiles {
     public List<Path> list() {
         List<Path> out = new ArrayList<>();
         for (int i = 0; i < MAX; i++) {
-            String v = prefs.get(KEY + i, null);
+            String v = prefs.get(key + i, null);
             if (v != null && !v.isBlank()) {
                 out.add(Path.of(v));
             }
@@ -42,9 +52,9 @@ public final class RecentFiles {
         l.add(0, abs);
         for (int i = 0; i < MAX; i++) {
             if (i < l.size()) {
-                prefs.put(KEY + i, l.get(i).toString());
+                prefs.put(key + i, l.get(i).toString());
             } else {
-                prefs.remove(KEY + i);
+                prefs.remove(key + i);
             }
         }
         try {
