@@ -15,9 +15,10 @@ import org.robustroute.app.gui.map.MapViewState;
 
 /**
  * The working copy of checkpoints while a route is edited or drawn. Drag a checkpoint to move it, right-click
- * it to delete it, Alt+click on the route to add one where the click is (in travel order). When drawing a new
- * route every plain click appends a checkpoint. {@link #checkpoints()} is what Save routes through; Cancel just
- * drops the copy, the route in the model is untouched until then.
+ * it to delete it, drag the route (or Alt+click on it) to add one there (in travel order). When drawing a new
+ * route every plain click appends a checkpoint. Every change can be undone and redone; the route through the
+ * checkpoints is searched again as they move ({@link LivePreview}). {@link #checkpoints()} is what Save routes
+ * through; Cancel just drops the copy, the route in the model is untouched until then.
  */
 public final class RouteEditor extends MouseAdapter {
     /** Pixels within which a click hits the route for Alt+click. */
@@ -31,6 +32,13 @@ public final class RouteEditor extends MouseAdapter {
     private boolean active;
     private boolean drawing;
     private int dragged = -1;
+    private LatLon insertOnDrag;
+    /** The checkpoint moved last and when (ns): moves of it in a row are one undo step, as one drag is. */
+    private int lastMoved = -1;
+    private long lastMoveNs;
+    private final java.util.ArrayDeque<List<LatLon>> undo = new java.util.ArrayDeque<>();
+    private final java.util.ArrayDeque<List<LatLon>> redo = new java.util.ArrayDeque<>();
+    private final LivePreview preview = new LivePreview();
 
     public RouteEditor(MapView map, MarkersLayer markers, Runnable onChange) {
         this.map = map;
@@ -40,12 +48,65 @@ public final class RouteEditor extends MouseAdapter {
         map.addMouseMotionListener(this);
     }
 
+    /**
+     * Routes the checkpoints again while they change, with planners from the factory (one per edit session).
+     *
+     * @param planner supplier of a planner under the current conditions, called off the event thread
+     */
+    public void previewWith(java.util.function.Supplier<RoutePlanner> planner) {
+        preview.begin(planner, line -> {
+            if (active) {
+                routeLine = line;
+                markers.setPreview(line);
+            }
+        });
+    }
+
+    /** @return the route through the checkpoints as last searched while editing, {lats, lons}, or null */
+    public double[][] previewLine() {
+        return markers.preview();
+    }
+
+    /** Takes back the last change of the checkpoints. @return false when there is none */
+    public boolean undo() {
+        return swap(undo, redo);
+    }
+
+    /** Makes the last undone change again. @return false when there is none */
+    public boolean redo() {
+        return swap(redo, undo);
+    }
+
+    private boolean swap(java.util.ArrayDeque<List<LatLon>> from, java.util.ArrayDeque<List<LatLon>> to) {
+        if (!active || from.isEmpty()) {
+            return false;
+        }
+        to.push(List.copyOf(points));
+        points = new ArrayList<>(from.pop());
+        lastMoved = -1;
+        publish();
+        return true;
+    }
+
+    /** Remembers the checkpoints before a change, for undo. */
+    private void snapshot() {
+        undo.push(List.copyOf(points));
+        redo.clear();
+        lastMoved = -1;
+    }
+
+    /** Milliseconds within which moves of the same checkpoint count as one undo step. */
+    static final int MOVE_MERGE_MS = 1500;
+
     /** Starts editing a route through its checkpoints; {@code line} is its polyline {lats, lons}. */
     public void edit(List<LatLon> checkpoints, double[][] line) {
         points = new ArrayList<>(checkpoints);
         routeLine = line;
         active = true;
         drawing = false;
+        undo.clear();
+        redo.clear();
+        markers.setPreview(null);
         publish();
     }
 
@@ -55,6 +116,9 @@ public final class RouteEditor extends MouseAdapter {
         routeLine = null;
         active = true;
         drawing = true;
+        undo.clear();
+        redo.clear();
+        markers.setPreview(null);
         publish();
     }
 
@@ -63,7 +127,12 @@ public final class RouteEditor extends MouseAdapter {
         active = false;
         drawing = false;
         dragged = -1;
+        insertOnDrag = null;
         points = new ArrayList<>();
+        undo.clear();
+        redo.clear();
+        preview.end();
+        markers.setPreview(null);
         map.putClientProperty(MapMover.DRAG_CLAIMED, Boolean.FALSE);
         publish();
     }
@@ -81,8 +150,15 @@ public final class RouteEditor extends MouseAdapter {
         return List.copyOf(points);
     }
 
-    /** Moves checkpoint i. */
+    /** Moves checkpoint i; moves of the same checkpoint in a row (a drag) are one undo step. */
     public void move(int i, LatLon p) {
+        long now = System.nanoTime();
+        // while the mouse holds the checkpoint every move belongs to the drag; otherwise moves close in time do
+        if (i != lastMoved || dragged != i && now - lastMoveNs > MOVE_MERGE_MS * 1_000_000L) {
+            snapshot();
+        }
+        lastMoved = i;
+        lastMoveNs = now;
         points.set(i, p);
         publish();
     }
@@ -92,6 +168,7 @@ public final class RouteEditor extends MouseAdapter {
         if (!drawing && points.size() <= 2) {
             return false;
         }
+        snapshot();
         points.remove(i);
         publish();
         return true;
@@ -99,6 +176,7 @@ public final class RouteEditor extends MouseAdapter {
 
     /** Adds a checkpoint at the end (drawing). */
     public void append(LatLon p) {
+        snapshot();
         points.add(p);
         publish();
     }
@@ -110,6 +188,7 @@ public final class RouteEditor extends MouseAdapter {
      */
     public int insertOnRoute(LatLon p) {
         int at = insertionIndex(points, routeLine, p);
+        snapshot();
         points.add(at, p);
         publish();
         return at;
@@ -188,6 +267,9 @@ public final class RouteEditor extends MouseAdapter {
 
     private void publish() {
         markers.setCheckpoints(active ? points : List.of());
+        if (active) {
+            preview.request(points);
+        }
         onChange.run();
     }
 
@@ -197,18 +279,31 @@ public final class RouteEditor extends MouseAdapter {
             return;
         }
         dragged = checkpointAt(e.getPoint());
-        map.putClientProperty(MapMover.DRAG_CLAIMED, dragged >= 0);
+        // pressing on the route (not on a checkpoint) and dragging adds a checkpoint there, as in web route planners
+        insertOnDrag = dragged < 0 && !drawing && isOnRoute(e.getPoint())
+                ? map.state().toLatLon(e.getX(), e.getY()) : null;
+        map.putClientProperty(MapMover.DRAG_CLAIMED, dragged >= 0 || insertOnDrag != null);
     }
 
     @Override
     public void mouseDragged(MouseEvent e) {
-        if (active && dragged >= 0) {
+        if (!active) {
+            return;
+        }
+        if (dragged < 0 && insertOnDrag != null) {
+            dragged = insertOnRoute(insertOnDrag);
+            insertOnDrag = null;
+            lastMoved = dragged;  // the insertion is the undo step of this drag
+            lastMoveNs = System.nanoTime();
+        }
+        if (dragged >= 0) {
             move(dragged, map.state().toLatLon(e.getX(), e.getY()));
         }
     }
 
     @Override
     public void mouseReleased(MouseEvent e) {
+        insertOnDrag = null;
         if (dragged >= 0) {
             dragged = -1;
             map.putClientProperty(MapMover.DRAG_CLAIMED, Boolean.FALSE);
