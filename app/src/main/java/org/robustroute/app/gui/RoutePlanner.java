@@ -8,9 +8,13 @@ import org.robustroute.app.gui.map.LatLon;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.RiskWeighting;
+import org.robustroute.graph.alt.ParetoRoute;
+import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.index.RobustnessIndex;
 import org.robustroute.robustness.index.RouteRobustness;
 import org.robustroute.graph.alt.AlternativeParams;
 import org.robustroute.graph.alt.AlternativeRoutes;
@@ -105,7 +109,8 @@ public final class RoutePlanner {
     /** @return the robustness index of the path under the planner's conditions, or null for plain weightings */
     public RobustnessView robustness(EdgePath path) {
         if (weighting instanceof ConditionsWeighting cw) {
-            return RobustnessView.of(RouteRobustness.evaluate(path, cw));
+            RobustnessIndex ri = RouteRobustness.evaluate(path, cw);
+            return RobustnessView.of(ri, RouteFindings.of(ri, cw));
         }
         return null;
     }
@@ -116,7 +121,7 @@ public final class RoutePlanner {
      * @return routes labelled A, B, ... in the order found (fastest first)
      */
     public List<PlannedRoute> generate(LatLon start, LatLon destination, Progress progress) {
-        progress.update("alternative routes", 0, 1);
+        progress.update("searching the fastest route and its alternatives", -1, -1);
         Snap s = snap(start, "start");
         Snap d = snap(destination, "destination");
         AlternativeSet set = new AlternativeRoutes(weighting, alternativeParams).find(s, d);
@@ -136,7 +141,48 @@ public final class RoutePlanner {
             out.add(new PlannedRoute(RouteColours.label(i), RouteColours.colour(i), cps, a.path(),
                     robustness(a.path()), null, false));
         }
-        progress.update("alternative routes", 1, 1);
+        return out;
+    }
+
+    /**
+     * A route of the time-against-robustness front with what listing it needs.
+     *
+     * @param route       the front's route
+     * @param checkpoints start, three nodes along the route and destination, so that re-planning through them
+     *                    follows it
+     * @param robustness  its robustness index
+     */
+    public record FrontRoute(ParetoRoute route, List<LatLon> checkpoints, RobustnessView robustness) {
+        /** @return where it sits on the front, in words */
+        public String kind() {
+            return switch (route.kind()) {
+                case FASTEST -> "fastest";
+                case MOST_ROBUST -> "most robust";
+                default -> "trade-off";
+            };
+        }
+    }
+
+    /**
+     * @return the supported front of time against success probability between the points, fastest first; empty
+     * when the weighting has no risk (plain fastest routing)
+     */
+    public List<FrontRoute> front(LatLon start, LatLon destination) {
+        if (!(weighting instanceof RiskWeighting rw)) {
+            return List.of();
+        }
+        List<FrontRoute> out = new ArrayList<>();
+        for (ParetoRoute p : new ParetoRoutes(rw).front(snap(start, "start"), snap(destination, "destination"))) {
+            int[] nodes = p.path().nodes();
+            List<LatLon> cps = new ArrayList<>();
+            cps.add(start);
+            for (int q = 1; q <= 3 && nodes.length > 4; q++) {
+                int n = nodes[nodes.length * q / 4];
+                cps.add(new LatLon(graph.lat(n), graph.lon(n)));
+            }
+            cps.add(destination);
+            out.add(new FrontRoute(p, cps, robustness(p.path())));
+        }
         return out;
     }
 }

@@ -1,0 +1,108 @@
+package org.robustroute.app.gui;
+
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.util.List;
+import java.util.Locale;
+import java.util.function.IntConsumer;
+import javax.swing.JPanel;
+import org.jfree.chart.ChartFactory;
+import org.jfree.chart.ChartMouseEvent;
+import org.jfree.chart.ChartMouseListener;
+import org.jfree.chart.ChartPanel;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.entity.XYItemEntity;
+import org.jfree.chart.plot.PlotOrientation;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.data.xy.XYSeries;
+import org.jfree.data.xy.XYSeriesCollection;
+
+/**
+ * The trade-off between time and success probability: the supported Pareto front of the last Generate as a
+ * scatter (JFreeChart), fastest on the left. Clicking a point hands its index to the listener, which shows that
+ * route (adding it to the list when it is not listed yet). Event thread only.
+ */
+final class TradeOffPanel extends JPanel {
+    private static final long serialVersionUID = 1L;
+
+    /** One point of the front. */
+    record Point(double timeS, double probability, String kind) {
+    }
+
+    private final ChartPanel chartPanel;
+    private final XYSeries series = new XYSeries("front", false);
+    private transient List<Point> points = List.of();
+
+    /** @param onPick gets the index of a clicked point */
+    TradeOffPanel(IntConsumer onPick) {
+        super(new BorderLayout());
+        setName("tradeOffPanel");
+        JFreeChart chart = ChartFactory.createScatterPlot("Time against success probability", "Time (min)",
+                "Success probability", new XYSeriesCollection(series), PlotOrientation.VERTICAL, false, true, false);
+        XYPlot plot = chart.getXYPlot();
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setRangeGridlinePaint(new Color(0xDDDDDD));
+        plot.setDomainGridlinePaint(new Color(0xDDDDDD));
+        // a front of one point must not give an axis a zero range (JFreeChart then labels it 1E0)
+        NumberAxis time = (NumberAxis) plot.getDomainAxis();
+        time.setNumberFormatOverride(new java.text.DecimalFormat("0.0"));
+        time.setAutoRangeMinimumSize(1.0);
+        time.setAutoRangeIncludesZero(false);
+        NumberAxis chance = (NumberAxis) plot.getRangeAxis();
+        chance.setNumberFormatOverride(new java.text.DecimalFormat("0.00"));
+        chance.setAutoRangeMinimumSize(0.1);
+        chance.setAutoRangeIncludesZero(false);
+        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, true);
+        r.setSeriesPaint(0, new Color(0x1565C0));
+        r.setDefaultToolTipGenerator((data, s, i) -> tooltip(points.get(i)));
+        plot.setRenderer(r);
+        chart.setBackgroundPaint(getBackground());
+        chart.getTitle().setFont(chart.getTitle().getFont().deriveFont(12f));
+        chartPanel = new ChartPanel(chart);
+        chartPanel.setName("tradeOffChart");
+        chartPanel.setPreferredSize(new Dimension(340, 190));
+        chartPanel.setMouseWheelEnabled(false);
+        chartPanel.setDomainZoomable(false);
+        chartPanel.setRangeZoomable(false);
+        chartPanel.addChartMouseListener(new ChartMouseListener() {
+            @Override
+            public void chartMouseClicked(ChartMouseEvent e) {
+                if (e.getEntity() instanceof XYItemEntity item && item.getItem() < points.size()) {
+                    onPick.accept(item.getItem());
+                }
+            }
+
+            @Override
+            public void chartMouseMoved(ChartMouseEvent e) {
+            }
+        });
+        add(chartPanel, BorderLayout.CENTER);
+    }
+
+    /** Shows the front, fastest first. */
+    void show(List<Point> front) {
+        points = List.copyOf(front);
+        series.clear();
+        for (Point p : points) {
+            series.add(p.timeS() / 60, p.probability());
+        }
+    }
+
+    /** @return the points shown (tests read them) */
+    List<Point> points() {
+        return points;
+    }
+
+    /** @return the chart panel (tests click it) */
+    ChartPanel chartPanel() {
+        return chartPanel;
+    }
+
+    static String tooltip(Point p) {
+        return String.format(Locale.ROOT, "%s: %.1f min, success probability %.1f %%; click to show it", p.kind(),
+                p.timeS() / 60, 100 * p.probability());
+    }
+}
