@@ -3,13 +3,10 @@ package org.robustroute.app.gui;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Dimension;
-import java.io.IOException;
-import java.nio.file.Path;
 import java.util.Locale;
 import javax.swing.JPanel;
 import org.jfree.chart.ChartFactory;
 import org.jfree.chart.ChartPanel;
-import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.plot.PlotOrientation;
 import org.jfree.chart.plot.XYPlot;
@@ -72,6 +69,9 @@ public final class HistogramPanel extends JPanel {
         plot.setBackgroundPaint(Color.WHITE);
         plot.setRangeGridlinePaint(new Color(0xDDDDDD));
         XYBarRenderer rr = (XYBarRenderer) plot.getRenderer();
+        rr.setDefaultToolTipGenerator((data, series, item) -> tooltip(data.getY(series, item).intValue(),
+                ((HistogramDataset) data).getStartXValue(series, item), ((HistogramDataset) data).getEndXValue(series,
+                item)));
         rr.setShadowVisible(false);
         rr.setBarPainter(new org.jfree.chart.renderer.xy.StandardXYBarPainter());
         rr.setSeriesPaint(0, r == null ? Color.GRAY : r.colour());
@@ -94,16 +94,14 @@ public final class HistogramPanel extends JPanel {
         return chart.getTitle() == null ? "" : chart.getTitle().getText();
     }
 
-    /** Writes the chart as a PNG (to a temporary file first, then moved into place: never half-written). */
-    public void savePng(Path file, int width, int height) throws IOException {
-        Path abs = file.toAbsolutePath();
-        Path tmp = java.nio.file.Files.createTempFile(abs.getParent(), abs.getFileName().toString(), ".tmp");
-        try {
-            ChartUtils.saveChartAsPNG(tmp.toFile(), chart, width, height);
-            java.nio.file.Files.move(tmp, abs, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
-                    java.nio.file.StandardCopyOption.ATOMIC_MOVE);
-        } finally {
-            java.nio.file.Files.deleteIfExists(tmp);
-        }
+    /** @return the chart drawn at the size, pixels (call on the event thread: the chart is the panel's) */
+    public java.awt.image.BufferedImage image(int width, int height) {
+        return chart.createBufferedImage(width, height);
+    }
+
+    /** @return a bar's tooltip: how many roadblocks cost how long a detour, in words */
+    static String tooltip(int blocks, double fromMin, double toMin) {
+        return String.format(Locale.ROOT, "%d roadblock%s with a detour of +%.1f to +%.1f min", blocks,
+                blocks == 1 ? "" : "s", fromMin, toMin);
     }
 }

@@ -44,6 +44,11 @@ public record PlannedRoute(String label, Color colour, List<LatLon> checkpoints,
         return new PlannedRoute(label, colour, checkpoints, path, r, simulation, stale);
     }
 
+    /** @return the route under another label */
+    public PlannedRoute withLabel(String newLabel) {
+        return new PlannedRoute(newLabel, colour, checkpoints, path, robustness, simulation, stale);
+    }
+
     /** @return the route with its simulation marked as belonging to older conditions */
     public PlannedRoute markedStale() {
         return new PlannedRoute(label, colour, checkpoints, path, robustness, simulation, simulation != null);

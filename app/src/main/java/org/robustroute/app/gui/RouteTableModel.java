@@ -8,7 +8,13 @@ import javax.swing.table.AbstractTableModel;
 /** Columns of the route list: colour, label, time, length, robustness index, simulation state. */
 public final class RouteTableModel extends AbstractTableModel {
     private static final long serialVersionUID = 1L;
-    private static final String[] COLUMNS = {"", "Route", "Time", "Length", "Robustness", "Simulation"};
+    private static final String[] COLUMNS = {"", "Route", "Time", "Length", "Index", "Roadblocks"};
+    private static final String[] TIPS = {"Colour of the route on the map", "Label of the route",
+        "Travel time under the current conditions", "Length of the route",
+        "Robustness index: 0 (fragile) to 1 (robust), the factors in the details below",
+        "Roadblock simulation: median extra time of a detour, and how many blocks cut the route"};
+    /** Preferred column widths, pixels. */
+    static final int[] WIDTHS = {22, 46, 70, 64, 50, 150};
     private transient List<PlannedRoute> routes = List.of();
 
     /** Replaces the rows. */
@@ -30,6 +36,11 @@ public final class RouteTableModel extends AbstractTableModel {
     @Override
     public String getColumnName(int c) {
         return COLUMNS[c];
+    }
+
+    /** @return the column's tooltip: what its figures mean */
+    public static String columnTip(int c) {
+        return TIPS[c];
     }
 
     @Override
@@ -62,7 +73,7 @@ public final class RouteTableModel extends AbstractTableModel {
         double[] p = s.finitePenalties();
         java.util.Arrays.sort(p);
         String median = p.length == 0 ? "-" : formatMinutes(p[p.length / 2]);
-        String text = "median +" + median + (s.cutCount() > 0 ? ", " + s.cutCount() + " cut" : "");
+        String text = "+" + median + (s.cutCount() > 0 ? ", " + s.cutCount() + " cut" : "");
         return r.stale() ? "stale: " + text : text;
     }
 }

@@ -15,15 +15,16 @@ import org.robustroute.graph.Progress;
  * One progress row per route while the roadblock simulation runs: the route's label, its progress bar and the
  * time left for that route. {@link #progressFor} gives the {@link Progress} a route's simulation reports to.
  */
-public final class SimulationPanel extends JPanel {
+public final class SimulationProgress extends JPanel {
     private static final long serialVersionUID = 1L;
     private final JPanel rows = new JPanel(new GridLayout(0, 1, 0, 2));
     private final List<JProgressBar> bars = new ArrayList<>();
     private final List<JLabel> lefts = new ArrayList<>();
+    private final List<String> names = new ArrayList<>();
 
-    public SimulationPanel() {
+    public SimulationProgress() {
         super(new BorderLayout());
-        setName("simulationPanel");
+        setName("simulationProgress");
         setBorder(BorderFactory.createEmptyBorder(2, 0, 2, 0));
         add(rows, BorderLayout.CENTER);
     }
@@ -33,6 +34,8 @@ public final class SimulationPanel extends JPanel {
         rows.removeAll();
         bars.clear();
         lefts.clear();
+        names.clear();
+        names.addAll(labels);
         for (int i = 0; i < labels.size(); i++) {
             JPanel row = new JPanel(new BorderLayout(6, 0));
             JLabel name = new JLabel("Route " + labels.get(i));
@@ -90,8 +93,8 @@ public final class SimulationPanel extends JPanel {
             public void update(String stage, long done, long all) {
                 outer.update(stage, done, all);
                 long now = System.nanoTime();
-                if (all <= 0 || !stage.startsWith("simulating") && done < all) {
-                    return;  // preparing routes: the rows wait
+                if (all <= 0 || stage.startsWith("preparing")) {
+                    return;  // preparing routes counts routes, not points: the rows wait (even when it is complete)
                 }
                 if (now - last < 50_000_000L && done < all) {
                     return;
@@ -119,6 +122,27 @@ public final class SimulationPanel extends JPanel {
                 return outer.isCancelled();
             }
         };
+    }
+
+    /**
+     * Says on each finished row whose route changed since (edited, or re-planned under other conditions) that its
+     * result is gone or stale. Call on the event thread.
+     *
+     * @param routes the listed routes; a row belongs to the route of the same index and label
+     */
+    public void routesChanged(List<PlannedRoute> routes) {
+        for (int i = 0; i < bars.size() && i < routes.size(); i++) {
+            PlannedRoute r = routes.get(i);
+            if (!names.get(i).equals(r.label()) || "waiting".equals(bars.get(i).getString())) {
+                continue;
+            }
+            String text = r.simulation() == null ? "edited: not simulated" : r.stale() ? "stale" : null;
+            if (text != null && !text.equals(bars.get(i).getString())) {
+                bars.get(i).setString(text);
+                bars.get(i).setValue(0);
+                lefts.get(i).setText("");
+            }
+        }
     }
 
     /** Marks the rows of routes not finished as cancelled. Call on the event thread. */

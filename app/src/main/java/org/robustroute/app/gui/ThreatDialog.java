@@ -32,6 +32,15 @@ public final class ThreatDialog extends JDialog {
         setName("threatDialog");
         name.setName("threatName");
         kind.setName("threatKind");
+        kind.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public java.awt.Component getListCellRendererComponent(javax.swing.JList<?> l, Object v, int i,
+                                                                   boolean sel, boolean focus) {
+                return super.getListCellRendererComponent(l, v instanceof ThreatKind k ? words(k) : v, i, sel, focus);
+            }
+        });
         range.setName("threatRange");
         rate.setName("threatRate");
         error.setName("threatError");
@@ -93,5 +102,15 @@ public final class ThreatDialog extends JDialog {
     /** @return the threat placed, or null after Cancel */
     public PointThreat result() {
         return result;
+    }
+
+    /** @return the kind as the operator reads it */
+    static String words(ThreatKind k) {
+        return switch (k) {
+            case EYE_LINEAR -> "observer, risk falls off linearly to the range";
+            case EYE_EXPONENTIAL -> "observer, risk halves every half range";
+            case EYE_INVERSE -> "observer, risk falls inversely with distance";
+            case RADAR -> "radar, full risk inside the range";
+        };
     }
 }

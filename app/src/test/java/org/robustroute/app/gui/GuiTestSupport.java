@@ -69,6 +69,9 @@ final class GuiTestSupport {
 
     /** Captures the screen area of the frame (dialogs in front included) as BUILD_DIR/screenshots/NAME.png. */
     static Path screenshot(java.awt.Window window, String name) {
+        if (window instanceof MainFrame f) {
+            await("the map layers to be drawn", 30_000, () -> !f.mapView().isRendering());
+        }
         try {
             Thread.sleep(300);  // let the last repaint reach the screen
             Rectangle r = GuiActionRunner.execute(() -> window.getBounds());

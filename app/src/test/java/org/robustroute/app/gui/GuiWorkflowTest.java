@@ -7,6 +7,7 @@ import java.awt.Point;
 import java.awt.geom.Point2D;
 import java.nio.file.Path;
 import java.util.prefs.Preferences;
+import javax.swing.SwingUtilities;
 import org.assertj.swing.core.BasicRobot;
 import org.assertj.swing.core.MouseButton;
 import org.assertj.swing.core.Robot;
@@ -42,12 +43,18 @@ class GuiWorkflowTest {
     static final LatLon START = new LatLon(49.9950, 11.4930);
     /** East of the river, near Bindlach's north-west edge. */
     static final LatLon DESTINATION = new LatLon(50.0300, 11.5700);
+    /** Routes Generate lists for START to DESTINATION on the road graph (pinned: a change must be seen). */
+    static final int GENERATED_ROUTES = 3;
+    /** Routes Generate lists for the same pair on the merged graph of the wizard (pinned). */
+    static final int MERGED_ROUTES = 3;
 
     @TempDir
     static Path tmp;
     static Path graphFile;
     static Graph graph;
     static Path config;
+
+    static final EdtStallWatchdog WATCHDOG = new EdtStallWatchdog();
 
     Robot robot;
     FrameFixture window;
@@ -89,10 +96,18 @@ class GuiWorkflowTest {
         window = new FrameFixture(robot, frame);
         window.show(new java.awt.Dimension(1400, 900));
         window.moveTo(new Point(0, 0));
+        WATCHDOG.start();
+    }
+
+    @org.junit.jupiter.api.BeforeEach
+    void nameTheStep(org.junit.jupiter.api.TestInfo step) {
+        WATCHDOG.phase(step.getDisplayName());
     }
 
     @AfterAll
     void close() throws Exception {
+        // reported, not asserted: a timed test would fail on a busy machine
+        System.out.println("GuiWorkflowTest " + WATCHDOG.stopAndReport());
         if (window != null) {
             window.cleanUp();
         }
@@ -156,7 +171,7 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(1)
+    @Order(10)
     void openingAGraphFileShowsItsRoadsAndRemembersIt() {
         GuiActionRunner.execute(() -> frame.openGraph(graphFile));
         awaitIdle(60_000);
@@ -168,7 +183,8 @@ class GuiWorkflowTest {
         window.table("routeTable").requireRowCount(0);
         GuiTestSupport.screenshot(frame, "01-graph-opened");
         // keys, wheel and drag move the view through the view state
-        double scale = GuiActionRunner.execute(() -> frame.viewState().scale());
+        org.robustroute.app.gui.map.MapViewState home = GuiActionRunner.execute(() -> frame.viewState());
+        double scale = home.scale();
         robot.click(frame.mapView(), new Point(300, 300), MouseButton.RIGHT_BUTTON, 1);
         robot.pressAndReleaseKey(java.awt.event.KeyEvent.VK_PLUS);
         robot.waitForIdle();
@@ -186,12 +202,28 @@ class GuiWorkflowTest {
         Point2D.Double moved = GuiActionRunner.execute(() -> frame.viewState().toScreen(under.lat(), under.lon()));
         assertThat(moved.x).isCloseTo(360, within(1.0));
         assertThat(moved.y).isCloseTo(320, within(1.0));
-        GuiActionRunner.execute(() -> frame.mapView().zoomHome());
+        // Home is View > Zoom to data, although the split pane binds it too
+        robot.pressAndReleaseKey(java.awt.event.KeyEvent.VK_HOME);
+        robot.waitForIdle();
+        LatLon centre = home.toLatLon(home.width() / 2.0, home.height() / 2.0);
+        Point2D.Double c = GuiActionRunner.execute(() -> frame.viewState().toScreen(centre.lat(), centre.lon()));
+        assertThat(GuiActionRunner.execute(() -> frame.viewState().scale())).isCloseTo(scale, within(1e-9));
+        assertThat(c.x).isCloseTo(home.width() / 2.0, within(1.0));
+        assertThat(c.y).isCloseTo(home.height() / 2.0, within(1.0));
     }
 
     @Test
-    @Order(2)
+    @Order(20)
     void clickingTheMapPlacesStartAndDestination() {
+        // Esc leaves the pick mode
+        window.toggleButton("pickStart").click();
+        assertThat(GuiActionRunner.execute(() -> frame.mapView().getCursor().getType()))
+                .isEqualTo(java.awt.Cursor.CROSSHAIR_CURSOR);
+        robot.pressAndReleaseKey(java.awt.event.KeyEvent.VK_ESCAPE);
+        robot.waitForIdle();
+        window.toggleButton("pickStart").requireNotSelected();
+        assertThat(GuiActionRunner.execute(() -> frame.mapView().getCursor().getType()))
+                .isEqualTo(java.awt.Cursor.DEFAULT_CURSOR);
         window.toggleButton("pickStart").click();
         clickMap(START);
         // after the start, the next click places the destination without pressing Pick again
@@ -208,7 +240,7 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(3)
+    @Order(30)
     void typedCoordinatesReplaceTheClickedOnes() {
         window.textBox("startField").deleteText().enterText(START.format() + "\n");
         window.textBox("destinationField").deleteText().enterText(DESTINATION.format() + "\n");
@@ -217,31 +249,123 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(4)
+    @Order(40)
     void generateListsTheRoutesWithTimeAndLength() {
         window.button("generate").click();
         awaitIdle(60_000);
         JTableFixture table = window.table("routeTable");
-        assertThat(table.rowCount()).isGreaterThanOrEqualTo(1);
-        assertThat(table.valueAt(org.assertj.swing.data.TableCell.row(0).column(1))).isEqualTo("A");
-        assertThat(table.valueAt(org.assertj.swing.data.TableCell.row(0).column(2))).endsWith(" min");
-        assertThat(table.valueAt(org.assertj.swing.data.TableCell.row(0).column(3))).endsWith(" km");
-        PlannedRoute a = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        // the alternatives found on the road graph for this pair with config/alternatives.yaml as it stands
+        table.requireRowCount(GENERATED_ROUTES);
+        java.util.List<PlannedRoute> routes = GuiActionRunner.execute(() -> frame.model().routes());
+        for (int i = 0; i < GENERATED_ROUTES; i++) {
+            PlannedRoute r = routes.get(i);
+            org.assertj.swing.data.TableCell.TableCellBuilder row = org.assertj.swing.data.TableCell.row(i);
+            assertThat(table.valueAt(row.column(1))).isEqualTo(String.valueOf((char) ('A' + i)));
+            assertThat(table.valueAt(row.column(2))).isEqualTo(
+                    String.format(java.util.Locale.ROOT, "%.1f min", r.timeS() / 60));
+            assertThat(table.valueAt(row.column(3))).isEqualTo(
+                    String.format(java.util.Locale.ROOT, "%.1f km", r.lengthM() / 1000));
+            if (i > 0) {
+                // A is the optimum of the planning weight (time plus the conditions' penalties)
+                assertThat(r.path().weight()).as("weight of route " + r.label() + " against A")
+                        .isGreaterThan(routes.get(0).path().weight());
+                assertThat(r.path().edges()).as("route " + r.label() + " differs from A")
+                        .isNotEqualTo(routes.get(0).path().edges());
+            }
+        }
+        PlannedRoute a = routes.get(0);
         // crossing the river from Heinersreuth to Bindlach is several kilometres
         assertThat(a.lengthM()).isBetween(6_000.0, 25_000.0);
-        assertThat(window.textBox("routeDetails").text()).startsWith("Route A:");
+        String details = GuiActionRunner.execute(() -> frame.detailsText());
+        assertThat(details).startsWith("Route A: " + String.format(java.util.Locale.ROOT, "%.1f min, %.2f km",
+                a.timeS() / 60, a.lengthM() / 1000));
+        // plain words: what could stop the vehicle, no internal ids or rule names
+        assertThat(details).contains("Steep ground (100 % chance to pass): no slope on this route is too steep",
+                "Soft ground", "Threats (100 % chance to pass): no threat sees the route")
+                .doesNotContain("edge ").doesNotContain("geometric_mean").doesNotContain("weakest P");
+        // the trade-off view: in dry summer on the roads nothing can stop the radar truck, so the front of time
+        // against success probability is the fastest route alone, route A, sure to pass
+        java.util.List<RoutePlanner.FrontRoute> front = GuiActionRunner.execute(() -> frame.planningPanel().front());
+        assertThat(front).hasSize(1);
+        assertThat(front.get(0).kind()).isEqualTo("fastest");
+        assertThat(front.get(0).route().probability()).isEqualTo(1.0);
+        assertThat(front.get(0).route().path().edges()).isEqualTo(a.path().edges());
+        assertThat(GuiActionRunner.execute(() -> frame.planningPanel().tradeOff().points())).hasSize(1);
         GuiTestSupport.screenshot(frame, "03-routes-generated");
     }
 
     @Test
-    @Order(5)
+    @Order(45)
+    void clickingTheTradeOffPointOfRouteASelectsIt() {
+        window.table("routeTable").selectRows(2);
+        clickFrontPoint(0);
+        assertThat(GuiActionRunner.execute(() -> frame.model().selectedIndex())).isEqualTo(0);
+    }
+
+    @Test
+    @Order(125)
+    void underThreatsClickingTheMostRobustPointOfTheTradeOffShowsItsRouteAddingItToTheList() {
+        window.button("generate").click();
+        awaitIdle(120_000);
+        java.util.List<RoutePlanner.FrontRoute> front = GuiActionRunner.execute(() -> frame.planningPanel().front());
+        assertThat(front.size()).as("routes on the front with a radar beside the road").isGreaterThan(1);
+        for (int i = 1; i < front.size(); i++) {
+            assertThat(front.get(i).route().timeS()).isGreaterThan(front.get(i - 1).route().timeS());
+            assertThat(front.get(i).route().probability()).isGreaterThan(front.get(i - 1).route().probability());
+        }
+        int last = front.size() - 1;
+        // the most robust point: its route is listed (added when it was not) and selected
+        int before = GuiActionRunner.execute(() -> frame.model().routes().size());
+        clickFrontPoint(last);
+        PlannedRoute sel = GuiActionRunner.execute(() -> frame.model().selectedRoute());
+        assertThat(sel.path().edges()).isEqualTo(front.get(last).route().path().edges());
+        int after = GuiActionRunner.execute(() -> frame.model().routes().size());
+        boolean wasListed = after == before;
+        assertThat(after).isEqualTo(wasListed ? before : before + 1);
+        GuiTestSupport.screenshot(frame, "11b-trade-off-point-picked");
+        if (!wasListed) {
+            // undo takes the added route away again
+            window.menuItem("routesMenu").click();
+            window.menuItem("undo").click();
+            window.table("routeTable").requireRowCount(before);
+        }
+    }
+
+    /** Presses Ctrl and the key (AssertJ's modifier masks are the old InputEvent ones; this says what it means). */
+    private void ctrl(int key) {
+        robot.pressKey(java.awt.event.KeyEvent.VK_CONTROL);
+        robot.pressAndReleaseKey(key);
+        robot.releaseKey(java.awt.event.KeyEvent.VK_CONTROL);
+        robot.waitForIdle();
+    }
+
+    /** Clicks point i of the trade-off chart where it is drawn. */
+    private void clickFrontPoint(int i) {
+        org.jfree.chart.ChartPanel cp = GuiActionRunner.execute(() -> frame.planningPanel().tradeOff().chartPanel());
+        Point at = GuiActionRunner.execute(() -> {
+            org.jfree.chart.plot.XYPlot plot = cp.getChart().getXYPlot();
+            java.awt.geom.Rectangle2D area = cp.getChartRenderingInfo().getPlotInfo().getDataArea();
+            TradeOffPanel.Point p = frame.planningPanel().tradeOff().points().get(i);
+            double x = plot.getDomainAxis().valueToJava2D(p.timeS() / 60, area, plot.getDomainAxisEdge());
+            double y = plot.getRangeAxis().valueToJava2D(p.probability(), area, plot.getRangeAxisEdge());
+            java.awt.Point s = cp.translateJava2DToScreen(new java.awt.geom.Point2D.Double(x, y));
+            return s;
+        });
+        robot.click(cp, at, MouseButton.LEFT_BUTTON, 1);
+        robot.waitForIdle();
+    }
+
+    @Test
+    @Order(50)
     void simulateRunsOnEveryListedRouteWithProgressPerRouteAndSwitchesToPenaltyColours() {
-        int n = window.table("routeTable").rowCount();
-        window.button("simulate").click();
-        // the button says that work is running until the simulation ends
-        String during = GuiActionRunner.execute(() -> frame.taskPanel().isBusy()
-                ? ((javax.swing.JButton) window.button("simulate").target()).getText() : "Simulating...");
-        assertThat(during).isEqualTo("Simulating...");
+        int n = GENERATED_ROUTES;
+        javax.swing.JButton simulate = (javax.swing.JButton) window.button("simulate").target();
+        // the button says that work is running until the simulation ends: read it in the same event as the press
+        String during = GuiActionRunner.execute(() -> {
+            simulate.doClick();
+            return simulate.getText() + (simulate.isEnabled() ? ", enabled" : ", disabled");
+        });
+        assertThat(during).isEqualTo("Simulating..., disabled");
         awaitIdle(120_000);
         window.button("simulate").requireText("Simulate all routes").requireEnabled();
         for (int i = 0; i < n; i++) {
@@ -253,35 +377,81 @@ class GuiWorkflowTest {
             assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().timeLeftText(k))).isEqualTo("ready");
         }
         window.checkBox("penaltyToggle").requireSelected();
+        // the median extra time of a detour and the number of cut blocks, from route A's samples
+        PlannedRoute simulatedA = GuiActionRunner.execute(() -> frame.model().routes().get(0));
+        double[] finiteA = simulatedA.simulation().samples().stream().filter(x -> !x.isCut())
+                .mapToDouble(SimulationView.Sample::penaltyS).sorted().toArray();
+        long cutA = simulatedA.simulation().samples().stream().filter(SimulationView.Sample::isCut).count();
         assertThat(window.table("routeTable").valueAt(org.assertj.swing.data.TableCell.row(0).column(5)))
-                .startsWith("median +");
+                .isEqualTo(String.format(java.util.Locale.ROOT, "+%.1f min", finiteA[finiteA.length / 2] / 60)
+                        + (cutA > 0 ? ", " + cutA + " cut" : ""));
+        // the legend explains the penalty colours: the scale up to the worst finite penalty of all routes, and cut
+        double worst = GuiActionRunner.execute(() -> frame.model().routes().stream()
+                .flatMap(r -> r.simulation().samples().stream()).filter(x -> !x.isCut())
+                .mapToDouble(SimulationView.Sample::penaltyS).max().orElseThrow());
+        java.awt.image.BufferedImage map = GuiActionRunner.execute(() -> {
+            javax.swing.JComponent v = frame.mapView();
+            java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(v.getWidth(), v.getHeight(),
+                    java.awt.image.BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D g = img.createGraphics();
+            v.paint(g);
+            g.dispose();
+            return img;
+        });
+        assertThat(GuiActionRunner.execute(() -> frame.legendLayer().lastLines())).contains("Roadblock penalty",
+                String.format(java.util.Locale.ROOT, "0 to +%.1f min (worst of all routes)", worst / 60),
+                "cut: no detour", "Roads");
+        java.awt.Rectangle cut = GuiActionRunner.execute(() -> frame.legendLayer().cutSwatch());
+        assertThat(new java.awt.Color(map.getRGB(cut.x + cut.width / 2, cut.y + cut.height / 2)))
+                .isEqualTo(org.robustroute.app.gui.layer.PenaltyColours.CUT);
         GuiTestSupport.screenshot(frame, "04-simulated-penalty-colours");
+        String details = GuiActionRunner.execute(() -> frame.detailsText());
+        assertThat(details).contains("Roadblocks (", "show on map", "can be driven around within 15 min");
+        // "show on map" centres the map on the place of the first finding
+        javax.swing.JEditorPane pane = (javax.swing.JEditorPane) window.textBox("routeDetails").target();
+        String html = GuiActionRunner.execute(() -> pane.getText());
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("href=\"?'?show:([-0-9., ]+)").matcher(html);
+        assertThat(m.find()).as("a show-on-map link in " + html).isTrue();
+        LatLon place = LatLon.parse(m.group(1));
+        org.robustroute.app.gui.map.MapViewState beforeLink = GuiActionRunner.execute(() -> frame.viewState());
+        GuiActionRunner.execute(() -> pane.fireHyperlinkUpdate(new javax.swing.event.HyperlinkEvent(pane,
+                javax.swing.event.HyperlinkEvent.EventType.ACTIVATED, null, "show:" + m.group(1))));
+        Point2D.Double centre = GuiActionRunner.execute(() -> frame.viewState().toScreen(place.lat(), place.lon()));
+        assertThat(centre.x).isCloseTo(beforeLink.width() / 2.0, within(1.0));
+        assertThat(centre.y).isCloseTo(beforeLink.height() / 2.0, within(1.0));
+        GuiActionRunner.execute(() -> { frame.zoomToRoutes(); });
+
     }
 
     @Test
-    @Order(6)
+    @Order(60)
     void selectingARouteShowsItsHistogramAndDimsTheOthers() {
-        int n = window.table("routeTable").rowCount();
-        int row = n > 1 ? 1 : 0;
+        int row = 1;
         window.table("routeTable").selectRows(row);
         PlannedRoute r = GuiActionRunner.execute(() -> frame.model().routes().get(row));
         assertThat(GuiActionRunner.execute(() -> frame.model().selectedIndex())).isEqualTo(row);
         assertThat(GuiActionRunner.execute(() -> frame.histogram().routeLabel())).isEqualTo(r.label());
         assertThat(GuiActionRunner.execute(() -> frame.histogram().title())).isEqualTo("Route " + r.label());
         org.jfree.data.statistics.HistogramDataset ds = GuiActionRunner.execute(() -> frame.histogram().dataset());
-        int finite = r.simulation().finitePenalties().length;
-        if (finite > 0) {
-            int total = 0;
-            for (int i = 0; i < ds.getItemCount(0); i++) {
-                total += ds.getY(0, i).intValue();
-            }
-            assertThat(total).as("blocks counted in the histogram").isEqualTo(finite);
+        long finite = r.simulation().samples().stream().filter(x -> !x.isCut()).count();
+        assertThat(finite).as("blocks with a detour on route B").isGreaterThan(10);
+        int total = 0;
+        for (int i = 0; i < ds.getItemCount(0); i++) {
+            total += ds.getY(0, i).intValue();
         }
+        assertThat(total).as("blocks counted in the histogram").isEqualTo(finite);
+        assertThat(HistogramPanel.tooltip(56, 0.46, 0.92)).isEqualTo("56 roadblocks with a detour of +0.5 to +0.9 min");
+        // a click on route C where no other route runs selects it
+        java.util.List<PlannedRoute> all = GuiActionRunner.execute(() -> frame.model().routes());
+        LatLon onC = pointOnlyOn(all, 2);
+        clickMap(onC);
+        assertThat(GuiActionRunner.execute(() -> frame.model().selectedIndex())).isEqualTo(2);
+        window.table("routeTable").requireSelectedRows(2);
         GuiTestSupport.screenshot(frame, "05-histogram-selected-route");
     }
 
     @Test
-    @Order(7)
+    @Order(70)
     void clickingASamplePointShowsItsDetourAndPenalty() {
         PlannedRoute r = GuiActionRunner.execute(() -> frame.model().selectedRoute());
         SimulationView.Sample worst = r.simulation().samples().stream().filter(x -> !x.isCut())
@@ -290,12 +460,13 @@ class GuiWorkflowTest {
         SimulationView.Sample shown = GuiActionRunner.execute(() -> frame.markersLayer().sample());
         assertThat(shown).isNotNull();
         assertThat(shown.penaltyS()).isCloseTo(worst.penaltyS(), within(1e-9));
-        assertThat(window.textBox("routeDetails").text()).contains("Penalty " + Math.round(worst.penaltyS()) + " s");
+        assertThat(GuiActionRunner.execute(() -> frame.detailsText()))
+                .contains("Penalty " + Math.round(worst.penaltyS()) + " s");
         GuiTestSupport.screenshot(frame, "06-sample-detour");
     }
 
     @Test
-    @Order(8)
+    @Order(80)
     void movingACheckpointAndSavingRecomputesTheRouteThroughIt() {
         window.table("routeTable").selectRows(0);
         PlannedRoute before = GuiActionRunner.execute(() -> frame.model().routes().get(0));
@@ -319,7 +490,20 @@ class GuiWorkflowTest {
         robot.waitForIdle();
         LatLon moved = GuiActionRunner.execute(() -> frame.routeEditor().checkpoints().get(added));
         assertThat(moved.lat()).isLessThan(cps.get(added).lat());
+        assertThat(window.label("hintStrip").text()).startsWith("Editing: drag a checkpoint");
+        // the route is searched again through the moved checkpoint while editing, off the event thread
+        GuiTestSupport.await("the live route through the moved checkpoint", 60_000, () -> {
+            double[][] pv = frame.routeEditor().previewLine();
+            return pv != null && !java.util.Arrays.equals(pv[0], line[0]);
+        });
         GuiTestSupport.screenshot(frame, "07-editing-checkpoints");
+        // undo returns the checkpoints before the drag, redo the dragged ones
+        ctrl(java.awt.event.KeyEvent.VK_Z);
+        robot.waitForIdle();
+        assertThat(GuiActionRunner.execute(() -> frame.routeEditor().checkpoints())).isEqualTo(cps);
+        ctrl(java.awt.event.KeyEvent.VK_Y);
+        robot.waitForIdle();
+        assertThat(GuiActionRunner.execute(() -> frame.routeEditor().checkpoints().get(added))).isEqualTo(moved);
         window.button("saveEdit").click();
         awaitIdle(60_000);
         PlannedRoute after = GuiActionRunner.execute(() -> frame.model().routes().get(0));
@@ -329,10 +513,17 @@ class GuiWorkflowTest {
         assertThat(after.robustness()).as("robustness index of the edited route").isNotNull();
         assertThat(GuiActionRunner.execute(() -> frame.routeEditor().isActive())).isFalse();
         GuiTestSupport.screenshot(frame, "08-route-edited");
+        // the saved edit is one step of the route list: undo gives the route before the edit back
+        window.menuItem("routesMenu").click();
+        window.menuItem("undo").click();
+        assertThat(GuiActionRunner.execute(() -> frame.model().routes().get(0))).isSameAs(before);
+        window.menuItem("routesMenu").click();
+        window.menuItem("redo").click();
+        assertThat(GuiActionRunner.execute(() -> frame.model().routes().get(0))).isSameAs(after);
     }
 
     @Test
-    @Order(9)
+    @Order(90)
     void cancellingAnEditRestoresTheRoute() {
         PlannedRoute before = GuiActionRunner.execute(() -> frame.model().routes().get(0));
         window.button("editRoute").click();
@@ -352,9 +543,23 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(10)
+    @Order(100)
     void drawingANewRouteByClickingCheckpointsAddsItToTheList() {
         int n = window.table("routeTable").rowCount();
+        // a drawn route that runs exactly like a listed one is refused
+        PlannedRoute b = GuiActionRunner.execute(() -> frame.model().routes().get(1));
+        window.button("drawRoute").click();
+        GuiActionRunner.execute(() -> b.checkpoints().forEach(frame.routeEditor()::append));
+        window.button("saveEdit").click();
+        org.assertj.swing.fixture.JOptionPaneFixture same = org.assertj.swing.finder.JOptionPaneFinder
+                .findOptionPane().withTimeout(60_000).using(robot);
+        assertThat(same.target().getMessage().toString().replaceAll("\\s+", " "))
+                .contains("runs exactly like route B");
+        javax.swing.JButton ok = same.okButton().target();
+        GuiActionRunner.execute(() -> ok.doClick());
+        awaitIdle(10_000);
+        window.table("routeTable").requireRowCount(n);
+        window.button("cancelEdit").click();
         window.button("drawRoute").click();
         clickMap(START);
         clickMap(new LatLon(50.0150, 11.5300));
@@ -367,6 +572,43 @@ class GuiWorkflowTest {
         assertThat(drawn.label()).isEqualTo(RouteColours.label(n));
         assertThat(drawn.checkpoints()).hasSize(3);
         assertThat(GuiActionRunner.execute(() -> frame.model().selectedIndex())).isEqualTo(n);
+        // rename, a refused name, delete from the menu, and undo of the delete
+        assertThat(GuiActionRunner.execute(() -> frame.routeEdits().rename(n, "A"))).isEqualTo(
+                "Route A exists already: pick another name.");
+        assertThat(GuiActionRunner.execute(() -> frame.routeEdits().rename(n, " Scout "))).isNull();
+        window.table("routeTable").requireCellValue(org.assertj.swing.data.TableCell.row(n).column(1), "Scout");
+        window.menuItem("routesMenu").click();
+        window.menuItem("deleteRoute").click();
+        window.table("routeTable").requireRowCount(n);
+        window.menuItem("routesMenu").click();
+        window.menuItem("undo").click();
+        window.table("routeTable").requireRowCount(n + 1);
+        assertThat(GuiActionRunner.execute(() -> frame.model().routes().get(n).label())).isEqualTo("Scout");
+    }
+
+    /** @return a point of route i at least 40 px (in the current view) from every other route */
+    private LatLon pointOnlyOn(java.util.List<PlannedRoute> routes, int i) {
+        org.robustroute.app.gui.map.MapViewState s = GuiActionRunner.execute(() -> frame.viewState());
+        double[][] l = routes.get(i).path().polyline();
+        for (int k = l[0].length / 4; k < l[0].length; k++) {
+            Point2D.Double p = s.toScreen(l[0][k], l[1][k]);
+            boolean alone = p.x > 20 && p.y > 20 && p.x < s.width() - 20 && p.y < s.height() - 20;
+            for (int j = 0; alone && j < routes.size(); j++) {
+                double[][] o = routes.get(j).path().polyline();
+                for (int m = 0; alone && j != i && m < o[0].length; m++) {
+                    alone = s.toScreen(o[0][m], o[1][m]).distance(p) > 40;
+                }
+            }
+            if (alone) {
+                return new LatLon(l[0][k], l[1][k]);
+            }
+        }
+        throw new AssertionError("route " + routes.get(i).label() + " has no point away from the others");
+    }
+
+    private boolean terrainGraphLayerVisible() {
+        return GuiActionRunner.execute(() -> frame.mapView().layers().stream()
+                .filter(l -> l.name().equals("Terrain graph")).findFirst().orElseThrow().isVisible());
     }
 
     private java.util.List<String> tableRows() {
@@ -385,10 +627,10 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(11)
+    @Order(110)
     void changingTheWeatherValidatesEachFieldReplansAndMarksSimulationsStale() {
         java.util.List<String> before = tableRows();
-        assertThat(before).anyMatch(r -> r.contains("median +") && !r.contains("stale"));
+        assertThat(before).anyMatch(r -> r.contains("| +") && !r.contains("stale"));
         assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("dry-summer");
         window.button("weatherButton").click();
         org.assertj.swing.fixture.DialogFixture dialog = window.dialog("weatherDialog");
@@ -407,13 +649,13 @@ class GuiWorkflowTest {
         assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("after-rain");
         java.util.List<String> after = tableRows();
         assertThat(after).isNotEqualTo(before);
-        assertThat(after).anyMatch(r -> r.contains("stale: median +"));
+        assertThat(after).anyMatch(r -> r.contains("stale: +"));
         assertThat(window.label("conditionsLabel").text()).contains("after-rain");
         GuiTestSupport.screenshot(frame, "10-weather-changed-routes-stale");
     }
 
     @Test
-    @Order(12)
+    @Order(120)
     void aNoGoAreaDrawnAcrossARouteReplansItAroundTheAreaAndAPointThreatIsPlaced() {
         window.button("generate").click();
         awaitIdle(60_000);
@@ -446,7 +688,7 @@ class GuiWorkflowTest {
         window.toggleButton("placeThreat").click();
         clickMap(new LatLon(line[0][line[0].length * 7 / 10], line[1][line[0].length * 7 / 10]));
         org.assertj.swing.fixture.DialogFixture td = window.dialog("threatDialog");
-        td.comboBox("threatKind").selectItem(org.robustroute.robustness.exposure.ThreatKind.RADAR.toString());
+        td.comboBox("threatKind").selectItem("radar, full risk inside the range");
         td.textBox("threatRange").deleteText().enterText("far");
         td.button("threatOk").click();
         // the dialog validates on the event thread after the click: wait for its message rather than race it
@@ -461,12 +703,13 @@ class GuiWorkflowTest {
         td.button("threatOk").click();
         awaitIdle(60_000);
         assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().points())).hasSize(1)
-                .allMatch(t -> t.rangeM() == 800);
+                .allMatch(t -> t.rangeM() == 800)
+                .allMatch(t -> t.kind() == org.robustroute.robustness.exposure.ThreatKind.RADAR);
         GuiTestSupport.screenshot(frame, "11-no-go-area-and-threat");
     }
 
     @Test
-    @Order(13)
+    @Order(130)
     void aRunningSimulationShowsOnTheButtonAndCancelStopsItKeepingTheOldResults() throws Exception {
         Path simYaml = config.resolve("simulation.yaml");
         String original = java.nio.file.Files.readString(simYaml);
@@ -492,29 +735,32 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(14)
+    @Order(140)
     void exportsWriteRoutesAsGeoJsonAndGpxAndTheHistogramAsPng() throws Exception {
         Path geo = tmp.resolve("routes.geojson");
         Path gpx = tmp.resolve("routes.gpx");
         Path png = tmp.resolve("histogram.png");
         GuiActionRunner.execute(() -> {
-            frame.exportGeoJson(geo);
-            frame.exportGpx(gpx);
-            frame.exportHistogram(png);
+            frame.export(ExportService.Kind.GEOJSON, geo);
+            frame.export(ExportService.Kind.GPX, gpx);
+            frame.export(ExportService.Kind.HISTOGRAM, png);
         });
+        awaitIdle(30_000);
         // the report needs a current simulation: the no-go area made the last one stale
         assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> GuiActionRunner.execute(() ->
-                frame.exportReport(tmp.resolve("stale.json"))))).hasMessageContaining("press Simulate all routes");
+                frame.export(ExportService.Kind.REPORT, tmp.resolve("stale.json")))))
+                .hasMessageContaining("press Simulate all routes");
         window.button("simulate").click();
         awaitIdle(120_000);
         Path report = tmp.resolve("report.json");
         Path csv = tmp.resolve("report.csv");
         Path penalties = tmp.resolve("penalties.geojson");
         GuiActionRunner.execute(() -> {
-            frame.exportReport(report);
-            frame.exportCsv(csv);
-            frame.exportPenalties(penalties);
+            frame.export(ExportService.Kind.REPORT, report);
+            frame.export(ExportService.Kind.CSV, csv);
+            frame.export(ExportService.Kind.PENALTIES, penalties);
         });
+        awaitIdle(30_000);
         assertThat(java.nio.file.Files.readString(report)).contains("\"label\"").contains("\"A\"");
         java.util.List<String> rows = java.nio.file.Files.readAllLines(csv);
         assertThat(rows.get(0)).isEqualTo(SimulationCsv.HEADER);
@@ -532,8 +778,112 @@ class GuiWorkflowTest {
     }
 
     @Test
-    @Order(15)
-    void wizardBuildsTheMergedNorthBayreuthGraphAndOpensIt() {
+    @Order(200)
+    void savingAndReopeningAPlanGivesTheSameRoutesAndPenalties() throws Exception {
+        java.util.List<PlannedRoute> saved = GuiActionRunner.execute(() -> frame.model().routes());
+        assertThat(saved).allMatch(r -> r.simulation() != null && !r.stale());
+        assertThat(GuiActionRunner.execute(() -> frame.plans().isDirty())).isTrue();
+        Path plan = tmp.resolve("bayreuth.rrplan");
+        GuiActionRunner.execute(() -> frame.savePlan(plan));
+        awaitIdle(30_000);
+        assertThat(GuiActionRunner.execute(() -> frame.plans().isDirty())).as("dirty after saving").isFalse();
+        String json = java.nio.file.Files.readString(plan);
+        assertThat(json).contains("\"format\" : \"robustroute-plan\"").contains("\"version\" : 1")
+                .contains("\"sha256\" : \"" + sha256(graphFile) + "\"");
+        // a change (the threats cleared: routes re-planned, simulations stale), then the plan again
+        window.button("clearThreats").click();
+        awaitIdle(60_000);
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().zones())).isEmpty();
+        SwingUtilities.invokeLater(() -> frame.openPlan(plan));  // the question is modal: do not wait for it
+        answerUnsavedChanges(PlanController.DISCARD);
+        awaitIdle(180_000);
+        java.util.List<PlannedRoute> reopened = GuiActionRunner.execute(() -> frame.model().routes());
+        assertThat(reopened).hasSameSizeAs(saved);
+        for (int i = 0; i < saved.size(); i++) {
+            PlannedRoute a = saved.get(i);
+            PlannedRoute b = reopened.get(i);
+            assertThat(b.label()).isEqualTo(a.label());
+            assertThat(b.checkpoints()).isEqualTo(a.checkpoints());
+            assertThat(b.path().edges()).as("edges of route " + a.label()).isEqualTo(a.path().edges());
+            assertThat(b.timeS()).isCloseTo(a.timeS(), within(1e-6));
+            assertThat(b.simulation()).as("simulation of route " + a.label() + " run again").isNotNull();
+            assertThat(b.simulation().samples()).hasSameSizeAs(a.simulation().samples());
+            for (int k = 0; k < a.simulation().samples().size(); k++) {
+                assertThat(b.simulation().samples().get(k).penaltyS()).as("penalty " + k + " of " + a.label())
+                        .isEqualTo(a.simulation().samples().get(k).penaltyS());
+            }
+        }
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().zones())).hasSize(1);
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().points())).hasSize(1);
+        assertThat(GuiActionRunner.execute(() -> frame.plans().isDirty())).as("dirty after opening").isFalse();
+        GuiTestSupport.screenshot(frame, "16-plan-reopened");
+        // the same plan with another checksum: the window says that the graph changed
+        Path changed = tmp.resolve("changed.rrplan");
+        java.nio.file.Files.writeString(changed, json.replace(sha256(graphFile), "0".repeat(64)));
+        SwingUtilities.invokeLater(() -> frame.openPlan(changed));
+        org.assertj.swing.fixture.JOptionPaneFixture pane = org.assertj.swing.finder.JOptionPaneFinder
+                .findOptionPane().withTimeout(60_000).using(robot);
+        assertThat(pane.target().getMessage().toString().replaceAll("\\s+", " "))
+                .contains("changed since the plan was saved")
+                .contains(graphFile.getFileName().toString());
+        javax.swing.JButton ok = pane.okButton().target();
+        GuiActionRunner.execute(() -> ok.doClick());
+        awaitIdle(180_000);
+    }
+
+    private static String sha256(Path file) throws Exception {
+        java.security.MessageDigest md = java.security.MessageDigest.getInstance("SHA-256");
+        return java.util.HexFormat.of().formatHex(md.digest(java.nio.file.Files.readAllBytes(file)));
+    }
+
+    /** Waits for the unsaved-changes question, captures it and presses the named button. */
+    private void answerUnsavedChanges(String button) {
+        org.assertj.swing.fixture.JOptionPaneFixture pane = org.assertj.swing.finder.JOptionPaneFinder
+                .findOptionPane().withTimeout(30_000).using(robot);
+        assertThat(pane.target().getMessage().toString()).contains("unsaved changes");
+        GuiTestSupport.screenshot(javax.swing.SwingUtilities.getWindowAncestor(pane.target()), "17-unsaved-changes");
+        javax.swing.JButton b = pane.buttonWithText(button).target();
+        GuiActionRunner.execute(() -> b.doClick());
+        robot.waitForIdle();
+    }
+
+    @Test
+    @Order(250)
+    void simulationSettingsAreCheckedPerFieldAndUsedByTheNextRun() {
+        window.button("simulationSettings").click();
+        org.assertj.swing.fixture.DialogFixture d = window.dialog("simulationDialog");
+        d.textBox("simulation.spacing_m").deleteText().enterText("wide");
+        d.label("simulation.spacing_m.error").requireText("'wide' is not a number");
+        d.textBox("simulation.radius_m").deleteText().enterText("-5");
+        d.label("simulation.radius_m.error").requireText("use a distance >= 0");
+        d.textBox("simulation.random_points").deleteText().enterText("2.5");
+        d.label("simulation.random_points.error").requireText("'2.5' is not a whole number");
+        d.button("simulationOk").click();
+        d.requireVisible();  // OK refuses while a field is wrong
+        GuiTestSupport.screenshot(d.target(), "18-simulation-settings-validation");
+        d.textBox("simulation.spacing_m").deleteText().enterText("100");
+        d.textBox("simulation.radius_m").deleteText().enterText("30");
+        d.textBox("simulation.random_points").deleteText().enterText("0");
+        d.label("simulation.spacing_m.error").requireText(" ");
+        d.button("simulationOk").click();
+        assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().settingsOverride().spacingM()))
+                .isEqualTo(100.0);
+        window.button("simulate").click();
+        awaitIdle(120_000);
+        for (PlannedRoute r : GuiActionRunner.execute(() -> frame.model().routes())) {
+            // one block every 100 m along the route, where config/simulation.yaml says 50
+            assertThat((double) r.simulation().samples().size()).as("blocks on route " + r.label())
+                    .isCloseTo(r.lengthM() / 100, within(3.0));
+        }
+    }
+
+    @Test
+    @Order(300)
+    void wizardAsksBeforeReplacingThePlanThenBuildsTheMergedGraphAndOpensIt() {
+        // an unsaved change: the wizard's new graph would throw it away
+        // (set directly: after the dialogs Xvfb may leave the window without keyboard focus for a text field)
+        GuiActionRunner.execute(() -> frame.model().setStart(new LatLon(49.9960, 11.4940)));
+        assertThat(GuiActionRunner.execute(() -> frame.plans().isDirty())).isTrue();
         PreprocessWizard wizard = GuiActionRunner.execute(() -> frame.openWizard());
         org.assertj.swing.fixture.DialogFixture d = new org.assertj.swing.fixture.DialogFixture(robot, wizard);
         Path out = tmp.resolve("north-bayreuth-terrain.rrg");
@@ -549,6 +899,7 @@ class GuiWorkflowTest {
         d.button("wizardRun").click();
         robot.waitForIdle();
         GuiTestSupport.await("the wizard to finish", 180_000, () -> !wizard.taskPanel().isBusy());
+        answerUnsavedChanges(PlanController.DISCARD);
         awaitIdle(120_000);
         assertThat(GuiActionRunner.execute(wizard::summaryText)).isNotBlank();
         GuiTestSupport.screenshot(wizard, "12-wizard-done");
@@ -562,9 +913,11 @@ class GuiWorkflowTest {
         assertThat(layers).startsWith("Hillshade", "Land classes", "Roads", "Terrain graph");
         GuiActionRunner.execute(() -> frame.mapView().zoomHome());
         GuiTestSupport.screenshot(frame, "13-merged-graph-hillshade-land-classes");
+        assertThat(terrainGraphLayerVisible()).as("terrain graph layer before the switch").isFalse();
         window.menuItem("viewMenu").click();
         window.menuItem("layersMenu").click();
         window.menuItem("layer.Terrain graph").click();
+        assertThat(terrainGraphLayerVisible()).as("terrain graph layer after the switch").isTrue();
         GuiActionRunner.execute(() -> {
             org.robustroute.app.gui.map.MapViewState s = frame.viewState();
             frame.mapView().setState(org.robustroute.app.gui.map.MapViewState.of(50.005, 11.52, 6, s.width(),
@@ -576,10 +929,15 @@ class GuiWorkflowTest {
         window.textBox("destinationField").deleteText().enterText(DESTINATION.format() + "\n");
         window.button("generate").click();
         awaitIdle(120_000);
-        assertThat(window.table("routeTable").rowCount()).isGreaterThanOrEqualTo(1);
+        java.util.List<PlannedRoute> routes = GuiActionRunner.execute(() -> frame.model().routes());
+        window.table("routeTable").requireRowCount(routes.size());
+        assertThat(routes.size()).as("routes on the merged graph").isEqualTo(MERGED_ROUTES);
+        assertThat(routes.get(0).path().graph()).as("planned on the graph the wizard built").isSameAs(merged);
         window.checkBox("penaltyToggle").requireNotSelected();
-        GuiActionRunner.execute(() -> frame.mapView().layers().stream()
-                .filter(l -> l.name().equals("Terrain graph")).forEach(l -> l.setVisible(false)));
+        window.menuItem("viewMenu").click();
+        window.menuItem("layersMenu").click();
+        window.menuItem("layer.Terrain graph").click();
+        assertThat(terrainGraphLayerVisible()).as("terrain graph layer switched off again").isFalse();
         GuiTestSupport.screenshot(frame, "15-routes-on-merged-graph");
     }
 }

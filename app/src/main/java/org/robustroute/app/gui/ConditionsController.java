@@ -1,0 +1,253 @@
+package org.robustroute.app.gui;
+
+import java.awt.Window;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.Supplier;
+import java.util.logging.Logger;
+import org.robustroute.app.gui.map.LatLon;
+import org.robustroute.graph.ConfigSource;
+import org.robustroute.graph.DataException;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.alt.AlternativeConfig;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.graph.routing.EdgePath;
+import org.robustroute.graph.routing.RoutingConfig;
+import org.robustroute.robustness.Conditions;
+import org.robustroute.robustness.config.VehicleLoader;
+import org.robustroute.robustness.exposure.PointThreat;
+import org.robustroute.robustness.exposure.ThreatZone;
+import org.robustroute.robustness.exposure.Threats;
+
+/**
+ * The conditions routes are planned under (vehicle, weather, threats) and the planner built from them. A change
+ * re-plans every listed route through its checkpoints in the background and marks its simulation stale.
+ * Event thread only.
+ */
+final class ConditionsController {
+    private static final Logger LOG = Logger.getLogger(ConditionsController.class.getName());
+
+    private final Window parent;
+    private final ConfigSource config;
+    private final PlanningModel model;
+    private final TaskPanel tasks;
+    private final List<Runnable> listeners = new CopyOnWriteArrayList<>();
+    private WeightingFactory weightings;
+
+    ConditionsController(Window parent, ConfigSource config, PlanningModel model, TaskPanel tasks) {
+        this.parent = parent;
+        this.config = config;
+        this.model = model;
+        this.tasks = tasks;
+        this.weightings = initialWeightings(config);
+    }
+
+    /** The conditions model with the default vehicle and weather; plain fastest routing if it cannot load. */
+    private static WeightingFactory initialWeightings(ConfigSource config) {
+        try {
+            return new ConditionsWeightingFactory(RoadConfig.load(config), Conditions.load(config, null, null, null));
+        } catch (DataException e) {
+            LOG.warning("conditions model unavailable, planning plain fastest routes: " + e.getMessage());
+            return new FastestWeightingFactory(config);
+        }
+    }
+
+    /** Calls the listener after every change of the conditions. */
+    void addListener(Runnable l) {
+        listeners.add(l);
+    }
+
+    ConfigSource config() {
+        return config;
+    }
+
+    /** @return true when the conditions model loaded (vehicle, weather and threats can be chosen) */
+    boolean available() {
+        return weightings instanceof ConditionsWeightingFactory;
+    }
+
+    /** @return the conditions in force, or null when planning plain fastest routes */
+    Conditions conditions() {
+        return weightings instanceof ConditionsWeightingFactory cf ? cf.conditions() : null;
+    }
+
+    /** @return the one-line description of what routes are planned for */
+    String describe() {
+        return weightings.describe();
+    }
+
+    /**
+     * Puts new conditions in force: every listed route is planned again through its checkpoints and its
+     * simulation is marked stale.
+     */
+    void setConditions(Conditions c) {
+        if (!(weightings instanceof ConditionsWeightingFactory cf)) {
+            return;
+        }
+        weightings = cf.with(c);
+        listeners.forEach(Runnable::run);
+        model.conditionsChanged();
+        replan();
+    }
+
+    /**
+     * Captures the current graph and conditions on the event thread; the planner itself is built by the background
+     * task that calls {@code get()}, since building a conditions weighting fills arrays over every edge (up to a
+     * second on the merged graph) and reads config files.
+     *
+     * @return a supplier of a planner over the current graph and conditions
+     */
+    Supplier<RoutePlanner> planner() {
+        return plannerFor(model.graph(), model.lookup(), weightings);
+    }
+
+    /**
+     * @param c the conditions to plan under, or null for plain fastest routing
+     * @return a supplier (to call off the event thread) of a planner over the graph under the conditions
+     */
+    Supplier<RoutePlanner> plannerFor(Graph g, LocationIndex lookup, Conditions c) {
+        return plannerFor(g, lookup, c != null && weightings instanceof ConditionsWeightingFactory cf ? cf.with(c)
+                : weightings);
+    }
+
+    private Supplier<RoutePlanner> plannerFor(Graph g, LocationIndex lookup, WeightingFactory factory) {
+        ConfigSource cs = config;
+        return () -> {
+            RoutingConfig rc = RoutingConfig.load(cs);
+            return new RoutePlanner(g, lookup, factory.create(g), rc.algorithm(), rc.snapMaxDistanceM())
+                    .withAlternativeParams(AlternativeConfig.load(cs));
+        };
+    }
+
+    /** Puts conditions in force without planning the listed routes again (a plan brings its own routes). */
+    void putInForce(Conditions c) {
+        if (weightings instanceof ConditionsWeightingFactory cf) {
+            weightings = cf.with(c);
+            listeners.forEach(Runnable::run);
+            model.conditionsChanged();
+        }
+    }
+
+    private void replan() {
+        List<PlannedRoute> routes = model.routes();
+        if (routes.isEmpty() || model.graph() == null) {
+            return;
+        }
+        model.markSimulationsStale();
+        List<PlannedRoute> staleRoutes = model.routes();
+        Supplier<RoutePlanner> plannerFactory = planner();
+        BackgroundTask.start("Re-planning under new conditions", p -> {
+            RoutePlanner planner = plannerFactory.get();
+            List<PlannedRoute> out = new ArrayList<>();
+            List<String> dropped = new ArrayList<>();
+            for (int i = 0; i < staleRoutes.size(); i++) {
+                p.update("route " + staleRoutes.get(i).label(), i, staleRoutes.size());
+                PlannedRoute r = staleRoutes.get(i);
+                try {
+                    EdgePath path = planner.route(r.checkpoints());
+                    RobustnessView rob = planner.robustness(path);
+                    if (rob != null && r.simulation() != null && r.simulation().source() != null) {
+                        // the stale simulation's re-route factor stays in the index until it is run again
+                        rob = rob.withIndex(rob.source().with(r.simulation().source().rerouteFactor()));
+                    }
+                    out.add(r.replanned(path, rob));
+                } catch (DataException e) {
+                    dropped.add(r.label() + " (" + e.getMessage() + ")");
+                }
+            }
+            return new Replanned(out, dropped);
+        }, res -> {
+            if (model.routes() != staleRoutes) {
+                return;  // the operator changed the routes meanwhile; theirs win
+            }
+            model.setRoutes(res.routes);
+            if (!res.dropped.isEmpty()) {
+                ErrorDialogs.advise(parent, "Re-planning", "These routes cannot be driven under the new conditions "
+                        + "and were removed: " + String.join("; ", res.dropped));
+            }
+        }, null, parent, tasks);
+    }
+
+    private record Replanned(List<PlannedRoute> routes, List<String> dropped) {
+    }
+
+    /** @return the vehicles of the config folder and of the packaged defaults */
+    List<String> vehicleNames() {
+        return VehicleCatalog.names(config);
+    }
+
+    /** Loads the named vehicle and puts it in force. */
+    void chooseVehicle(String name) {
+        Conditions c = conditions();
+        if (c == null || name == null || name.equals(c.vehicle().name())) {
+            return;
+        }
+        try {
+            setConditions(c.withVehicle(VehicleLoader.load(config, name)));
+        } catch (DataException e) {
+            ErrorDialogs.show(parent, "Loading vehicle " + name, e);
+        }
+    }
+
+    /** Opens the weather dialog and puts its result in force. */
+    void editWeather() {
+        Conditions c = conditions();
+        if (c == null) {
+            return;
+        }
+        WeatherDialog d = new WeatherDialog(parent, config, c.weather());
+        d.setVisible(true);
+        if (d.result() != null) {
+            setConditions(c.withWeather(d.result()));
+        }
+    }
+
+    /** Asks for a point threat at the position and adds it. */
+    void placeThreatAt(LatLon p) {
+        Conditions c = conditions();
+        if (c == null) {
+            return;
+        }
+        ThreatDialog d = new ThreatDialog(parent, p, c.settings().threatHeightM());
+        d.setVisible(true);
+        if (d.result() != null) {
+            List<PointThreat> pts = new ArrayList<>(c.threats().points());
+            pts.add(d.result());
+            setConditions(c.withThreats(new Threats(pts, c.threats().zones(), "drawn in the GUI")));
+        }
+    }
+
+    /**
+     * Adds a no-go area through the corners.
+     *
+     * @return false (after telling the operator) when there are fewer than three corners
+     */
+    boolean addNoGo(List<LatLon> corners) {
+        Conditions c = conditions();
+        if (c == null) {
+            return true;
+        }
+        if (corners.size() < 3) {
+            ErrorDialogs.advise(parent, "No-go area", "An area needs at least three corners: press No-go area and "
+                    + "click them on the map first.");
+            return false;
+        }
+        double[] lats = corners.stream().mapToDouble(LatLon::lat).toArray();
+        double[] lons = corners.stream().mapToDouble(LatLon::lon).toArray();
+        List<ThreatZone> zones = new ArrayList<>(c.threats().zones());
+        zones.add(new ThreatZone("no-go " + (zones.size() + 1), ThreatZone.Mode.NO_GO, 0,
+                Collections.singletonList(new double[][]{lats, lons})));
+        setConditions(c.withThreats(new Threats(c.threats().points(), zones, "drawn in the GUI")));
+        return true;
+    }
+
+    /** Removes every threat. */
+    void clearThreats() {
+        if (conditions() != null) {
+            setConditions(conditions().withThreats(Threats.NONE));
+        }
+    }
+}

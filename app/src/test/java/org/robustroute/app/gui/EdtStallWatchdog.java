@@ -1,0 +1,91 @@
+package org.robustroute.app.gui;
+
+import java.util.Locale;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import javax.swing.SwingUtilities;
+
+/**
+ * Measures how long the event thread keeps a tiny task waiting: every {@link #PERIOD_MS} a daemon thread posts a
+ * no-op and records the time until it ran. The longest wait is the longest stall of the window (a frozen UI), with
+ * the phase (test step) it happened in and what the event thread was doing then (its stack, sampled once the
+ * wait passed {@link #SAMPLE_AFTER_MS}). It only reports; a test does not fail on timing.
+ */
+final class EdtStallWatchdog {
+    /** Milliseconds between probes. */
+    static final int PERIOD_MS = 20;
+    /** A wait this long has the event thread's stack sampled, milliseconds. */
+    static final int SAMPLE_AFTER_MS = 60;
+
+    private final Thread thread;
+    private volatile boolean running = true;
+    private volatile String phase = "start-up";
+    private volatile Thread edt;
+    private long longestNs;
+    private String longestPhase = "";
+    private StackTraceElement[] longestStack = new StackTraceElement[0];
+
+    EdtStallWatchdog() {
+        thread = new Thread(this::run, "edt-stall-watchdog");
+        thread.setDaemon(true);
+    }
+
+    /** Starts probing. */
+    EdtStallWatchdog start() {
+        thread.start();
+        return this;
+    }
+
+    /** Names what runs now, so that the longest stall can be traced to a step. */
+    void phase(String name) {
+        phase = name;
+    }
+
+    private void run() {
+        try {
+            while (running) {
+                String at = phase;
+                CountDownLatch ran = new CountDownLatch(1);
+                long t0 = System.nanoTime();
+                SwingUtilities.invokeLater(() -> {
+                    edt = Thread.currentThread();
+                    ran.countDown();
+                });
+                StackTraceElement[] stack = null;
+                if (!ran.await(SAMPLE_AFTER_MS, TimeUnit.MILLISECONDS)) {
+                    Thread e = edt;
+                    stack = e == null ? null : e.getStackTrace();
+                    ran.await();
+                }
+                long waited = System.nanoTime() - t0;
+                synchronized (this) {
+                    if (waited > longestNs) {
+                        longestNs = waited;
+                        longestPhase = at;
+                        longestStack = stack == null ? new StackTraceElement[0] : stack;
+                    }
+                }
+                Thread.sleep(PERIOD_MS);
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** @return the longest stall so far, milliseconds */
+    synchronized double longestMs() {
+        return longestNs / 1e6;
+    }
+
+    /** Stops probing and returns the longest stall, its step and the event thread's stack during it. */
+    synchronized String stopAndReport() {
+        running = false;
+        thread.interrupt();
+        StringBuilder sb = new StringBuilder(String.format(Locale.ROOT,
+                "longest event-thread stall: %.0f ms (during %s)", longestNs / 1e6, longestPhase));
+        for (int i = 0; i < Math.min(14, longestStack.length); i++) {
+            sb.append("\n    at ").append(longestStack[i]);
+        }
+        return sb.toString();
+    }
+}
