@@ -10,7 +10,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.function.Supplier;
 import javax.imageio.ImageIO;
-import org.robustroute.app.export.AtomicFileWriter;
+import org.robustroute.graph.util.AtomicFiles;
 import org.robustroute.app.export.ExportRoute;
 import org.robustroute.app.export.GeoJsonWriter;
 import org.robustroute.app.export.GpxWriter;
@@ -164,7 +164,7 @@ final class ExportService {
     }
 
     private static void writePng(BufferedImage img, Path file) {
-        AtomicFileWriter.write(file, "histogram picture", out -> {
+        AtomicFiles.write(file, "histogram picture", out -> {
             if (!ImageIO.write(img, "png", out)) {
                 throw new java.io.IOException("no PNG writer in this Java runtime");
             }

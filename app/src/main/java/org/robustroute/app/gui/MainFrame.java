@@ -7,7 +7,6 @@ import java.nio.file.Path;
 import java.util.function.Function;
 import java.util.logging.Logger;
 import javax.swing.BorderFactory;
-import javax.swing.JFileChooser;
 import javax.swing.JFrame;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
@@ -15,7 +14,6 @@ import javax.swing.JScrollPane;
 import javax.swing.JSplitPane;
 import javax.swing.SwingUtilities;
 import javax.swing.WindowConstants;
-import javax.swing.filechooser.FileNameExtensionFilter;
 import org.robustroute.app.gui.layer.LegendLayer;
 import org.robustroute.app.gui.layer.MarkersLayer;
 import org.robustroute.app.gui.layer.RoadsLayer;
@@ -93,7 +91,7 @@ public final class MainFrame extends JFrame {
         edits = new RouteEditActions(model, conditions, tasks, () -> this);
         editor = new RouteEditor(map, markersLayer, edits::editorChanged);
         MapClicks clicks = new MapClicks(map, mover, model, conditions, markersLayer, threatsLayer, editor,
-                text -> planning().setDetails(text));
+                this::showDetailsText);
         planning = new PlanningPanel(model, conditions, clicks, edits, simulation, tasks, this::zoomToRoutes);
         edits.addActiveListener(on -> {
             if (on) {
@@ -122,18 +120,11 @@ public final class MainFrame extends JFrame {
         terrain.onLayersChanged(menus::rebuildLayers);
         clicks.install(cursorLabel);
         // Esc leaves what the map is doing: an edit (as Cancel), a pick, a threat or a no-go area being drawn
-        getRootPane().getInputMap(javax.swing.JComponent.WHEN_IN_FOCUSED_WINDOW)
-                .put(javax.swing.KeyStroke.getKeyStroke("ESCAPE"), "leaveMode");
-        getRootPane().getActionMap().put("leaveMode", new javax.swing.AbstractAction() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public void actionPerformed(java.awt.event.ActionEvent e) {
-                if (editor.isActive()) {
-                    edits.cancel();
-                } else {
-                    clicks.startNoGo(false);
-                }
+        MenuActions.onEscape(getRootPane(), () -> {
+            if (editor.isActive()) {
+                edits.cancel();
+            } else {
+                clicks.startNoGo(false);
             }
         });
         layOut();
@@ -150,8 +141,8 @@ public final class MainFrame extends JFrame {
         setSize(1400, 900);
     }
 
-    private PlanningPanel planning() {
-        return planning;
+    private void showDetailsText(String text) {
+        planning.setDetails(text);
     }
 
     private void layOut() {
@@ -174,11 +165,7 @@ public final class MainFrame extends JFrame {
         mapPane.add(map, BorderLayout.CENTER);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, westScroll, mapPane);
         split.setDividerLocation(470);
-        // the split pane takes Home and End for its divider; here Home is View > Zoom to data
-        for (String key : new String[]{"HOME", "END", "ctrl HOME", "ctrl END"}) {
-            split.getInputMap(javax.swing.JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT)
-                    .put(javax.swing.KeyStroke.getKeyStroke(key), "none");
-        }
+        MenuActions.freeHomeKey(split);
         getContentPane().add(split, BorderLayout.CENTER);
         getContentPane().add(status, BorderLayout.SOUTH);
     }
@@ -194,22 +181,6 @@ public final class MainFrame extends JFrame {
         plans.confirmThen("Close RobustRoute", this::dispose);
     }
 
-    /** Asks for a graph file and opens it (after the unsaved-changes question). */
-    void chooseGraph() {
-        plans.confirmThen("Open another graph", () -> {
-            JFileChooser fc = new JFileChooser(recent.list().isEmpty() ? null : recent.list().get(0).toFile());
-            fc.setFileFilter(new FileNameExtensionFilter("RobustRoute graph (*.rrg)", "rrg"));
-            if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
-                openGraph(fc.getSelectedFile().toPath());
-            }
-        });
-    }
-
-    /** Opens a recent graph file after the unsaved-changes question. */
-    void openRecentGraph(Path file) {
-        plans.confirmThen("Open another graph", () -> openGraph(file));
-    }
-
     /** Loads a graph file in the background and shows it. Call on the event thread. */
     public void openGraph(Path file) {
         BackgroundTask.start("Opening " + file.getFileName(), p -> {
@@ -218,7 +189,7 @@ public final class MainFrame extends JFrame {
             p.update("indexing edges", -1, -1);
             LocationIndex lookup = lookupFactory.apply(g);
             p.update("checksum", -1, -1);
-            return new Loaded(g, lookup, org.robustroute.terrain.Checksums.sha256(file));
+            return new Loaded(g, lookup, org.robustroute.graph.util.Checksums.sha256(file, "graph file"));
         }, l -> {
             recent.add(file);
             menus.refreshRecent();
@@ -294,16 +265,6 @@ public final class MainFrame extends JFrame {
      */
     public void showRasters(Path dem, Path classes) {
         terrain.show(dem, classes);
-    }
-
-    /** Asks for the two rasters and shows them. */
-    void chooseRasters() {
-        JFileChooser fc = new JFileChooser();
-        fc.setDialogTitle("Elevation raster for the hillshade (Cancel to skip)");
-        Path dem = fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
-        fc.setDialogTitle("Land-class raster, LAS codes (Cancel to skip)");
-        Path cls = fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
-        showRasters(dem, cls);
     }
 
     /** Opens the preprocessing wizard; its result is opened when it finishes. */

@@ -6,10 +6,12 @@ import java.awt.event.KeyEvent;
 import java.nio.file.Path;
 import java.util.List;
 import javax.swing.JCheckBoxMenuItem;
+import javax.swing.JFileChooser;
 import javax.swing.JMenu;
 import javax.swing.JMenuBar;
 import javax.swing.JMenuItem;
 import javax.swing.KeyStroke;
+import javax.swing.filechooser.FileNameExtensionFilter;
 import org.robustroute.app.gui.map.MapLayer;
 import org.robustroute.app.gui.map.MapView;
 
@@ -38,7 +40,7 @@ final class MenuActions {
         int ctrlShift = ctrl | InputEvent.SHIFT_DOWN_MASK;
         JMenu file = menu("File", "fileMenu", KeyEvent.VK_F);
         file.add(item("Open graph...", "openGraph", KeyStroke.getKeyStroke(KeyEvent.VK_O, ctrl),
-                e -> frame.chooseGraph())).setMnemonic(KeyEvent.VK_G);
+                e -> chooseGraph())).setMnemonic(KeyEvent.VK_G);
         recentMenu.setName("recentMenu");
         recentMenu.setMnemonic(KeyEvent.VK_R);
         file.add(recentMenu);
@@ -91,7 +93,7 @@ final class MenuActions {
         JMenu view = menu("View", "viewMenu", KeyEvent.VK_V);
         layersMenu.setName("layersMenu");
         view.add(layersMenu);
-        view.add(item("Terrain rasters...", "terrainRasters", null, e -> frame.chooseRasters()));
+        view.add(item("Terrain rasters...", "terrainRasters", null, e -> chooseRasters()));
         view.add(item("Zoom to data", "zoomData", KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), e -> map.zoomHome()));
         view.add(item("Zoom to routes", "zoomRoutes", null, e -> frame.zoomToRoutes()));
         view.add(simulation.penaltyMenuItem());
@@ -138,7 +140,7 @@ final class MenuActions {
 
     /** Lists the recent graph and plan files again. */
     void refreshRecent() {
-        fill(recentMenu, recent.list(), frame::openRecentGraph);
+        fill(recentMenu, recent.list(), this::openRecentGraph);
         fill(recentPlansMenu, plans.recentPlans(), frame::openPlan);
     }
 
@@ -160,6 +162,54 @@ final class MenuActions {
             item.setName("layer." + l.name());
             item.addActionListener(e -> l.setVisible(item.isSelected()));
             layersMenu.add(item);
+        }
+    }
+
+    /** Asks for a graph file and opens it (after the unsaved-changes question). */
+    void chooseGraph() {
+        plans.confirmThen("Open another graph", () -> {
+            JFileChooser fc = new JFileChooser(recent.list().isEmpty() ? null : recent.list().get(0).toFile());
+            fc.setFileFilter(new FileNameExtensionFilter("RobustRoute graph (*.rrg)", "rrg"));
+            if (fc.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION) {
+                frame.openGraph(fc.getSelectedFile().toPath());
+            }
+        });
+    }
+
+    /** Opens a recent graph file after the unsaved-changes question. */
+    void openRecentGraph(Path file) {
+        plans.confirmThen("Open another graph", () -> frame.openGraph(file));
+    }
+
+    /** Asks for the two rasters and shows them. */
+    void chooseRasters() {
+        JFileChooser fc = new JFileChooser();
+        fc.setDialogTitle("Elevation raster for the hillshade (Cancel to skip)");
+        Path dem = fc.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
+        fc.setDialogTitle("Land-class raster, LAS codes (Cancel to skip)");
+        Path cls = fc.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
+        frame.showRasters(dem, cls);
+    }
+
+    /** Runs the action on Esc anywhere in the window. */
+    static void onEscape(javax.swing.JRootPane root, Runnable action) {
+        root.getInputMap(javax.swing.JComponent.WHEN_IN_FOCUSED_WINDOW).put(KeyStroke.getKeyStroke("ESCAPE"),
+                "leaveMode");
+        root.getActionMap().put("leaveMode", new javax.swing.AbstractAction() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                action.run();
+            }
+        });
+    }
+
+    /** The split pane takes Home and End for its divider; in this window Home is View > Zoom to data. */
+    static void freeHomeKey(javax.swing.JSplitPane split) {
+        for (String key : new String[]{"HOME", "END", "ctrl HOME", "ctrl END"}) {
+            split.getInputMap(javax.swing.JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT)
+                    .put(KeyStroke.getKeyStroke(key), "none");
         }
     }
 }

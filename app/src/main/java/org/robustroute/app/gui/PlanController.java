@@ -17,7 +17,7 @@ import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.config.VehicleLoader;
-import org.robustroute.terrain.Checksums;
+import org.robustroute.graph.util.Checksums;
 
 /**
  * Plan files: save, save as, open and the recent plans, and the "unsaved changes" question before work would be
@@ -223,7 +223,7 @@ final class PlanController {
                         + ", which does not exist: put the graph back there or open the graph and plan again");
             }
             p.update("checking " + plan.graphFile().getFileName(), -1, -1);
-            String sha = Checksums.sha256(plan.graphFile());
+            String sha = Checksums.sha256(plan.graphFile(), "graph file");
             Graph g = shownGraph;
             LocationIndex lookup = shownLookup;
             boolean reuse = shownGraph != null && plan.graphFile().equals(shownFile) && sha.equals(shownSha);

@@ -13,7 +13,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.robustroute.app.export.AtomicFileWriter;
+import org.robustroute.graph.util.AtomicFiles;
 import org.robustroute.app.gui.map.LatLon;
 import org.robustroute.graph.DataException;
 import org.robustroute.robustness.Weather;
@@ -120,7 +120,7 @@ final class PlanFile {
         } catch (JsonProcessingException e) {
             throw new IllegalStateException("a plan tree always serialises", e);
         }
-        AtomicFileWriter.write(file, "plan file", out -> out.write(bytes));
+        AtomicFiles.write(file, "plan file", out -> out.write(bytes));
     }
 
     private static void putPoint(ObjectNode root, String key, LatLon p) {

@@ -58,8 +58,7 @@ final class PlanningPanel extends JPanel {
     private transient java.util.function.Consumer<LatLon> showOnMap = p -> { };
     private final SimulationPanel simulation;
     private final transient RouteEditActions edits;
-    private final TradeOffPanel tradeOff = new TradeOffPanel(this::pickFromFront);
-    private transient List<RoutePlanner.FrontRoute> front = List.of();
+    private final TradeOffPanel tradeOff;
     private int row;
 
     /**
@@ -75,6 +74,7 @@ final class PlanningPanel extends JPanel {
         this.tasks = tasks;
         this.afterGenerate = afterGenerate;
         this.edits = edits;
+        this.tradeOff = new TradeOffPanel(edits::showOrAdd);
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
         buildEndpoints();
         buildConditions();
@@ -289,9 +289,7 @@ final class PlanningPanel extends JPanel {
             return new Generated(routes, rp.front(s, d));
         }, g -> {
             List<PlannedRoute> routes = g.routes;
-            front = g.front;
-            tradeOff.show(front.stream().map(f -> new TradeOffPanel.Point(f.route().timeS(),
-                    f.route().probability(), f.kind())).toList());
+            tradeOff.show(g.front);
             model.setRoutes(routes);
             simulation.setPenaltyMode(false);
             simulation.clearProgress();
@@ -305,22 +303,9 @@ final class PlanningPanel extends JPanel {
     private record Generated(List<PlannedRoute> routes, List<RoutePlanner.FrontRoute> front) {
     }
 
-    /** Shows the route of a point of the front: selects it when it is listed, else adds it to the list. */
-    void pickFromFront(int i) {
-        RoutePlanner.FrontRoute f = front.get(i);
-        List<PlannedRoute> routes = model.routes();
-        for (int k = 0; k < routes.size(); k++) {
-            if (java.util.Arrays.equals(routes.get(k).path().edges(), f.route().path().edges())) {
-                model.setSelectedIndex(k);
-                return;
-            }
-        }
-        edits.addRoute(f.checkpoints(), f.route().path(), f.robustness());
-    }
-
     /** @return the front of the last Generate (tests read it) */
     List<RoutePlanner.FrontRoute> front() {
-        return front;
+        return tradeOff.front();
     }
 
     /** @return the trade-off chart */
@@ -339,8 +324,7 @@ final class PlanningPanel extends JPanel {
         }
         if (c == PlanningModel.Change.GRAPH || c == PlanningModel.Change.ENDPOINTS
                 || c == PlanningModel.Change.CONDITIONS) {
-            front = List.of();  // it belongs to other end points or conditions
-            tradeOff.show(List.of());
+            tradeOff.show(List.of());  // the front belongs to other end points or conditions
         }
         if (sel >= 0 && sel < model.routes().size()) {
             if (routeTable.getSelectedRow() != sel) {

@@ -208,6 +208,18 @@ final class RouteEditActions {
         return true;
     }
 
+    /** Shows a route of the trade-off view: selects it when it is listed, else adds it to the list. */
+    void showOrAdd(RoutePlanner.FrontRoute f) {
+        List<PlannedRoute> routes = model.routes();
+        for (int k = 0; k < routes.size(); k++) {
+            if (java.util.Arrays.equals(routes.get(k).path().edges(), f.route().path().edges())) {
+                model.setSelectedIndex(k);
+                return;
+            }
+        }
+        addRoute(f.checkpoints(), f.route().path(), f.robustness());
+    }
+
     /** Adds a route (from the trade-off view) to the list and selects it (one undo step). */
     void addRoute(List<LatLon> checkpoints, EdgePath path, RobustnessView robustness) {
         List<PlannedRoute> l = new ArrayList<>(model.routes());

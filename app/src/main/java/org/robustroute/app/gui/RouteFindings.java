@@ -86,8 +86,9 @@ final class RouteFindings {
                     100 * f.value());
         }
         String s = switch (f.name()) {
-            case ConditionsWeighting.SLOPE -> String.format(Locale.ROOT, "the steepest place climbs %.1f° on %s "
-                            + "(friction %.2f), the vehicle manages %.1f°; it leans %.1f° sideways, it tips at %.1f°.",
+            case ConditionsWeighting.SLOPE -> String.format(Locale.ROOT, "the steepest place climbs %.1f° on "
+                            + "%s (friction %.2f), the vehicle manages %.1f°; it leans %.1f° sideways, it tips at "
+                            + "%.1f°.",
                     Math.abs(st.gradeDeg()), words(st.surface().configName()), st.mu(), st.climbMaxDeg(),
                     Math.abs(st.crossSlopeDeg()), st.tippingDeg());
             case ConditionsWeighting.BEARING -> bearing(st);

@@ -5,7 +5,6 @@ import java.awt.Color;
 import java.awt.Dimension;
 import java.util.List;
 import java.util.Locale;
-import java.util.function.IntConsumer;
 import javax.swing.JPanel;
 import org.jfree.chart.ChartFactory;
 import org.jfree.chart.ChartMouseEvent;
@@ -35,9 +34,10 @@ final class TradeOffPanel extends JPanel {
     private final ChartPanel chartPanel;
     private final XYSeries series = new XYSeries("front", false);
     private transient List<Point> points = List.of();
+    private transient List<RoutePlanner.FrontRoute> front = List.of();
 
-    /** @param onPick gets the index of a clicked point */
-    TradeOffPanel(IntConsumer onPick) {
+    /** @param onPick gets the route of a clicked point */
+    TradeOffPanel(java.util.function.Consumer<RoutePlanner.FrontRoute> onPick) {
         super(new BorderLayout());
         setName("tradeOffPanel");
         JFreeChart chart = ChartFactory.createScatterPlot("Time against success probability", "Time (min)",
@@ -71,7 +71,7 @@ final class TradeOffPanel extends JPanel {
             @Override
             public void chartMouseClicked(ChartMouseEvent e) {
                 if (e.getEntity() instanceof XYItemEntity item && item.getItem() < points.size()) {
-                    onPick.accept(item.getItem());
+                    onPick.accept(front.get(item.getItem()));
                 }
             }
 
@@ -83,12 +83,18 @@ final class TradeOffPanel extends JPanel {
     }
 
     /** Shows the front, fastest first. */
-    void show(List<Point> front) {
-        points = List.copyOf(front);
+    void show(List<RoutePlanner.FrontRoute> routes) {
+        front = List.copyOf(routes);
+        points = front.stream().map(f -> new Point(f.route().timeS(), f.route().probability(), f.kind())).toList();
         series.clear();
         for (Point p : points) {
             series.add(p.timeS() / 60, p.probability());
         }
+    }
+
+    /** @return the routes of the front shown */
+    List<RoutePlanner.FrontRoute> front() {
+        return front;
     }
 
     /** @return the points shown (tests read them) */
