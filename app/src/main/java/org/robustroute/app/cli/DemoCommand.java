@@ -24,6 +24,7 @@ import org.robustroute.app.report.PenaltyHistogramChart;
 import org.robustroute.app.report.SimulatedRoute;
 import org.robustroute.app.report.SimulationGeoJson;
 import org.robustroute.app.report.SimulationReport;
+import org.robustroute.app.gui.map.LatLon;
 import org.robustroute.graph.alt.ParetoGaps;
 import org.robustroute.graph.alt.ParetoRoute;
 import org.robustroute.graph.alt.ParetoRoutes;
@@ -100,7 +101,9 @@ public final class DemoCommand implements Callable<Integer> {
         }
         paretoFront(dry, index, rc, ParetoGaps.load(cs));
         if (gui) {
-            GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES), cs);
+            // the window lists the demo's routes: the same alternatives between the same points
+            GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES), cs,
+                    LatLon.parse(START), LatLon.parse(DESTINATION));
         }
         return 0;
     }

@@ -5,6 +5,7 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import org.robustroute.app.gui.MainFrame;
 import org.robustroute.app.gui.RobustRouteApp;
+import org.robustroute.app.gui.map.LatLon;
 import org.robustroute.graph.ConfigSource;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -37,7 +38,16 @@ public final class GuiCommand implements Callable<Integer> {
      * layers, with the configuration of the source, and returns when its window is closed.
      */
     static void openAndWait(Path graph, Path dem, Path classes, ConfigSource config) throws InterruptedException {
-        MainFrame frame = RobustRouteApp.open(graph, dem, classes, config);
+        waitUntilClosed(RobustRouteApp.open(graph, dem, classes, config));
+    }
+
+    /** As {@link #openAndWait(Path, Path, Path, ConfigSource)}, with the routes from start to destination listed. */
+    static void openAndWait(Path graph, Path dem, Path classes, ConfigSource config, LatLon start,
+                            LatLon destination) throws InterruptedException {
+        waitUntilClosed(RobustRouteApp.open(graph, dem, classes, config, start, destination));
+    }
+
+    private static void waitUntilClosed(MainFrame frame) throws InterruptedException {
         CountDownLatch closed = new CountDownLatch(1);
         frame.addWindowListener(new java.awt.event.WindowAdapter() {
             @Override

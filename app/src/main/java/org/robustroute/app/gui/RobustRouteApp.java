@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.SwingUtilities;
+import org.robustroute.app.gui.map.LatLon;
 import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.index.LocationIndex;
@@ -47,6 +48,45 @@ public final class RobustRouteApp {
         }
         MainFrame f = open(graphFile, config);
         SwingUtilities.invokeLater(() -> f.showRasters(dem, classes));
+        return f;
+    }
+
+    /**
+     * As {@link #open(Path, Path, Path, ConfigSource)}, then, once the graph shows, places the start and the
+     * destination and generates the routes between them (the demo's routes).
+     */
+    public static MainFrame open(Path graphFile, Path dem, Path classes, ConfigSource config, LatLon start,
+                                 LatLon destination) {
+        MainFrame f = open(graphFile, dem, classes, config);
+        Runnable plan = () -> {
+            f.model().setStart(start);
+            f.model().setDestination(destination);
+            f.planningPanel().generate();
+        };
+        try {
+            SwingUtilities.invokeAndWait(() -> {
+                if (f.model().graph() != null) {
+                    plan.run();
+                    return;
+                }
+                f.model().addListener(new java.util.function.Consumer<PlanningModel.Change>() {
+                    private boolean done;
+
+                    @Override
+                    public void accept(PlanningModel.Change c) {
+                        if (!done && c == PlanningModel.Change.GRAPH) {
+                            done = true;
+                            SwingUtilities.invokeLater(plan);  // after the other listeners saw the new graph
+                        }
+                    }
+                });
+            });
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while opening the window", e);
+        } catch (InvocationTargetException e) {
+            throw new IllegalStateException("could not plan the routes: " + e.getCause(), e.getCause());
+        }
         return f;
     }
 

@@ -331,6 +331,21 @@ class GuiWorkflowTest {
         }
     }
 
+    /**
+     * Presses a dialog's button on the event thread: a robot click on a dialog needs a focus that a busy Xvfb does
+     * not always give, and a lost click leaves the dialog open for the steps after.
+     */
+    private static void press(org.assertj.swing.fixture.JButtonFixture button) {
+        javax.swing.JButton b = button.target();
+        // invokeLater: the button may open a modal dialog (or be refused and stay), which must not block the test
+        SwingUtilities.invokeLater(b::doClick);
+        try {
+            javax.swing.SwingUtilities.invokeAndWait(() -> { });
+        } catch (Exception e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
     /** Presses Ctrl and the key (AssertJ's modifier masks are the old InputEvent ones; this says what it means). */
     private void ctrl(int key) {
         robot.pressKey(java.awt.event.KeyEvent.VK_CONTROL);
@@ -638,13 +653,13 @@ class GuiWorkflowTest {
         dialog.label("weather.rain_24h_mm.error").requireText("'lots' is not a number");
         dialog.textBox("weather.season_moisture_pct").deleteText().enterText("140");
         assertThat(dialog.label("weather.season_moisture_pct.error").text()).startsWith("outside the allowed range");
-        dialog.button("weatherOk").click();
+        press(dialog.button("weatherOk"));
         dialog.requireVisible();  // OK refuses while a field is wrong
         GuiTestSupport.screenshot(dialog.target(), "09-weather-dialog-validation");
         dialog.comboBox("weatherPreset").selectItem("after-rain");
         dialog.label("weather.rain_24h_mm.error").requireText(" ");
         dialog.textBox("weather.rain_24h_mm").requireText("15");
-        dialog.button("weatherOk").click();
+        press(dialog.button("weatherOk"));
         awaitIdle(60_000);
         assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("after-rain");
         java.util.List<String> after = tableRows();
@@ -690,7 +705,7 @@ class GuiWorkflowTest {
         org.assertj.swing.fixture.DialogFixture td = window.dialog("threatDialog");
         td.comboBox("threatKind").selectItem("radar, full risk inside the range");
         td.textBox("threatRange").deleteText().enterText("far");
-        td.button("threatOk").click();
+        press(td.button("threatOk"));
         // the dialog validates on the event thread after the click: wait for its message rather than race it
         org.assertj.swing.timing.Pause.pause(new org.assertj.swing.timing.Condition("threat error shown") {
             @Override
@@ -700,7 +715,7 @@ class GuiWorkflowTest {
         }, 10_000);
         td.label("threatError").requireText("range 'far' is not a number");
         td.textBox("threatRange").deleteText().enterText("800");
-        td.button("threatOk").click();
+        press(td.button("threatOk"));
         awaitIdle(60_000);
         assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().points())).hasSize(1)
                 .allMatch(t -> t.rangeM() == 800)
@@ -858,14 +873,17 @@ class GuiWorkflowTest {
         d.label("simulation.radius_m.error").requireText("use a distance >= 0");
         d.textBox("simulation.random_points").deleteText().enterText("2.5");
         d.label("simulation.random_points.error").requireText("'2.5' is not a whole number");
-        d.button("simulationOk").click();
+        // pressed on the event thread: robot clicks on a dialog need a focus Xvfb may not give
+        javax.swing.JButton ok = (javax.swing.JButton) d.button("simulationOk").target();
+        GuiActionRunner.execute(() -> ok.doClick());
         d.requireVisible();  // OK refuses while a field is wrong
         GuiTestSupport.screenshot(d.target(), "18-simulation-settings-validation");
         d.textBox("simulation.spacing_m").deleteText().enterText("100");
         d.textBox("simulation.radius_m").deleteText().enterText("30");
         d.textBox("simulation.random_points").deleteText().enterText("0");
         d.label("simulation.spacing_m.error").requireText(" ");
-        d.button("simulationOk").click();
+        GuiActionRunner.execute(() -> ok.doClick());
+        d.requireNotVisible();
         assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().settingsOverride().spacingM()))
                 .isEqualTo(100.0);
         window.button("simulate").click();
@@ -892,11 +910,11 @@ class GuiWorkflowTest {
                 GuiTestSupport.data("north-bayreuth_srtm3_dem.tif"),
                 GuiTestSupport.data("north-bayreuth_landclass_las.tif"), 100, area, out));
         d.textBox("wizardSpacing").deleteText().enterText("ten");
-        d.button("wizardRun").click();
+        press(d.button("wizardRun"));
         assertThat(GuiActionRunner.execute(wizard::errorText)).isEqualTo(
                 "grid spacing 'ten' is not a number: type metres, for example 20");
         d.textBox("wizardSpacing").deleteText().enterText("100");
-        d.button("wizardRun").click();
+        press(d.button("wizardRun"));
         robot.waitForIdle();
         GuiTestSupport.await("the wizard to finish", 180_000, () -> !wizard.taskPanel().isBusy());
         answerUnsavedChanges(PlanController.DISCARD);
@@ -907,7 +925,7 @@ class GuiWorkflowTest {
         assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.TERRAIN)).isGreaterThan(1000);
         assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.LINK)).isGreaterThan(0);
         assertThat(java.nio.file.Files.exists(out)).isTrue();
-        d.button("wizardClose").click();
+        press(d.button("wizardClose"));
         java.util.List<String> layers = GuiActionRunner.execute(() -> frame.mapView().layers().stream()
                 .map(org.robustroute.app.gui.map.MapLayer::name).toList());
         assertThat(layers).startsWith("Hillshade", "Land classes", "Roads", "Terrain graph");
