@@ -69,6 +69,20 @@ class DemoCommandTest {
         OpenedWindow w = OpenedWindow.start(withGui);
         MainFrame frame = w.awaitWindow(300);
         assertThat(frame.conditions().vehicle().massKg()).isEqualTo(15900);
+        // the window lists the demo's routes: Generate ran between the demo's start and destination
+        java.util.List<org.robustroute.app.gui.PlannedRoute> listed = java.util.List.of();
+        for (long end = System.nanoTime() + 300_000_000_000L; listed.isEmpty() && System.nanoTime() < end; ) {
+            Thread.sleep(200);
+            java.util.concurrent.atomic.AtomicReference<java.util.List<org.robustroute.app.gui.PlannedRoute>> r =
+                    new java.util.concurrent.atomic.AtomicReference<>();
+            javax.swing.SwingUtilities.invokeAndWait(() -> r.set(frame.model().routes()));
+            listed = r.get();
+        }
+        assertThat(listed).as("routes listed in the demo's window").isNotEmpty();
+        assertThat(listed.get(0).checkpoints().get(0)).isEqualTo(
+                org.robustroute.app.gui.map.LatLon.parse(DemoCommand.START));
+        assertThat(listed.get(0).checkpoints().get(listed.get(0).checkpoints().size() - 1)).isEqualTo(
+                org.robustroute.app.gui.map.LatLon.parse(DemoCommand.DESTINATION));
         CliRun.Run second = w.close(frame, 60);
         assertThat(second.exit()).as(second.err()).isZero();
         assertThat(second.err()).contains("reusing " + graph + " (built from the same data and spacing)");
