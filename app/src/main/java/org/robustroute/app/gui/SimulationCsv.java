@@ -1,21 +1,18 @@
 package org.robustroute.app.gui;
 
-import java.io.IOException;
-import java.io.Writer;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.List;
 import java.util.Locale;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.util.AtomicFiles;
 import org.robustroute.robustness.sim.BlockVerdict;
 import org.robustroute.robustness.sim.SampleResult;
 
 /**
  * The simulated roadblocks as CSV, one row per sample point of every route:
- * {@code route,point,lat,lon,along_m,affected,cut,penalty_s} (penalty empty when cut). Written to a temporary file
- * and moved into place.
+ * {@code route,point,lat,lon,along_m,affected,cut,penalty_s} (penalty empty when cut). Written through
+ * {@link AtomicFiles}.
  */
 public final class SimulationCsv {
     /** The header row. */
@@ -40,20 +37,7 @@ public final class SimulationCsv {
                         v.cut() ? "" : String.format(Locale.ROOT, "%.2f", v.penalty())));
             }
         }
-        Path abs = out.toAbsolutePath();
-        try {
-            Path tmp = Files.createTempFile(abs.getParent(), abs.getFileName().toString(), ".tmp");
-            try {
-                try (Writer w = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
-                    w.write(sb.toString());
-                }
-                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } finally {
-                Files.deleteIfExists(tmp);
-            }
-        } catch (IOException e) {
-            throw new DataException("cannot write " + out + ": " + e.getMessage() + "; pick a folder you can write to",
-                    e);
-        }
+        byte[] bytes = sb.toString().getBytes(StandardCharsets.UTF_8);
+        AtomicFiles.write(out, "simulation CSV", o -> o.write(bytes));
     }
 }
