@@ -43,6 +43,8 @@ public final class Graph {
     final int[] inEdges;
     final Map<String, String> metadata;
     private final BBox bounds;
+    /** Landmark distances for ALT, attached once after loading or building (before the graph is shared). */
+    private volatile org.robustroute.graph.routing.Landmarks landmarks;
 
     Graph(double[] lat, double[] lon, float[] elevation, byte[] nodeKind, int[] firstEdge, int[] edgeSource,
           int[] edgeTarget, double[] edgeLength, byte[] edgeKind, byte[] roadClass, byte[] surface, float[] speed,
@@ -256,6 +258,25 @@ public final class Graph {
             }
         }
         return -1;
+    }
+
+    /** @return the landmark distances for goal-directed search, or null when the graph has none */
+    public org.robustroute.graph.routing.Landmarks landmarks() {
+        return landmarks;
+    }
+
+    /**
+     * Attaches landmark distances computed for this graph (at preprocessing or when loading its file); call it
+     * before the graph is shared between threads.
+     *
+     * @throws IllegalArgumentException when they cover another number of nodes
+     */
+    public void attachLandmarks(org.robustroute.graph.routing.Landmarks l) {
+        if (l != null && l.nodeCount() != nodeCount()) {
+            throw new IllegalArgumentException("landmarks cover " + l.nodeCount() + " nodes, the graph has "
+                    + nodeCount());
+        }
+        this.landmarks = l;
     }
 
     /** @return the box holding every node, degrees */

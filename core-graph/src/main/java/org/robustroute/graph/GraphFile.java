@@ -31,7 +31,7 @@ import org.robustroute.graph.util.AtomicFiles;
  */
 public final class GraphFile {
     /** Format version written by this code; files of other versions are refused. */
-    public static final int FORMAT_VERSION = 1;
+    public static final int FORMAT_VERSION = 2;
 
     private GraphFile() {
     }

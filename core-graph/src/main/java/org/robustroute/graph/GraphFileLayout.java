@@ -40,8 +40,20 @@ final class GraphFileLayout {
         }
     }
 
-    /** The arrays of the graph in file order, with the element count each must have. */
-    static List<Section> sections(int n, int m, int geom, int names, int nameBytes) {
+    /** Metadata key of the number of landmarks (absent: none); their sections are empty then. */
+    static final String LANDMARK_COUNT = "landmarks.count";
+    /** Metadata keys of the lower-bound speeds the landmark distances were computed on, km/h. */
+    static final String LANDMARK_ROAD_KMH = "landmarks.road_kmh";
+    static final String LANDMARK_OFFROAD_KMH = "landmarks.offroad_kmh";
+    static final String LANDMARK_CLASS_KMH = "landmarks.class_kmh";
+    static final String LANDMARK_LAND_KMH = "landmarks.land_class_kmh";
+
+    /**
+     * The arrays of the graph in file order, with the element count each must have.
+     *
+     * @param landmarks number of ALT landmarks (0 for none): node ids, then node-major distances to and from each
+     */
+    static List<Section> sections(int n, int m, int geom, int names, int nameBytes, int landmarks) {
         List<Section> s = new ArrayList<>();
         s.add(new Section("nodeLat", 'D', n));
         s.add(new Section("nodeLon", 'D', n));
@@ -68,6 +80,8 @@ final class GraphFileLayout {
         s.add(new Section("inEdges", 'I', m));
         s.add(new Section("nameOffsets", 'I', names + 1L));
         s.add(new Section("nameBytes", 'B', nameBytes));
+        s.add(new Section("landmarkNodes", 'I', landmarks));
+        s.add(new Section("landmarkDistances", 'I', 2L * landmarks * n));
         return s;
     }
 

@@ -36,6 +36,7 @@ final class GraphFileReader {
     private long expectedSize = -1;
     private GraphFile.Header header;
     private int nameByteCount;
+    private int landmarkCount;
     private ByteBuffer buf;
     private final CRC32 crc = new CRC32();
 
@@ -144,7 +145,8 @@ final class GraphFileReader {
             meta.put(key, getString(h));
         }
         int sectionCount = h.getInt();
-        List<Section> layout = sections(n, m, geom, names, nameBytes);
+        landmarkCount = landmarkCount(meta);
+        List<Section> layout = sections(n, m, geom, names, nameBytes, landmarkCount);
         if (sectionCount != layout.size()) {
             throw damaged("header lists " + sectionCount + " sections, expected " + layout.size());
         }
@@ -157,6 +159,62 @@ final class GraphFileReader {
         }
         nameByteCount = nameBytes;
         header = new GraphFile.Header(version, fileLength, n, m, geom, names, box, Collections.unmodifiableMap(meta));
+    }
+
+    private int landmarkCount(Map<String, String> meta) {
+        String k = meta.get(GraphFileLayout.LANDMARK_COUNT);
+        if (k == null) {
+            return 0;
+        }
+        try {
+            int count = Integer.parseInt(k);
+            if (count >= 1 && count <= 64) {
+                return count;
+            }
+        } catch (NumberFormatException e) {
+            // refused below
+        }
+        throw damaged("header gives '" + k + "' landmarks, expected 1..64");
+    }
+
+    /** @return the landmarks of the sections, checked, or null when the file has none */
+    private org.robustroute.graph.routing.Landmarks landmarks(Map<String, Object> a, int n) {
+        if (landmarkCount == 0) {
+            return null;
+        }
+        Map<String, String> meta = header.metadata();
+        double road;
+        double off;
+        try {
+            road = Double.parseDouble(meta.getOrDefault(GraphFileLayout.LANDMARK_ROAD_KMH, "x"));
+            off = Double.parseDouble(meta.getOrDefault(GraphFileLayout.LANDMARK_OFFROAD_KMH, "x"));
+        } catch (NumberFormatException e) {
+            throw damaged("header lacks the landmarks' lower-bound speeds");
+        }
+        if (!(road > 0) || !(off > 0) || !Double.isFinite(road) || !Double.isFinite(off)) {
+            throw damaged("header gives landmark lower-bound speeds " + road + " and " + off + " km/h");
+        }
+        double[] byClass = org.robustroute.graph.routing.LowerBoundSpeeds.parseClassKmh(
+                meta.get(GraphFileLayout.LANDMARK_CLASS_KMH));
+        if (byClass == null || byClass.length != RoadClass.values().length) {
+            throw damaged("header lacks the landmarks' lower-bound speeds per road class");
+        }
+        Map<Integer, Double> byLand = org.robustroute.graph.routing.LowerBoundSpeeds.parseLandKmh(
+                meta.get(GraphFileLayout.LANDMARK_LAND_KMH));
+        if (byLand == null) {
+            throw damaged("header lacks the landmarks' lower-bound speeds per land class");
+        }
+        int[] nodes = (int[]) a.get("landmarkNodes");
+        checkIds("landmarkNodes", nodes, n, "node");
+        int[] d = (int[]) a.get("landmarkDistances");
+        for (int i = 0; i < d.length; i++) {
+            if (d[i] < 0) {
+                throw damaged("section 'landmarkDistances' holds " + d[i] + " at index " + i
+                        + ", not a distance");
+            }
+        }
+        return new org.robustroute.graph.routing.Landmarks(nodes, d,
+                new org.robustroute.graph.routing.LowerBoundSpeeds(road, off, byClass, byLand));
     }
 
     private String getString(ByteBuffer h) {
@@ -175,7 +233,7 @@ final class GraphFileReader {
     Graph readSections() throws IOException {
         GraphFile.Header hd = header;
         List<Section> layout = sections(hd.nodeCount(), hd.edgeCount(), hd.geometryPointCount(),
-                hd.nameCount(), nameByteCount);
+                hd.nameCount(), nameByteCount, landmarkCount);
         long largest = 0;
         for (Section s : layout) {
             largest = Math.max(largest, s.dataBytes());
@@ -218,14 +276,19 @@ final class GraphFileReader {
         checkOffsets("geomStart", (int[]) a.get("geomStart"), hd.geometryPointCount());
         checkOffsets("firstInEdge", (int[]) a.get("firstInEdge"), m);
         checkIds("inEdges", (int[]) a.get("inEdges"), m, "edge");
-        return new Graph((double[]) a.get("nodeLat"), (double[]) a.get("nodeLon"), (float[]) a.get("nodeElevation"),
+        org.robustroute.graph.routing.Landmarks landmarks = landmarks(a, n);
+        Map<String, String> meta = new LinkedHashMap<>(hd.metadata());
+        meta.keySet().removeIf(key -> key.startsWith("landmarks."));
+        Graph g = new Graph((double[]) a.get("nodeLat"), (double[]) a.get("nodeLon"), (float[]) a.get("nodeElevation"),
                 (byte[]) a.get("nodeKind"), (int[]) a.get("firstEdge"), (int[]) a.get("edgeSource"),
                 (int[]) a.get("edgeTarget"), (double[]) a.get("edgeLength"), (byte[]) a.get("edgeKind"),
                 (byte[]) a.get("roadClass"), (byte[]) a.get("surface"), (float[]) a.get("speed"),
                 (float[]) a.get("grade"), (float[]) a.get("crossSlope"), (byte[]) a.get("landClass"),
                 (int[]) a.get("flags"), (long[]) a.get("wayId"), nameId, names, (int[]) a.get("geomStart"),
                 (double[]) a.get("geomLat"), (double[]) a.get("geomLon"), (int[]) a.get("firstInEdge"),
-                (int[]) a.get("inEdges"), hd.metadata());
+                (int[]) a.get("inEdges"), meta);
+        g.attachLandmarks(landmarks);
+        return g;
     }
 
     private Object readSection(Section s) throws IOException {

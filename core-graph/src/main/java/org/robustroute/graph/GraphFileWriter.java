@@ -44,7 +44,17 @@ final class GraphFileWriter {
             System.arraycopy(encoded[i], 0, nameBytes, nameOffsets[i], encoded[i].length);
         }
         int geom = g.geomLat.length;
-        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length);
+        org.robustroute.graph.routing.Landmarks lm = g.landmarks();
+        int k = lm == null ? 0 : lm.count();
+        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length, k);
+        Map<String, String> meta = new java.util.LinkedHashMap<>(g.metadata);
+        if (lm != null) {
+            meta.put(GraphFileLayout.LANDMARK_COUNT, String.valueOf(k));
+            meta.put(GraphFileLayout.LANDMARK_ROAD_KMH, Double.toString(lm.speeds().roadKmh()));
+            meta.put(GraphFileLayout.LANDMARK_OFFROAD_KMH, Double.toString(lm.speeds().offRoadKmh()));
+            meta.put(GraphFileLayout.LANDMARK_CLASS_KMH, lm.speeds().classKmhText());
+            meta.put(GraphFileLayout.LANDMARK_LAND_KMH, lm.speeds().landKmhText());
+        }
         Map<String, Object> arrays = Map.ofEntries(
                 Map.entry("nodeLat", g.lat), Map.entry("nodeLon", g.lon), Map.entry("nodeElevation", g.elevation),
                 Map.entry("nodeKind", g.nodeKind), Map.entry("firstEdge", g.firstEdge),
@@ -56,9 +66,11 @@ final class GraphFileWriter {
                 Map.entry("nameId", g.nameId), Map.entry("geomStart", g.geomStart), Map.entry("geomLat", g.geomLat),
                 Map.entry("geomLon", g.geomLon), Map.entry("firstInEdge", g.firstInEdge),
                 Map.entry("inEdges", g.inEdges), Map.entry("nameOffsets", nameOffsets),
-                Map.entry("nameBytes", nameBytes));
+                Map.entry("nameBytes", nameBytes),
+                Map.entry("landmarkNodes", lm == null ? new int[0] : lm.nodes()),
+                Map.entry("landmarkDistances", lm == null ? new int[0] : lm.distances()));
 
-        byte[] header = header(g, geom, g.names.length, nameBytes.length, layout);
+        byte[] header = header(g, meta, geom, g.names.length, nameBytes.length, layout);
         total = header.length + 4L;
         for (Section s : layout) {
             total += s.totalBytes();
@@ -75,14 +87,15 @@ final class GraphFileWriter {
     }
 
     /** @return the header without its CRC; the file length field is filled in by the caller */
-    private static byte[] header(Graph g, int geom, int names, int nameBytes, List<Section> layout) {
+    private static byte[] header(Graph g, Map<String, String> meta, int geom, int names, int nameBytes,
+                                 List<Section> layout) {
         ByteBuffer b = ByteBuffer.allocate(4096).order(ByteOrder.LITTLE_ENDIAN);
         b.put(MAGIC).putInt(GraphFile.FORMAT_VERSION).putLong(0).putInt(0);
         b.putInt(g.nodeCount()).putInt(g.edgeCount()).putInt(geom).putInt(names).putInt(nameBytes);
         BBox box = g.bounds();
         b.putDouble(box.minLon()).putDouble(box.minLat()).putDouble(box.maxLon()).putDouble(box.maxLat());
-        b.putInt(g.metadata.size());
-        for (Map.Entry<String, String> e : g.metadata.entrySet()) {
+        b.putInt(meta.size());
+        for (Map.Entry<String, String> e : meta.entrySet()) {
             b = putString(b, e.getKey());
             b = putString(b, e.getValue());
         }

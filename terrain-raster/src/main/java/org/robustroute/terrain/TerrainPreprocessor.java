@@ -7,6 +7,8 @@ import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.routing.LandmarkConfig;
+import org.robustroute.graph.routing.Landmarks;
 
 /**
  * The whole terrain step from files, for the command line and the preprocessing wizard: opens the elevation and
@@ -42,6 +44,17 @@ public final class TerrainPreprocessor {
                                                 ConfigSource config, Progress progress) {
         return run(roads, osm, demFiles, classFiles, params, classPixelM, writeClasses, NO_DEFAULT_CLASS, config,
                 progress).merge();
+    }
+
+    /**
+     * Computes the ALT landmarks of {@code routing.yaml} ({@link LandmarkConfig}) for the merged graph and attaches
+     * them, so that the graph file carries them; nothing when the count is 0.
+     */
+    static void prepareLandmarks(Graph g, ConfigSource config, Progress progress) {
+        LandmarkConfig lc = LandmarkConfig.load(config);
+        if (lc.count() > 0 && g.nodeCount() > 0) {
+            g.attachLandmarks(Landmarks.compute(g, lc.speeds(), lc.count(), progress));
+        }
     }
 
     /** {@code defaultClass} value for "no default class": uncovered ground stays impassable. */
@@ -93,7 +106,9 @@ public final class TerrainPreprocessor {
                 classes = d.classes();
                 share = d.defaultShare();
             }
-            return new Outcome(TerrainMerger.merge(roads, dem, classes, params, progress), share);
+            TerrainMerger.MergeResult merged = TerrainMerger.merge(roads, dem, classes, params, progress);
+            prepareLandmarks(merged.graph(), config, progress);
+            return new Outcome(merged, share);
         } finally {
             if (classes != null) {
                 classes.close();

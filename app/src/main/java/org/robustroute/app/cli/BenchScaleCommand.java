@@ -66,7 +66,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
     @Option(names = "--seed", defaultValue = "42", description = "seed of the pairs (default ${DEFAULT-VALUE})")
     long seed;
 
-    @Option(names = "--algorithms", split = ",", defaultValue = "bidijkstra,astar",
+    @Option(names = "--algorithms", split = ",", defaultValue = "bidijkstra,alt,bialt",
             description = "algorithms to time (default ${DEFAULT-VALUE})")
     List<String> algorithms = new ArrayList<>();
 
@@ -187,6 +187,9 @@ public final class BenchScaleCommand implements Callable<Integer> {
         }
         System.gc();
         long graphBytes = usedHeap() - before;
+        org.robustroute.graph.routing.Landmarks lm = g.landmarks();
+        line.with("landmarks", lm == null ? 0 : lm.count())
+                .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distances().length / cells);
         line.with("cells", cells).with("terrain_nodes", terrainNodes).with("nodes", nodes).with("edges", edges)
                 .with("default_class", defaultClass).with("default_class_share", share)
                 .with("preprocess_s", preprocessS).with("peak_heap_mb", heap[0] / 1048576.0)
@@ -203,7 +206,8 @@ public final class BenchScaleCommand implements Callable<Integer> {
         FastestWeighting w = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
         List<Snap[]> q = BenchPairs.random(g, pairs, seed, file);
         for (AlgorithmKind kind : kinds) {
-            Router router = new Router(w, kind);
+            org.robustroute.graph.routing.RoutingAlgorithm alg = kind.create(w);
+            Router router = new Router(w, alg);
             for (int i = 0; i < Math.min(20, q.size()); i++) {      // JIT warm-up
                 router.route(q.get(i)[0], q.get(i)[1]);
             }
@@ -220,6 +224,11 @@ public final class BenchScaleCommand implements Callable<Integer> {
                 }
             }
             String k = kind.cliName();
+            if (alg instanceof org.robustroute.graph.routing.LandmarkAStar alt) {
+                line.with(k + "_uses_landmarks", alt.usesLandmarks());
+            } else if (alg instanceof org.robustroute.graph.routing.BidirectionalLandmarkAStar bialt) {
+                line.with(k + "_uses_landmarks", bialt.usesLandmarks());
+            }
             line.with(k + "_query_ms_median", BenchJson.quantile(ms, 0.5))
                     .with(k + "_settled_mean", found == 0 ? 0.0 : (double) settled / found)
                     .with(k + "_found", found);

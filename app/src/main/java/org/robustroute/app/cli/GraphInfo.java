@@ -18,6 +18,10 @@ final class GraphInfo {
         sb.append(String.format(Locale.ROOT, "edges: %d (road %d, terrain %d, link %d)%n", g.edgeCount(),
                 g.countEdges(EdgeKind.ROAD), g.countEdges(EdgeKind.TERRAIN), g.countEdges(EdgeKind.LINK)));
         sb.append("bounding box (minlon,minlat,maxlon,maxlat): ").append(g.bounds()).append('\n');
+        org.robustroute.graph.routing.Landmarks lm = g.landmarks();
+        sb.append(lm == null ? "landmarks: none (alt and bialt search like astar and bidijkstra)\n"
+                : String.format(Locale.ROOT, "landmarks: %d, lower bound %.0f km/h on roads, %.0f km/h off-road%n",
+                lm.count(), lm.speeds().roadKmh(), lm.speeds().offRoadKmh()));
         if (!g.metadata().isEmpty()) {
             sb.append("build parameters:\n");
             for (Map.Entry<String, String> e : g.metadata().entrySet()) {

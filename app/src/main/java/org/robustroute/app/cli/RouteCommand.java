@@ -44,7 +44,8 @@ public final class RouteCommand implements Callable<Integer> {
     @Option(names = "--via", description = "via point as LAT,LON; repeat for several, in order")
     List<String> via = new ArrayList<>();
 
-    @Option(names = "--algorithm", description = "dijkstra, bidijkstra, astar or biastar (default: config/routing.yaml)")
+    @Option(names = "--algorithm", description = "dijkstra, bidijkstra, astar, biastar, alt or bialt (landmarks; default:"
+            + " config/routing.yaml)")
     String algorithm;
 
     @Option(names = "--weighting", defaultValue = "fastest", description = "fastest or shortest (default: ${DEFAULT-VALUE})")

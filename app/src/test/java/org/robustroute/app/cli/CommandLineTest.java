@@ -57,7 +57,7 @@ class CommandLineTest {
     @Test
     void everyAlgorithmPrintsTheSameRoute() {
         String first = null;
-        for (String alg : new String[]{"dijkstra", "bidijkstra", "astar", "biastar"}) {
+        for (String alg : new String[]{"dijkstra", "bidijkstra", "astar", "biastar", "alt", "bialt"}) {
             CliRun.Run r = run("route", "--graph", graph.toString(), "--from", "50.04,11.59", "--to", "49.975,11.49",
                     "--algorithm", alg);
             assertThat(r.exit()).as(r.err()).isZero();

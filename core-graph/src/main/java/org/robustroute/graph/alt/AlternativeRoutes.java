@@ -5,7 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.routing.BidirectionalDijkstra;
+import org.robustroute.graph.routing.BidirectionalLandmarkAStar;
 import org.robustroute.graph.routing.MinHeap;
 import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
@@ -68,7 +68,8 @@ public final class AlternativeRoutes {
         this.graph = weighting.graph();
         this.params = params;
         this.search = new TwoWaySearch(weighting);
-        this.localRouter = new Router(weighting, new BidirectionalDijkstra(weighting));
+        // local-optimality tests are point-to-point searches: landmarks speed them up where the graph has some
+        this.localRouter = new Router(weighting, new BidirectionalLandmarkAStar(weighting));
         this.nodeStamp = new int[graph.nodeCount()];
     }
 

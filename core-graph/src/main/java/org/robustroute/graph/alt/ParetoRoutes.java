@@ -164,7 +164,8 @@ public final class ParetoRoutes {
     private Point solve(Snap from, Snap to, double timeFactor, double riskFactor, double lambda) {
         searches++;
         TradeOffWeighting w = new TradeOffWeighting(weighting, timeFactor, riskFactor);
-        EdgePath p = new Router(w, AlgorithmKind.BIDIJKSTRA).route(from, to);
+        // landmarks where they admit the trade-off (time weighted at least fully); bidirectional Dijkstra else
+        EdgePath p = new Router(w, AlgorithmKind.BIALT).route(from, to);
         if (p == null) {
             return null;
         }

@@ -34,7 +34,7 @@ public class AStar implements RoutingAlgorithm {
 
     @Override
     public SearchResult search(SearchEnds ends) {
-        Heuristic h = fixedHeuristic != null ? fixedHeuristic : geodesicHeuristic(ends.targetNodes());
+        Heuristic h = heuristicFor(ends);
         SearchSpace s = space;
         s.reset();
         int[] targetIndexOf = null;
@@ -101,6 +101,11 @@ public class AStar implements RoutingAlgorithm {
         }
         int sourceIndex = -1 - p;
         return new SearchResult(true, reverse(edges), best, sourceIndex, bestTarget, s.settledCount);
+    }
+
+    /** @return the heuristic of one search: the fixed one, else the geodesic bound to the targets */
+    protected Heuristic heuristicFor(SearchEnds ends) {
+        return fixedHeuristic != null ? fixedHeuristic : geodesicHeuristic(ends.targetNodes());
     }
 
     /** @return the geodesic lower bound to the nearest of the targets, in weighting units */

@@ -3,9 +3,12 @@ package org.robustroute.graph.routing;
 import java.util.Locale;
 import org.robustroute.graph.Weighting;
 
-/** The point-to-point algorithms a user can choose. All give the same optimal cost. */
+/**
+ * The point-to-point algorithms a user can choose. All give the same optimal cost; {@code alt} and {@code bialt} use
+ * the graph's landmarks where they admit the weighting, else the geodesic A* bound and bidirectional Dijkstra.
+ */
 public enum AlgorithmKind {
-    DIJKSTRA, BIDIJKSTRA, ASTAR, BIASTAR;
+    DIJKSTRA, BIDIJKSTRA, ASTAR, BIASTAR, ALT, BIALT;
 
     /** @return a new instance of the algorithm over the weighting */
     public RoutingAlgorithm create(Weighting w) {
@@ -14,6 +17,8 @@ public enum AlgorithmKind {
             case BIDIJKSTRA -> new BidirectionalDijkstra(w);
             case ASTAR -> new AStar(w);
             case BIASTAR -> new BidirectionalAStar(w);
+            case ALT -> new LandmarkAStar(w);
+            case BIALT -> new BidirectionalLandmarkAStar(w);
         };
     }
 
@@ -29,6 +34,7 @@ public enum AlgorithmKind {
                 return k;
             }
         }
-        throw new IllegalArgumentException("unknown algorithm '" + name + "'; use dijkstra, bidijkstra, astar or biastar");
+        throw new IllegalArgumentException("unknown algorithm '" + name
+                + "'; use dijkstra, bidijkstra, astar, biastar, alt or bialt (landmarks)");
     }
 }

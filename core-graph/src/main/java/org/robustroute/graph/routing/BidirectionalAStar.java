@@ -26,15 +26,18 @@ public class BidirectionalAStar implements RoutingAlgorithm {
     private final double[] uy;
     private final double[] uz;
     private final double chordToWeight;
-    private final double[] potentialCache;
-    private final int[] potentialStamp;
+    private double[] potentialCache;
+    private int[] potentialStamp;
     private int stamp;
 
     public BidirectionalAStar(Weighting weighting) {
         this(weighting, true);
     }
 
-    /** @param withPotential false for the zero potential (plain bidirectional Dijkstra) */
+    /**
+     * @param withPotential false for the zero potential (plain bidirectional Dijkstra) or where a subclass gives
+     *                      its own potential (no chord bounds are prepared)
+     */
     BidirectionalAStar(Weighting weighting, boolean withPotential) {
         this.weighting = weighting;
         this.withPotential = withPotential;
@@ -82,13 +85,25 @@ public class BidirectionalAStar implements RoutingAlgorithm {
         return potentialCache[node];
     }
 
+    /**
+     * @return the average potential of one search, (h_t - h_s) / 2 of consistent lower bounds to the targets and
+     * from the sources, or null for the zero potential; here the chord bounds
+     */
+    protected Heuristic potentialFor(SearchEnds ends) {
+        int[] targets = ends.targetNodes();
+        int[] sources = ends.sourceNodes();
+        return !withPotential ? null : n -> (chordBound(n, targets) - chordBound(n, sources)) / 2;
+    }
+
     @Override
     public SearchResult search(SearchEnds ends) {
         fwd.reset();
         bwd.reset();
-        int[] targets = ends.targetNodes();
-        int[] sources = ends.sourceNodes();
-        rawPotential = !withPotential ? null : n -> (chordBound(n, targets) - chordBound(n, sources)) / 2;
+        rawPotential = potentialFor(ends);
+        if (rawPotential != null && potentialCache.length < graph.nodeCount()) {
+            potentialCache = new double[graph.nodeCount()];
+            potentialStamp = new int[graph.nodeCount()];
+        }
         if (++stamp == Integer.MAX_VALUE) {
             java.util.Arrays.fill(potentialStamp, 0);
             stamp = 1;

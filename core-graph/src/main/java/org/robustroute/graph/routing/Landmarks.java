@@ -1,0 +1,399 @@
+package org.robustroute.graph.routing;
+
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.Map;
+import java.util.WeakHashMap;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.ArrayList;
+import java.util.List;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.Progress;
+import org.robustroute.graph.Weighting;
+
+/**
+ * Landmark distances for goal-directed exact search (ALT: A*, landmarks and the triangle inequality; Goldberg and
+ * Harrelson 2005). For a few landmark nodes L the lower-bound metric's distances d(L, v) and d(v, L) to and from
+ * every node are kept in whole milliseconds; then {@code d(v, t) >= max(d(L, t) - d(L, v), d(v, L) - d(t, L))}.
+ * <p>
+ * The metric is {@link LowerBoundSpeeds}: computed once at preprocessing, it holds for every weighting whose
+ * edges are never cheaper than it, whatever the vehicle, weather or threats; {@link #admits} checks that for a
+ * weighting once (cached), and the search falls back to the geodesic bound when it does not hold. Distances are
+ * integers and each edge's bound keeps a millisecond of slack, so the heuristic is consistent exactly and the
+ * search is exact. Landmarks are chosen on the graph's rim, one per angular sector around a central node
+ * (the "planar" selection of the paper), among the nodes that node reaches.
+ * <p>
+ * Immutable and thread-safe.
+ */
+public final class Landmarks {
+    /** Distance of a node the landmark does not reach (or that does not reach it). */
+    public static final int UNREACHABLE = Integer.MAX_VALUE;
+
+    private final int count;
+    private final int[] nodes;
+    /** Node-major: {@code [(v * count + l) * 2]} = d(L_l, v), {@code + 1} = d(v, L_l), milliseconds. */
+    private final int[] dist;
+    private final LowerBoundSpeeds speeds;
+    private final int nodeCount;
+    private final Map<Weighting, Boolean> admitted = Collections.synchronizedMap(new WeakHashMap<>());
+
+    /**
+     * @param nodes  the landmark node ids
+     * @param dist   node-major distances as described in the class comment, milliseconds
+     * @param speeds the metric they were computed on
+     */
+    public Landmarks(int[] nodes, int[] dist, LowerBoundSpeeds speeds) {
+        this.count = nodes.length;
+        this.nodes = nodes.clone();
+        this.dist = dist;
+        this.speeds = speeds;
+        if (count == 0 || dist.length % (2 * count) != 0) {
+            throw new IllegalArgumentException("landmark distances: " + dist.length + " values for " + count
+                    + " landmarks");
+        }
+        this.nodeCount = dist.length / (2 * count);
+    }
+
+    /**
+     * Chooses landmarks and computes their distances on the metric.
+     *
+     * @param count    landmarks wanted (fewer when the graph has fewer sectors with nodes)
+     * @param progress receives "landmarks" progress; may cancel
+     */
+    public static Landmarks compute(Graph g, LowerBoundSpeeds speeds, int count, Progress progress) {
+        if (count < 1 || count > 64) {
+            throw new IllegalArgumentException("landmark count must be 1..64, got " + count);
+        }
+        Progress p = progress == null ? Progress.NONE : progress;
+        int n = g.nodeCount();
+        int m = g.edgeCount();
+        int[] bound = new int[m];
+        for (int e = 0; e < m; e++) {
+            bound[e] = speeds.boundMs(g, e);
+        }
+        int[] chosen = choose(g, bound, count);
+        int k = chosen.length;
+        int[] dist = new int[n * 2 * k];
+        int threads = Math.max(1, Math.min(2, Runtime.getRuntime().availableProcessors()));
+        ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
+            Thread t = new Thread(r, "landmarks");
+            t.setDaemon(true);
+            return t;
+        });
+        try {
+            List<Future<?>> jobs = new ArrayList<>();
+            for (int l = 0; l < k; l++) {
+                for (int dir = 0; dir < 2; dir++) {
+                    int li = l;
+                    boolean forward = dir == 0;
+                    jobs.add(pool.submit(() -> {
+                        int[] d = dijkstra(g, bound, chosen[li], forward);
+                        int off = forward ? 0 : 1;
+                        for (int v = 0; v < n; v++) {
+                            dist[(v * k + li) * 2 + off] = d[v];
+                        }
+                    }));
+                }
+            }
+            for (int i = 0; i < jobs.size(); i++) {
+                p.checkCancelled();
+                jobs.get(i).get();
+                p.update("landmarks", i + 1, jobs.size());
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new Progress.CancelledException();
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException re) {
+                throw re;
+            }
+            throw new IllegalStateException(e.getCause());
+        } finally {
+            pool.shutdownNow();
+        }
+        return new Landmarks(chosen, dist, speeds);
+    }
+
+    /**
+     * One landmark per angular sector around the node nearest the box centre: the reachable node farthest from it
+     * in the metric. Sectors without reachable nodes are skipped.
+     */
+    private static int[] choose(Graph g, int[] bound, int count) {
+        int n = g.nodeCount();
+        if (n == 0) {
+            return new int[0];
+        }
+        double cLat = (g.bounds().minLat() + g.bounds().maxLat()) / 2;
+        double cLon = (g.bounds().minLon() + g.bounds().maxLon()) / 2;
+        double cos = Math.cos(Math.toRadians(cLat));
+        int centre = 0;
+        double best = Double.POSITIVE_INFINITY;
+        for (int v = 0; v < n; v++) {
+            if (g.edgesFrom(v) == g.edgesFromEnd(v)) {
+                continue;
+            }
+            double dy = g.lat(v) - cLat;
+            double dx = (g.lon(v) - cLon) * cos;
+            double d = dx * dx + dy * dy;
+            if (d < best) {
+                best = d;
+                centre = v;
+            }
+        }
+        int[] from = dijkstra(g, bound, centre, true);
+        int[] to = dijkstra(g, bound, centre, false);
+        int[] pick = new int[count];
+        long[] far = new long[count];
+        Arrays.fill(pick, -1);
+        for (int v = 0; v < n; v++) {
+            if (from[v] == UNREACHABLE || to[v] == UNREACHABLE) {
+                continue;
+            }
+            double a = Math.atan2(g.lat(v) - cLat, (g.lon(v) - cLon) * cos);
+            int s = (int) Math.floor((a + Math.PI) / (2 * Math.PI) * count);
+            s = Math.min(count - 1, Math.max(0, s));
+            long d = (long) from[v] + to[v];
+            if (pick[s] < 0 || d > far[s]) {
+                pick[s] = v;
+                far[s] = d;
+            }
+        }
+        return Arrays.stream(pick).filter(v -> v >= 0).toArray();
+    }
+
+    /** @return integer distances from (forward) or to (backward) the node over the bounds, milliseconds */
+    private static int[] dijkstra(Graph g, int[] bound, int origin, boolean forward) {
+        int n = g.nodeCount();
+        int[] d = new int[n];
+        Arrays.fill(d, UNREACHABLE);
+        boolean[] done = new boolean[n];
+        MinHeap heap = new MinHeap();
+        d[origin] = 0;
+        heap.push(0, origin);
+        while (!heap.isEmpty()) {
+            int u = heap.pop();
+            if (done[u]) {
+                continue;
+            }
+            done[u] = true;
+            int du = d[u];
+            if (forward) {
+                for (int e = g.edgesFrom(u), end = g.edgesFromEnd(u); e < end; e++) {
+                    relax(d, done, heap, du, g.target(e), bound[e]);
+                }
+            } else {
+                for (int i = g.inEdgesFrom(u), end = g.inEdgesFromEnd(u); i < end; i++) {
+                    int e = g.inEdge(i);
+                    relax(d, done, heap, du, g.source(e), bound[e]);
+                }
+            }
+        }
+        return d;
+    }
+
+    private static void relax(int[] d, boolean[] done, MinHeap heap, int du, int v, int w) {
+        if (done[v]) {
+            return;
+        }
+        long dv = (long) du + w;
+        if (dv < d[v] && dv < UNREACHABLE) {
+            d[v] = (int) dv;
+            heap.push(dv, v);
+        }
+    }
+
+    /** @return number of landmarks */
+    public int count() {
+        return count;
+    }
+
+    /** @return the landmark node ids */
+    public int[] nodes() {
+        return nodes.clone();
+    }
+
+    /** @return the node-major distance array (see the class comment); do not modify */
+    public int[] distances() {
+        return dist;
+    }
+
+    /** @return the metric the distances were computed on */
+    public LowerBoundSpeeds speeds() {
+        return speeds;
+    }
+
+    /** @return number of nodes the distances cover */
+    public int nodeCount() {
+        return nodeCount;
+    }
+
+    /**
+     * @return true when no edge of the weighting's graph is cheaper under the weighting than its lower bound (with
+     * the millisecond of slack), so the landmark heuristic is consistent for it; worked out once per weighting
+     */
+    public boolean admits(Weighting w) {
+        Boolean cached = admitted.get(w);
+        if (cached != null) {
+            return cached;
+        }
+        Graph g = w.graph();
+        boolean ok = g.nodeCount() == nodeCount;
+        for (int e = 0, m = g.edgeCount(); ok && e < m; e++) {
+            int b = speeds.boundMs(g, e);
+            ok = b == 0 || w.weight(e) * 1000 >= b + 1;
+        }
+        admitted.put(w, ok);
+        return ok;
+    }
+
+    /**
+     * @return a consistent lower bound, seconds, of the cost from a node to the nearest of the targets under any
+     * weighting this admits; +Infinity where the metric shows no target can be reached
+     */
+    public Heuristic toTargets(int[] targets) {
+        int k = count;
+        int[][] fromT = new int[targets.length][k];
+        int[][] toT = new int[targets.length][k];
+        for (int i = 0; i < targets.length; i++) {
+            for (int l = 0; l < k; l++) {
+                fromT[i][l] = dist[(targets[i] * k + l) * 2];
+                toT[i][l] = dist[(targets[i] * k + l) * 2 + 1];
+            }
+        }
+        return v -> {
+            long bestMs = Long.MAX_VALUE;
+            int base = v * k * 2;
+            for (int i = 0; i < fromT.length; i++) {
+                long h = bound(base, fromT[i], toT[i]);
+                bestMs = Math.min(bestMs, h);
+            }
+            return bestMs == Long.MAX_VALUE ? Double.POSITIVE_INFINITY : bestMs * 0.001;
+        };
+    }
+
+    /**
+     * @return a consistent lower bound, seconds, of the cost from the nearest of the sources to a node; the
+     * mirror of {@link #toTargets}
+     */
+    public Heuristic fromSources(int[] sources) {
+        int k = count;
+        int[][] fromS = new int[sources.length][k];
+        int[][] toS = new int[sources.length][k];
+        for (int i = 0; i < sources.length; i++) {
+            for (int l = 0; l < k; l++) {
+                fromS[i][l] = dist[(sources[i] * k + l) * 2];
+                toS[i][l] = dist[(sources[i] * k + l) * 2 + 1];
+            }
+        }
+        return v -> {
+            long bestMs = Long.MAX_VALUE;
+            int base = v * k * 2;
+            for (int i = 0; i < fromS.length; i++) {
+                long h = 0;
+                for (int l = 0; l < k && h != Long.MAX_VALUE; l++) {
+                    // d(s, v) >= d(L, v) - d(L, s) and >= d(s, L) - d(v, L)
+                    int fv = dist[base + 2 * l];
+                    int tv = dist[base + 2 * l + 1];
+                    int fs = fromS[i][l];
+                    int ts = toS[i][l];
+                    if (fs != UNREACHABLE) {
+                        h = fv == UNREACHABLE ? Long.MAX_VALUE : Math.max(h, (long) fv - fs);
+                    }
+                    if (h != Long.MAX_VALUE && tv != UNREACHABLE) {
+                        h = ts == UNREACHABLE ? Long.MAX_VALUE : Math.max(h, (long) ts - tv);
+                    }
+                }
+                bestMs = Math.min(bestMs, h);
+            }
+            return bestMs == Long.MAX_VALUE ? Double.POSITIVE_INFINITY : bestMs * 0.001;
+        };
+    }
+
+    /**
+     * @return the average potential (h_t - h_s) / 2, seconds, of the landmark bounds to the targets and from the
+     * sources, for bidirectional search: consistent for the forward and (negated) the backward search alike. Finite
+     * everywhere: a bound that would prove a node unreachable counts as 0 here.
+     */
+    public Heuristic averagePotential(int[] sources, int[] targets) {
+        int k = count;
+        int[][] fromT = ends(targets, 0);
+        int[][] toT = ends(targets, 1);
+        int[][] fromS = ends(sources, 0);
+        int[][] toS = ends(sources, 1);
+        return v -> {
+            int base = v * k * 2;
+            long ht = Long.MAX_VALUE;
+            for (int i = 0; i < targets.length; i++) {
+                ht = Math.min(ht, finiteBound(base, fromT[i], toT[i]));
+            }
+            long hs = Long.MAX_VALUE;
+            for (int i = 0; i < sources.length; i++) {
+                long h = 0;
+                for (int l = 0; l < k; l++) {
+                    int fv = dist[base + 2 * l];
+                    int tv = dist[base + 2 * l + 1];
+                    if (fromS[i][l] != UNREACHABLE && fv != UNREACHABLE) {
+                        h = Math.max(h, (long) fv - fromS[i][l]);
+                    }
+                    if (tv != UNREACHABLE && toS[i][l] != UNREACHABLE) {
+                        h = Math.max(h, (long) toS[i][l] - tv);
+                    }
+                }
+                hs = Math.min(hs, h);
+            }
+            return (ht - hs) * 0.0005;
+        };
+    }
+
+    private int[][] ends(int[] nodes, int offset) {
+        int[][] out = new int[nodes.length][count];
+        for (int i = 0; i < nodes.length; i++) {
+            for (int l = 0; l < count; l++) {
+                out[i][l] = dist[(nodes[i] * count + l) * 2 + offset];
+            }
+        }
+        return out;
+    }
+
+    /** @return the landmark bound to one target without the unreachability proof: the max of finite differences */
+    private long finiteBound(int base, int[] fromT, int[] toT) {
+        long h = 0;
+        for (int l = 0; l < count; l++) {
+            int fv = dist[base + 2 * l];
+            int tv = dist[base + 2 * l + 1];
+            if (fv != UNREACHABLE && fromT[l] != UNREACHABLE) {
+                h = Math.max(h, (long) fromT[l] - fv);
+            }
+            if (toT[l] != UNREACHABLE && tv != UNREACHABLE) {
+                h = Math.max(h, (long) tv - toT[l]);
+            }
+        }
+        return h;
+    }
+
+    /** @return max over the landmarks of the bound from node {@code base / 2k} to one target; MAX_VALUE if none */
+    private long bound(int base, int[] fromT, int[] toT) {
+        long h = 0;
+        for (int l = 0; l < count; l++) {
+            // d(v, t) >= d(L, t) - d(L, v) and >= d(v, L) - d(t, L)
+            int fv = dist[base + 2 * l];
+            int tv = dist[base + 2 * l + 1];
+            if (fv != UNREACHABLE) {
+                if (fromT[l] == UNREACHABLE) {
+                    return Long.MAX_VALUE;      // L reaches v but not t: v cannot reach t
+                }
+                h = Math.max(h, (long) fromT[l] - fv);
+            }
+            if (toT[l] != UNREACHABLE) {
+                if (tv == UNREACHABLE) {
+                    return Long.MAX_VALUE;      // t reaches L but v does not: v cannot reach t
+                }
+                h = Math.max(h, (long) tv - toT[l]);
+            }
+        }
+        return h;
+    }
+}
