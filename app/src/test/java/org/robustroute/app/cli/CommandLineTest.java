@@ -219,7 +219,10 @@ class CommandLineTest {
         int edges = figure.get("edges").get("value").asInt();
         assertThat(figure.get("file_bytes_per_edge").get("value").asDouble())
                 .isCloseTo((double) Files.size(graph) / edges, org.assertj.core.api.Assertions.within(1e-3));
-        assertThat(settled).containsOnlyKeys("dijkstra", "bidijkstra", "astar", "biastar");
+        assertThat(settled).containsOnlyKeys("dijkstra", "bidijkstra", "astar", "biastar", "alt", "bialt");
+        // an imported road graph has no landmarks: alt searches as astar, bialt as bidijkstra
+        assertThat(settled.get("alt")).isEqualTo(settled.get("astar"));
+        assertThat(settled.get("bialt")).isEqualTo(settled.get("bidijkstra"));
         // every algorithm finds the same pairs routable, and A*'s heuristic settles no more than Dijkstra
         assertThat(found).hasSize(1);
         assertThat(found.iterator().next()).isPositive();

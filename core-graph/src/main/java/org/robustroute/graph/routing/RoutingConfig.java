@@ -23,7 +23,10 @@ public record RoutingConfig(AlgorithmKind algorithm, double topSpeedKmh, double 
     /** @return the config read from the source, validated */
     public static RoutingConfig load(ConfigSource source) {
         ConfigNode n = ConfigFiles.open(source, FILE);
-        n.allowOnly("algorithm", "top_speed_kmh", "offroad_speed_kmh", "snap_max_distance_m");
+        java.util.List<String> keys = new java.util.ArrayList<>(java.util.List.of("algorithm", "top_speed_kmh",
+                "offroad_speed_kmh", "snap_max_distance_m"));
+        keys.addAll(java.util.List.of(LandmarkConfig.KEYS));
+        n.allowOnly(keys);
         AlgorithmKind alg = AlgorithmKind.parse(n.choice("algorithm",
                 Arrays.stream(AlgorithmKind.values()).map(AlgorithmKind::cliName).toArray(String[]::new)));
         return new RoutingConfig(alg, n.number("top_speed_kmh", 1, MAX_KMH, "km/h"),
