@@ -39,6 +39,11 @@
         <jfreechart.version>1.5.6</jfreechart.version>
         <flatlaf.version>3.6</flatlaf.version>
         <assertj-swing.version>3.17.1</assertj-swing.version>
+        <jazzer.version>0.30.0</jazzer.version>
+        <!-- The fuzz profile: which fuzz test class to run (one per run, Jazzer fuzzes one method at a time)
+             and for how long (a Jazzer duration such as 30s, 10m, 1h). -->
+        <fuzz.test>*FuzzTest</fuzz.test>
+        <fuzz.duration>10m</fuzz.duration>
     </properties>
 
     <dependencyManagement>
@@ -47,6 +52,12 @@
                 <groupId>org.robustroute</groupId>
                 <artifactId>core-graph</artifactId>
                 <version>${project.version}</version>
+            </dependency>
+            <dependency>
+                <groupId>org.robustroute</groupId>
+                <artifactId>core-graph</artifactId>
+                <version>${project.version}</version>
+                <type>test-jar</type>
             </dependency>
             <dependency>
                 <groupId>org.robustroute</groupId>
@@ -141,6 +152,11 @@
                 <version>${flatlaf.version}</version>
             </dependency>
             <dependency>
+                <groupId>com.code-intelligence</groupId>
+                <artifactId>jazzer-junit</artifactId>
+                <version>${jazzer.version}</version>
+            </dependency>
+            <dependency>
                 <groupId>org.assertj</groupId>
                 <artifactId>assertj-swing</artifactId>
                 <version>${assertj-swing.version}</version>
@@ -162,6 +178,13 @@
         <dependency>
             <groupId>net.jqwik</groupId>
             <artifactId>jqwik</artifactId>
+            <scope>test</scope>
+        </dependency>
+        <!-- Coverage-guided fuzzing of the readers: @FuzzTest methods replay their committed seed corpus
+             (src/test/resources/.../*FuzzTestInputs/) as ordinary tests; the fuzz profile fuzzes one of them. -->
+        <dependency>
+            <groupId>com.code-intelligence</groupId>
+            <artifactId>jazzer-junit</artifactId>
             <scope>test</scope>
         </dependency>
     </dependencies>
@@ -226,4 +249,41 @@
             </plugins>
         </pluginManagement>
     </build>
+
+    <profiles>
+        <!-- Coverage-guided fuzzing with Jazzer for fuzz.duration, one fuzz test class per run:
+             mvn -B -o test -Pfuzz -pl core-graph -Dfuzz.test=OsmXmlFuzzTest -Dfuzz.duration=10m
+             (-pl terrain-raster -am for a reader of another module; -Drr.target=target-fuzz keeps the classes apart
+             from those of ordinary builds, so that building on while the fuzzer runs does not swap them under it).
+             New findings are written beside the seed corpus as crash-* files; the corpus Jazzer grows lands in
+             .cifuzz-corpus/ of the module (not in git). The heap is kept small so that an input that makes a
+             reader allocate without bound is reported as a finding instead of passing slowly. -->
+        <profile>
+            <id>fuzz</id>
+            <build>
+                <pluginManagement>
+                    <plugins>
+                        <plugin>
+                            <groupId>org.apache.maven.plugins</groupId>
+                            <artifactId>maven-surefire-plugin</artifactId>
+                            <configuration>
+                                <test>${fuzz.test}</test>
+                                <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
+                                <argLine>-Xmx1g</argLine>
+                                <environmentVariables>
+                                    <JAZZER_FUZZ>1</JAZZER_FUZZ>
+                                </environmentVariables>
+                                <systemPropertyVariables combine.children="append">
+                                    <jazzer.max_duration>${fuzz.duration}</jazzer.max_duration>
+                                    <!-- @Timeout on a fuzz test is the time limit per input, which Jazzer hands to
+                                         libFuzzer; JUnit must not apply it to the whole fuzzing run -->
+                                    <junit.jupiter.execution.timeout.mode>disabled</junit.jupiter.execution.timeout.mode>
+                                </systemPropertyVariables>
+                            </configuration>
+                        </plugin>
+                    </plugins>
+                </pluginManagement>
+            </build>
+        </profile>
+    </profiles>
 </project>

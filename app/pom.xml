@@ -13,6 +13,7 @@
 
     <dependencies>
         <dependency><groupId>org.robustroute</groupId><artifactId>core-graph</artifactId></dependency>
+        <dependency><groupId>org.robustroute</groupId><artifactId>core-graph</artifactId><type>test-jar</type><scope>test</scope></dependency>
         <dependency><groupId>org.robustroute</groupId><artifactId>terrain-raster</artifactId></dependency>
         <dependency><groupId>org.robustroute</groupId><artifactId>robustness</artifactId></dependency>
         <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>

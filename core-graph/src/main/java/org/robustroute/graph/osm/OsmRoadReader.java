@@ -93,6 +93,8 @@ public final class OsmRoadReader {
     private double[] nodeLat;
     private double[] nodeLon;
     private final BitSet fordNodes = new BitSet();
+    /** Used nodes whose coordinates are not a position on earth (NaN, latitude 999, ...); treated as missing. */
+    private final BitSet badCoordinates = new BitSet();
 
     private long waysRead;
     private long nodesRead;
@@ -152,6 +154,12 @@ public final class OsmRoadReader {
                     + " an OSM extract at all?); give an OpenStreetMap extract of the area.");
         }
         GraphBuilder b = buildEdges();
+        if (b.edgeCount() == 0 && !ways.isEmpty() && missingNodeRefs > 0) {
+            throw new DataException("OSM file " + file + " holds " + ways.size() + " road ways, but "
+                    + missingNodeRefs + " of their node references point to nodes that are missing from the file"
+                    + " or have unusable coordinates, and no stretch of two usable nodes is left; the extract was"
+                    + " probably cut without the nodes of its ways: export the area again with complete ways.");
+        }
         if (b.edgeCount() == 0) {
             throw new DataException("OSM file " + file + " holds " + waysRead + " ways but no"
                     + " road a vehicle may drive (highway classes of config/roads.yaml without access=no/private);"
@@ -333,10 +341,19 @@ public final class OsmRoadReader {
             return;
         }
         Node n = (Node) e;
-        nodeLat[i] = toOsmPrecision(n.getLatitude());
-        nodeLon[i] = toOsmPrecision(n.getLongitude());
+        double lat = n.getLatitude();
+        double lon = n.getLongitude();
+        if (!(lat >= -90 && lat <= 90 && lon >= -180 && lon <= 180)) {
+            // left NaN: the ways through it are split there like at a missing node, each with a warning
+            badCoordinates.set(i);
+            warnings.warn("node " + n.getId() + " has latitude " + lat + ", longitude " + lon + ", not a position"
+                    + " on earth (latitude -90 .. 90, longitude -180 .. 180); it is left out");
+            return;
+        }
+        nodeLat[i] = toOsmPrecision(lat);
+        nodeLon[i] = toOsmPrecision(lon);
         for (Tag t : n.getTags()) {
-            if (t.getKey().equals("ford") && WayTags.isSet(t.getValue())) {
+            if ("ford".equals(t.getKey()) && t.getValue() != null && WayTags.isSet(t.getValue())) {
                 fordNodes.set(i);
             }
         }
@@ -358,7 +375,7 @@ public final class OsmRoadReader {
         Way w = (Way) e;
         String highway = null;
         for (Tag t : w.getTags()) {
-            if (t.getKey().equals("highway")) {
+            if ("highway".equals(t.getKey())) {
                 highway = t.getValue();
                 break;
             }
@@ -369,6 +386,11 @@ public final class OsmRoadReader {
         }
         Map<String, String> tags = new HashMap<>();
         for (Tag t : w.getTags()) {
+            if (t.getKey() == null || t.getValue() == null) {
+                // an XML <tag> without its k or v attribute: the rest of the way is still usable
+                warnings.warn("way " + w.getId() + ": a tag without its k or v attribute is ignored");
+                continue;
+            }
             tags.put(t.getKey(), t.getValue());
         }
         if (WayTags.accessDenied(tags) || WayTags.isArea(tags)) {
@@ -448,8 +470,9 @@ public final class OsmRoadReader {
             for (int idx : w.nodes) {
                 if (Double.isNaN(nodeLat[idx])) {
                     missingNodeRefs++;
-                    warnings.warn("way " + w.id + " refers to node " + osmNodeId(idx) + ", which is not in the"
-                            + " file; the way is split there and kept where its nodes are known");
+                    warnings.warn("way " + w.id + " refers to node " + osmNodeId(idx) + (badCoordinates.get(idx)
+                            ? ", whose coordinates are unusable" : ", which is not in the file")
+                            + "; the way is split there and kept where its nodes are known");
                     if (seg.size() >= 2) {
                         emit(b, graphNode, w, seg, a);
                     }

@@ -198,4 +198,52 @@ class OsmImporterMalformedInputTest {
                 .hasMessageContaining("as OSM PBF")
                 .hasMessageContaining("download or export it again");
     }
+
+    @Test
+    void nodesOffTheEarthAreLeftOutWithAWarningEach() throws IOException {
+        Path p = Files.writeString(dir.resolve("offearth.osm"), HEADER
+                + " <node id=\"1\" version=\"1\" lat=\"50.0\" lon=\"11.5\"/>\n"
+                + " <node id=\"2\" version=\"1\" lat=\"50.001\" lon=\"11.5\"/>\n"
+                + " <node id=\"3\" version=\"1\" lat=\"999\" lon=\"11.5\"/>\n"
+                + " <node id=\"4\" version=\"1\" lat=\"50.0\" lon=\"500\"/>\n"
+                + " <node id=\"5\" version=\"1\" lat=\"NaN\" lon=\"11.5\"/>\n"
+                + " <node id=\"6\" version=\"1\" lat=\"50.002\" lon=\"11.5\"/>\n"
+                + " <way id=\"10\" version=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/><nd ref=\"6\"/>"
+                + "<tag k=\"highway\" v=\"residential\"/></way>\n"
+                + " <way id=\"11\" version=\"1\"><nd ref=\"2\"/><nd ref=\"3\"/><nd ref=\"4\"/><nd ref=\"5\"/>"
+                + "<nd ref=\"6\"/><tag k=\"highway\" v=\"residential\"/></way>\n</osm>\n");
+        ImportReport r = OsmImporter.importFile(p, SPEEDS, Progress.NONE).report();
+        assertThat(r.warnings()).contains(
+                "node 3 has latitude 999.0, longitude 11.5, not a position on earth (latitude -90 .. 90, longitude"
+                        + " -180 .. 180); it is left out",
+                "node 4 has latitude 50.0, longitude 500.0, not a position on earth (latitude -90 .. 90, longitude"
+                        + " -180 .. 180); it is left out",
+                "way 11 refers to node 5, whose coordinates are unusable; the way is split there and kept where its"
+                        + " nodes are known");
+        assertThat(r.warningCount()).isEqualTo(6);
+    }
+
+    @Test
+    void waysWithoutAnyOfTheirNodesAreRefusedAsACutExtract() throws IOException {
+        Path p = Files.writeString(dir.resolve("nonodes.osm"), HEADER
+                + " <way id=\"10\" version=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/>"
+                + "<tag k=\"highway\" v=\"residential\"/></way>\n"
+                + " <way id=\"11\" version=\"1\"><nd ref=\"3\"/><nd ref=\"4\"/>"
+                + "<tag k=\"highway\" v=\"primary\"/></way>\n</osm>\n");
+        assertImportFails(p).hasMessageContaining("holds 2 road ways, but 4 of their node references point to nodes"
+                + " that are missing from the file or have unusable coordinates, and no stretch of two usable nodes"
+                + " is left; the extract was probably cut without the nodes of its ways");
+    }
+
+    @Test
+    void tagWithoutKeyIsIgnoredWithAWarning() throws IOException {
+        Path p = Files.writeString(dir.resolve("nokey.osm"), HEADER
+                + " <node id=\"1\" version=\"1\" lat=\"50.0\" lon=\"11.5\"/>\n"
+                + " <node id=\"2\" version=\"1\" lat=\"50.001\" lon=\"11.5\"/>\n"
+                + " <way id=\"10\" version=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/><tag v=\"yes\"/>"
+                + "<tag k=\"highway\" v=\"residential\"/></way>\n</osm>\n");
+        ImportResult r = OsmImporter.importFile(p, SPEEDS, Progress.NONE);
+        assertThat(r.graph().edgeCount()).isEqualTo(2);
+        assertThat(r.report().warnings()).containsExactly("way 10: a tag without its k or v attribute is ignored");
+    }
 }
