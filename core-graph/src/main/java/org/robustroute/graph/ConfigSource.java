@@ -14,18 +14,36 @@ import java.nio.file.Path;
 public final class ConfigSource {
     private final Path directory;
 
-    /** @param directory a config directory, or null for the packaged defaults */
+    /**
+     * @param directory a config directory (given with {@code --config}), or null for the packaged defaults
+     * @throws DataException when the directory does not exist or is a file: the defaults are not used silently
+     */
     public ConfigSource(Path directory) {
+        this(directory, "--config");
+    }
+
+    private ConfigSource(Path directory, String origin) {
+        if (directory != null && !Files.isDirectory(directory)) {
+            String what = Files.exists(directory) ? "is a file, not a directory" : "does not exist";
+            throw new DataException("config directory " + directory + " (" + origin + ") " + what + "; give the"
+                    + " directory that holds your overriding YAML files (such as roads.yaml or vehicles/NAME.yaml),"
+                    + " or leave " + origin + " out to use the packaged defaults");
+        }
         this.directory = directory;
     }
 
-    /** @return the source chosen by system property, then environment, then the packaged defaults */
+    /**
+     * @return the source chosen by system property, then environment, then the packaged defaults
+     * @throws DataException when the property or variable names a directory that does not exist or is a file
+     */
     public static ConfigSource defaults() {
         String dir = System.getProperty("robustroute.config");
+        String origin = "-Drobustroute.config";
         if (dir == null || dir.isBlank()) {
             dir = System.getenv("ROBUSTROUTE_CONFIG");
+            origin = "ROBUSTROUTE_CONFIG";
         }
-        return new ConfigSource(dir == null || dir.isBlank() ? null : Path.of(dir));
+        return new ConfigSource(dir == null || dir.isBlank() ? null : Path.of(dir), origin);
     }
 
     /** @return the override directory, or null when the packaged defaults are used */

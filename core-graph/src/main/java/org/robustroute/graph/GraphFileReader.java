@@ -84,7 +84,9 @@ final class GraphFileReader {
         byte[] magic = new byte[Math.min(MAGIC.length, start.remaining())];
         start.get(magic);
         if (!Arrays.equals(magic, Arrays.copyOf(MAGIC, magic.length))) {
-            throw fail("not a RobustRoute graph file (wrong magic)");
+            String kind = FileKind.of(file);
+            throw fail("not a RobustRoute graph file (wrong magic)" + (kind != null ? ": it is " + kind
+                    : "; build a graph with robustroute import --osm FILE --out GRAPH.rrg"));
         }
         if (start.remaining() < 4) {
             throw truncated();

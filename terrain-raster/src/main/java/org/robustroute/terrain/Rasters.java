@@ -101,8 +101,9 @@ public final class Rasters {
             throw new DataException("cannot read raster file " + file + ": " + e.getMessage(), e);
         }
         if (!TiffInfo.looksLikeTiff(head, n)) {
-            throw new DataException(file + " is neither a GeoTIFF nor an SRTM .hgt file; convert it to GeoTIFF,"
-                    + " for example with `gdal_translate in out.tif`");
+            String kind = org.robustroute.graph.FileKind.of(file);
+            throw new DataException(file + " is neither a GeoTIFF nor an SRTM .hgt file" + (kind != null
+                    ? ": it is " + kind : "; convert it to GeoTIFF, for example with `gdal_translate in out.tif`"));
         }
         return openTiff(file, cacheBytes, classes);
     }

@@ -1,7 +1,7 @@
 package org.robustroute.app.cli;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
+import java.nio.charset.CharacterCodingException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -19,6 +19,9 @@ import org.robustroute.graph.routing.Snap;
  * columns {@code id,lat1,lon1,lat2,lon2} so that runs and other engines can be compared on the same queries.
  */
 final class BenchPairs {
+    /** Largest pairs file read, bytes: a million pairs of full-precision coordinates. */
+    static final long MAX_FILE_BYTES = 64L << 20;
+
     private BenchPairs() {
     }
 
@@ -42,15 +45,45 @@ final class BenchPairs {
         return out;
     }
 
+    /**
+     * Checks that the pairs file can be read, before the benchmark spends time on the graph.
+     *
+     * @throws DataException when it is missing, a directory or larger than {@link #MAX_FILE_BYTES}
+     */
+    static void checkReadable(Path pairsFile) {
+        if (Files.isDirectory(pairsFile)) {
+            throw new DataException("pairs file " + pairsFile + " is a directory; give a CSV file with lines"
+                    + " id,lat1,lon1,lat2,lon2");
+        }
+        if (!Files.exists(pairsFile)) {
+            throw new DataException("pairs file " + pairsFile + " does not exist; give a CSV file with lines"
+                    + " id,lat1,lon1,lat2,lon2");
+        }
+        long size;
+        try {
+            size = Files.size(pairsFile);
+        } catch (IOException e) {
+            throw new DataException("pairs file " + pairsFile + ": cannot read it (" + e.getMessage() + ")", e);
+        }
+        if (size > MAX_FILE_BYTES) {
+            throw new DataException("pairs file " + pairsFile + " has " + size + " bytes, more than the limit of "
+                    + MAX_FILE_BYTES + " (about a million pairs); split it into several files");
+        }
+    }
+
     /** @return the pairs of the CSV file, snapped to edges the weighting allows */
     static List<Snap[]> read(Path pairsFile, Weighting w, RoutingConfig rc) {
+        checkReadable(pairsFile);
         LocationIndex index = new LocationIndex(w.graph());
         List<Snap[]> out = new ArrayList<>();
         List<String> lines;
         try {
             lines = Files.readAllLines(pairsFile);
+        } catch (CharacterCodingException e) {
+            throw new DataException("pairs file " + pairsFile + " is not text (not UTF-8); give a CSV file with"
+                    + " lines id,lat1,lon1,lat2,lon2", e);
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot read pairs file " + pairsFile + ": " + e.getMessage(), e);
+            throw new DataException("pairs file " + pairsFile + ": cannot read it (" + e.getMessage() + ")", e);
         }
         for (int i = 0; i < lines.size(); i++) {
             String line = lines.get(i).trim();

@@ -55,6 +55,9 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         if (graph == null && osm == null) {
             throw new DataException("bench routing needs --graph FILE.rrg, or --osm FILE to import first");
         }
+        if (pairsFile != null) {
+            BenchPairs.checkReadable(pairsFile);
+        }
         Path file = graph;
         if (osm != null) {
             OsmImporter.importFile(osm, cs, org.robustroute.graph.Progress.NONE);   // warm-up

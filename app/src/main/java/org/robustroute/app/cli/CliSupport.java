@@ -25,6 +25,10 @@ public final class CliSupport {
         try {
             double lat = Double.parseDouble(p[0].trim());
             double lon = Double.parseDouble(p[1].trim());
+            if (!Double.isFinite(lat) || !Double.isFinite(lon)) {
+                throw new DataException(option + " '" + text + "': latitude and longitude must be numbers in"
+                        + " degrees, for example 50.03,11.56");
+            }
             if (lat < -90 || lat > 90 || lon < -180 || lon > 180) {
                 throw new DataException(option + " '" + text + "': latitude must be in -90..90 and longitude in "
                         + "-180..180 (is the order LAT,LON?)");
@@ -35,9 +39,13 @@ public final class CliSupport {
         }
     }
 
-    /** Reads a graph file, with a clear message when it does not exist. */
+    /** Reads a graph file, with a clear message when it does not exist or is a directory. */
     public static Graph loadGraph(Path file) {
-        if (!Files.isRegularFile(file)) {
+        if (Files.isDirectory(file)) {
+            throw new DataException("graph file " + file + " is a directory; give the graph file (.rrg) itself,"
+                    + " as written by 'robustroute import' or 'robustroute preprocess'");
+        }
+        if (!Files.exists(file)) {
             throw new DataException("graph file " + file + " does not exist; build one with 'robustroute import' "
                     + "or 'robustroute preprocess'");
         }

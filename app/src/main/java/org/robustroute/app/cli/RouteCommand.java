@@ -258,6 +258,13 @@ public final class RouteCommand implements Callable<Integer> {
         Snap s = index.snap(ll[0], ll[1], rc.snapMaxDistanceM(),
                 e -> w.weight(e) < Double.POSITIVE_INFINITY);
         if (s == null) {
+            Snap closed = index.snap(ll[0], ll[1], rc.snapMaxDistanceM());
+            if (closed != null) {
+                throw new DataException(option + " " + text + ": the nearest roads (" + Math.round(closed.distanceM())
+                        + " m away) are closed for this vehicle in this weather (or by a no-go threat zone), and no"
+                        + " open road lies within " + (long) rc.snapMaxDistanceM() + " m; pick another point,"
+                        + " vehicle or weather");
+            }
             throw new DataException(option + " " + text + " is farther than " + (long) rc.snapMaxDistanceM()
                     + " m from every usable edge of the graph; pick a point nearer a road (graph box "
                     + w.graph().bounds() + ")");

@@ -3,6 +3,7 @@ package org.robustroute.graph.osm;
 import java.io.EOFException;
 import java.nio.file.Path;
 import java.util.zip.ZipException;
+import org.openstreetmap.osmosis.core.OsmosisRuntimeException;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Progress;
 import org.xml.sax.Locator;
@@ -28,6 +29,15 @@ final class OsmErrors {
             }
             if (t instanceof DataException) {
                 return (DataException) t;
+            }
+        }
+        for (Throwable t = e; t != null; t = t.getCause()) {
+            if (t instanceof RuntimeException && !(t instanceof java.io.UncheckedIOException)
+                    && !(t instanceof OsmosisRuntimeException) && thrownIn(t, "crosby.binary.")) {
+                // the PBF decoder indexes its tables with what the file says; damage shows as an index or size
+                // error there, which is the file's fault, not a bug here: no cause, so the message is the refusal
+                return new DataException("OSM file " + file + " is a damaged PBF file: a data block does not decode ("
+                        + t.getClass().getSimpleName() + ": " + message(t) + "); " + AGAIN + ".");
             }
         }
         for (Throwable t = e; t != null; t = t.getCause()) {
@@ -63,6 +73,12 @@ final class OsmErrors {
         }
         return new DataException("cannot read OSM file " + file + " as " + format.description() + at + ": "
                 + chain + "; " + AGAIN + ".", e);
+    }
+
+    /** @return true when the throwable was raised in a class of that package */
+    private static boolean thrownIn(Throwable t, String packagePrefix) {
+        StackTraceElement[] st = t.getStackTrace();
+        return st.length > 0 && st[0].getClassName().startsWith(packagePrefix);
     }
 
     private static String message(Throwable t) {

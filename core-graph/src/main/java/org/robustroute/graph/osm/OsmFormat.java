@@ -6,6 +6,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.FileKind;
 
 /**
  * The container formats of OSM data the importer reads, recognised by the file's first bytes (the name's
@@ -121,6 +122,10 @@ public enum OsmFormat {
         }
         if (n >= 4 && b[0] == '%' && b[1] == 'P' && b[2] == 'D' && b[3] == 'F') {
             return "'%PDF' (it is a PDF document)";
+        }
+        String kind = FileKind.of(b, n);
+        if (kind != null && (kind.startsWith("a RobustRoute") || kind.startsWith("a TIFF"))) {
+            return "the bytes of " + kind;
         }
         boolean text = true;
         for (int i = 0; i < n; i++) {

@@ -90,8 +90,9 @@ public final class RoadblockSimulator {
                 samples.add(pts);
                 total += pts.size();
             }
-            DetourSolver[] solvers = new DetourSolver[threads];
-            for (int w = 0; w < threads; w++) {
+            // no more workers than sample points: each holds search arrays the size of the graph
+            DetourSolver[] solvers = new DetourSolver[(int) Math.max(1, Math.min(threads, total))];
+            for (int w = 0; w < solvers.length; w++) {
                 solvers[w] = newSolver(progress);
             }
             Counter counter = new Counter(total);

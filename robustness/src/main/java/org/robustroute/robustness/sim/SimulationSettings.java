@@ -39,9 +39,13 @@ public record SimulationSettings(double spacingM, int randomPoints, long seed, d
         }
     }
 
-    /** @return the number of worker threads to run: the setting, or the machine's processors when 0 */
+    /**
+     * @return the number of worker threads to run: the setting, but never more than the machine's processors (the
+     *         work is CPU-bound, and every worker holds search arrays the size of the graph); the processors when 0
+     */
     public int effectiveThreads() {
-        return threads > 0 ? threads : Math.max(1, Runtime.getRuntime().availableProcessors());
+        int processors = Math.max(1, Runtime.getRuntime().availableProcessors());
+        return threads > 0 ? Math.min(threads, processors) : processors;
     }
 
     /** @return true for Monte Carlo sampling */

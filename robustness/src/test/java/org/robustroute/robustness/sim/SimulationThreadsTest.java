@@ -39,6 +39,21 @@ class SimulationThreadsTest {
     }
 
     @Test
+    void hundredThousandThreadsAreCappedAtTheProcessorsAndStillGiveTheSameResults() {
+        Graph g = SimTestGraphs.randomGrid(77, 25, 100);
+        Weighting w = SimTestGraphs.weighting(g);
+        LocationIndex index = new LocationIndex(g);
+        EdgePath route = longRoute(w, index);
+        EdgeLocator locator = new EdgeLocator(index);
+        SimulationSettings s = SimTestGraphs.settings(20, 30, PenaltyModel.DISCOVERED, DetourMethod.FAST, 1);
+        SimulationSettings many = s.withThreads(100_000);
+        assertThat(many.effectiveThreads()).isEqualTo(Runtime.getRuntime().availableProcessors());
+        RouteSimulation one = new RoadblockSimulator(w, locator, s).simulate(route, Progress.NONE);
+        RouteSimulation capped = new RoadblockSimulator(w, locator, many).simulate(route, Progress.NONE);
+        assertThat(capped.statistics()).isEqualTo(one.statistics());
+    }
+
+    @Test
     void progressCountsEveryPointOnce() {
         Graph g = SimTestGraphs.randomGrid(5, 15, 100);
         Weighting w = SimTestGraphs.weighting(g);

@@ -1,0 +1,133 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Random;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The bad inputs of the hardening issue, run as a user runs them: each is refused with exit code 2 and one line
+ * that says what is wrong and what to do, or (thread counts) capped to what the machine can use.
+ */
+class BadInputTest {
+    static final Path ROOT = Path.of(System.getProperty("robustroute.root", "."));
+    static final Path OSM = ROOT.resolve("../shared/data/north-bayreuth.osm.pbf").normalize();
+
+    @TempDir
+    static Path dir;
+    static Path graph;
+
+    @BeforeAll
+    static void importNorthBayreuth() {
+        graph = dir.resolve("nb.rrg");
+        CliRun.Run r = CliRun.run("import", "--osm", OSM.toString(), "--out", graph.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+    }
+
+    /** Asserts exit code 2 and that the error output is exactly this one line. */
+    static void assertRefused(CliRun.Run r, String message) {
+        assertThat(r.err().strip()).isEqualTo("error: " + message);
+        assertThat(r.exit()).isEqualTo(2);
+    }
+
+    @Test
+    void directoryGivenAsGraphIsCalledADirectory() throws IOException {
+        Path d = Files.createDirectories(dir.resolve("graphs"));
+        assertRefused(CliRun.run("info", "--graph", d.toString()), "graph file " + d + " is a directory; give the"
+                + " graph file (.rrg) itself, as written by 'robustroute import' or 'robustroute preprocess'");
+    }
+
+    @Test
+    void notANumberAsLatitudeIsRefusedAsSuch() {
+        assertRefused(CliRun.run("route", "--graph", graph.toString(), "--from", "NaN,11.5", "--to",
+                DemoCommand.DESTINATION), "--from 'NaN,11.5': latitude and longitude must be numbers in degrees,"
+                + " for example 50.03,11.56");
+    }
+
+    @Test
+    void pointAmongClosedRoadsSaysTheRoadsAreClosed() throws IOException {
+        Path nogo = Files.writeString(dir.resolve("nogo.geojson"), "{\"type\": \"FeatureCollection\", \"features\":"
+                + " [{\"type\": \"Feature\", \"properties\": {\"mode\": \"no-go\"}, \"geometry\": {\"type\":"
+                + " \"Polygon\", \"coordinates\": [[[11.3, 49.9], [11.7, 49.9], [11.7, 50.1], [11.3, 50.1],"
+                + " [11.3, 49.9]]]}}]}");
+        CliRun.Run r = CliRun.run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+                DemoCommand.DESTINATION, "--threats", nogo.toString());
+        assertThat(r.err().strip()).matches("error: --from 50.0300,11.5700: the nearest roads \\(\\d+ m away\\) are"
+                + " closed for this vehicle in this weather \\(or by a no-go threat zone\\), and no open road lies"
+                + " within 1000 m; pick another point, vehicle or weather");
+        assertThat(r.exit()).isEqualTo(2);
+    }
+
+    @Test
+    void missingConfigDirectoryIsRefused() {
+        Path none = dir.resolve("no-config");
+        assertRefused(CliRun.run("route", "--config", none.toString(), "--graph", graph.toString(), "--from",
+                DemoCommand.START, "--to", DemoCommand.DESTINATION), "config directory " + none + " (--config) does"
+                + " not exist; give the directory that holds your overriding YAML files (such as roads.yaml or"
+                + " vehicles/NAME.yaml), or leave --config out to use the packaged defaults");
+    }
+
+    @Test
+    void fileGivenAsConfigDirectoryIsRefused() {
+        CliRun.Run r = CliRun.run("route", "--config", graph.toString(), "--graph", graph.toString(), "--from",
+                DemoCommand.START, "--to", DemoCommand.DESTINATION);
+        assertThat(r.err()).startsWith("error: config directory " + graph + " (--config) is a file, not a directory;");
+        assertThat(r.exit()).isEqualTo(2);
+    }
+
+    @Test
+    void missingPairsFileIsNamedBeforeAnyBenchmarkRuns() {
+        Path nope = dir.resolve("fx/nope.csv");
+        CliRun.Run r = CliRun.run("bench", "routing", "--graph", graph.toString(), "--pairs-file", nope.toString());
+        assertRefused(r, "pairs file " + nope + " does not exist; give a CSV file with lines id,lat1,lon1,lat2,lon2");
+        assertThat(r.out()).isEmpty();
+    }
+
+    @Test
+    void binaryPairsFileIsNotText() throws IOException {
+        byte[] junk = new byte[3000];
+        new Random(3).nextBytes(junk);
+        Path bin = Files.write(dir.resolve("bin.csv"), junk);
+        assertRefused(CliRun.run("bench", "routing", "--graph", graph.toString(), "--pairs-file", bin.toString()),
+                "pairs file " + bin + " is not text (not UTF-8); give a CSV file with lines id,lat1,lon1,lat2,lon2");
+    }
+
+    @Test
+    void osmExtractGivenAsGraphSaysWhatItIs() {
+        assertRefused(CliRun.run("info", "--graph", OSM.toString()), "graph file " + OSM + ": not a RobustRoute"
+                + " graph file (wrong magic): it is an OSM PBF extract, which 'robustroute import --osm FILE --out"
+                + " GRAPH.rrg' turns into a graph");
+    }
+
+    @Test
+    void graphGivenAsOsmExtractSaysWhatItIs() throws IOException {
+        Path copy = Files.copy(graph, dir.resolve("graph.osm.pbf"));
+        CliRun.Run r = CliRun.run("import", "--osm", copy.toString(), "--out", dir.resolve("w.rrg").toString());
+        assertThat(r.err()).contains("error: OSM file " + copy + " is not OpenStreetMap data: it starts with the"
+                + " bytes of a RobustRoute graph file (.rrg), which belongs to --graph.");
+        assertThat(r.exit()).isEqualTo(2);
+    }
+
+    @Test
+    void graphGivenAsElevationSaysWhatItIs() throws IOException {
+        Path dem = Files.copy(graph, dir.resolve("dem.tif"));
+        CliRun.Run r = CliRun.run("preprocess", "--osm", OSM.toString(), "--dem", dem.toString(), "--classes",
+                dem.toString(), "--out", dir.resolve("w2.rrg").toString());
+        assertRefused(r, dem + " is neither a GeoTIFF nor an SRTM .hgt file: it is a RobustRoute graph file"
+                + " (.rrg), which belongs to --graph");
+    }
+
+    @Test
+    void hundredThousandSimulationThreadsRunOnTheProcessorsThereAre() {
+        CliRun.Run r = CliRun.run("simulate", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+                DemoCommand.DESTINATION, "--threads", "100000", "--spacing", "2000", "--out",
+                dir.resolve("threads.json").toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(dir.resolve("threads.json")).exists();
+    }
+}
