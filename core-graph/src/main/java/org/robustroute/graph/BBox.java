@@ -50,6 +50,11 @@ public record BBox(double minLon, double minLat, double maxLon, double maxLat) {
         try {
             BBox b = new BBox(Double.parseDouble(p[0].trim()), Double.parseDouble(p[1].trim()),
                     Double.parseDouble(p[2].trim()), Double.parseDouble(p[3].trim()));
+            // comparisons with NaN are false, so a NaN would pass the checks below and select an arbitrary part
+            if (!(b.minLon() >= -180 && b.maxLon() <= 180 && b.minLat() >= -90 && b.maxLat() <= 90)) {
+                throw new IllegalArgumentException("bounding box '" + text + "' must hold numbers with longitudes"
+                        + " in -180 .. 180 and latitudes in -90 .. 90 (is the order MINLON,MINLAT,MAXLON,MAXLAT?)");
+            }
             if (b.isEmpty()) {
                 throw new IllegalArgumentException("bounding box '" + text + "' has min greater than max");
             }

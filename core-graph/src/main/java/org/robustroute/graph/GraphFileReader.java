@@ -301,7 +301,9 @@ final class GraphFileReader {
         readFully(head);
         String name = new String(head.array(), 0, nameLen, StandardCharsets.ISO_8859_1);
         if (!name.equals(s.name())) {
-            throw damaged("section '" + name + "' found where section '" + s.name() + "' belongs");
+            // a damaged name may hold any bytes; only a plain one is worth quoting in a one-line message
+            String found = name.matches("[A-Za-z]{1,32}") ? "section '" + name + "'" : "an unreadable section name";
+            throw damaged(found + " found where section '" + s.name() + "' belongs");
         }
         char type = (char) head.get(nameLen);
         if (type != s.type()) {

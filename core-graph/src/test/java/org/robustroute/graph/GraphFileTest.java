@@ -161,10 +161,16 @@ class GraphFileTest {
     void wrongMagicIsRefused() throws IOException {
         Path f = withBytes("<?xml version='1.0'?><osm></osm>".getBytes(StandardCharsets.UTF_8));
         assertThatThrownBy(() -> GraphFile.read(f)).isInstanceOf(DataException.class)
-                .hasMessage("graph file " + f + ": not a RobustRoute graph file (wrong magic)");
+                .hasMessage("graph file " + f + ": not a RobustRoute graph file (wrong magic): it is XML (an OSM"
+                        + " XML extract goes to 'robustroute import --osm')");
         Path shortOther = withBytes(new byte[]{'P', 'K'});
         assertThatThrownBy(() -> GraphFile.read(shortOther))
-                .hasMessage("graph file " + shortOther + ": not a RobustRoute graph file (wrong magic)");
+                .hasMessage("graph file " + shortOther + ": not a RobustRoute graph file (wrong magic): it is a zip"
+                        + " archive (an SRTM .hgt.zip tile belongs to --dem)");
+        Path unknown = withBytes(new byte[]{1, 2, 3, 4, 5, 6, 7, 8, 9});
+        assertThatThrownBy(() -> GraphFile.read(unknown))
+                .hasMessage("graph file " + unknown + ": not a RobustRoute graph file (wrong magic); build a graph"
+                        + " with robustroute import --osm FILE --out GRAPH.rrg");
     }
 
     @Test

@@ -8,7 +8,6 @@ import java.nio.ByteOrder;
 import java.nio.channels.FileChannel;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.util.Locale;
 import java.util.regex.Matcher;
@@ -27,6 +26,8 @@ import org.robustroute.graph.DataException;
 final class HgtBlockReader implements BlockReader {
     /** SRTM void value. */
     static final float VOID = -32768;
+    /** Bytes of a 1 arc-second tile, the largest SRTM tile. */
+    private static final long LARGEST_TILE_BYTES = 3601L * 3601 * 2;
     private static final Pattern NAME = Pattern.compile("([NS])(\\d{1,2})([EW])(\\d{1,3})",
             Pattern.CASE_INSENSITIVE);
 
@@ -94,13 +95,34 @@ final class HgtBlockReader implements BlockReader {
                 if (!e.isDirectory() && e.getName().toLowerCase(Locale.ROOT).endsWith(".hgt")) {
                     Path tmp = Files.createTempFile("robustroute-srtm-", ".hgt");
                     tmp.toFile().deleteOnExit();
-                    Files.copy(z, tmp, StandardCopyOption.REPLACE_EXISTING);
+                    // a small damaged or hostile archive may unpack to gigabytes: stop soon after the largest
+                    // tile's size, which the size check then refuses
+                    long total = 0;
+                    try (java.io.OutputStream out = Files.newOutputStream(tmp)) {
+                        byte[] buf = new byte[1 << 16];
+                        for (int r; total <= LARGEST_TILE_BYTES && (r = z.read(buf)) > 0; total += r) {
+                            out.write(buf, 0, r);
+                        }
+                    } catch (IOException | RuntimeException ex) {
+                        Files.deleteIfExists(tmp);
+                        throw ex;
+                    }
+                    if (total > LARGEST_TILE_BYTES) {
+                        Files.deleteIfExists(tmp);
+                        throw new DataException(zip + ": " + e.getName() + " unpacks to more than "
+                                + LARGEST_TILE_BYTES + " bytes, the size of the largest SRTM tile (1 arc-second,"
+                                + " 3601 x 3601 heights); the archive is damaged or holds no SRTM tile");
+                    }
                     return tmp;
                 }
             }
         } catch (java.util.zip.ZipException e) {
             throw new DataException(zip + " is not a readable zip archive (" + e.getMessage()
                     + "); download the tile again");
+        } catch (IllegalArgumentException e) {
+            // the JDK's zip reader refuses an entry name that is not valid UTF-8 so
+            throw new DataException(zip + " is not a readable zip archive (an entry name is not valid text);"
+                    + " download the tile again");
         }
         throw new DataException(zip + " contains no .hgt file");
     }

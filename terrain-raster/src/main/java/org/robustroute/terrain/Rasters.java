@@ -82,7 +82,14 @@ public final class Rasters {
         return out;
     }
 
-    static GridRaster open(Path file, long cacheBytes, boolean classes) {
+    /**
+     * Checks, without decoding it, that the file can be one of the rasters: it exists, and is a TIFF or an SRTM
+     * tile (named after its corner). Commands call this before long work, so a wrong file is refused at once.
+     *
+     * @param classes true for a land-class raster (no SRTM tiles), false for elevation
+     * @throws DataException naming the file, what it is instead and where it belongs
+     */
+    public static void check(Path file, boolean classes) {
         if (!Files.isRegularFile(file)) {
             throw new DataException("raster file " + file + " does not exist or is not a file");
         }
@@ -91,7 +98,7 @@ public final class Rasters {
             if (classes) {
                 throw new DataException(file + " is an SRTM elevation tile, not a land-class raster");
             }
-            return openHgt(file, cacheBytes);
+            return;
         }
         byte[] head = new byte[4];
         int n;
@@ -104,6 +111,14 @@ public final class Rasters {
             String kind = org.robustroute.graph.FileKind.of(file);
             throw new DataException(file + " is neither a GeoTIFF nor an SRTM .hgt file" + (kind != null
                     ? ": it is " + kind : "; convert it to GeoTIFF, for example with `gdal_translate in out.tif`"));
+        }
+    }
+
+    static GridRaster open(Path file, long cacheBytes, boolean classes) {
+        check(file, classes);
+        String lower = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (lower.endsWith(".hgt") || lower.endsWith(".hgt.zip")) {
+            return openHgt(file, cacheBytes);
         }
         return openTiff(file, cacheBytes, classes);
     }

@@ -75,13 +75,23 @@ final class SisBlockReader implements BlockReader {
                 bh = Math.max(rps, wanted / rps * rps);
             }
             return new SisBlockReader(file, ds, r, bw, bh);
-        } catch (RuntimeException e) {
+        } catch (DataException e) {
             closeQuietly(ds);
             throw e;
-        } catch (DataStoreException e) {
+        } catch (DataStoreException | RuntimeException e) {
+            // SIS reports a damaged directory while it lists the images, wrapped in its BackingStoreException
             closeQuietly(ds);
-            throw new DataException(file + " cannot be read as a GeoTIFF: " + e.getMessage(), e);
+            throw new DataException(file + " cannot be read as a GeoTIFF: " + reason(e) + "; export it again, for"
+                    + " example with `gdal_translate in.tif out.tif`", e);
         }
+    }
+
+    /** @return the message of the exception, or of what SIS wrapped in it */
+    private static String reason(Exception e) {
+        Throwable t = e instanceof org.apache.sis.util.collection.BackingStoreException && e.getCause() != null
+                ? e.getCause() : e;
+        String m = t.getMessage() == null ? t.getClass().getSimpleName() : t.getMessage().strip();
+        return m.endsWith(".") ? m.substring(0, m.length() - 1) : m;
     }
 
     private static GridCoverageResource firstCoverage(Resource r) throws DataStoreException {

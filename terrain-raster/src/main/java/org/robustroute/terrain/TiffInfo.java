@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.util.Locale;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.InputLimits;
 
 /**
  * The first image directory of a (Big)TIFF file, read directly from its bytes so that files the GeoTIFF library
@@ -153,6 +154,10 @@ final class TiffInfo {
         if (width <= 0 || height <= 0) {
             throw new DataException(file + " is corrupt: image size " + width + " x " + height);
         }
+        long side = InputLimits.RASTER_SIDE_PIXELS.value();
+        if (width > side || height > side) {
+            throw InputLimits.RASTER_SIDE_PIXELS.exceeded(file + " is " + width + " x " + height + " pixels");
+        }
         if (offsets.length == 0 || offsets.length != byteCounts.length) {
             throw new DataException(file + " is corrupt: it lists " + offsets.length + " data blocks and "
                     + byteCounts.length + " block sizes");
@@ -195,6 +200,15 @@ final class TiffInfo {
                 : ceilDiv(height, rowsPerStrip <= 0 ? height : Math.min(rowsPerStrip, height));
         if (tiled && (tileWidth <= 0 || tileHeight <= 0)) {
             throw new DataException(file + " is corrupt: tile size " + tileWidth + " x " + tileHeight);
+        }
+        // one decoded tile or strip is held in memory at a time: its size is checked before it is allocated
+        long unitPixels = tiled ? (long) tileWidth * tileHeight
+                : (long) width * (rowsPerStrip <= 0 ? height : Math.min(rowsPerStrip, height));
+        long unitBytes = unitPixels * Math.max(4, Math.max(1, bitsPerSample / 8) * (long) samplesPerPixel);
+        if (unitBytes > InputLimits.TIFF_BLOCK_MB.bytes()) {
+            throw InputLimits.TIFF_BLOCK_MB.exceeded(file + " has " + (tiled ? "tiles of " + tileWidth + " x "
+                    + tileHeight : "strips of " + width + " x " + Math.min(rowsPerStrip <= 0 ? height : rowsPerStrip,
+                    height)) + " pixels, " + InputLimits.mib(unitBytes) + " decoded");
         }
         if (offsets.length < blocksNeeded) {
             throw new DataException(file + " is corrupt or truncated: it needs " + blocksNeeded

@@ -203,6 +203,22 @@ class RastersTest {
     }
 
     @Test
+    void srtmZipThatUnpacksToMoreThanAnyTileIsRefusedWithoutUnpackingAllOfIt() throws Exception {
+        Path zip = dir.resolve("N49E011.hgt.zip");
+        try (ZipOutputStream zo = new ZipOutputStream(Files.newOutputStream(zip))) {
+            zo.putNextEntry(new ZipEntry("N49E011.hgt"));
+            byte[] zeros = new byte[1 << 20];
+            for (int i = 0; i < 64; i++) {
+                zo.write(zeros);            // 64 MiB of heights; a 1 arc-second tile has 25.9 MB
+            }
+            zo.closeEntry();
+        }
+        assertThatThrownBy(() -> Rasters.openElevation(zip)).isInstanceOf(DataException.class)
+                .hasMessage(zip + ": N49E011.hgt unpacks to more than 25934402 bytes, the size of the largest SRTM"
+                        + " tile (1 arc-second, 3601 x 3601 heights); the archive is damaged or holds no SRTM tile");
+    }
+
+    @Test
     void truncatedTiffIsRefusedNamingTheFile() throws Exception {
         Path f = writeFloat("whole.tif", floats().deflate(false).rowsPerStrip(5));
         byte[] all = Files.readAllBytes(f);
@@ -294,6 +310,36 @@ class RastersTest {
                     .contains("treated as impassable");
             long count = Long.parseLong(r.report().warnings().get(0).replaceAll(".*\\(77: (\\d+)\\).*", "$1"));
             assertThat(count).isPositive().isLessThanOrEqualTo((long) c.pixelCount());
+        }
+    }
+
+    @Test
+    void rasterWiderThanTheLimitIsRefusedBeforeItsPixelsAreRead() {
+        Path f = writeFloat("wide.tif", floats());
+        System.setProperty("robustroute.limit.rasterSidePixels", "3");
+        try {
+            assertThatThrownBy(() -> Rasters.openElevation(f)).isInstanceOf(DataException.class)
+                    .hasMessage(f + " is 40 x 30 pixels, more than the limit of 3; if the file is right, raise the"
+                            + " limit with -Drobustroute.limit.rasterSidePixels=N (for the robustroute launcher in"
+                            + " ROBUSTROUTE_JAVA_OPTS)");
+        } finally {
+            System.clearProperty("robustroute.limit.rasterSidePixels");
+        }
+    }
+
+    @Test
+    void stripLargerThanTheLimitIsRefusedBeforeItIsAllocated() {
+        Path f = dir.resolve("strips.tif");
+        new GeoTiffWriter(600, 600, GeoTiffWriter.SampleType.FLOAT32).georeference(4326, 11.5, 50.0, 0.0001)
+                .rowsPerStrip(600).write(f, new double[600 * 600]);
+        System.setProperty("robustroute.limit.tiffBlockMb", "1");
+        try {
+            assertThatThrownBy(() -> Rasters.openElevation(f)).isInstanceOf(DataException.class)
+                    .hasMessage(f + " has strips of 600 x 600 pixels, 1.4 MiB decoded, more than the limit of 1 MiB;"
+                            + " if the file is right, raise the limit with -Drobustroute.limit.tiffBlockMb=N (for the"
+                            + " robustroute launcher in ROBUSTROUTE_JAVA_OPTS)");
+        } finally {
+            System.clearProperty("robustroute.limit.tiffBlockMb");
         }
     }
 }

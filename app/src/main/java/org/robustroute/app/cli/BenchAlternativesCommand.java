@@ -36,8 +36,9 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
     @Mixin
     GraphOption graph;
 
+    @Range(min = 1, max = 1_000_000)
     @Option(names = "--pairs", defaultValue = "1000",
-            description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
+            description = "random origin-destination pairs (1 .. 1000000; default ${DEFAULT-VALUE})")
     int pairs;
 
     @Option(names = "--seed", defaultValue = "42", description = "seed of the random pairs (default ${DEFAULT-VALUE})")
@@ -46,11 +47,13 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
     @Option(names = "--pairs-file", description = "CSV with columns id,lat1,lon1,lat2,lon2 instead of random pairs")
     Path pairsFile;
 
-    @Option(names = "--max-stretch", description = "our setting's max stretch c (default "
+    @Range(min = 1, max = 10)
+    @Option(names = "--max-stretch", description = "our setting's max stretch c (1 .. 10; default "
             + AlternativeParams.DEFAULT_MAX_STRETCH + ")")
     Double maxStretch;
 
-    @Option(names = "--max-share", description = "our setting's max share gamma (default "
+    @Range(min = 0, max = 1)
+    @Option(names = "--max-share", description = "our setting's max share gamma (0 .. 1; default "
             + AlternativeParams.DEFAULT_MAX_SHARE + ")")
     Double maxShare;
 

@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Random;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
+import org.robustroute.graph.InputLimits;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.routing.RoutingConfig;
@@ -19,9 +20,6 @@ import org.robustroute.graph.routing.Snap;
  * columns {@code id,lat1,lon1,lat2,lon2} so that runs and other engines can be compared on the same queries.
  */
 final class BenchPairs {
-    /** Largest pairs file read, bytes: a million pairs of full-precision coordinates. */
-    static final long MAX_FILE_BYTES = 64L << 20;
-
     private BenchPairs() {
     }
 
@@ -48,7 +46,7 @@ final class BenchPairs {
     /**
      * Checks that the pairs file can be read, before the benchmark spends time on the graph.
      *
-     * @throws DataException when it is missing, a directory or larger than {@link #MAX_FILE_BYTES}
+     * @throws DataException when it is missing, a directory or larger than {@link InputLimits#PAIRS_FILE_MB}
      */
     static void checkReadable(Path pairsFile) {
         if (Files.isDirectory(pairsFile)) {
@@ -65,9 +63,8 @@ final class BenchPairs {
         } catch (IOException e) {
             throw new DataException("pairs file " + pairsFile + ": cannot read it (" + e.getMessage() + ")", e);
         }
-        if (size > MAX_FILE_BYTES) {
-            throw new DataException("pairs file " + pairsFile + " has " + size + " bytes, more than the limit of "
-                    + MAX_FILE_BYTES + " (about a million pairs); split it into several files");
+        if (size > InputLimits.PAIRS_FILE_MB.bytes()) {
+            throw InputLimits.PAIRS_FILE_MB.exceeded("pairs file " + pairsFile + " has " + InputLimits.mib(size));
         }
     }
 

@@ -38,7 +38,9 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
     @Option(names = "--data", description = "folder with the North Bayreuth data (default: ../shared/data)")
     Path data;
 
-    @Option(names = "--runs", defaultValue = "2", description = "North Bayreuth runs (the first is cold; default ${DEFAULT-VALUE})")
+    @Range(min = 1, max = 100)
+    @Option(names = "--runs", defaultValue = "2", description = "North Bayreuth runs (1 .. 100; the first is"
+            + " cold; default ${DEFAULT-VALUE})")
     int runs;
 
     @Option(names = "--large", description = "also (or with --only-large: only) run a generated large raster")
@@ -47,13 +49,19 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
     @Option(names = "--only-large", description = "skip North Bayreuth")
     boolean onlyLarge;
 
-    @Option(names = "--size", defaultValue = "20000", description = "generated raster width and height, pixels (default ${DEFAULT-VALUE})")
+    @Range(min = 100, max = 200_000)
+    @Option(names = "--size", defaultValue = "20000", description = "generated raster width and height, pixels"
+            + " (100 .. 200000; default ${DEFAULT-VALUE})")
     int size;
 
-    @Option(names = "--pixel", defaultValue = "0.5", description = "generated raster pixel size, metres (default ${DEFAULT-VALUE})")
+    @Range(min = 0.01, max = 1000, unit = "m")
+    @Option(names = "--pixel", defaultValue = "0.5", description = "generated raster pixel size, metres (0.01"
+            + " .. 1000 m; default ${DEFAULT-VALUE})")
     double pixel;
 
-    @Option(names = "--spacing", description = "terrain grid spacing, metres (default: config/terrain.yaml)")
+    @Range(min = 1, max = 10_000, unit = "m")
+    @Option(names = "--spacing", description = "terrain grid spacing, metres (1 .. 10000 m; default:"
+            + " config/terrain.yaml)")
     Double spacing;
 
     @Option(names = "--tmp", description = "folder for the generated rasters (default: a new temporary folder, deleted after)")

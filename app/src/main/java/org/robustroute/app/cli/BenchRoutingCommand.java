@@ -35,7 +35,9 @@ public final class BenchRoutingCommand implements Callable<Integer> {
     @Option(names = "--osm", description = "OSM file: also time the import (warm JVM: second of two runs)")
     Path osm;
 
-    @Option(names = "--pairs", defaultValue = "1000", description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
+    @Range(min = 1, max = 1_000_000)
+    @Option(names = "--pairs", defaultValue = "1000", description = "random origin-destination pairs (1 .."
+            + " 1000000; default ${DEFAULT-VALUE})")
     int pairs;
 
     @Option(names = "--seed", defaultValue = "42", description = "seed of the random pairs (default ${DEFAULT-VALUE})")
@@ -57,6 +59,9 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         }
         if (pairsFile != null) {
             BenchPairs.checkReadable(pairsFile);
+        }
+        if (osm != null) {
+            new OutputCheck().input("--osm", osm).input("--pairs-file", pairsFile).output("--graph", graph).check();
         }
         Path file = graph;
         if (osm != null) {

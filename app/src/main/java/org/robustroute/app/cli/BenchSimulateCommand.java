@@ -52,8 +52,9 @@ public final class BenchSimulateCommand implements Callable<Integer> {
     @Mixin
     ConditionsOptions conditions;
 
+    @Range(min = 1, max = 100)
     @Option(names = "--repeat", defaultValue = "3", description = "timed runs per figure, the best is reported "
-            + "(default ${DEFAULT-VALUE})")
+            + "(1 .. 100; default ${DEFAULT-VALUE})")
     int repeat;
 
     @Mixin

@@ -35,8 +35,9 @@ public final class BenchWeightingCommand implements Callable<Integer> {
     @Option(names = "--threats", description = "GeoJSON threats: also time the exposure precomputation")
     Path threats;
 
+    @Range(min = 1, max = 100)
     @Option(names = "--rounds", defaultValue = "3", description = "builds per weather; the best is reported "
-            + "(default ${DEFAULT-VALUE})")
+            + "(1 .. 100; default ${DEFAULT-VALUE})")
     int rounds;
 
     @Mixin

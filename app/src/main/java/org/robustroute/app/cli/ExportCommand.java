@@ -31,8 +31,9 @@ public final class ExportCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Graph g = graph.load();
+        new OutputCheck().input("--graph", graph.file()).output("--geojson", geojson).check();
         BBox box = bbox == null ? null : BBox.parse(bbox);
+        Graph g = graph.load();
         ConfigSource cs = config.source();
         RoutingConfig rc = RoutingConfig.load(cs);
         FastestWeighting w = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());

@@ -24,6 +24,7 @@ public final class ImportCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        new OutputCheck().input("--osm", osm).output("--out", out).check();
         ConsoleProgress progress = new ConsoleProgress(System.err);
         ConfigSource cs = config.source();
         org.robustroute.graph.osm.ImportResult result = OsmImporter.importFile(osm, cs, progress);

@@ -12,6 +12,7 @@ import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.terrain.Rasters;
 import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
@@ -36,16 +37,22 @@ public final class PreprocessCommand implements Callable<Integer> {
     @Option(names = "--classes-from-osm", description = "derive the land classes from the OSM file (config/landcover.yaml)")
     boolean classesFromOsm;
 
-    @Option(names = "--class-pixel", description = "pixel size of classes derived from OSM, metres (default: landcover.yaml)")
+    @Range(min = 0.5, max = 1000, unit = "m")
+    @Option(names = "--class-pixel", description = "pixel size of classes derived from OSM, metres (0.5 .. 1000"
+            + " m; default: landcover.yaml)")
     Double classPixel;
 
     @Option(names = "--write-classes", description = "with --classes-from-osm: also write the derived classes as a GeoTIFF")
     Path writeClasses;
 
-    @Option(names = "--spacing", description = "terrain grid spacing, metres (default: config/terrain.yaml)")
+    @Range(min = 1, max = 10_000, unit = "m")
+    @Option(names = "--spacing", description = "terrain grid spacing, metres (1 .. 10000 m; default:"
+            + " config/terrain.yaml)")
     Double spacing;
 
-    @Option(names = "--neighbours", description = "8 or 16 neighbours per terrain node (default: config/terrain.yaml)")
+    @Range(min = 8, max = 16)
+    @Option(names = "--neighbours", description = "8 or 16 neighbours per terrain node (8 .. 16; default:"
+            + " config/terrain.yaml)")
     Integer neighbours;
 
     @Option(names = "--bbox", description = "area MINLON,MINLAT,MAXLON,MAXLAT, degrees (default: the OSM roads' box)")
@@ -72,6 +79,11 @@ public final class PreprocessCommand implements Callable<Integer> {
         if (writeClasses != null && !classesFromOsm) {
             throw new DataException("--write-classes needs --classes-from-osm (it writes the classes derived from OSM)");
         }
+        new OutputCheck().input("--osm", osm).inputs("--dem", dem).inputs("--classes", classes)
+                .output("--out", out).output("--write-classes", writeClasses).check();
+        // a wrong raster is refused now, not after the import and the land-cover work
+        dem.forEach(f -> Rasters.check(f, false));
+        classes.forEach(f -> Rasters.check(f, true));
         ConfigSource cs = config.source();
         TerrainParams params = TerrainParams.load(cs);
         if (spacing != null) {

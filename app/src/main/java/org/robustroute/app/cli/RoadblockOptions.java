@@ -10,11 +10,14 @@ import picocli.CommandLine.Option;
  * keeps the value of {@code config/simulation.yaml} (or the command's own default for the spacing).
  */
 public final class RoadblockOptions {
+    @Range(min = 1, max = 100_000, unit = "m")
     @Option(names = "--spacing", paramLabel = "M", description = "metres between equidistant roadblock points along "
-            + "a route (default: spacing_m of config/simulation.yaml; bench simulate: 25)")
+            + "a route (1 .. 100000 m; default: spacing_m of config/simulation.yaml; bench simulate: 25)")
     Double spacingM;
 
-    @Option(names = "--radius", paramLabel = "M", description = "roadblock radius, metres (default: radius_m of "
+    @Range(min = 0, max = 10_000, unit = "m")
+    @Option(names = "--radius", paramLabel = "M", description = "roadblock radius, metres (0 .. 10000 m;"
+            + " default: radius_m of "
             + "config/simulation.yaml)")
     Double radiusM;
 

@@ -32,6 +32,18 @@ public final class RobustRouteCommand implements Runnable {
     /** @return the configured picocli command line, with user errors printed as one line and no stack trace */
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new RobustRouteCommand());
+        // wrong option values (a word for a number, a number out of its range) in one line, not a usage dump
+        cl.setParameterExceptionHandler((ex, args) -> {
+            CommandLine cmd = ex.getCommandLine();
+            String message = ex.getMessage().strip();
+            cmd.getErr().println("error: " + message + (message.endsWith(".") ? " " : "; ") + "see '"
+                    + cmd.getCommandSpec().qualifiedName(" ") + " --help'");
+            return 2;
+        });
+        cl.setExecutionStrategy(parsed -> {
+            OptionRanges.check(parsed);
+            return new CommandLine.RunLast().execute(parsed);
+        });
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
             PrintWriter err = commandLine.getErr();
             Throwable t = ex;

@@ -60,15 +60,19 @@ public final class RouteCommand implements Callable<Integer> {
     @Mixin
     ConfigOption config;
 
+    @Range(min = 0, max = 10)
     @Option(names = "--alternatives", defaultValue = "0",
-            description = "also find up to K admissible alternatives to the best route (default ${DEFAULT-VALUE})")
+            description = "also find up to K admissible alternatives to the best route (0 .. 10; default"
+                    + " ${DEFAULT-VALUE})")
     int alternatives;
 
-    @Option(names = "--max-stretch", description = "alternatives cost at most C times the best (default 1.4)")
+    @Range(min = 1, max = 10)
+    @Option(names = "--max-stretch", description = "alternatives cost at most C times the best (1 .. 10; default 1.4)")
     Double maxStretch;
 
+    @Range(min = 0, max = 1)
     @Option(names = "--max-share", description = "alternatives share at most G of their length with each other "
-            + "(default 0.6)")
+            + "(0 .. 1; default 0.6)")
     Double maxShare;
 
     /** With any of them, routes use the conditions and print their robustness index. */
@@ -92,6 +96,8 @@ public final class RouteCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        new OutputCheck().input("--graph", graph.file()).input("--threats", conditionOptions.threats())
+                .output("--geojson", geojson).output("--gpx", gpx).check();
         Graph g = graph.load();
         ConfigSource cs = config.source();
         RoutingConfig rc = RoutingConfig.load(cs);

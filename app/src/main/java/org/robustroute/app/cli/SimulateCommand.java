@@ -61,8 +61,9 @@ public final class SimulateCommand implements Callable<Integer> {
     @Mixin
     EndpointOptions endpoints;
 
+    @Range(min = 0, max = 10)
     @Option(names = "--alternatives", defaultValue = "0",
-            description = "also simulate up to K admissible alternatives (default ${DEFAULT-VALUE})")
+            description = "also simulate up to K admissible alternatives (0 .. 10; default ${DEFAULT-VALUE})")
     int alternatives;
 
     /** --spacing, --radius, --model. */
@@ -74,8 +75,9 @@ public final class SimulateCommand implements Callable<Integer> {
     RandomSampling random;
 
     static final class RandomSampling {
+        @Range(min = 1, max = 1_000_000)
         @Option(names = "--random", required = true, description = "N random (Monte Carlo) sample points per route "
-                + "instead of a point every --spacing metres")
+                + "instead of a point every --spacing metres (1 .. 1000000)")
         int points;
 
         @Option(names = "--seed", defaultValue = "1",
@@ -90,8 +92,9 @@ public final class SimulateCommand implements Callable<Integer> {
     @Mixin
     ConditionsOptions conditions;
 
-    @Option(names = "--threads", description = "worker threads (default: config/simulation.yaml, 0 = one per "
-            + "processor)")
+    @Range(min = 0, max = 100_000)
+    @Option(names = "--threads", description = "worker threads (0 .. 100000, of which at most one per processor"
+            + " runs; default: config/simulation.yaml, 0 = one per processor)")
     Integer threads;
 
     @Option(names = "--out", required = true, description = "JSON report to write")
@@ -115,6 +118,8 @@ public final class SimulateCommand implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(), "Error: --spacing and --random are mutually exclusive "
                     + "(specify only one)");
         }
+        new OutputCheck().input("--graph", graph.file()).input("--threats", conditions.threats())
+                .output("--out", out).output("--geojson", geojson).output("--histogram", histogram).check();
         Graph g = graph.load();
         ConfigSource cs = config.source();
         Setup setup = Setup.of(g, cs, conditions);

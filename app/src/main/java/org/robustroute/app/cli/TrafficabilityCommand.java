@@ -35,12 +35,14 @@ public final class TrafficabilityCommand implements Callable<Integer> {
     @Mixin
     ConfigOption config;
 
+    @Range(min = 0.1, max = 50, unit = "%")
     @Option(names = "--moisture-step", defaultValue = "2", description = "moisture step of the soil tables, %% "
-            + "(default ${DEFAULT-VALUE})")
+            + "(0.1 .. 50 %%; default ${DEFAULT-VALUE})")
     double step;
 
+    @Range(min = 0, max = 100, unit = "%")
     @Option(names = "--moisture-max", defaultValue = "50", description = "largest moisture of the soil tables, %% "
-            + "(default ${DEFAULT-VALUE})")
+            + "(0 .. 100 %%; default ${DEFAULT-VALUE})")
     double maxMoisture;
 
     @Override

@@ -130,4 +130,82 @@ class BadInputTest {
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(dir.resolve("threads.json")).exists();
     }
+
+    @Test
+    void importOverItsOwnInputIsRefusedAndTheInputKept() throws IOException {
+        Path osm = Files.copy(OSM, dir.resolve("own.osm.pbf"));
+        byte[] before = Files.readAllBytes(osm);
+        assertRefused(CliRun.run("import", "--osm", osm.toString(), "--out", osm.toString()), "--out " + osm
+                + " is the same file as --osm " + osm + "; writing it would destroy the input: choose another output"
+                + " path");
+        Path link = Files.createSymbolicLink(dir.resolve("own-link.rrg"), osm);
+        assertRefused(CliRun.run("import", "--osm", osm.toString(), "--out", link.toString()), "--out " + link
+                + " is the same file as --osm " + osm + "; writing it would destroy the input: choose another output"
+                + " path");
+        assertThat(Files.readAllBytes(osm)).isEqualTo(before);
+    }
+
+    @Test
+    void importThroughASymbolicLinkKeepsTheLink() throws IOException {
+        Path link = Files.createSymbolicLink(dir.resolve("current.rrg"), Path.of("v2.rrg"));
+        CliRun.Run r = CliRun.run("import", "--osm", OSM.toString(), "--out", link.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(Files.isSymbolicLink(link)).isTrue();
+        assertThat(Files.size(dir.resolve("v2.rrg"))).isEqualTo(Files.size(graph));
+    }
+
+    @Test
+    void importToAFullDeviceSaysSoAndLeavesTheDevice() throws Exception {
+        // a copy of /dev/full (character device 1,7), so the real one is never at risk
+        Path full = dir.resolve("full");
+        org.junit.jupiter.api.Assumptions.assumeTrue(new ProcessBuilder("mknod", full.toString(), "c", "1", "7")
+                .start().waitFor() == 0, "may create device nodes");
+        CliRun.Run r = CliRun.run("import", "--osm", OSM.toString(), "--out", full.toString());
+        assertThat(r.err()).endsWith("error: graph file " + full + ": cannot write to it: No space left on device"
+                + System.lineSeparator());
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(Files.isRegularFile(full)).isFalse();
+    }
+
+    @Test
+    void classesIntoAMissingDirectoryAreRefusedBeforeAnyWork() {
+        Path out = dir.resolve("nodir/classes.tif");
+        CliRun.Run r = CliRun.run("preprocess", "--osm", OSM.toString(), "--classes-from-osm", "--dem",
+                ROOT.resolve("../shared/data/north-bayreuth_srtm3_dem.tif").normalize().toString(), "--write-classes",
+                out.toString(), "--out", dir.resolve("pp.rrg").toString());
+        assertRefused(r, "--write-classes " + out + ": directory " + dir.resolve("nodir") + " does not exist;"
+                + " create it first or choose another output path");
+    }
+
+    @Test
+    void twoOutputsOfOneFileAreRefused() {
+        Path same = dir.resolve("route.out");
+        assertRefused(CliRun.run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
+                DemoCommand.DESTINATION, "--geojson", same.toString(), "--gpx", same.toString()), "--gpx " + same
+                + " is the same file as --geojson " + same + "; give each output its own path");
+    }
+
+    @Test
+    void pairsFileLargerThanTheLimitIsRefusedBeforeItIsRead() throws IOException {
+        Path big = Files.write(dir.resolve("big.csv"), new byte[(3 << 20) / 2]);
+        System.setProperty("robustroute.limit.pairsFileMb", "1");
+        try {
+            assertRefused(CliRun.run("bench", "routing", "--graph", graph.toString(), "--pairs-file", big.toString()),
+                    "pairs file " + big + " has 1.5 MiB, more than the limit of 1 MiB; if the file is right, raise"
+                            + " the limit with -Drobustroute.limit.pairsFileMb=N (for the robustroute launcher in"
+                            + " ROBUSTROUTE_JAVA_OPTS)");
+        } finally {
+            System.clearProperty("robustroute.limit.pairsFileMb");
+        }
+    }
+
+    @Test
+    void absurdTopSpeedInRoutingYamlIsRefused() throws IOException {
+        Path cfg = Files.createDirectories(dir.resolve("fast-config"));
+        Files.writeString(cfg.resolve("routing.yaml"), "algorithm: bidijkstra\ntop_speed_kmh: 1e308\n"
+                + "offroad_speed_kmh: 30\nsnap_max_distance_m: 1000\n");
+        assertRefused(CliRun.run("route", "--config", cfg.toString(), "--graph", graph.toString(), "--from",
+                DemoCommand.START, "--to", DemoCommand.DESTINATION), cfg.resolve("routing.yaml") + ": field"
+                + " 'top_speed_kmh' is 1.0E308, outside the allowed range 1 .. 300 km/h");
+    }
 }

@@ -36,6 +36,7 @@ import org.robustroute.graph.EdgeFlags;
 import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.GraphBuilder;
+import org.robustroute.graph.InputLimits;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadClass;
@@ -219,7 +220,7 @@ public final class OsmRoadReader {
         }
         // osmosis' XmlReader answers any XML syntax error by retrying the file as gzip, which hides the line and
         // column of the error; so the XML is parsed here with osmosis' own handler.
-        LocatedHandler handler = new LocatedHandler(sink);
+        LocatedHandler handler = new LocatedHandler(sink, file);
         FailureRecorder recorder = null;
         try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
             recorder = new FailureRecorder(decompress(raw));
@@ -284,15 +285,31 @@ public final class OsmRoadReader {
     /** Osmosis' XML handler that remembers where the parser is, for error messages. */
     private static final class LocatedHandler extends OsmHandler {
         Locator locator;
+        private final Path file;
 
-        LocatedHandler(Sink sink) {
+        LocatedHandler(Sink sink, Path file) {
             super(sink, false);
+            this.file = file;
         }
 
         @Override
         public void setDocumentLocator(Locator l) {
             super.setDocumentLocator(l);
             this.locator = l;
+        }
+
+        /** Node references of the way being parsed; osmosis holds them all until the way ends. */
+        private long wayNodes;
+
+        @Override
+        public void startElement(String uri, String localName, String qName, org.xml.sax.Attributes attributes) {
+            if ("way".equals(qName)) {
+                wayNodes = 0;
+            } else if ("nd".equals(qName) && ++wayNodes > InputLimits.OSM_WAY_NODES.value()) {
+                throw InputLimits.OSM_WAY_NODES.exceeded("OSM file " + file + ": the way at line "
+                        + (locator == null ? "?" : locator.getLineNumber()) + " has too many nodes");
+            }
+            super.startElement(uri, localName, qName, attributes);
         }
     }
 

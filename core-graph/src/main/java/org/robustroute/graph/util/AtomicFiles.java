@@ -20,6 +20,10 @@ import org.robustroute.graph.DataException;
  * Writes a file through a temporary file in the same directory that is forced to disk and then moved into place
  * atomically, so readers never see a half-written file and a failed or cancelled write leaves the old file as it
  * was and no temporary file behind. Every output file of RobustRoute is written through here.
+ * <p>
+ * Around that: a symbolic link is kept and the file it names replaced; a device or FIFO is written to directly;
+ * an exclusive lock ({@code .NAME.lock}, see {@link OutputLock}) tells a second concurrent writer of the same output
+ * that it is busy; and temporary files an interrupted (killed) write of the same output left behind are removed.
  */
 public final class AtomicFiles {
     private static final int BUFFER_BYTES = 1 << 16;
@@ -72,7 +76,11 @@ public final class AtomicFiles {
      *                       exceptions of the body (a cancellation) pass through, also leaving nothing behind
      */
     public static void writeChannel(Path target, String what, ChannelBody body) {
-        Path abs = target.toAbsolutePath();
+        Path abs = OutputPaths.resolve(target, what);
+        if (OutputPaths.isSpecial(abs)) {
+            writeDirectly(target, abs, what, body);
+            return;
+        }
         Path dir = abs.getParent();
         if (dir == null || !Files.isDirectory(dir)) {
             throw new DataException(what + " " + target + ": cannot write it, directory " + dir
@@ -81,6 +89,15 @@ public final class AtomicFiles {
         if (Files.isDirectory(abs)) {
             throw new DataException(what + " " + target + ": cannot write it, a directory of that name exists");
         }
+        try (OutputLock lock = OutputLock.acquire(abs, what)) {
+            OutputPaths.removeStaleTemporaries(abs);
+            writeThroughTemporary(target, abs, what, body);
+        }
+    }
+
+    /** The write proper: a temporary file beside the (resolved) target, forced, then moved over it. */
+    private static void writeThroughTemporary(Path target, Path abs, String what, ChannelBody body) {
+        Path dir = abs.getParent();
         Path tmp;
         try {
             tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
@@ -103,7 +120,7 @@ public final class AtomicFiles {
             }
             moved = true;
         } catch (IOException e) {
-            throw new DataException(what + " " + target + ": cannot write it: " + e, e);
+            throw new DataException(what + " " + target + ": cannot write it: " + reason(e), e);
         } finally {
             if (!moved) {
                 try {
@@ -113,6 +130,23 @@ public final class AtomicFiles {
                 }
             }
         }
+    }
+
+    /**
+     * A device or FIFO ({@code /dev/stdout}, a named pipe) is written to as it is: replacing it by a regular file
+     * would break it, and there is no half-written file to protect.
+     */
+    private static void writeDirectly(Path target, Path abs, String what, ChannelBody body) {
+        try (FileChannel ch = FileChannel.open(abs, StandardOpenOption.WRITE)) {
+            body.write(ch);
+        } catch (IOException e) {
+            throw new DataException(what + " " + target + ": cannot write to it: " + reason(e), e);
+        }
+    }
+
+    /** @return the operating system's reason without the exception class, for example "No space left on device" */
+    private static String reason(IOException e) {
+        return e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName();
     }
 
     /**

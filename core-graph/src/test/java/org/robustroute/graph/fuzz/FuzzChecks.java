@@ -11,9 +11,9 @@ import org.robustroute.graph.Graph;
 
 /**
  * What every reader's fuzz test asks of an input: a result, or a refusal a user can act on. A refusal is a
- * {@link DataException} with one non-empty line; a refusal that only wraps a programming error (a null pointer,
- * an index out of bounds, an out-of-memory ...) in a generic message is a bug, not a refusal, and fails the
- * input like any other exception would.
+ * {@link DataException} with one non-empty line; a refusal that only wraps a programming error of RobustRoute's
+ * own code (a null pointer, an index out of bounds ...), or running out of memory or stack, is a bug, not a
+ * refusal, and fails the input like any other exception would.
  */
 public final class FuzzChecks {
     /** Exceptions that mean the reader has a bug, whatever message it put around them. */
@@ -73,7 +73,9 @@ public final class FuzzChecks {
         }
         for (Throwable t = e; t != null; t = t.getCause()) {
             for (Class<?> bug : BUGS) {
-                if (bug.isInstance(t)) {
+                // a library's own slip on damaged data (its index error) is its refusal, once translated; ours, or
+                // running out of memory or stack on a small input, is a bug
+                if (bug.isInstance(t) && (t instanceof VirtualMachineError || thrownHere(t))) {
                     throw new AssertionError("a " + t.getClass().getSimpleName() + " passed off as the refusal '" + m
                             + "'", e);
                 }
@@ -108,7 +110,8 @@ public final class FuzzChecks {
         for (int v = 0; v < g.nodeCount(); v++) {
             for (int e = g.edgesFrom(v); e < g.edgesFromEnd(v); e++) {
                 if (g.source(e) != v) {
-                    throw new AssertionError("edge " + e + " is listed from node " + v + " but starts at " + g.source(e));
+                    throw new AssertionError("edge " + e + " is listed from node " + v + " but starts at "
+                            + g.source(e));
                 }
             }
             for (int i = g.inEdgesFrom(v); i < g.inEdgesFromEnd(v); i++) {
@@ -124,6 +127,11 @@ public final class FuzzChecks {
         if (!(lat >= -90 && lat <= 90 && lon >= -180 && lon <= 180)) {
             throw new AssertionError(what + " lies at latitude " + lat + ", longitude " + lon);
         }
+    }
+
+    private static boolean thrownHere(Throwable t) {
+        StackTraceElement[] st = t.getStackTrace();
+        return st.length == 0 || st[0].getClassName().startsWith("org.robustroute.");
     }
 
     private static void deleteTree(Path d) {

@@ -246,4 +246,19 @@ class OsmImporterMalformedInputTest {
         assertThat(r.graph().edgeCount()).isEqualTo(2);
         assertThat(r.report().warnings()).containsExactly("way 10: a tag without its k or v attribute is ignored");
     }
+
+    @Test
+    void wayWithMoreNodesThanTheLimitIsRefusedNamingTheLimit() throws IOException {
+        Path p = Files.writeString(dir.resolve("longway.osm"), HEADER
+                + " <way id=\"10\" version=\"1\">\n  <nd ref=\"1\"/><nd ref=\"2\"/><nd ref=\"3\"/><nd ref=\"4\"/>"
+                + "\n </way>\n</osm>\n");
+        System.setProperty("robustroute.limit.osmWayNodes", "3");
+        try {
+            assertImportFails(p).hasMessage("OSM file " + p + ": the way at line 4 has too many nodes, more than the"
+                    + " limit of 3; if the file is right, raise the limit with -Drobustroute.limit.osmWayNodes=N (for"
+                    + " the robustroute launcher in ROBUSTROUTE_JAVA_OPTS)");
+        } finally {
+            System.clearProperty("robustroute.limit.osmWayNodes");
+        }
+    }
 }

@@ -13,6 +13,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.InputLimits;
 import org.robustroute.graph.config.ConfigNode;
 import org.robustroute.graph.config.Spelling;
 
@@ -39,6 +40,14 @@ public final class ThreatReader {
     public Threats read(Path file) {
         if (!Files.isRegularFile(file)) {
             throw new DataException("threat file " + file + " not found");
+        }
+        try {
+            long size = Files.size(file);
+            if (size > InputLimits.GEOJSON_MB.bytes()) {
+                throw InputLimits.GEOJSON_MB.exceeded("threat file " + file + " has " + InputLimits.mib(size));
+            }
+        } catch (IOException e) {
+            throw new DataException(file + ": cannot read: " + e.getMessage(), e);
         }
         try (InputStream in = Files.newInputStream(file)) {
             return read(in, file.toString());

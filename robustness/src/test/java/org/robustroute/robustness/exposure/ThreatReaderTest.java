@@ -94,4 +94,19 @@ class ThreatReaderTest {
         assertThatThrownBy(() -> reader.read(Path.of("/nonexistent/t.geojson")))
                 .hasMessage("threat file /nonexistent/t.geojson not found");
     }
+
+    @Test
+    void threatFileLargerThanTheLimitIsRefusedBeforeItIsRead(@org.junit.jupiter.api.io.TempDir Path dir)
+            throws java.io.IOException {
+        Path big = java.nio.file.Files.write(dir.resolve("big.geojson"), new byte[3 << 20]);
+        System.setProperty("robustroute.limit.geojsonMb", "2");
+        try {
+            assertThatThrownBy(() -> new ThreatReader(2).read(big)).isInstanceOf(DataException.class)
+                    .hasMessage("threat file " + big + " has 3.0 MiB, more than the limit of 2 MiB; if the file is"
+                            + " right, raise the limit with -Drobustroute.limit.geojsonMb=N (for the robustroute"
+                            + " launcher in ROBUSTROUTE_JAVA_OPTS)");
+        } finally {
+            System.clearProperty("robustroute.limit.geojsonMb");
+        }
+    }
 }
