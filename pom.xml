@@ -210,6 +210,9 @@
                     <configuration>
                         <systemPropertyVariables>
                             <robustroute.root>${rr.root}</robustroute.root>
+                            <!-- replaying the fuzz corpus needs no Jazzer agent (its hooks instrument every class
+                                 loaded, minutes per module on a loaded machine); the fuzz profile turns it on -->
+                            <jazzer.hooks>false</jazzer.hooks>
                         </systemPropertyVariables>
                         <!-- AssertJ Swing's timer monitor reads java.util.TimerTask's fields by reflection: without
                              the opened package every GUI test logs an InaccessibleObjectException warning -->
@@ -273,7 +276,8 @@
                                 <environmentVariables>
                                     <JAZZER_FUZZ>1</JAZZER_FUZZ>
                                 </environmentVariables>
-                                <systemPropertyVariables combine.children="append">
+                                <systemPropertyVariables>
+                                    <jazzer.hooks>true</jazzer.hooks>
                                     <jazzer.max_duration>${fuzz.duration}</jazzer.max_duration>
                                     <!-- @Timeout on a fuzz test is the time limit per input, which Jazzer hands to
                                          libFuzzer; JUnit must not apply it to the whole fuzzing run -->

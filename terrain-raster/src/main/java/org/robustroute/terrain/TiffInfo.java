@@ -119,6 +119,7 @@ final class TiffInfo {
             int type = entries.getShort(base + 2) & 0xFFFF;
             long count = big ? entries.getLong(base + 4) : entries.getInt(base + 4) & 0xFFFFFFFFL;
             int valueAt = base + (big ? 12 : 8);
+            checkExtent(entries, valueAt, tag, type, count, big);
             switch (tag) {
                 case 256 -> width = (int) values(ch, entries, valueAt, type, count, big, order)[0];
                 case 257 -> height = (int) values(ch, entries, valueAt, type, count, big, order)[0];
@@ -147,7 +148,56 @@ final class TiffInfo {
                 }
             }
         }
+        long next = big ? read(ch, ifd + 8 + n * entrySize, 8, "the image directory").order(order).getLong(0)
+                : read(ch, ifd + 2 + n * entrySize, 4, "the image directory").order(order).getInt(0) & 0xFFFFFFFFL;
+        checkFollowingDirectories(ch, next, big, order);
         check();
+    }
+
+    /**
+     * The GeoTIFF library reads every tag of every image directory and allocates what a tag's count claims before
+     * it reads the values: a damaged count would take gigabytes. So each entry's values must lie in the file.
+     */
+    private void checkExtent(ByteBuffer entries, int valueAt, int tag, int type, long count, boolean big) {
+        long bytes = count * typeSize(type);
+        if (count < 0 || count > 50_000_000L) {
+            throw new DataException(file + " is corrupt: its directory entry for tag " + tag + " claims " + count
+                    + " values");
+        }
+        if (bytes > (big ? 8 : 4)) {
+            long off = big ? entries.getLong(valueAt) : entries.getInt(valueAt) & 0xFFFFFFFFL;
+            if (off < 0 || off + bytes > fileSize) {
+                throw truncated("the " + count + " values of tag " + tag + " (bytes " + off + " to " + (off + bytes)
+                        + ")");
+            }
+        }
+    }
+
+    /** Checks the entries of the directories after the first (overviews, masks), which the library also reads. */
+    private void checkFollowingDirectories(FileChannel ch, long next, boolean big, ByteOrder order)
+            throws IOException {
+        int entrySize = big ? 20 : 12;
+        for (int d = 0; next != 0 && d < 64; d++) {
+            if (next < 8 || next >= fileSize) {
+                throw truncated("image directory " + (d + 2) + " at byte " + next);
+            }
+            ByteBuffer cnt = read(ch, next, big ? 8 : 2, "an image directory").order(order);
+            long n = big ? cnt.getLong(0) : cnt.getShort(0) & 0xFFFF;
+            if (n <= 0 || n > 10_000) {
+                throw new DataException(file + " is corrupt: image directory " + (d + 2) + " claims " + n
+                        + " entries");
+            }
+            long start = next + (big ? 8 : 2);
+            ByteBuffer entries = read(ch, start, (int) (n * entrySize), "an image directory").order(order);
+            for (int i = 0; i < n; i++) {
+                int base = i * entrySize;
+                long count = big ? entries.getLong(base + 4) : entries.getInt(base + 4) & 0xFFFFFFFFL;
+                checkExtent(entries, base + (big ? 12 : 8), entries.getShort(base) & 0xFFFF,
+                        entries.getShort(base + 2) & 0xFFFF, count, big);
+            }
+            next = big ? read(ch, start + n * entrySize, 8, "an image directory").order(order).getLong(0)
+                    : read(ch, start + n * entrySize, 4, "an image directory").order(order).getInt(0) & 0xFFFFFFFFL;
+        }
     }
 
     private void check() {

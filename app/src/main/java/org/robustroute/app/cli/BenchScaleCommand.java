@@ -49,18 +49,26 @@ public final class BenchScaleCommand implements Callable<Integer> {
     @Option(names = "--data", description = "folder with the North Bayreuth data and SRTM tiles (default: ../shared/data)")
     Path data;
 
+    @Range(min = 1, max = 100_000, unit = "km2")
     @Option(names = "--areas", split = ",", defaultValue = "74,540,2500",
-            description = "areas to build, km2: squares about the study box's centre (default ${DEFAULT-VALUE})")
+            description = "areas to build, km2: squares about the study box's centre (1 .. 100000 km2 each;"
+                    + " default ${DEFAULT-VALUE})")
     List<Double> areas = new ArrayList<>();
 
-    @Option(names = "--spacing", description = "terrain grid spacing, metres (default: config/terrain.yaml)")
+    @Range(min = 1, max = 10_000, unit = "m")
+    @Option(names = "--spacing", description = "terrain grid spacing, metres (1 .. 10000 m; default:"
+            + " config/terrain.yaml)")
     Double spacing;
 
+    @Range(min = 0, max = 255)
     @Option(names = "--default-class", defaultValue = "3",
-            description = "LAS class of ground no class raster covers (default ${DEFAULT-VALUE}, low vegetation)")
+            description = "LAS class of ground no class raster covers (0 .. 255; default ${DEFAULT-VALUE}, low"
+                    + " vegetation)")
     int defaultClass;
 
-    @Option(names = "--pairs", defaultValue = "100", description = "seeded random node pairs per area (default ${DEFAULT-VALUE})")
+    @Range(min = 1, max = 1_000_000)
+    @Option(names = "--pairs", defaultValue = "100", description = "seeded random node pairs per area (1 .. 1000000;"
+            + " default ${DEFAULT-VALUE})")
     int pairs;
 
     @Option(names = "--seed", defaultValue = "42", description = "seed of the pairs (default ${DEFAULT-VALUE})")

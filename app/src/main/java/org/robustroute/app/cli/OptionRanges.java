@@ -44,16 +44,28 @@ final class OptionRanges {
         for (OptionSpec o : spec.options()) {
             Range r = of(o);
             Object v = o.getValue();
-            if (r == null || !(v instanceof Number n)) {
+            if (r == null || v == null) {
                 continue;
             }
-            double d = n.doubleValue();
-            if (!Double.isFinite(d)) {
-                return o.longestName() + " " + v + " is not a number; give one in " + text(r);
+            // a list option (--areas 74,540) has each of its values checked
+            for (Object e : v instanceof java.util.Collection<?> c ? c : java.util.List.of(v)) {
+                if (e instanceof Number n) {
+                    String problem = problem(o.longestName(), n.doubleValue(), r);
+                    if (problem != null) {
+                        return problem;
+                    }
+                }
             }
-            if (d < r.min() || d > r.max()) {
-                return o.longestName() + " " + ConfigNode.fmt(d) + " is outside the allowed range " + text(r);
-            }
+        }
+        return null;
+    }
+
+    private static String problem(String option, double d, Range r) {
+        if (!Double.isFinite(d)) {
+            return option + " " + d + " is not a number; give one in " + text(r);
+        }
+        if (d < r.min() || d > r.max()) {
+            return option + " " + ConfigNode.fmt(d) + " is outside the allowed range " + text(r);
         }
         return null;
     }

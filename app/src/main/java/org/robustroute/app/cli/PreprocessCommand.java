@@ -58,9 +58,11 @@ public final class PreprocessCommand implements Callable<Integer> {
     @Option(names = "--bbox", description = "area MINLON,MINLAT,MAXLON,MAXLAT, degrees (default: the OSM roads' box)")
     String bbox;
 
+    @Range(min = 0, max = 255)
     @Option(names = "--default-class", paramLabel = "CODE",
-            description = "LAS class for ground no class raster or OSM landcover covers (no data, class 1, outside"
-                    + " the rasters); the share of the area it got is reported (default: such ground is impassable)")
+            description = "LAS class (0 .. 255) for ground no class raster or OSM landcover covers (no data, class"
+                    + " 1, outside the rasters); the share of the area it got is reported (default: such ground is"
+                    + " impassable)")
     Integer defaultClass;
 
     @Option(names = "--out", required = true, description = "graph file to write (.rrg)")

@@ -58,8 +58,8 @@ class BenchAlternativesCommandTest {
         CliRun.Run bad = CommandLineTest.run("bench", "alternatives", "--graph", graph.toString(),
                 "--max-stretch", "0.9");
         assertThat(bad.exit()).isNotZero();
-        assertThat(bad.err()).contains("--max-stretch / --max-share: max stretch must be a finite number >= 1")
-                .contains("0.9").doesNotContain("Exception");
+        assertThat(bad.err().strip()).isEqualTo("error: --max-stretch 0.9 is outside the allowed range 1 .. 10; see"
+                + " 'robustroute bench alternatives --help'");
     }
 
     @Test

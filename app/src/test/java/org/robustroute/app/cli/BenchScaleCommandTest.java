@@ -46,6 +46,7 @@ class BenchScaleCommandTest {
     void aNonPositiveAreaIsRefused() {
         CliRun.Run r = CommandLineTest.run("bench", "scale", "--areas", "0", "--tmp", dir.toString());
         assertThat(r.exit()).isNotZero();
-        assertThat(r.err()).contains("--areas: 0.0 is not a positive area in km2").doesNotContain("Exception");
+        assertThat(r.err().strip()).isEqualTo("error: --areas 0 is outside the allowed range 1 .. 100000 km2; see"
+                + " 'robustroute bench scale --help'");
     }
 }

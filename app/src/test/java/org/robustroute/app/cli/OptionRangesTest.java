@@ -33,7 +33,9 @@ class OptionRangesTest {
         int checked = 0;
         for (CommandLine cl : all) {
             for (OptionSpec o : cl.getCommandSpec().options()) {
-                if (!NUMBERS.contains(o.type()) || o.longestName().equals("--seed")) {
+                boolean numbers = NUMBERS.contains(o.type()) || (java.util.Collection.class.isAssignableFrom(o.type())
+                        && o.auxiliaryTypes().length > 0 && NUMBERS.contains(o.auxiliaryTypes()[0]));
+                if (!numbers || o.longestName().equals("--seed")) {
                     continue;
                 }
                 Range r = OptionRanges.of(o);
@@ -44,7 +46,7 @@ class OptionRangesTest {
                 checked++;
             }
         }
-        assertThat(checked).isGreaterThanOrEqualTo(23);
+        assertThat(checked).isGreaterThanOrEqualTo(28);
     }
 
     @Test

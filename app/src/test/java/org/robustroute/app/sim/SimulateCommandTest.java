@@ -239,11 +239,12 @@ class SimulateCommandTest {
         Path missing = dir.resolve("no-such-dir").resolve("r.json");
         CliRun.Run out = simulate("--out", missing.toString());
         assertThat(out.exit()).isEqualTo(2);
-        assertThat(out.err()).contains("error: simulation report " + missing + ": cannot write it, directory ")
-                .contains("does not exist");
+        // checked before the simulation runs
+        assertThat(out.err().strip()).isEqualTo("error: --out " + missing + ": directory " + missing.getParent()
+                + " does not exist; create it first or choose another output path");
         CliRun.Run radius = simulate("--out", dir.resolve("x.json").toString(), "--radius", "-3");
         assertThat(radius.err().strip()).isEqualTo(
-                "error: simulation radius -3.0 m is not allowed; use a distance >= 0");
+                "error: --radius -3 is outside the allowed range 0 .. 10000 m; see 'robustroute simulate --help'");
     }
 
     @Test
