@@ -79,6 +79,7 @@ public final class RouteCommand implements Callable<Integer> {
     @Mixin
     ConditionsOptions conditionOptions;
 
+    @Range(min = 0, max = 1)
     @Option(names = "--min-success", paramLabel = "P", description = "with the vehicle model: the success probability"
             + " (slope x bearing x exposure) the default route must reach, 0 .. 1; the fastest route reaching it is"
             + " taken, else the most robust (default: default_route.min_success_probability of"
