@@ -107,7 +107,7 @@ class RouteConditionsCommandTest {
     void minSuccessOutsideZeroToOneIsOneLine() {
         CliRun.Run r = route("--weather", "dry-summer", "--min-success", "1.5");
         assertThat(r.exit()).isEqualTo(2);
-        assertThat(r.err().strip()).isEqualTo("error: --min-success 1.5 is outside the allowed range 0 .. 1");
+        assertThat(r.err().strip()).isEqualTo("error: --min-success 1.5 is outside the allowed range 0 .. 1; see 'robustroute route --help'");
     }
 
     @Test
