@@ -272,7 +272,7 @@
                             <configuration>
                                 <test>${fuzz.test}</test>
                                 <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
-                                <argLine>-Xmx1g</argLine>
+                                <argLine>-Xmx1g -XX:-OmitStackTraceInFastThrow</argLine>
                                 <environmentVariables>
                                     <JAZZER_FUZZ>1</JAZZER_FUZZ>
                                 </environmentVariables>
