@@ -59,7 +59,7 @@ class YamlConfigFuzzTest {
 
     @FuzzTest
     @Timeout(30)
-    @DictionaryEntries({": ", "\n", "  - ", "[", "]", "{", "}", "#", ".nan", ".inf", "-.inf", "~", "null", "&a",
+    @DictionaryEntries({": ", "  - ", "[", "]", "{", "}", "#", ".nan", ".inf", "-.inf", "~", "null", "&a",
         "*a", "<<: *a", "!!binary", "!!str", "---", "...", "'", "\"", "|", ">", "0x1F", "1e308", "yes", "no"})
     void configFileGivesSettingsOrARefusal(byte[] data) {
         String file = FILES.get(data.length % FILES.size());

@@ -263,6 +263,10 @@ final class GraphFileReader {
                     StandardCharsets.UTF_8);
         }
         checkCodes("nodeKind", (byte[]) a.get("nodeKind"), NodeKind.values().length);
+        checkDegrees("nodeLat", (double[]) a.get("nodeLat"), 90);
+        checkDegrees("nodeLon", (double[]) a.get("nodeLon"), 180);
+        checkDegrees("geomLat", (double[]) a.get("geomLat"), 90);
+        checkDegrees("geomLon", (double[]) a.get("geomLon"), 180);
         checkOffsets("firstEdge", (int[]) a.get("firstEdge"), m);
         checkIds("edgeSource", (int[]) a.get("edgeSource"), n, "node");
         checkIds("edgeTarget", (int[]) a.get("edgeTarget"), n, "node");
@@ -353,6 +357,16 @@ final class GraphFileReader {
             throw damaged("section '" + s.name() + "' fails its checksum");
         }
         return array;
+    }
+
+    /** Coordinates must be numbers within +-limit degrees: a router cannot measure a way to longitude 26638. */
+    private void checkDegrees(String section, double[] values, double limit) {
+        for (int i = 0; i < values.length; i++) {
+            if (!(values[i] >= -limit && values[i] <= limit)) {
+                throw damaged("section '" + section + "' holds " + values[i] + " at index " + i + ", not a"
+                        + " coordinate in -" + (int) limit + " .. " + (int) limit + " degrees");
+            }
+        }
     }
 
     private void checkCodes(String section, byte[] codes, int limit) {

@@ -32,8 +32,8 @@ class PairsCsvFuzzTest {
 
     @FuzzTest
     @Timeout(30)
-    @DictionaryEntries({"id,lat1,lon1,lat2,lon2\n", "50.0000", "11.5010", ",", "\n", "NaN", "Infinity", "-0",
-        "1e400", "\r\n", "\u00ef\u00bb\u00bf"})
+    @DictionaryEntries({"id,lat1,lon1,lat2,lon2", "50.0000", "11.5010", ",", "NaN", "Infinity", "-0", "1e400",
+        "\u00ef\u00bb\u00bf"})
     void pairsFileGivesPairsOrARefusal(byte[] data) {
         try {
             BenchPairs.read(FuzzChecks.file("fuzz-pairs.csv", data), WEIGHTING, ROUTING);

@@ -226,6 +226,12 @@ public final class OsmRoadReader {
             recorder = new FailureRecorder(decompress(raw));
             sink.initialize(Collections.emptyMap());
             SAXParser parser = SaxParserFactory.createParser();
+            // an OSM file needs no external entities or DTD: resolving them would let a file make this program
+            // fetch URLs or read local files (XXE); a DOCTYPE naming one is ignored, its entities are refused
+            org.xml.sax.XMLReader xml = parser.getXMLReader();
+            xml.setFeature("http://xml.org/sax/features/external-general-entities", false);
+            xml.setFeature("http://xml.org/sax/features/external-parameter-entities", false);
+            xml.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
             parser.parse(new BufferedInputStream(recorder, 1 << 16), handler);
             sink.complete();
         } catch (IOException | SAXException | RuntimeException | Error e) {

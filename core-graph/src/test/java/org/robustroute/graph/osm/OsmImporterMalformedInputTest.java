@@ -261,4 +261,17 @@ class OsmImporterMalformedInputTest {
             System.clearProperty("robustroute.limit.osmWayNodes");
         }
     }
+
+    @Test
+    void externalDtdIsNotFetched() throws IOException {
+        // were the DTD read, its garbage would fail the parse; a URL there would be fetched (server-side request)
+        Path dtd = Files.writeString(dir.resolve("osm.dtd"), "<!ENTITY % this is not a DTD");
+        Path p = Files.writeString(dir.resolve("doctype.osm"), "<?xml version=\"1.0\"?>\n<!DOCTYPE osm SYSTEM \""
+                + dtd.toUri() + "\">\n<osm version=\"0.6\">\n"
+                + " <node id=\"1\" version=\"1\" lat=\"50.0\" lon=\"11.5\"/>\n"
+                + " <node id=\"2\" version=\"1\" lat=\"50.001\" lon=\"11.5\"/>\n"
+                + " <way id=\"10\" version=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/>"
+                + "<tag k=\"highway\" v=\"residential\"/></way>\n</osm>\n");
+        assertThat(OsmImporter.importFile(p, SPEEDS, Progress.NONE).graph().edgeCount()).isEqualTo(2);
+    }
 }
