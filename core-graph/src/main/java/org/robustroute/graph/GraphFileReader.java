@@ -311,7 +311,8 @@ final class GraphFileReader {
         }
         char type = (char) head.get(nameLen);
         if (type != s.type()) {
-            throw damaged("section '" + s.name() + "' has element type '" + type + "', expected '" + s.type()
+            String found = type >= 'A' && type <= 'Z' ? "'" + type + "'" : "byte " + (int) type;
+            throw damaged("section '" + s.name() + "' has element type " + found + ", expected '" + s.type()
                     + "'");
         }
         long count = head.getLong(nameLen + 1);

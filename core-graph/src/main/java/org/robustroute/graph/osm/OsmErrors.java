@@ -87,7 +87,8 @@ final class OsmErrors {
 
     /** Drops the full stop and blanks at the end, so that messages can be joined. */
     private static String clean(String m) {
-        String s = m == null ? "" : m.trim();
+        // the parser quotes the file, which may hold line breaks: a refusal is one line
+        String s = m == null ? "" : m.replaceAll("\\s+", " ").trim();
         while (s.endsWith(".")) {
             s = s.substring(0, s.length() - 1).trim();
         }
