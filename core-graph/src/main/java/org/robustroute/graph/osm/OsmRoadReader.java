@@ -2,7 +2,6 @@ package org.robustroute.graph.osm;
 
 import crosby.binary.osmosis.OsmosisReader;
 import java.io.BufferedInputStream;
-import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
@@ -256,35 +255,6 @@ public final class OsmRoadReader {
                 return new CompressionActivator(CompressionMethod.BZip2).createCompressionInputStream(raw);
             default:
                 return raw;
-        }
-    }
-
-    /** Remembers the first read failure of the decompressed stream, which the XML parser hides. */
-    private static final class FailureRecorder extends FilterInputStream {
-        IOException failure;
-
-        FailureRecorder(InputStream in) {
-            super(in);
-        }
-
-        @Override
-        public int read() throws IOException {
-            try {
-                return super.read();
-            } catch (IOException e) {
-                failure = failure == null ? e : failure;
-                throw e;
-            }
-        }
-
-        @Override
-        public int read(byte[] b, int off, int len) throws IOException {
-            try {
-                return super.read(b, off, len);
-            } catch (IOException e) {
-                failure = failure == null ? e : failure;
-                throw e;
-            }
         }
     }
 
