@@ -51,6 +51,8 @@ public final class Graph {
     final int[] turnNodes;
     final int[] turnBase;
     private final BBox bounds;
+    /** Landmark distances for ALT, attached once after loading or building (before the graph is shared). */
+    private volatile org.robustroute.graph.routing.Landmarks landmarks;
 
     Graph(double[] lat, double[] lon, float[] elevation, byte[] nodeKind, int[] firstEdge, int[] edgeSource,
           int[] edgeTarget, double[] edgeLength, byte[] edgeKind, byte[] roadClass, byte[] surface, float[] speed,
@@ -402,6 +404,25 @@ public final class Graph {
                 && Math.abs(edgeLength[a] - edgeLength[b]) < 1e-6 && pointCount(a) == pointCount(b)
                 && geomStart[a + 1] - geomStart[a] == geomStart[b + 1] - geomStart[b]
                 && (pointCount(a) == 2 || geomLat[geomStart[a]] == geomLat[geomStart[b]]);
+    }
+
+    /** @return the landmark distances for goal-directed search, or null when the graph has none */
+    public org.robustroute.graph.routing.Landmarks landmarks() {
+        return landmarks;
+    }
+
+    /**
+     * Attaches landmark distances computed for this graph (at preprocessing or when loading its file); call it
+     * before the graph is shared between threads.
+     *
+     * @throws IllegalArgumentException when they cover another number of nodes
+     */
+    public void attachLandmarks(org.robustroute.graph.routing.Landmarks l) {
+        if (l != null && l.nodeCount() != nodeCount()) {
+            throw new IllegalArgumentException("landmarks cover " + l.nodeCount() + " nodes, the graph has "
+                    + nodeCount());
+        }
+        this.landmarks = l;
     }
 
     /** @return the box holding every node, degrees */

@@ -17,6 +17,7 @@ import org.robustroute.graph.util.AtomicFiles;
  * header   magic "RRGRAPH1" (8 bytes), int format version, long file length (bytes),
  *          int header length (bytes up to the header CRC), int node count, int edge count,
  *          int inner geometry point count, int name count, int name byte count,
+ *          5 ints of road-rule sizes (rules, rule items, rule strings, their bytes, turn-state copies),
  *          4 doubles bounding box (minLon, minLat, maxLon, maxLat; degrees),
  *          int metadata entries, then key and value strings, int section count,
  *          int CRC32 of every header byte before it
@@ -24,6 +25,8 @@ import org.robustroute.graph.util.AtomicFiles;
  *          (B byte, I int, J long, F float, D double), long element count, the elements, int CRC32 of the
  *          element bytes
  * </pre>
+ * Since version 3 the sections end with the road rules (a rule id per edge, the rule table, the turn-state
+ * copies of junctions) and the landmarks (their count and lower-bound speeds in the metadata).
  * The header fixes every section's length, so loading knows the exact file size before it reads a section.
  * Writing goes through {@link AtomicFiles}, so a crash never leaves a half-written graph. Loading checks magic, version, length, the header CRC,
  * each section's name, type, length and CRC, and the ranges of ids and enum codes, and refuses a mismatch with a
@@ -31,7 +34,7 @@ import org.robustroute.graph.util.AtomicFiles;
  */
 public final class GraphFile {
     /** Format version written by this code; files of other versions are refused. */
-    public static final int FORMAT_VERSION = 2;
+    public static final int FORMAT_VERSION = 3;
 
     private GraphFile() {
     }

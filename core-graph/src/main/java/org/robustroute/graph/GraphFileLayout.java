@@ -41,7 +41,7 @@ final class GraphFileLayout {
     }
 
     /**
-     * Sizes of the road-rule sections, written in the header after the name counts (format version 2).
+     * Sizes of the road-rule sections, written in the header after the name counts (since format version 3).
      *
      * @param rules       rules in the rule table, the empty rule 0 included
      * @param items       rule items over all rules
@@ -55,8 +55,22 @@ final class GraphFileLayout {
         }
     }
 
-    /** The arrays of the graph in file order, with the element count each must have. */
-    static List<Section> sections(int n, int m, int geom, int names, int nameBytes, RuleSizes r) {
+    /** Metadata key of the number of landmarks (absent: none); their sections are empty then. */
+    static final String LANDMARK_COUNT = "landmarks.count";
+    /** Metadata keys of the lower-bound speeds the landmark distances were computed on, km/h. */
+    static final String LANDMARK_ROAD_KMH = "landmarks.road_kmh";
+    static final String LANDMARK_OFFROAD_KMH = "landmarks.offroad_kmh";
+    static final String LANDMARK_CLASS_KMH = "landmarks.class_kmh";
+    static final String LANDMARK_LAND_KMH = "landmarks.land_class_kmh";
+
+    /**
+     * The arrays of the graph in file order, with the element count each must have.
+     *
+     * @param r         sizes of the road-rule sections
+     * @param landmarks number of ALT landmarks (0 for none): node ids, then node-major distances to and from each
+     */
+    static List<Section> sections(int n, int m, int geom, int names, int nameBytes, RuleSizes r,
+                                  int landmarks) {
         List<Section> s = new ArrayList<>();
         s.add(new Section("nodeLat", 'D', n));
         s.add(new Section("nodeLon", 'D', n));
@@ -96,6 +110,8 @@ final class GraphFileLayout {
         s.add(new Section("ruleStringBytes", 'B', r.stringBytes()));
         s.add(new Section("turnNode", 'I', r.turnCopies()));
         s.add(new Section("turnBase", 'I', r.turnCopies()));
+        s.add(new Section("landmarkNodes", 'I', landmarks));
+        s.add(new Section("landmarkDistances", 'I', 2L * landmarks * n));
         return s;
     }
 

@@ -39,6 +39,7 @@ final class GraphFileReader {
     private GraphFile.Header header;
     private int nameByteCount;
     private RuleSizes ruleSizes;
+    private int landmarkCount;
     private ByteBuffer buf;
     private final CRC32 crc = new CRC32();
 
@@ -86,7 +87,9 @@ final class GraphFileReader {
         byte[] magic = new byte[Math.min(MAGIC.length, start.remaining())];
         start.get(magic);
         if (!Arrays.equals(magic, Arrays.copyOf(MAGIC, magic.length))) {
-            throw fail("not a RobustRoute graph file (wrong magic)");
+            String kind = FileKind.of(file);
+            throw fail("not a RobustRoute graph file (wrong magic)" + (kind != null ? ": it is " + kind
+                    : "; build a graph with robustroute import --osm FILE --out GRAPH.rrg"));
         }
         if (start.remaining() < 4) {
             throw truncated();
@@ -148,7 +151,8 @@ final class GraphFileReader {
             meta.put(key, getString(h));
         }
         int sectionCount = h.getInt();
-        List<Section> layout = sections(n, m, geom, names, nameBytes, rs);
+        landmarkCount = landmarkCount(meta);
+        List<Section> layout = sections(n, m, geom, names, nameBytes, rs, landmarkCount);
         if (sectionCount != layout.size()) {
             throw damaged("header lists " + sectionCount + " sections, expected " + layout.size());
         }
@@ -162,6 +166,62 @@ final class GraphFileReader {
         nameByteCount = nameBytes;
         ruleSizes = rs;
         header = new GraphFile.Header(version, fileLength, n, m, geom, names, box, Collections.unmodifiableMap(meta));
+    }
+
+    private int landmarkCount(Map<String, String> meta) {
+        String k = meta.get(GraphFileLayout.LANDMARK_COUNT);
+        if (k == null) {
+            return 0;
+        }
+        try {
+            int count = Integer.parseInt(k);
+            if (count >= 1 && count <= 64) {
+                return count;
+            }
+        } catch (NumberFormatException e) {
+            // refused below
+        }
+        throw damaged("header gives '" + k + "' landmarks, expected 1..64");
+    }
+
+    /** @return the landmarks of the sections, checked, or null when the file has none */
+    private org.robustroute.graph.routing.Landmarks landmarks(Map<String, Object> a, int n) {
+        if (landmarkCount == 0) {
+            return null;
+        }
+        Map<String, String> meta = header.metadata();
+        double road;
+        double off;
+        try {
+            road = Double.parseDouble(meta.getOrDefault(GraphFileLayout.LANDMARK_ROAD_KMH, "x"));
+            off = Double.parseDouble(meta.getOrDefault(GraphFileLayout.LANDMARK_OFFROAD_KMH, "x"));
+        } catch (NumberFormatException e) {
+            throw damaged("header lacks the landmarks' lower-bound speeds");
+        }
+        if (!(road > 0) || !(off > 0) || !Double.isFinite(road) || !Double.isFinite(off)) {
+            throw damaged("header gives landmark lower-bound speeds " + road + " and " + off + " km/h");
+        }
+        double[] byClass = org.robustroute.graph.routing.LowerBoundSpeeds.parseClassKmh(
+                meta.get(GraphFileLayout.LANDMARK_CLASS_KMH));
+        if (byClass == null || byClass.length != RoadClass.values().length) {
+            throw damaged("header lacks the landmarks' lower-bound speeds per road class");
+        }
+        Map<Integer, Double> byLand = org.robustroute.graph.routing.LowerBoundSpeeds.parseLandKmh(
+                meta.get(GraphFileLayout.LANDMARK_LAND_KMH));
+        if (byLand == null) {
+            throw damaged("header lacks the landmarks' lower-bound speeds per land class");
+        }
+        int[] nodes = (int[]) a.get("landmarkNodes");
+        checkIds("landmarkNodes", nodes, n, "node");
+        int[] d = (int[]) a.get("landmarkDistances");
+        for (int i = 0; i < d.length; i++) {
+            if (d[i] < 0) {
+                throw damaged("section 'landmarkDistances' holds " + d[i] + " at index " + i
+                        + ", not a distance");
+            }
+        }
+        return new org.robustroute.graph.routing.Landmarks(nodes, d,
+                new org.robustroute.graph.routing.LowerBoundSpeeds(road, off, byClass, byLand));
     }
 
     private String getString(ByteBuffer h) {
@@ -180,7 +240,7 @@ final class GraphFileReader {
     Graph readSections() throws IOException {
         GraphFile.Header hd = header;
         List<Section> layout = sections(hd.nodeCount(), hd.edgeCount(), hd.geometryPointCount(),
-                hd.nameCount(), nameByteCount, ruleSizes);
+                hd.nameCount(), nameByteCount, ruleSizes, landmarkCount);
         long largest = 0;
         for (Section s : layout) {
             largest = Math.max(largest, s.dataBytes());
@@ -208,6 +268,10 @@ final class GraphFileReader {
                     StandardCharsets.UTF_8);
         }
         checkCodes("nodeKind", (byte[]) a.get("nodeKind"), NodeKind.values().length);
+        checkDegrees("nodeLat", (double[]) a.get("nodeLat"), 90);
+        checkDegrees("nodeLon", (double[]) a.get("nodeLon"), 180);
+        checkDegrees("geomLat", (double[]) a.get("geomLat"), 90);
+        checkDegrees("geomLon", (double[]) a.get("geomLon"), 180);
         checkOffsets("firstEdge", (int[]) a.get("firstEdge"), m);
         checkIds("edgeSource", (int[]) a.get("edgeSource"), n, "node");
         checkIds("edgeTarget", (int[]) a.get("edgeTarget"), n, "node");
@@ -237,14 +301,19 @@ final class GraphFileReader {
                         + ", not the next turn-state copy in id order");
             }
         }
-        return new Graph((double[]) a.get("nodeLat"), (double[]) a.get("nodeLon"), (float[]) a.get("nodeElevation"),
+        org.robustroute.graph.routing.Landmarks landmarks = landmarks(a, n);
+        Map<String, String> meta = new LinkedHashMap<>(hd.metadata());
+        meta.keySet().removeIf(key -> key.startsWith("landmarks."));
+        Graph g = new Graph((double[]) a.get("nodeLat"), (double[]) a.get("nodeLon"), (float[]) a.get("nodeElevation"),
                 (byte[]) a.get("nodeKind"), (int[]) a.get("firstEdge"), (int[]) a.get("edgeSource"),
                 (int[]) a.get("edgeTarget"), (double[]) a.get("edgeLength"), (byte[]) a.get("edgeKind"),
                 (byte[]) a.get("roadClass"), (byte[]) a.get("surface"), (float[]) a.get("speed"),
                 (float[]) a.get("grade"), (float[]) a.get("crossSlope"), (byte[]) a.get("landClass"),
                 (int[]) a.get("flags"), (long[]) a.get("wayId"), nameId, names, (int[]) a.get("geomStart"),
                 (double[]) a.get("geomLat"), (double[]) a.get("geomLon"), (int[]) a.get("firstInEdge"),
-                (int[]) a.get("inEdges"), hd.metadata(), edgeRule, rules, turnNode, turnBase);
+                (int[]) a.get("inEdges"), meta, edgeRule, rules, turnNode, turnBase);
+        g.attachLandmarks(landmarks);
+        return g;
     }
 
     /** Checks the rule table's offsets, item types and string ids, then builds it. */
@@ -283,11 +352,14 @@ final class GraphFileReader {
         readFully(head);
         String name = new String(head.array(), 0, nameLen, StandardCharsets.ISO_8859_1);
         if (!name.equals(s.name())) {
-            throw damaged("section '" + name + "' found where section '" + s.name() + "' belongs");
+            // a damaged name may hold any bytes; only a plain one is worth quoting in a one-line message
+            String found = name.matches("[A-Za-z]{1,32}") ? "section '" + name + "'" : "an unreadable section name";
+            throw damaged(found + " found where section '" + s.name() + "' belongs");
         }
         char type = (char) head.get(nameLen);
         if (type != s.type()) {
-            throw damaged("section '" + s.name() + "' has element type '" + type + "', expected '" + s.type()
+            String found = type >= 'A' && type <= 'Z' ? "'" + type + "'" : "byte " + (int) type;
+            throw damaged("section '" + s.name() + "' has element type " + found + ", expected '" + s.type()
                     + "'");
         }
         long count = head.getLong(nameLen + 1);
@@ -333,6 +405,16 @@ final class GraphFileReader {
             throw damaged("section '" + s.name() + "' fails its checksum");
         }
         return array;
+    }
+
+    /** Coordinates must be numbers within +-limit degrees: a router cannot measure a way to longitude 26638. */
+    private void checkDegrees(String section, double[] values, double limit) {
+        for (int i = 0; i < values.length; i++) {
+            if (!(values[i] >= -limit && values[i] <= limit)) {
+                throw damaged("section '" + section + "' holds " + values[i] + " at index " + i + ", not a"
+                        + " coordinate in -" + (int) limit + " .. " + (int) limit + " degrees");
+            }
+        }
     }
 
     private void checkCodes(String section, byte[] codes, int limit) {

@@ -58,7 +58,18 @@ final class GraphFileWriter {
         }
         RuleSizes rs = new RuleSizes(g.rules.ruleCount(), g.rules.itemCount(), ruleStrings.length,
                 ruleStringBytes.length, g.turnNodes.length);
-        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length, rs);
+        org.robustroute.graph.routing.Landmarks lm = g.landmarks();
+        int k = lm == null ? 0 : lm.count();
+        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length, rs,
+                k);
+        Map<String, String> meta = new java.util.LinkedHashMap<>(g.metadata);
+        if (lm != null) {
+            meta.put(GraphFileLayout.LANDMARK_COUNT, String.valueOf(k));
+            meta.put(GraphFileLayout.LANDMARK_ROAD_KMH, Double.toString(lm.speeds().roadKmh()));
+            meta.put(GraphFileLayout.LANDMARK_OFFROAD_KMH, Double.toString(lm.speeds().offRoadKmh()));
+            meta.put(GraphFileLayout.LANDMARK_CLASS_KMH, lm.speeds().classKmhText());
+            meta.put(GraphFileLayout.LANDMARK_LAND_KMH, lm.speeds().landKmhText());
+        }
         Map<String, Object> arrays = Map.ofEntries(
                 Map.entry("nodeLat", g.lat), Map.entry("nodeLon", g.lon), Map.entry("nodeElevation", g.elevation),
                 Map.entry("nodeKind", g.nodeKind), Map.entry("firstEdge", g.firstEdge),
@@ -76,9 +87,11 @@ final class GraphFileWriter {
                 Map.entry("ruleCond", g.rules.conditionArray()),
                 Map.entry("ruleCondValue", g.rules.conditionValueArray()), Map.entry("ruleRef", g.rules.refArray()),
                 Map.entry("ruleStringOffsets", ruleStringOffsets), Map.entry("ruleStringBytes", ruleStringBytes),
-                Map.entry("turnNode", g.turnNodes), Map.entry("turnBase", g.turnBase));
+                Map.entry("turnNode", g.turnNodes), Map.entry("turnBase", g.turnBase),
+                Map.entry("landmarkNodes", lm == null ? new int[0] : lm.nodes()),
+                Map.entry("landmarkDistances", lm == null ? new int[0] : lm.distances()));
 
-        byte[] header = header(g, geom, g.names.length, nameBytes.length, rs, layout);
+        byte[] header = header(g, meta, geom, g.names.length, nameBytes.length, rs, layout);
         total = header.length + 4L;
         for (Section s : layout) {
             total += s.totalBytes();
@@ -95,15 +108,16 @@ final class GraphFileWriter {
     }
 
     /** @return the header without its CRC; the file length field is filled in by the caller */
-    private static byte[] header(Graph g, int geom, int names, int nameBytes, RuleSizes rs, List<Section> layout) {
+    private static byte[] header(Graph g, Map<String, String> meta, int geom, int names, int nameBytes,
+                                 RuleSizes rs, List<Section> layout) {
         ByteBuffer b = ByteBuffer.allocate(4096).order(ByteOrder.LITTLE_ENDIAN);
         b.put(MAGIC).putInt(GraphFile.FORMAT_VERSION).putLong(0).putInt(0);
         b.putInt(g.nodeCount()).putInt(g.edgeCount()).putInt(geom).putInt(names).putInt(nameBytes);
         b.putInt(rs.rules()).putInt(rs.items()).putInt(rs.strings()).putInt(rs.stringBytes()).putInt(rs.turnCopies());
         BBox box = g.bounds();
         b.putDouble(box.minLon()).putDouble(box.minLat()).putDouble(box.maxLon()).putDouble(box.maxLat());
-        b.putInt(g.metadata.size());
-        for (Map.Entry<String, String> e : g.metadata.entrySet()) {
+        b.putInt(meta.size());
+        for (Map.Entry<String, String> e : meta.entrySet()) {
             b = putString(b, e.getKey());
             b = putString(b, e.getValue());
         }

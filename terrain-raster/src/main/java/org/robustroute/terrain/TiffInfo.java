@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.util.Locale;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.InputLimits;
 
 /**
  * The first image directory of a (Big)TIFF file, read directly from its bytes so that files the GeoTIFF library
@@ -118,6 +119,7 @@ final class TiffInfo {
             int type = entries.getShort(base + 2) & 0xFFFF;
             long count = big ? entries.getLong(base + 4) : entries.getInt(base + 4) & 0xFFFFFFFFL;
             int valueAt = base + (big ? 12 : 8);
+            checkExtent(entries, valueAt, tag, type, count, big);
             switch (tag) {
                 case 256 -> width = (int) values(ch, entries, valueAt, type, count, big, order)[0];
                 case 257 -> height = (int) values(ch, entries, valueAt, type, count, big, order)[0];
@@ -146,12 +148,65 @@ final class TiffInfo {
                 }
             }
         }
+        long next = big ? read(ch, ifd + 8 + n * entrySize, 8, "the image directory").order(order).getLong(0)
+                : read(ch, ifd + 2 + n * entrySize, 4, "the image directory").order(order).getInt(0) & 0xFFFFFFFFL;
+        checkFollowingDirectories(ch, next, big, order);
         check();
+    }
+
+    /**
+     * The GeoTIFF library reads every tag of every image directory and allocates what a tag's count claims before
+     * it reads the values: a damaged count would take gigabytes. So each entry's values must lie in the file.
+     */
+    private void checkExtent(ByteBuffer entries, int valueAt, int tag, int type, long count, boolean big) {
+        long bytes = count * typeSize(type);
+        if (count < 0 || count > 50_000_000L) {
+            throw new DataException(file + " is corrupt: its directory entry for tag " + tag + " claims " + count
+                    + " values");
+        }
+        if (bytes > (big ? 8 : 4)) {
+            long off = big ? entries.getLong(valueAt) : entries.getInt(valueAt) & 0xFFFFFFFFL;
+            if (off < 0 || off + bytes > fileSize) {
+                throw truncated("the " + count + " values of tag " + tag + " (bytes " + off + " to " + (off + bytes)
+                        + ")");
+            }
+        }
+    }
+
+    /** Checks the entries of the directories after the first (overviews, masks), which the library also reads. */
+    private void checkFollowingDirectories(FileChannel ch, long next, boolean big, ByteOrder order)
+            throws IOException {
+        int entrySize = big ? 20 : 12;
+        for (int d = 0; next != 0 && d < 64; d++) {
+            if (next < 8 || next >= fileSize) {
+                throw truncated("image directory " + (d + 2) + " at byte " + next);
+            }
+            ByteBuffer cnt = read(ch, next, big ? 8 : 2, "an image directory").order(order);
+            long n = big ? cnt.getLong(0) : cnt.getShort(0) & 0xFFFF;
+            if (n <= 0 || n > 10_000) {
+                throw new DataException(file + " is corrupt: image directory " + (d + 2) + " claims " + n
+                        + " entries");
+            }
+            long start = next + (big ? 8 : 2);
+            ByteBuffer entries = read(ch, start, (int) (n * entrySize), "an image directory").order(order);
+            for (int i = 0; i < n; i++) {
+                int base = i * entrySize;
+                long count = big ? entries.getLong(base + 4) : entries.getInt(base + 4) & 0xFFFFFFFFL;
+                checkExtent(entries, base + (big ? 12 : 8), entries.getShort(base) & 0xFFFF,
+                        entries.getShort(base + 2) & 0xFFFF, count, big);
+            }
+            next = big ? read(ch, start + n * entrySize, 8, "an image directory").order(order).getLong(0)
+                    : read(ch, start + n * entrySize, 4, "an image directory").order(order).getInt(0) & 0xFFFFFFFFL;
+        }
     }
 
     private void check() {
         if (width <= 0 || height <= 0) {
             throw new DataException(file + " is corrupt: image size " + width + " x " + height);
+        }
+        long side = InputLimits.RASTER_SIDE_PIXELS.value();
+        if (width > side || height > side) {
+            throw InputLimits.RASTER_SIDE_PIXELS.exceeded(file + " is " + width + " x " + height + " pixels");
         }
         if (offsets.length == 0 || offsets.length != byteCounts.length) {
             throw new DataException(file + " is corrupt: it lists " + offsets.length + " data blocks and "
@@ -195,6 +250,15 @@ final class TiffInfo {
                 : ceilDiv(height, rowsPerStrip <= 0 ? height : Math.min(rowsPerStrip, height));
         if (tiled && (tileWidth <= 0 || tileHeight <= 0)) {
             throw new DataException(file + " is corrupt: tile size " + tileWidth + " x " + tileHeight);
+        }
+        // one decoded tile or strip is held in memory at a time: its size is checked before it is allocated
+        long unitPixels = tiled ? (long) tileWidth * tileHeight
+                : (long) width * (rowsPerStrip <= 0 ? height : Math.min(rowsPerStrip, height));
+        long unitBytes = unitPixels * Math.max(4, Math.max(1, bitsPerSample / 8) * (long) samplesPerPixel);
+        if (unitBytes > InputLimits.TIFF_BLOCK_MB.bytes()) {
+            throw InputLimits.TIFF_BLOCK_MB.exceeded(file + " has " + (tiled ? "tiles of " + tileWidth + " x "
+                    + tileHeight : "strips of " + width + " x " + Math.min(rowsPerStrip <= 0 ? height : rowsPerStrip,
+                    height)) + " pixels, " + InputLimits.mib(unitBytes) + " decoded");
         }
         if (offsets.length < blocksNeeded) {
             throw new DataException(file + " is corrupt or truncated: it needs " + blocksNeeded

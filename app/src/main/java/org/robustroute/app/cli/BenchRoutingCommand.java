@@ -40,7 +40,9 @@ public final class BenchRoutingCommand implements Callable<Integer> {
     @Option(names = "--osm", description = "OSM file: also time the import (warm JVM: second of two runs)")
     Path osm;
 
-    @Option(names = "--pairs", defaultValue = "1000", description = "random origin-destination pairs (default ${DEFAULT-VALUE})")
+    @Range(min = 1, max = 1_000_000)
+    @Option(names = "--pairs", defaultValue = "1000", description = "random origin-destination pairs (1 .."
+            + " 1000000; default ${DEFAULT-VALUE})")
     int pairs;
 
     @Option(names = "--seed", defaultValue = "42", description = "seed of the random pairs (default ${DEFAULT-VALUE})")
@@ -59,6 +61,12 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         RoutingConfig rc = RoutingConfig.load(cs);
         if (graph == null && osm == null) {
             throw new DataException("bench routing needs --graph FILE.rrg, or --osm FILE to import first");
+        }
+        if (pairsFile != null) {
+            BenchPairs.checkReadable(pairsFile);
+        }
+        if (osm != null) {
+            new OutputCheck().input("--osm", osm).input("--pairs-file", pairsFile).output("--graph", graph).check();
         }
         Path file = graph;
         if (osm != null) {

@@ -49,24 +49,32 @@ public final class BenchScaleCommand implements Callable<Integer> {
     @Option(names = "--data", description = "folder with the North Bayreuth data and SRTM tiles (default: ../shared/data)")
     Path data;
 
+    @Range(min = 1, max = 100_000, unit = "km2")
     @Option(names = "--areas", split = ",", defaultValue = "74,540,2500",
-            description = "areas to build, km2: squares about the study box's centre (default ${DEFAULT-VALUE})")
+            description = "areas to build, km2: squares about the study box's centre (1 .. 100000 km2 each;"
+                    + " default ${DEFAULT-VALUE})")
     List<Double> areas = new ArrayList<>();
 
-    @Option(names = "--spacing", description = "terrain grid spacing, metres (default: config/terrain.yaml)")
+    @Range(min = 1, max = 10_000, unit = "m")
+    @Option(names = "--spacing", description = "terrain grid spacing, metres (1 .. 10000 m; default:"
+            + " config/terrain.yaml)")
     Double spacing;
 
+    @Range(min = 0, max = 255)
     @Option(names = "--default-class", defaultValue = "3",
-            description = "LAS class of ground no class raster covers (default ${DEFAULT-VALUE}, low vegetation)")
+            description = "LAS class of ground no class raster covers (0 .. 255; default ${DEFAULT-VALUE}, low"
+                    + " vegetation)")
     int defaultClass;
 
-    @Option(names = "--pairs", defaultValue = "100", description = "seeded random node pairs per area (default ${DEFAULT-VALUE})")
+    @Range(min = 1, max = 1_000_000)
+    @Option(names = "--pairs", defaultValue = "100", description = "seeded random node pairs per area (1 .. 1000000;"
+            + " default ${DEFAULT-VALUE})")
     int pairs;
 
     @Option(names = "--seed", defaultValue = "42", description = "seed of the pairs (default ${DEFAULT-VALUE})")
     long seed;
 
-    @Option(names = "--algorithms", split = ",", defaultValue = "bidijkstra,astar",
+    @Option(names = "--algorithms", split = ",", defaultValue = "bidijkstra,alt,bialt",
             description = "algorithms to time (default ${DEFAULT-VALUE})")
     List<String> algorithms = new ArrayList<>();
 
@@ -187,6 +195,9 @@ public final class BenchScaleCommand implements Callable<Integer> {
         }
         System.gc();
         long graphBytes = usedHeap() - before;
+        org.robustroute.graph.routing.Landmarks lm = g.landmarks();
+        line.with("landmarks", lm == null ? 0 : lm.count())
+                .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distances().length / cells);
         line.with("cells", cells).with("terrain_nodes", terrainNodes).with("nodes", nodes).with("edges", edges)
                 .with("default_class", defaultClass).with("default_class_share", share)
                 .with("preprocess_s", preprocessS).with("peak_heap_mb", heap[0] / 1048576.0)
@@ -203,7 +214,8 @@ public final class BenchScaleCommand implements Callable<Integer> {
         FastestWeighting w = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
         List<Snap[]> q = BenchPairs.random(g, pairs, seed, file);
         for (AlgorithmKind kind : kinds) {
-            Router router = new Router(w, kind);
+            org.robustroute.graph.routing.RoutingAlgorithm alg = kind.create(w);
+            Router router = new Router(w, alg);
             for (int i = 0; i < Math.min(20, q.size()); i++) {      // JIT warm-up
                 router.route(q.get(i)[0], q.get(i)[1]);
             }
@@ -220,6 +232,11 @@ public final class BenchScaleCommand implements Callable<Integer> {
                 }
             }
             String k = kind.cliName();
+            if (alg instanceof org.robustroute.graph.routing.LandmarkAStar alt) {
+                line.with(k + "_uses_landmarks", alt.usesLandmarks());
+            } else if (alg instanceof org.robustroute.graph.routing.BidirectionalLandmarkAStar bialt) {
+                line.with(k + "_uses_landmarks", bialt.usesLandmarks());
+            }
             line.with(k + "_query_ms_median", BenchJson.quantile(ms, 0.5))
                     .with(k + "_settled_mean", found == 0 ? 0.0 : (double) settled / found)
                     .with(k + "_found", found);

@@ -24,12 +24,15 @@ import org.robustroute.app.report.PenaltyHistogramChart;
 import org.robustroute.app.report.SimulatedRoute;
 import org.robustroute.app.report.SimulationGeoJson;
 import org.robustroute.app.report.SimulationReport;
+import org.robustroute.app.gui.map.LatLon;
 import org.robustroute.graph.alt.ParetoGaps;
 import org.robustroute.graph.alt.ParetoRoute;
 import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.index.RobustEnoughRoute;
 import org.robustroute.robustness.index.RobustnessIndex;
+import org.robustroute.robustness.index.RouteRobustness;
 import org.robustroute.robustness.sim.RouteSimulation;
 import org.robustroute.robustness.sim.EdgeLocator;
 import org.robustroute.robustness.sim.RoadblockSimulator;
@@ -98,7 +101,9 @@ public final class DemoCommand implements Callable<Integer> {
         }
         paretoFront(dry, index, rc, ParetoGaps.load(cs));
         if (gui) {
-            GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES), cs);
+            // the window lists the demo's routes: the same alternatives between the same points
+            GuiCommand.openAndWait(graphFile, dir.resolve(DataLocator.DEM), dir.resolve(DataLocator.CLASSES), cs,
+                    LatLon.parse(START), LatLon.parse(DESTINATION));
         }
         return 0;
     }
@@ -118,6 +123,12 @@ public final class DemoCommand implements Callable<Integer> {
                 + "(south-west) ===%n", VEHICLE, weather, START, DESTINATION);
         List<EdgePath> paths = new ArrayList<>();
         List<String> labels = new ArrayList<>();
+        // the default route of `route --weather`: the fastest whose success probability reaches the target
+        RobustEnoughRoute.Choice choice = RobustEnoughRoute.choose(w, from, to);
+        System.out.println("default route: " + choice.message());
+        // the default route is among the routes below unless it is another one, which is then added after them
+        boolean defaultListed = set.routes().stream().anyMatch(r -> java.util.Arrays.equals(r.path().edges(),
+                choice.chosen().path().edges()));
         for (int i = 0; i < set.routes().size(); i++) {
             Alternative alt = set.routes().get(i);
             String label = i == 0 ? "fastest" : "alternative " + i;
@@ -133,6 +144,16 @@ public final class DemoCommand implements Callable<Integer> {
             paths.add(alt.path());
             labels.add(label);
         }
+        if (!defaultListed) {
+            EdgePath d = choice.chosen().path();
+            System.out.printf(Locale.ROOT, "%ndefault (robust enough): %s, %s, off-road %s%n",
+                    CliSupport.formatLength(d.lengthM()), CliSupport.formatDuration(d.timeS()),
+                    CliSupport.formatLength(offRoadM(d)));
+            System.out.print(RouteDescription.format(d));
+            System.out.println("    crosses the river on: " + bridges(d));
+            paths.add(d);
+            labels.add("default");
+        }
         SimulationRun run = new RoadblockSimulator(w, new EdgeLocator(index), settings).simulate(paths, progress);
         progress.finishLine();
         List<SimulatedRoute> routes = new ArrayList<>();
@@ -144,8 +165,9 @@ public final class DemoCommand implements Callable<Integer> {
             RobustnessIndex ri = SimulateCommand.index(setup, cs, sim);
             routes.add(new SimulatedRoute(labels.get(i), sim, ri));
             RouteStatistics st = sim.statistics();
-            System.out.printf(Locale.ROOT, "    %-14s index %.3f (%s); %d blocks: mean %s, P90 %s, worst %s, "
-                            + "cut %.1f %% of the length%n", labels.get(i), ri.value(), factors(ri), st.points(),
+            System.out.printf(Locale.ROOT, "    %-14s success probability %.3f, index %.3f (%s); %d blocks: mean %s,"
+                            + " P90 %s, worst %s, cut %.1f %% of the length%n", labels.get(i),
+                    ri.successProbability(), ri.value(), factors(ri), st.points(),
                     CliSupport.formatDuration(st.mean()), st.p90() == Double.POSITIVE_INFINITY ? "cut"
                             : CliSupport.formatDuration(st.p90()), CliSupport.formatDuration(st.maxFinite()),
                     100 * st.cutShare());
@@ -153,6 +175,7 @@ public final class DemoCommand implements Callable<Integer> {
                 System.out.println("        weakest: " + ri.weakest().name() + " - " + ri.weakest().reason());
             }
             Map<String, Object> f = new LinkedHashMap<>();
+            f.put("success_probability", ri.successProbability());
             f.put("robustness_index", ri.value());
             f.put("penalty_mean_s", st.mean());
             f.put("penalty_p90_s", st.p90());
@@ -169,6 +192,7 @@ public final class DemoCommand implements Callable<Integer> {
         about.put("to", DESTINATION);
         about.put("vehicle", VEHICLE);
         about.put("weather", weather);
+        about.put("default_route", choice.message());
         about.put("penalty_unit", "s");
         RouteExports.write(RouteExports.of(paths, labels, figures), dir.resolve("routes.geojson"),
                 dir.resolve("routes.gpx"));
@@ -187,9 +211,10 @@ public final class DemoCommand implements Callable<Integer> {
         System.out.printf(Locale.ROOT, "%n=== time against robustness (%s, %s): %d route(s) on the front ===%n",
                 VEHICLE, WEATHERS.get(0), front.size());
         for (ParetoRoute r : front) {
+            // the exact figure (ground units), not the search's edge-additive estimate
             System.out.printf(Locale.ROOT, "    %-12s %7.1f s, success probability %.4f (lambda %.1f s)%n",
-                    r.kind().name().toLowerCase(Locale.ROOT).replace('_', '-'), r.timeS(), r.probability(),
-                    r.lambda());
+                    r.kind().name().toLowerCase(Locale.ROOT).replace('_', '-'), r.timeS(),
+                    RouteRobustness.evaluate(r.path(), w).successProbability(), r.lambda());
         }
     }
 

@@ -28,6 +28,10 @@ final class GraphInfo {
         for (String line : RuleCounts.lines(g.metadata())) {
             sb.append("    ").append(line).append('\n');
         }
+        org.robustroute.graph.routing.Landmarks lm = g.landmarks();
+        sb.append(lm == null ? "landmarks: none (alt and bialt search like astar and bidijkstra)\n"
+                : String.format(Locale.ROOT, "landmarks: %d, lower bound %.0f km/h on roads, %.0f km/h off-road%n",
+                lm.count(), lm.speeds().roadKmh(), lm.speeds().offRoadKmh()));
         if (!g.metadata().isEmpty()) {
             sb.append("build parameters:\n");
             for (Map.Entry<String, String> e : g.metadata().entrySet()) {

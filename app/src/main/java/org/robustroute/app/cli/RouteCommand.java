@@ -30,6 +30,7 @@ import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
+import org.robustroute.robustness.index.RobustEnoughRoute;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -47,7 +48,8 @@ public final class RouteCommand implements Callable<Integer> {
     @Option(names = "--via", description = "via point as LAT,LON; repeat for several, in order")
     List<String> via = new ArrayList<>();
 
-    @Option(names = "--algorithm", description = "dijkstra, bidijkstra, astar or biastar (default: config/routing.yaml)")
+    @Option(names = "--algorithm", description = "dijkstra, bidijkstra, astar, biastar, alt or bialt (landmarks; default:"
+            + " config/routing.yaml)")
     String algorithm;
 
     @Option(names = "--weighting", defaultValue = "fastest", description = "fastest or shortest (default: ${DEFAULT-VALUE})")
@@ -62,20 +64,31 @@ public final class RouteCommand implements Callable<Integer> {
     @Mixin
     ConfigOption config;
 
+    @Range(min = 0, max = 10)
     @Option(names = "--alternatives", defaultValue = "0",
-            description = "also find up to K admissible alternatives to the best route (default ${DEFAULT-VALUE})")
+            description = "also find up to K admissible alternatives to the best route (0 .. 10; default"
+                    + " ${DEFAULT-VALUE})")
     int alternatives;
 
-    @Option(names = "--max-stretch", description = "alternatives cost at most C times the best (default 1.4)")
+    @Range(min = 1, max = 10)
+    @Option(names = "--max-stretch", description = "alternatives cost at most C times the best (1 .. 10; default 1.4)")
     Double maxStretch;
 
+    @Range(min = 0, max = 1)
     @Option(names = "--max-share", description = "alternatives share at most G of their length with each other "
-            + "(default 0.6)")
+            + "(0 .. 1; default 0.6)")
     Double maxShare;
 
     /** With any of them, routes use the conditions and print their robustness index. */
     @Mixin
     ConditionsOptions conditionOptions;
+
+    @Range(min = 0, max = 1)
+    @Option(names = "--min-success", paramLabel = "P", description = "with the vehicle model: the success probability"
+            + " (slope x bearing x exposure) the default route must reach, 0 .. 1; the fastest route reaching it is"
+            + " taken, else the most robust (default: default_route.min_success_probability of"
+            + " config/robustness.yaml)")
+    Double minSuccess;
 
     @Option(names = "--pareto", description = "print the supported Pareto front of time against robustness: the "
             + "fastest, the most robust and the distinct trade-offs, no two closer than the gaps of "
@@ -91,6 +104,8 @@ public final class RouteCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        new OutputCheck().input("--graph", graph.file()).input("--threats", conditionOptions.threats())
+                .output("--geojson", geojson).output("--gpx", gpx).check();
         Graph g = graph.load();
         ConfigSource cs = config.source();
         RoutingConfig rc = RoutingConfig.load(cs);
@@ -122,6 +137,10 @@ public final class RouteCommand implements Callable<Integer> {
             printAlternatives(w, cs, points.get(0), points.get(1));
             return 0;
         }
+        if (conditions != null && via.isEmpty() && weighting.equalsIgnoreCase("fastest")) {
+            printRobustEnough(points.get(0), points.get(1));
+            return 0;
+        }
         Router router = new Router(w, kind);
         EdgePath p = router.routeVia(points);
         if (p == null) {
@@ -136,6 +155,31 @@ public final class RouteCommand implements Callable<Integer> {
         System.out.print(rulesOf(p));
         RouteExports.write(List.of(p), List.of("route"), geojson, gpx);
         return 0;
+    }
+
+    /** The default route under conditions: the fastest whose success probability reaches the target. */
+    private void printRobustEnough(Snap a, Snap b) {
+        var s = conditions.conditions().settings();
+        double target = minSuccess != null ? minSuccess : s.defaultRouteMinSuccess();
+        if (!(target >= 0 && target <= 1)) {
+            throw new DataException("--min-success " + target + " is outside the allowed range 0 .. 1");
+        }
+        RobustEnoughRoute.Choice c = RobustEnoughRoute.choose(conditions, a, b, target, s.defaultRouteCandidates());
+        if (c == null) {
+            throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
+                    + graph.file() + " for this vehicle and weather");
+        }
+        EdgePath p = c.chosen().path();
+        System.out.printf(Locale.ROOT, "route (%s, robust enough): %s, %s%n", conditions.name(),
+                CliSupport.formatLength(p.lengthM()), CliSupport.formatDuration(p.timeS()));
+        System.out.println(c.message());
+        System.out.print(RouteDescription.format(p));
+        System.out.print(RouteConditions.describe(conditions, p));
+        java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
+        f.put("target_success_probability", target);
+        f.put("reaches_target", c.reachesTarget());
+        RouteConditions.addFigures(conditions, p, f);
+        RouteExports.write(RouteExports.of(List.of(p), List.of("route"), List.of(f)), geojson, gpx);
     }
 
     private void printPareto(Snap a, Snap b, ParetoGaps gaps) {
@@ -155,16 +199,18 @@ public final class RouteCommand implements Callable<Integer> {
                 case MOST_ROBUST -> "most robust";
                 case TRADE_OFF -> "trade-off " + (++tradeOff);
             };
+            // the exact success probability (ground units), not the search's edge-additive estimate
+            double success = org.robustroute.robustness.index.RouteRobustness.evaluate(r.path(), conditions)
+                    .successProbability();
             System.out.printf(Locale.ROOT, "%s: %s, %s (%.1f s), success probability %.4f, lambda %.1f s%n", label,
                     CliSupport.formatLength(r.path().lengthM()), CliSupport.formatDuration(r.timeS()), r.timeS(),
-                    r.probability(), r.lambda());
+                    success, r.lambda());
             System.out.print(RouteDescription.format(r.path()));
             System.out.print(RouteConditions.describe(conditions, r.path()));
             System.out.print(rulesOf(r.path()));
             paths.add(r.path());
             labels.add(label);
             java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
-            f.put("success_probability", r.probability());
             f.put("lambda_s", r.lambda());
             RouteConditions.addFigures(conditions, r.path(), f);
             figures.add(f);
@@ -215,7 +261,7 @@ public final class RouteCommand implements Callable<Integer> {
 
     private Weighting weighting(Graph g, ConfigSource cs, RoutingConfig rc) {
         Weighting time = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        if (pareto || conditionOptions.requested()) {
+        if (pareto || conditionOptions.requested() || minSuccess != null) {
             conditions = new org.robustroute.robustness.ConditionsWeighting(g, RoadConfig.load(cs),
                     conditionOptions.load(cs));
             time = conditions;
@@ -255,6 +301,13 @@ public final class RouteCommand implements Callable<Integer> {
         Snap s = index.snap(ll[0], ll[1], rc.snapMaxDistanceM(),
                 e -> w.weight(e) < Double.POSITIVE_INFINITY);
         if (s == null) {
+            Snap closed = index.snap(ll[0], ll[1], rc.snapMaxDistanceM());
+            if (closed != null) {
+                throw new DataException(option + " " + text + ": the nearest roads (" + Math.round(closed.distanceM())
+                        + " m away) are closed for this vehicle in this weather (or by a no-go threat zone), and no"
+                        + " open road lies within " + (long) rc.snapMaxDistanceM() + " m; pick another point,"
+                        + " vehicle or weather");
+            }
             throw new DataException(option + " " + text + " is farther than " + (long) rc.snapMaxDistanceM()
                     + " m from every usable edge of the graph; pick a point nearer a road (graph box "
                     + w.graph().bounds() + ")");

@@ -1,133 +1,220 @@
 package org.robustroute.app.gui;
 
 import java.awt.BorderLayout;
-import java.awt.GridLayout;
+import java.awt.Component;
 import java.util.ArrayList;
 import java.util.List;
-import javax.swing.BorderFactory;
-import javax.swing.JLabel;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.Supplier;
+import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JPanel;
-import javax.swing.JProgressBar;
-import javax.swing.SwingUtilities;
-import org.robustroute.graph.Progress;
+import org.robustroute.app.gui.layer.RoutesLayer;
+import org.robustroute.graph.index.LocationIndex;
+import org.robustroute.robustness.sim.EdgeLocator;
+import org.robustroute.robustness.sim.RoadblockSimulator;
+import org.robustroute.robustness.sim.RouteSimulation;
+import org.robustroute.robustness.sim.SimulationConfig;
+import org.robustroute.robustness.sim.SimulationRun;
+import org.robustroute.robustness.sim.SimulationSettings;
 
 /**
- * One progress row per route while the roadblock simulation runs: the route's label, its progress bar and the
- * time left for that route. {@link #progressFor} gives the {@link Progress} a route's simulation reports to.
+ * The roadblock simulation of the listed routes: the Simulate button, the penalty-colour switch, one progress
+ * row per route while it runs and the histogram of the selected route. Keeps the last finished run for the
+ * report exports. Event thread only.
  */
-public final class SimulationPanel extends JPanel {
+final class SimulationPanel extends JPanel {
     private static final long serialVersionUID = 1L;
-    private final JPanel rows = new JPanel(new GridLayout(0, 1, 0, 2));
-    private final List<JProgressBar> bars = new ArrayList<>();
-    private final List<JLabel> lefts = new ArrayList<>();
 
-    public SimulationPanel() {
-        super(new BorderLayout());
+    private final transient PlanningModel model;
+    private final transient ConditionsController conditions;
+    private final transient RoutesLayer routesLayer;
+    private final TaskPanel tasks;
+    private final JButton simulate = new JButton("Simulate all routes");
+    private final JButton settingsButton = new JButton("Settings...");
+    /** Settings chosen in the dialog for this session; null: config/simulation.yaml, read at each run. */
+    private transient SimulationSettings override;
+    private final JCheckBox penaltyToggle = new JCheckBox("Penalty colours");
+    private final JCheckBoxMenuItem penaltyMenuItem = new JCheckBoxMenuItem("Penalty colours");
+    private final SimulationProgress progress = new SimulationProgress();
+    private final HistogramPanel histogram = new HistogramPanel();
+    /** The last simulation run, for the report; it belongs to the routes listed when it finished. */
+    private transient SimulationRun lastRun;
+    private boolean running;
+
+    SimulationPanel(PlanningModel model, ConditionsController conditions, RoutesLayer routesLayer, TaskPanel tasks) {
+        super(new BorderLayout(0, 6));
+        this.model = model;
+        this.conditions = conditions;
+        this.routesLayer = routesLayer;
+        this.tasks = tasks;
         setName("simulationPanel");
-        setBorder(BorderFactory.createEmptyBorder(2, 0, 2, 0));
-        add(rows, BorderLayout.CENTER);
+        simulate.setName("simulate");
+        penaltyToggle.setName("penaltyToggle");
+        penaltyMenuItem.setName("penaltyColours");
+        simulate.setToolTipText("Block each point along every listed route in turn and measure the detour (Ctrl+R)");
+        simulate.setMnemonic(java.awt.event.KeyEvent.VK_S);
+        penaltyToggle.setMnemonic(java.awt.event.KeyEvent.VK_P);
+        simulate.addActionListener(e -> simulate(() -> { }));
+        penaltyToggle.addActionListener(e -> setPenaltyMode(penaltyToggle.isSelected()));
+        penaltyMenuItem.addActionListener(e -> setPenaltyMode(penaltyMenuItem.isSelected()));
+        settingsButton.setName("simulationSettings");
+        settingsButton.setToolTipText("Spacing or random blocks, block radius, penalty model, tolerance");
+        settingsButton.addActionListener(e -> editSettings());
+        JPanel simRow = new JPanel(new BorderLayout(6, 0));
+        simRow.add(settingsButton, BorderLayout.WEST);
+        simRow.add(simulate, BorderLayout.CENTER);
+        simRow.add(penaltyToggle, BorderLayout.EAST);
+        add(simRow, BorderLayout.NORTH);
+        add(progress, BorderLayout.CENTER);
+        add(histogram, BorderLayout.SOUTH);
+        model.addListener(this::modelChanged);
     }
 
-    /** Makes one row per route label. Call on the event thread. */
-    public void begin(List<String> labels) {
-        rows.removeAll();
-        bars.clear();
-        lefts.clear();
-        for (int i = 0; i < labels.size(); i++) {
-            JPanel row = new JPanel(new BorderLayout(6, 0));
-            JLabel name = new JLabel("Route " + labels.get(i));
-            JProgressBar bar = new JProgressBar(0, 1000);
-            bar.setName("simProgress" + i);
-            bar.setStringPainted(true);
-            bar.setString("waiting");
-            JLabel left = new JLabel("", JLabel.RIGHT);
-            left.setName("simLeft" + i);
-            left.setPreferredSize(new java.awt.Dimension(92, 16));
-            row.add(name, BorderLayout.WEST);
-            row.add(bar, BorderLayout.CENTER);
-            row.add(left, BorderLayout.EAST);
-            rows.add(row);
-            bars.add(bar);
-            lefts.add(left);
+    private void modelChanged(PlanningModel.Change c) {
+        if (c == PlanningModel.Change.GRAPH) {
+            progress.begin(List.of());
+            setPenaltyMode(false);
+            lastRun = null;
         }
-        revalidate();
-        repaint();
+        if (c == PlanningModel.Change.ROUTES && !running) {
+            progress.routesChanged(model.routes());
+        }
+        if (c != PlanningModel.Change.ENDPOINTS) {
+            histogram.show(model.selectedRoute());
+        }
+    }
+
+    /** @return the View menu's penalty-colour item, kept in step with the check box */
+    JCheckBoxMenuItem penaltyMenuItem() {
+        return penaltyMenuItem;
+    }
+
+    /** Switches the route colours to penalty colours and back. */
+    void setPenaltyMode(boolean on) {
+        penaltyToggle.setSelected(on);
+        penaltyMenuItem.setSelected(on);
+        routesLayer.setPenaltyMode(on);
+    }
+
+    /** Clears the progress rows (new routes were generated). */
+    void clearProgress() {
+        progress.begin(List.of());
+    }
+
+    /** @return the last finished simulation run, or null */
+    SimulationRun lastRun() {
+        return lastRun;
+    }
+
+    HistogramPanel histogram() {
+        return histogram;
+    }
+
+    /** @return route i's progress bar text (tests read it) */
+    public String progressText(int i) {
+        return progress.progressText(i);
     }
 
     /** @return the text of route i's time-left label (tests read it) */
     public String timeLeftText(int i) {
-        return lefts.get(i).getText();
+        return progress.timeLeftText(i);
     }
 
-    /** @return route i's progress bar text */
-    public String progressText(int i) {
-        return bars.get(i).getString();
+    /** Opens the settings dialog on the settings in force (the config file is read in the background). */
+    void editSettings() {
+        if (override != null) {
+            openSettings(override);
+            return;
+        }
+        org.robustroute.graph.ConfigSource cs = conditions.config();
+        BackgroundTask.start("Reading the simulation settings", p -> SimulationConfig.load(cs), this::openSettings,
+                null, owner(), tasks);
+    }
+
+    private void openSettings(SimulationSettings current) {
+        SimulationDialog d = new SimulationDialog(javax.swing.SwingUtilities.getWindowAncestor(this), current);
+        d.setVisible(true);
+        if (d.result() != null) {
+            override = d.result();
+        }
+    }
+
+    /** @return the settings chosen in the dialog, or null while config/simulation.yaml is used */
+    SimulationSettings settingsOverride() {
+        return override;
+    }
+
+    private Component owner() {
+        return javax.swing.SwingUtilities.getWindowAncestor(this);
     }
 
     /**
-     * The progress of one simulation run over all routes, which the simulator reports as sample points done out of
-     * all points of the run, route after route. Each row shows its route's share: the run's points are split in
-     * proportion to the expected point count of each route (route length over the sample spacing), and a row's
-     * time left is the time until the run reaches the end of that route at the rate so far.
+     * Simulates every listed route in the background and shows the results.
      *
-     * @param expectedPoints expected sample points per route, in run order
-     * @param outer          the task's progress: it gets every update and its cancel flag stops the run
-     * @return the progress to hand to the simulator; safe to call from worker threads
+     * @param afterApplied run on the event thread once the results are shown (not after a cancel or failure)
      */
-    public Progress runProgress(double[] expectedPoints, Progress outer) {
-        double sum = 0;
-        double[] cum = new double[expectedPoints.length + 1];
-        for (int i = 0; i < expectedPoints.length; i++) {
-            sum += Math.max(1, expectedPoints[i]);
-            cum[i + 1] = sum;
+    void simulate(Runnable afterApplied) {
+        List<PlannedRoute> routes = model.routes();
+        if (running) {
+            return;  // the menu's shortcut while the button is disabled
         }
-        double total = sum;
-        long start = System.nanoTime();
-        return new Progress() {
-            volatile long last;
-
-            @Override
-            public void update(String stage, long done, long all) {
-                outer.update(stage, done, all);
-                long now = System.nanoTime();
-                if (all <= 0 || !stage.startsWith("simulating") && done < all) {
-                    return;  // preparing routes: the rows wait
-                }
-                if (now - last < 50_000_000L && done < all) {
-                    return;
-                }
-                last = now;
-                double elapsed = (now - start) / 1e9;
-                double rate = done / Math.max(1e-9, elapsed);
-                SwingUtilities.invokeLater(() -> {
-                    for (int i = 0; i < bars.size() && i + 1 < cum.length; i++) {
-                        double from = cum[i] / total * all;
-                        double to = cum[i + 1] / total * all;
-                        double local = Math.max(0, Math.min(to - from, done - from)) / Math.max(1e-9, to - from);
-                        boolean finished = done >= all || done >= to;
-                        bars.get(i).setValue((int) Math.round(1000 * (finished ? 1 : local)));
-                        bars.get(i).setString(finished ? "done" : String.format(java.util.Locale.ROOT, "%.0f %%",
-                                100 * local));
-                        lefts.get(i).setText(finished ? "ready" : done > 0
-                                ? TaskPanel.formatDuration((to - done) / rate) + " left" : "");
-                    }
-                });
+        if (routes.isEmpty()) {
+            ErrorDialogs.advise(owner(), "Simulate", "Generate routes first: the simulation blocks points along the "
+                    + "listed routes.");
+            return;
+        }
+        Supplier<RoutePlanner> planner = conditions.planner();
+        LocationIndex index = model.lookup();
+        SimulationSettings chosen = override;
+        org.robustroute.graph.ConfigSource cs = conditions.config();
+        progress.begin(routes.stream().map(PlannedRoute::label).toList());
+        simulate.setEnabled(false);
+        simulate.setText("Simulating...");
+        running = true;
+        AtomicBoolean applied = new AtomicBoolean();
+        BackgroundTask.start("Simulating roadblocks", p -> {
+            SimulationSettings settings = chosen != null ? chosen : SimulationConfig.load(cs);
+            double[] expected = routes.stream().mapToDouble(r -> settings.isRandom() ? settings.randomPoints()
+                    : r.lengthM() / settings.spacingM() + 1).toArray();
+            RoadblockSimulator sim = new RoadblockSimulator(planner.get().weighting(), new EdgeLocator(index),
+                    settings);
+            SimulationRun done = sim.simulate(routes.stream().map(PlannedRoute::path).toList(),
+                    progress.runProgress(expected, p));
+            // the views hold every detour's polyline: built here, not on the event thread
+            return new Simulated(done, done.routes().stream().map(SimulationView::of).toList());
+        }, result -> {
+            SimulationRun run = result.run;
+            if (model.routes() != routes) {
+                ErrorDialogs.advise(owner(), "Simulate", "The routes changed while the simulation ran; its results "
+                        + "were dropped. Press Simulate again.");
+                return;
             }
-
-            @Override
-            public boolean isCancelled() {
-                return outer.isCancelled();
+            List<PlannedRoute> done = new ArrayList<>();
+            for (int i = 0; i < routes.size(); i++) {
+                RouteSimulation rs = run.routes().get(i);
+                PlannedRoute r = routes.get(i).withSimulation(result.views.get(i));
+                if (r.robustness() != null && r.robustness().source() != null) {
+                    r = r.withRobustness(r.robustness().withIndex(r.robustness().source().with(rs.rerouteFactor())));
+                }
+                done.add(r);
             }
-        };
+            lastRun = run;
+            applied.set(true);
+            model.setRoutes(done);
+            setPenaltyMode(true);
+            afterApplied.run();
+        }, () -> {
+            running = false;
+            simulate.setEnabled(true);
+            simulate.setText("Simulate all routes");
+            if (!applied.get()) {
+                progress.cancelled();
+            }
+        }, owner(), tasks);
     }
 
-    /** Marks the rows of routes not finished as cancelled. Call on the event thread. */
-    public void cancelled() {
-        for (int i = 0; i < bars.size(); i++) {
-            if (!"done".equals(bars.get(i).getString())) {
-                bars.get(i).setString("cancelled");
-                lefts.get(i).setText("");
-            }
-        }
+    private record Simulated(SimulationRun run, List<SimulationView> views) {
     }
 }

@@ -48,17 +48,20 @@ class RouteConditionsCommandTest {
         CliRun.Run wet = route("--weather", "after-rain");
         assertThat(dry.exit()).as(dry.err()).isZero();
         assertThat(wet.exit()).as(wet.err()).isZero();
-        assertThat(dry.out()).contains("conditions(radar-truck, dry-summer)").contains("robustness index 0.9")
+        // dry fields at 18 % carry the truck with design q_f 5 times its MMP: the route is certain
+        assertThat(dry.out()).contains("conditions(radar-truck, dry-summer)").contains("robustness index 1.000")
                 .contains("bearing").contains("slope").contains("exposure");
         assertThat(wet.out()).contains("conditions(radar-truck, after-rain)").contains("robustness index");
         // dry ground carries the truck across the fields; wet ground does not, so the wet route keeps to roads
         assertThat(offRoadM(dry.out())).isGreaterThan(100);
         assertThat(offRoadM(wet.out())).isZero();
         assertThat(km(wet.out())).isGreaterThan(km(dry.out()));
-        // on roads only, bearing no longer limits the route: its factor rises to 1 and with it the index
-        assertThat(factor(dry.out(), "bearing")).isLessThan(1.0);
+        // calibrated bearing (MODELS.md section 1): the dry fields carry with design q_f 5 times the MMP, P 1 - 2e-8
+        // per unit, so the dry route across them is as certain as the wet route on roads
+        assertThat(factor(dry.out(), "bearing")).isEqualTo(1.0);
         assertThat(factor(wet.out(), "bearing")).isEqualTo(1.0);
-        assertThat(factor(wet.out(), "robustness index")).isGreaterThan(factor(dry.out(), "robustness index"));
+        assertThat(factor(dry.out(), "success probability")).isEqualTo(1.0);
+        assertThat(factor(wet.out(), "success probability")).isEqualTo(1.0);
     }
 
     /** @return the metres of the "off-road" lines of a printed route */
@@ -85,6 +88,26 @@ class RouteConditionsCommandTest {
                 .matcher(out);
         assertThat(x.find()).as(name + " in " + out).isTrue();
         return Double.parseDouble(x.group(1));
+    }
+
+    @Test
+    void defaultRouteUnderConditionsIsTheFastestReachingTheTargetAndShowsItsSuccessProbability() throws Exception {
+        Path out = dir.resolve("default.geojson");
+        CliRun.Run r = route("--weather", "dry-summer", "--geojson", out.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("route (conditions(radar-truck, dry-summer), robust enough):")
+                .containsPattern("success probability 1\\.000 reaches the target 0\\.90")
+                .containsPattern("success probability 1\\.000, robustness index 1\\.000");
+        String json = java.nio.file.Files.readString(out);
+        assertThat(json).contains("\"success_probability\"").contains("\"robustness_index\"")
+                .contains("\"target_success_probability\"");
+    }
+
+    @Test
+    void minSuccessOutsideZeroToOneIsOneLine() {
+        CliRun.Run r = route("--weather", "dry-summer", "--min-success", "1.5");
+        assertThat(r.exit()).isEqualTo(2);
+        assertThat(r.err().strip()).isEqualTo("error: --min-success 1.5 is outside the allowed range 0 .. 1; see 'robustroute route --help'");
     }
 
     @Test

@@ -2,7 +2,6 @@ package org.robustroute.graph.osm;
 
 import crosby.binary.osmosis.OsmosisReader;
 import java.io.BufferedInputStream;
-import java.io.FilterInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
@@ -20,6 +19,7 @@ import org.openstreetmap.osmosis.xml.common.CompressionActivator;
 import org.openstreetmap.osmosis.xml.common.CompressionMethod;
 import org.openstreetmap.osmosis.xml.common.SaxParserFactory;
 import org.openstreetmap.osmosis.xml.v0_6.impl.OsmHandler;
+import org.robustroute.graph.InputLimits;
 import org.robustroute.graph.Progress;
 import org.xml.sax.Locator;
 import org.xml.sax.SAXException;
@@ -58,12 +58,18 @@ final class OsmEntityStream {
         }
         // osmosis' XmlReader answers any XML syntax error by retrying the file as gzip, which hides the line and
         // column of the error; so the XML is parsed here with osmosis' own handler.
-        LocatedHandler handler = new LocatedHandler(sink);
+        LocatedHandler handler = new LocatedHandler(sink, file);
         FailureRecorder recorder = null;
         try (InputStream raw = new BufferedInputStream(Files.newInputStream(file), 1 << 16)) {
             recorder = new FailureRecorder(decompress(raw));
             sink.initialize(Collections.emptyMap());
             SAXParser parser = SaxParserFactory.createParser();
+            // an OSM file needs no external entities or DTD: resolving them would let a file make this program
+            // fetch URLs or read local files (XXE); a DOCTYPE naming one is ignored, its entities are refused
+            org.xml.sax.XMLReader xml = parser.getXMLReader();
+            xml.setFeature("http://xml.org/sax/features/external-general-entities", false);
+            xml.setFeature("http://xml.org/sax/features/external-parameter-entities", false);
+            xml.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
             parser.parse(new BufferedInputStream(recorder, 1 << 16), handler);
             sink.complete();
         } catch (IOException | SAXException | RuntimeException | Error e) {
@@ -91,47 +97,33 @@ final class OsmEntityStream {
         }
     }
 
-    /** Remembers the first read failure of the decompressed stream, which the XML parser hides. */
-    private static final class FailureRecorder extends FilterInputStream {
-        IOException failure;
-
-        FailureRecorder(InputStream in) {
-            super(in);
-        }
-
-        @Override
-        public int read() throws IOException {
-            try {
-                return super.read();
-            } catch (IOException e) {
-                failure = failure == null ? e : failure;
-                throw e;
-            }
-        }
-
-        @Override
-        public int read(byte[] b, int off, int len) throws IOException {
-            try {
-                return super.read(b, off, len);
-            } catch (IOException e) {
-                failure = failure == null ? e : failure;
-                throw e;
-            }
-        }
-    }
-
     /** Osmosis' XML handler that remembers where the parser is, for error messages. */
     private static final class LocatedHandler extends OsmHandler {
         Locator locator;
+        private final Path file;
+        /** Node references of the way being parsed; osmosis holds them all until the way ends. */
+        private long wayNodes;
 
-        LocatedHandler(Sink sink) {
+        LocatedHandler(Sink sink, Path file) {
             super(sink, false);
+            this.file = file;
         }
 
         @Override
         public void setDocumentLocator(Locator l) {
             super.setDocumentLocator(l);
             this.locator = l;
+        }
+
+        @Override
+        public void startElement(String uri, String localName, String qName, org.xml.sax.Attributes attributes) {
+            if ("way".equals(qName)) {
+                wayNodes = 0;
+            } else if ("nd".equals(qName) && ++wayNodes > InputLimits.OSM_WAY_NODES.value()) {
+                throw InputLimits.OSM_WAY_NODES.exceeded("OSM file " + file + ": the way at line "
+                        + (locator == null ? "?" : locator.getLineNumber()) + " has too many nodes");
+            }
+            super.startElement(uri, localName, qName, attributes);
         }
     }
 

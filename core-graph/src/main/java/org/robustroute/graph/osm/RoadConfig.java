@@ -25,7 +25,7 @@ public final class RoadConfig {
     public static final String FILE = "roads.yaml";
     /** Largest speed accepted in the file, km/h: anything above is a typo. */
     private static final double MAX_PLAUSIBLE_KMH = 300;
-    private static final String[] SECTIONS = {"highways", "implicit_maxspeed_kmh", "osm_surfaces"};
+    private static final String[] SECTIONS = {"highways", "implicit_maxspeed_kmh", "osm_surfaces", "osm_track_types"};
 
     private RoadConfig() {
     }
@@ -98,7 +98,15 @@ public final class RoadConfig {
                 }
             }
         }
-        return new SurfaceRules(byValue, classDefault);
+        Map<String, Surface> byTrackType = new HashMap<>();
+        ConfigNode tracks = root.optionalChild("osm_track_types");
+        if (tracks != null) {
+            for (String k : tracks.keys()) {
+                byTrackType.put(k.trim().toLowerCase(Locale.ROOT),
+                        category(tracks.choice(k, categories().toArray(String[]::new))));
+            }
+        }
+        return new SurfaceRules(byValue, classDefault, byTrackType);
     }
 
     private static Surface category(String name) {

@@ -17,6 +17,7 @@ import org.robustroute.graph.RiskWeighting;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.RoadClass;
+import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeParams;
@@ -26,6 +27,9 @@ import org.robustroute.graph.alt.ParetoRoute;
 import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.graph.routing.Snap;
 import org.robustroute.graph.routing.AlgorithmKind;
+import org.robustroute.graph.routing.LandmarkAStar;
+import org.robustroute.graph.routing.Landmarks;
+import org.robustroute.graph.routing.LowerBoundSpeeds;
 import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.graph.routing.Router;
 
@@ -255,6 +259,11 @@ class TurnRestrictionPropertyTest {
             List<Ban> bans = randomBans(g, r);
             RoadRules.Builder table = new RoadRules.Builder(g.rules());
             Graph x = TurnExpansion.apply(g, toTurnBans(bans, table), table);
+            if (round % 2 == 0) {
+                // landmarks on the expanded graph: alt and bialt then search with the landmark bound through the
+                // turn-state copies (the other rounds they fall back to the geodesic bound)
+                x.attachLandmarks(Landmarks.compute(x, LowerBoundSpeeds.of(90, 30, TestGraphs.speeds()), 4, null));
+            }
             // original nodes and their edges keep their ids in the expanded graph
             for (int e = 0; e < g.edgeCount(); e++) {
                 assertThat(x.source(e)).isEqualTo(g.source(e));
@@ -270,6 +279,9 @@ class TurnRestrictionPropertyTest {
                     }
                 }
                 RulesWeighting w = new RulesWeighting(new Metres(x), new RuleVerdicts(x, v));
+                if (x.landmarks() != null) {
+                    assertThat(new LandmarkAStar(w).usesLandmarks()).as("landmarks admit the rules weighting").isTrue();
+                }
                 for (int q = 0; q < 6; q++) {
                     int s = r.nextInt(g.nodeCount());
                     int t = r.nextInt(g.nodeCount());

@@ -44,7 +44,7 @@ class ConfigLoadingTest {
         assertThat(v.massKg()).isEqualTo(15000);
         assertThat(v.axleLoadsKg()).containsExactly(5000, 5000, 5000);
         assertThat(v.kind()).isEqualTo(Vehicle.Kind.WHEELED);
-        assertThat(v.pressureModel()).isEqualTo(Vehicle.PressureModel.PCA);
+        assertThat(v.pressureModel()).isEqualTo(Vehicle.PressureModel.MMP);
         assertThat(v.comHeightM()).isEqualTo(1.45);
         assertThat(v.trackWidthM()).isEqualTo(2.5);
         assertThat(v.topSpeedKmh()).isEqualTo(90);
@@ -55,15 +55,16 @@ class ConfigLoadingTest {
         assertThat(v.speedFactor(4)).isLessThan(v.speedFactor(2));
         assertThat(v.passable(5)).isFalse();
         assertThat(v.passable(6)).isFalse();
-        // PCA contact pressure of the 5000 kg axle: 401.73 kPa (see SoilModelsTest)
-        assertThat(v.contactPressure().pressureKpa()).isCloseTo(401.73, within(0.01));
+        // Larminie MMP of the 15 t 6x6 with the membrane deflection 34.95 mm: 1119.25 kPa (see SoilModelsTest)
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).pressureKpa()).isCloseTo(1119.25, within(0.01));
     }
 
     @Test
     void trackedVehicleLoadsByName() {
         Vehicle v = VehicleLoader.load(TestConfig.source(), "tracked-carrier");
         assertThat(v.kind()).isEqualTo(Vehicle.Kind.TRACKED);
-        assertThat(v.contactPressure().pressureKpa()).isCloseTo(59.44, within(0.01));
+        // Rowland MMP: 1.26 * 120.62 kN / (2 * 5 * 0.38 m * sqrt(0.152 m * 0.61 m)) = 131.35 kPa
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).pressureKpa()).isCloseTo(131.35, within(0.01));
         assertThat(v.passable(5)).isTrue();
     }
 
@@ -247,13 +248,52 @@ class ConfigLoadingTest {
     }
 
     @Test
+    void coneIndexCriterionNeedsEverySoilsConeIndexAndTheVehicleCone(@org.junit.jupiter.api.io.TempDir Path d)
+            throws IOException {
+        org.robustroute.graph.ConfigSource cs = TestConfig.copyOfConfig(d);
+        Path r = d.resolve("robustness.yaml");
+        Files.writeString(r, Files.readString(r).replace("bearing_criterion: terzaghi", "bearing_criterion: cone_index"));
+        ModelSettings s = ModelSettings.load(cs);
+        assertThat(s.bearingCriterion()).isEqualTo(org.robustroute.robustness.model.BearingCriterion.CONE_INDEX);
+        assertThat(s.soils().properties().get("black-soil").coneIndex().source()).startsWith("ILLUSTRATIVE");
+        // a soil without its cone index is named
+        Path soils = d.resolve("soils.yaml");
+        String text = Files.readString(soils);
+        int at = text.indexOf("    cone_index:");
+        int end = text.indexOf("points:", at);
+        end = text.indexOf('\n', end) + 1;
+        Files.writeString(soils, text.substring(0, at) + text.substring(end));
+        assertThatThrownBy(() -> ModelSettings.load(cs)).hasMessage(soils + ": soil 'black-soil' has no cone_index,"
+                + " which bearing_criterion: cone_index of robustness.yaml needs; give its points or choose terzaghi");
+        // a vehicle without its cone index is named
+        Path v = write("novci.yaml", Files.readString(TestConfig.root().resolve("config/vehicles/radar-truck.yaml"))
+                .replaceAll("vehicle_cone_index_kpa: 310", "# no vci"));
+        Vehicle nv = VehicleLoader.load(TestConfig.source(), v.toString());
+        assertThatThrownBy(() -> new org.robustroute.robustness.BearingModel(TestConfig.settings()
+                .withBearingCriterion(org.robustroute.robustness.model.BearingCriterion.CONE_INDEX), nv))
+                .hasMessageStartingWith("vehicle 'radar-truck' has no vehicle_cone_index_kpa");
+    }
+
+    @Test
+    void coneIndexWithoutSourceIsRefused(@org.junit.jupiter.api.io.TempDir Path d) throws IOException {
+        org.robustroute.graph.ConfigSource cs = TestConfig.copyOfConfig(d);
+        Path soils = d.resolve("soils.yaml");
+        String text = Files.readString(soils);
+        int at = text.indexOf("      source:");
+        int end = text.indexOf("      points:", at);
+        Files.writeString(soils, text.substring(0, at) + text.substring(end));
+        assertThatThrownBy(() -> ModelSettings.load(cs)).hasMessage(soils + ": field 'soils.black-soil.cone_index."
+                + "source' is missing; name where the cone index points come from");
+    }
+
+    @Test
     void mellgrenPressureModelFromConfig() throws IOException {
         String text = Files.readString(TestConfig.root().resolve("config/vehicles/radar-truck.yaml"))
-                .replace("pressure_model: pca ", "pressure_model: mellgren ");
+                .replace("pressure_model: mmp ", "pressure_model: mellgren ");
         Vehicle v = VehicleLoader.load(TestConfig.source(), write("m.yaml", text).toString());
         // 24517 N per wheel / (0.55 m * 0.37 m) = 120.47 kPa over the tyre width
-        assertThat(v.contactPressure().pressureKpa()).isCloseTo(120.47, within(0.01));
-        assertThat(v.contactPressure().widthM()).isEqualTo(0.37);
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).pressureKpa()).isCloseTo(120.47, within(0.01));
+        assertThat(v.contactPressure(TestConfig.settings().mmp()).widthM()).isEqualTo(0.37);
     }
 
     @Test
