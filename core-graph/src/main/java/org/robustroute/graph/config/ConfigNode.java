@@ -159,7 +159,9 @@ public final class ConfigNode {
         // no range to name when the caller's constructor checks it
         String named = min == -Double.MAX_VALUE && max == Double.MAX_VALUE ? "" : " (" + range(min, max, unit) + ")";
         if (!v.isNumber()) {
-            throw error(key, "must be a number" + named + ", got '" + v.asText() + "'");
+            // a block scalar may span lines: the refusal quotes it on one
+            throw error(key, "must be a number" + named + ", got '" + v.asText().replaceAll("\\s+", " ").strip()
+                    + "'");
         }
         double d = v.asDouble();
         if (!Double.isFinite(d)) {
