@@ -17,7 +17,9 @@ public enum InputLimits {
     /** Largest decoded TIFF tile or strip, MiB. */
     TIFF_BLOCK_MB("robustroute.limit.tiffBlockMb", 256),
     /** Most nodes of one OSM way (the OSM API allows 2000). */
-    OSM_WAY_NODES("robustroute.limit.osmWayNodes", 100_000);
+    OSM_WAY_NODES("robustroute.limit.osmWayNodes", 100_000),
+    /** Largest decompressed size a PBF blob may claim, MiB (the PBF specification allows less than 32). */
+    PBF_BLOB_MB("robustroute.limit.pbfBlobMb", 32);
 
     private final String property;
     private final long dflt;

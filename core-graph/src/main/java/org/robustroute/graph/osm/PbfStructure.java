@@ -6,10 +6,13 @@ import java.nio.channels.FileChannel;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import org.robustroute.graph.DataException;
+import org.robustroute.graph.InputLimits;
 
 /**
  * Walks the block frame of a PBF file (4-byte length, BlobHeader, blob) without decoding the blocks, so that a
- * file cut short is refused: osmosis stops quietly at a short final block and would yield a partial network.
+ * file cut short is refused: osmosis stops quietly at a short final block and would yield a partial network. It
+ * also reads each blob's claimed decompressed size ({@code raw_size}), which osmosis allocates as one array
+ * before inflating: a damaged or hostile small file could otherwise claim gigabytes.
  */
 final class PbfStructure {
     /** Largest BlobHeader the PBF specification allows, bytes. */
@@ -17,6 +20,8 @@ final class PbfStructure {
     /** Largest blob the PBF specification allows, bytes. */
     private static final int MAX_BLOB_BYTES = 32 * 1024 * 1024;
     private static final String AGAIN = "download or export it again";
+    /** A blob without a (readable) raw_size field. */
+    private static final long NO_SIZE = Long.MIN_VALUE;
 
     private PbfStructure() {
     }
@@ -50,15 +55,87 @@ final class PbfStructure {
                 if (dataSize < 0 || dataSize > MAX_BLOB_BYTES) {
                     throw damaged(file, block, pos, "its header gives no valid data size");
                 }
-                pos += 4 + headerLen + dataSize;
-                if (pos > size) {
-                    throw truncated(file, block, pos - 4 - headerLen - dataSize, size);
+                if (pos + 4 + headerLen + dataSize > size) {
+                    throw truncated(file, block, pos, size);
                 }
+                checkRawSize(file, block, pos, rawSize(ch, pos + 4 + headerLen, dataSize));
+                pos += 4 + headerLen + dataSize;
                 block++;
             }
         } catch (IOException e) {
             throw new DataException("cannot read OSM file " + file + ": " + e.getMessage(), e);
         }
+    }
+
+    private static void checkRawSize(Path file, int block, long start, long rawSize) {
+        if (rawSize == NO_SIZE) {
+            return;
+        }
+        if (rawSize < 0) {
+            throw damaged(file, block, start, "its blob claims a negative decompressed size (" + rawSize + " bytes)");
+        }
+        if (rawSize > InputLimits.PBF_BLOB_MB.bytes()) {
+            throw InputLimits.PBF_BLOB_MB.exceeded("OSM file " + file + ": PBF block " + block + " at byte " + start
+                    + " claims " + InputLimits.mib(rawSize) + " once decompressed");
+        }
+    }
+
+    /**
+     * Reads field 2 (raw_size, an int32) of the Blob message of {@code length} bytes at {@code start}, skipping the
+     * data fields without reading them.
+     *
+     * @return the claimed size in bytes as osmosis' protobuf decoder sees it (an int32, so possibly negative), or
+     *     {@link #NO_SIZE} when the blob gives none or its message is malformed (osmosis then refuses the block)
+     */
+    private static long rawSize(FileChannel ch, long start, long length) throws IOException {
+        long end = start + length;
+        long[] at = {start};
+        long rawSize = NO_SIZE;
+        while (at[0] < end) {
+            long tag = varint(ch, at, end);
+            if (at[0] < 0) {
+                return NO_SIZE;
+            }
+            int wire = (int) (tag & 7);
+            if (wire == 0) {
+                long v = varint(ch, at, end);
+                if (at[0] < 0) {
+                    return NO_SIZE;
+                }
+                if (tag >>> 3 == 2) {
+                    rawSize = (int) v;
+                }
+            } else if (wire == 2) {
+                long n = varint(ch, at, end);
+                if (at[0] < 0 || n < 0 || n > end - at[0]) {
+                    return NO_SIZE;
+                }
+                at[0] += n;
+            } else {
+                return NO_SIZE;
+            }
+        }
+        return rawSize;
+    }
+
+    /**
+     * @return the varint at {@code at[0]}, which is advanced past it, or set to -1 when the varint runs past
+     *     {@code end} or is longer than 10 bytes
+     */
+    private static long varint(FileChannel ch, long[] at, long end) throws IOException {
+        ByteBuffer b = ByteBuffer.allocate((int) Math.min(10, end - at[0]));
+        readFully(ch, b, at[0]);
+        long v = 0;
+        for (int i = 0; i < b.capacity(); i++) {
+            int x = b.get(i) & 0xFF;
+            v |= (long) (x & 0x7F) << (7 * i);
+            if ((x & 0x80) == 0) {
+                at[0] += i + 1;
+                return v;
+            }
+        }
+        at[0] = -1;
+        return 0;
     }
 
     private static void readFully(FileChannel ch, ByteBuffer b, long pos) throws IOException {
