@@ -89,7 +89,7 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         RoutingConfig rc = RoutingConfig.load(cs);
         Graph g = graph.load();
         FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(g, pairs, seed, graph.file());
+        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(w, pairs, seed, graph.file());
         BenchJson.of("alternatives", "graph").with("nodes", g.nodeCount()).with("edges", g.edgeCount())
                 .with("pairs", queries.size()).with("seed", seed).print();
 

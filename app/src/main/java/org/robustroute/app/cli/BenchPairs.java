@@ -23,26 +23,42 @@ final class BenchPairs {
     private BenchPairs() {
     }
 
-    /** @return {@code count} random node pairs, as snaps at the source end of an outgoing edge of each node */
-    static List<Snap[]> random(Graph g, int count, long seed, Path graphFile) {
+    /**
+     * @return {@code count} random node pairs, as snaps at the source end of an outgoing edge of each node that the
+     * weighting leaves open (a node on a road closed to the vehicle, behind a barrier say, is drawn again: no route
+     * can start or end there, and its query would time only the failure)
+     */
+    static List<Snap[]> random(Weighting w, int count, long seed, Path graphFile) {
+        Graph g = w.graph();
         Random r = new Random(seed);
         List<Snap[]> out = new ArrayList<>();
         int tries = 0;
         while (out.size() < count) {
             if (++tries > 100 * count + 1000) {
-                throw new DataException("graph " + graphFile + " has too few nodes with outgoing edges for random "
-                        + "pairs");
+                throw new DataException("graph " + graphFile + " has too few nodes with open outgoing edges for"
+                        + " random pairs");
             }
-            int a = r.nextInt(g.nodeCount());
-            int b = r.nextInt(g.nodeCount());
-            // a turn-state copy of a junction is no place of its own: draw again
-            if (g.edgesFrom(a) == g.edgesFromEnd(a) || g.edgesFrom(b) == g.edgesFromEnd(b)
-                    || g.baseNode(a) != a || g.baseNode(b) != b) {
-                continue;
+            int a = openEdge(w, r.nextInt(g.nodeCount()));
+            int b = openEdge(w, r.nextInt(g.nodeCount()));
+            if (a >= 0 && b >= 0) {
+                out.add(new Snap[]{Snap.atSource(g, a), Snap.atSource(g, b)});
             }
-            out.add(new Snap[]{Snap.atSource(g, g.edgesFrom(a)), Snap.atSource(g, g.edgesFrom(b))});
         }
         return out;
+    }
+
+    /** @return the first outgoing edge of the node the weighting leaves open, or -1 (also for a turn-state copy) */
+    private static int openEdge(Weighting w, int node) {
+        Graph g = w.graph();
+        if (g.baseNode(node) != node) {
+            return -1; // a turn-state copy of a junction is no place of its own
+        }
+        for (int e = g.edgesFrom(node); e < g.edgesFromEnd(node); e++) {
+            if (Double.isFinite(w.weight(e))) {
+                return e;
+            }
+        }
+        return -1;
     }
 
     /**

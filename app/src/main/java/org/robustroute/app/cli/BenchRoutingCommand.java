@@ -105,7 +105,7 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         RuleVerdicts verdicts = new RuleVerdicts(g, VehicleLoader.load(cs, VehicleLoader.DEFAULT).roadRules());
         Weighting w = new RulesWeighting(new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh()),
                 verdicts);
-        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(g, pairs, seed, graph);
+        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(w, pairs, seed, graph);
         for (AlgorithmKind kind : AlgorithmKind.values()) {
             Router router = new Router(w, kind);
             for (int i = 0; i < Math.min(200, queries.size()); i++) {      // JIT warm-up

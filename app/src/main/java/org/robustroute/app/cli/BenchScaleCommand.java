@@ -212,7 +212,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
     private void queries(Graph g, Path file, ConfigSource cs, List<AlgorithmKind> kinds, BenchJson line) {
         RoutingConfig rc = RoutingConfig.load(cs);
         FastestWeighting w = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        List<Snap[]> q = BenchPairs.random(g, pairs, seed, file);
+        List<Snap[]> q = BenchPairs.random(w, pairs, seed, file);
         for (AlgorithmKind kind : kinds) {
             org.robustroute.graph.routing.RoutingAlgorithm alg = kind.create(w);
             Router router = new Router(w, alg);
