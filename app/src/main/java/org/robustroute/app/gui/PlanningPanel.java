@@ -1,9 +1,7 @@
 package org.robustroute.app.gui;
 
-import java.awt.Color;
 import java.awt.Component;
 import java.awt.Dimension;
-import java.awt.Font;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.GridLayout;
@@ -19,12 +17,9 @@ import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JScrollPane;
-import javax.swing.JTable;
 import javax.swing.JTextField;
 import javax.swing.JToggleButton;
-import javax.swing.ListSelectionModel;
 import javax.swing.SwingUtilities;
-import javax.swing.table.DefaultTableCellRenderer;
 import org.robustroute.app.gui.MapClicks.ClickMode;
 import org.robustroute.app.gui.map.LatLon;
 
@@ -52,10 +47,13 @@ final class PlanningPanel extends JPanel {
     private final JButton finishNoGo = new JButton("Close");
     private final JButton clearThreats = new JButton("Clear");
     private final JButton generate = new JButton("Generate");
-    private final RouteTableModel routeTableModel = new RouteTableModel();
-    private final JTable routeTable = new JTable(routeTableModel);
-    private final javax.swing.JEditorPane details = new javax.swing.JEditorPane("text/html", "");
-    private transient java.util.function.Consumer<LatLon> showOnMap = p -> { };
+    private final RouteTable routeTable = new RouteTable();
+    private final RouteDetailsPane details = new RouteDetailsPane();
+    /** Which route the last Generate made the default and why; cleared when its premises change. */
+    private final javax.swing.JTextArea defaultRoute = new javax.swing.JTextArea(2, 30);
+    /** The default route's path (identity: a re-planned or edited route is another path), or null. */
+    private transient org.robustroute.graph.routing.EdgePath defaultPath;
+    private String defaultReason;
     private final SimulationPanel simulation;
     private final transient RouteEditActions edits;
     private final TradeOffPanel tradeOff;
@@ -79,22 +77,22 @@ final class PlanningPanel extends JPanel {
         buildEndpoints();
         buildConditions();
         addFull(generate);
+        defaultRoute.setName("defaultRoute");
+        defaultRoute.setEditable(false);
+        defaultRoute.setFocusable(false);
+        defaultRoute.setLineWrap(true);
+        defaultRoute.setWrapStyleWord(true);
+        defaultRoute.setOpaque(false);
+        defaultRoute.setFont(new javax.swing.JLabel().getFont());
+        defaultRoute.setToolTipText("<html>The rule of <tt>route --weather</tt>: the fastest route whose success "
+                + "probability reaches<br>default_route.min_success_probability of config/robustness.yaml; "
+                + "else the most robust</html>");
+        addFull(defaultRoute);
         buildTable();
         addFull(tradeOff);
         addFull(edits.row());
         addFull(simulation);
-        details.setName("routeDetails");
-        details.setEditable(false);
-        details.putClientProperty(javax.swing.JEditorPane.HONOR_DISPLAY_PROPERTIES, Boolean.TRUE);
-        details.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
-        details.addHyperlinkListener(e -> {
-            if (e.getEventType() == javax.swing.event.HyperlinkEvent.EventType.ACTIVATED) {
-                followLink(e.getDescription());
-            }
-        });
-        JScrollPane detailsScroll = new JScrollPane(details);
-        detailsScroll.setPreferredSize(new Dimension(340, 190));
-        addFull(detailsScroll);
+        addFull(details);
         generate.setName("generate");
         generate.setMnemonic(java.awt.event.KeyEvent.VK_G);
         generate.setToolTipText("Plan the fastest route and its alternatives (Ctrl+G)");
@@ -179,34 +177,6 @@ final class PlanningPanel extends JPanel {
     }
 
     private void buildTable() {
-        routeTable.setName("routeTable");
-        routeTable.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
-        routeTable.setRowHeight(22);
-        routeTable.getColumnModel().getColumn(0).setMaxWidth(RouteTableModel.WIDTHS[0]);
-        for (int c = 1; c < RouteTableModel.WIDTHS.length; c++) {
-            routeTable.getColumnModel().getColumn(c).setPreferredWidth(RouteTableModel.WIDTHS[c]);
-            routeTable.getColumnModel().getColumn(c).setMinWidth(RouteTableModel.WIDTHS[c] * 3 / 4);
-        }
-        routeTable.setTableHeader(new javax.swing.table.JTableHeader(routeTable.getColumnModel()) {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public String getToolTipText(java.awt.event.MouseEvent e) {
-                int c = columnAtPoint(e.getPoint());
-                return c < 0 ? null : RouteTableModel.columnTip(routeTable.convertColumnIndexToModel(c));
-            }
-        });
-        routeTable.setDefaultRenderer(Color.class, new DefaultTableCellRenderer() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public Component getTableCellRendererComponent(JTable t, Object v, boolean sel, boolean focus, int r,
-                                                           int c) {
-                super.getTableCellRendererComponent(t, "", sel, focus, r, c);
-                setBackground((Color) v);
-                return this;
-            }
-        });
         routeTable.getSelectionModel().addListSelectionListener(e -> {
             if (!e.getValueIsAdjusting()) {
                 model.setSelectedIndex(routeTable.getSelectedRow());
@@ -284,23 +254,28 @@ final class PlanningPanel extends JPanel {
         generate.setEnabled(false);
         BackgroundTask.start("Generating routes", p -> {
             RoutePlanner rp = planner.get();
-            List<PlannedRoute> routes = rp.generate(s, d, p);
+            RoutePlanner.Generated routes = rp.generate(s, d, p);
             p.update("the front of time against success probability", -1, -1);
             return new Generated(routes, rp.front(s, d));
         }, g -> {
-            List<PlannedRoute> routes = g.routes;
+            List<PlannedRoute> routes = g.routes.routes();
             tradeOff.show(g.front);
             model.setRoutes(routes);
             simulation.setPenaltyMode(false);
             simulation.clearProgress();
+            int chosen = g.routes.defaultIndex();
+            defaultPath = chosen >= 0 ? routes.get(chosen).path() : null;
+            defaultReason = g.routes.defaultReason();
+            defaultRoute.setText(defaultReason == null ? "" : defaultReason);
             if (!routes.isEmpty()) {
-                model.setSelectedIndex(0);
+                model.setSelectedIndex(Math.max(chosen, 0));
             }
+            showDetails();
             afterGenerate.run();
         }, () -> generate.setEnabled(true), owner(), tasks);
     }
 
-    private record Generated(List<PlannedRoute> routes, List<RoutePlanner.FrontRoute> front) {
+    private record Generated(RoutePlanner.Generated routes, List<RoutePlanner.FrontRoute> front) {
     }
 
     /** @return the front of the last Generate (tests read it) */
@@ -320,11 +295,14 @@ final class PlanningPanel extends JPanel {
             destinationField.setText(model.destination() == null ? "" : model.destination().format());
         }
         if (c == PlanningModel.Change.ROUTES || c == PlanningModel.Change.GRAPH) {
-            routeTableModel.setRoutes(model.routes());
+            routeTable.setRoutes(model.routes());
         }
         if (c == PlanningModel.Change.GRAPH || c == PlanningModel.Change.ENDPOINTS
                 || c == PlanningModel.Change.CONDITIONS) {
             tradeOff.show(List.of());  // the front belongs to other end points or conditions
+            defaultPath = null;  // and so does the default route
+            defaultReason = null;
+            defaultRoute.setText("");
         }
         if (sel >= 0 && sel < model.routes().size()) {
             if (routeTable.getSelectedRow() != sel) {
@@ -338,33 +316,22 @@ final class PlanningPanel extends JPanel {
 
     /** Centres the map on a place when a "show on map" link of the details is followed. */
     void onShowOnMap(java.util.function.Consumer<LatLon> action) {
-        showOnMap = action;
-    }
-
-    private void followLink(String href) {
-        if (href != null && href.startsWith("show:")) {
-            showOnMap.accept(LatLon.parse(href.substring(5)));
-        }
+        details.onShowOnMap(action);
     }
 
     /** Shows a plain text in the details box (a clicked sample). */
     void setDetails(String text) {
-        setHtml(RouteDetailsHtml.escape(text).replace("\n", "<br>"));
-    }
-
-    private void setHtml(String body) {
-        details.setText("<html><body style='font-family: sans-serif; font-size: 11pt'>" + body + "</body></html>");
-        details.setCaretPosition(0);
+        details.setText(text);
     }
 
     /** @return the details as the operator reads them, without markup (tests read it) */
     String detailsText() {
-        try {
-            javax.swing.text.Document d = details.getDocument();
-            return d.getText(0, d.getLength()).strip();
-        } catch (javax.swing.text.BadLocationException e) {
-            throw new IllegalStateException(e);
-        }
+        return details.text();
+    }
+
+    /** @return which route the last Generate made the default and why, or "" (tests read it) */
+    String defaultRouteText() {
+        return defaultRoute.getText();
     }
 
     private void showDetails() {
@@ -373,7 +340,7 @@ final class PlanningPanel extends JPanel {
             setDetails(model.routes().isEmpty() ? "No routes yet." : "Select a route.");
             return;
         }
-        setHtml(RouteDetailsHtml.of(r));
+        details.show(r, r.path() == defaultPath ? defaultReason : null);
     }
 
     /** @return the vehicle names offered (tests read them) */

@@ -36,6 +36,15 @@ public record RobustnessView(double index, Map<String, Double> factors, String d
         return new RobustnessView(ri.value(), f, ri.describe(), ri, findings);
     }
 
+    /**
+     * @return the chance to arrive without being stopped by the ground, a slope or a threat (the product of the
+     * slope, bearing and exposure factors, {@link RobustnessIndex#successProbability()}), 0 .. 1; NaN for a view
+     * built by hand without its index
+     */
+    public double successProbability() {
+        return source == null ? Double.NaN : source.successProbability();
+    }
+
     /** @return the view of another index of the same route (a factor added), the findings kept */
     RobustnessView withIndex(RobustnessIndex ri) {
         return of(ri, findings);

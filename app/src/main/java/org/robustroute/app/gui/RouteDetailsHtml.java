@@ -13,13 +13,23 @@ final class RouteDetailsHtml {
     private RouteDetailsHtml() {
     }
 
-    /** @return the body HTML of the route's details */
-    static String of(PlannedRoute r) {
+    /**
+     * @param defaultReason why the route is the default of the last Generate, or null when it is not
+     * @return the body HTML of the route's details
+     */
+    static String of(PlannedRoute r, String defaultReason) {
         StringBuilder sb = new StringBuilder();
         sb.append(String.format(Locale.ROOT, "<b>Route %s</b>: %s, %.2f km, %d checkpoints", escape(r.label()),
                 RouteTableModel.formatMinutes(r.timeS()), r.lengthM() / 1000, r.checkpoints().size()));
+        if (defaultReason != null) {
+            sb.append("<br><i>").append(escape(defaultReason)).append("</i>");
+        }
         RobustnessView rob = r.robustness();
         if (rob != null) {
+            if (!Double.isNaN(rob.successProbability())) {
+                sb.append(String.format(Locale.ROOT, "<br><b>Success probability %.3f</b>: the chance to arrive "
+                        + "without being stopped by soft ground, a slope or a threat.", rob.successProbability()));
+            }
             sb.append(String.format(Locale.ROOT, "<br>Robustness index %.2f (0 fragile, 1 robust)%s.", rob.index(),
                     r.stale() ? ", with the re-route factor of an older simulation" : ""));
             List<RouteFindings.Finding> findings = new java.util.ArrayList<>(rob.findings());

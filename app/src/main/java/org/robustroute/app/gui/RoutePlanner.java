@@ -14,6 +14,7 @@ import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.robustness.ConditionsWeighting;
+import org.robustroute.robustness.index.RobustEnoughRoute;
 import org.robustroute.robustness.index.RobustnessIndex;
 import org.robustroute.robustness.index.RouteRobustness;
 import org.robustroute.graph.alt.AlternativeParams;
@@ -116,11 +117,45 @@ public final class RoutePlanner {
     }
 
     /**
-     * Generates the routes listed for start and destination.
+     * What Generate lists: the alternatives and, under conditions, the default route.
      *
-     * @return routes labelled A, B, ... in the order found (fastest first)
+     * @param routes       the listed routes, labelled A, B, ... (fastest first; the default route added last when
+     *                     it is none of the alternatives)
+     * @param defaultIndex index of the default route in {@code routes}, -1 without conditions (plain fastest
+     *                     routing: route A)
+     * @param choice       the choice of the default route, with its target and candidates; null without conditions
      */
-    public List<PlannedRoute> generate(LatLon start, LatLon destination, Progress progress) {
+    public record Generated(List<PlannedRoute> routes, int defaultIndex, RobustEnoughRoute.Choice choice) {
+        public Generated {
+            routes = List.copyOf(routes);
+        }
+
+        /** @return which route is the default and why, in words; null without conditions */
+        public String defaultReason() {
+            if (choice == null) {
+                return null;
+            }
+            String label = routes.get(defaultIndex).label();
+            double p = choice.chosen().successProbability();
+            if (!choice.reachesTarget()) {
+                return String.format(Locale.ROOT, "Default: route %s, the most robust: no route reaches success "
+                        + "%.2f (best %.3f).", label, choice.target(), p);
+            }
+            return choice.chosen() == choice.candidates().get(0)
+                    ? String.format(Locale.ROOT, "Default: route %s, the fastest route; its success %.3f reaches "
+                            + "%.2f.", label, p, choice.target())
+                    : String.format(Locale.ROOT, "Default: route %s, the fastest route with success \u2265 %.2f "
+                            + "(%.3f); the faster ones are less likely to arrive.", label, choice.target(), p);
+        }
+    }
+
+    /**
+     * Generates the routes listed for start and destination. Under conditions the default route is chosen by the
+     * rule of {@code route --weather} ({@link RobustEnoughRoute#choose}: the fastest route whose success probability
+     * reaches {@code default_route.min_success_probability} of {@code config/robustness.yaml}, else the most
+     * robust); it is added to the list when it is none of the alternatives.
+     */
+    public Generated generate(LatLon start, LatLon destination, Progress progress) {
         progress.update("searching the fastest route and its alternatives", -1, -1);
         Snap s = snap(start, "start");
         Snap d = snap(destination, "destination");
@@ -141,7 +176,39 @@ public final class RoutePlanner {
             out.add(new PlannedRoute(RouteColours.label(i), RouteColours.colour(i), cps, a.path(),
                     robustness(a.path()), null, false));
         }
-        return out;
+        if (!(weighting instanceof ConditionsWeighting cw)) {
+            return new Generated(out, -1, null);
+        }
+        progress.update("choosing the default route: robust enough, else the most robust", -1, -1);
+        RobustEnoughRoute.Choice choice = RobustEnoughRoute.choose(cw, s, d);
+        progress.checkCancelled();
+        if (choice == null) {
+            return new Generated(out, -1, null);
+        }
+        EdgePath chosen = choice.chosen().path();
+        for (int k = 0; k < out.size(); k++) {
+            if (java.util.Arrays.equals(out.get(k).path().edges(), chosen.edges())) {
+                return new Generated(out, k, choice);
+            }
+        }
+        int i = out.size();
+        RobustnessIndex ri = choice.chosen().index();
+        out.add(new PlannedRoute(RouteColours.label(i), RouteColours.colour(i), followingCheckpoints(start, chosen,
+                destination), chosen, RobustnessView.of(ri, RouteFindings.of(ri, cw)), null, false));
+        return new Generated(out, i, choice);
+    }
+
+    /** @return start, three nodes along the path and destination: re-planning through them follows the path */
+    private List<LatLon> followingCheckpoints(LatLon start, EdgePath path, LatLon destination) {
+        int[] nodes = path.nodes();
+        List<LatLon> cps = new ArrayList<>();
+        cps.add(start);
+        for (int q = 1; q <= 3 && nodes.length > 4; q++) {
+            int n = nodes[nodes.length * q / 4];
+            cps.add(new LatLon(graph.lat(n), graph.lon(n)));
+        }
+        cps.add(destination);
+        return cps;
     }
 
     /**
@@ -173,15 +240,7 @@ public final class RoutePlanner {
         }
         List<FrontRoute> out = new ArrayList<>();
         for (ParetoRoute p : new ParetoRoutes(rw).front(snap(start, "start"), snap(destination, "destination"))) {
-            int[] nodes = p.path().nodes();
-            List<LatLon> cps = new ArrayList<>();
-            cps.add(start);
-            for (int q = 1; q <= 3 && nodes.length > 4; q++) {
-                int n = nodes[nodes.length * q / 4];
-                cps.add(new LatLon(graph.lat(n), graph.lon(n)));
-            }
-            cps.add(destination);
-            out.add(new FrontRoute(p, cps, robustness(p.path())));
+            out.add(new FrontRoute(p, followingCheckpoints(start, p.path(), destination), robustness(p.path())));
         }
         return out;
     }

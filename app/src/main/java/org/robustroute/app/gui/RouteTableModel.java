@@ -5,16 +5,20 @@ import java.util.List;
 import java.util.Locale;
 import javax.swing.table.AbstractTableModel;
 
-/** Columns of the route list: colour, label, time, length, robustness index, simulation state. */
+/**
+ * Columns of the route list: colour, label, time, length, success probability, robustness index, simulation state.
+ */
 public final class RouteTableModel extends AbstractTableModel {
     private static final long serialVersionUID = 1L;
-    private static final String[] COLUMNS = {"", "Route", "Time", "Length", "Index", "Roadblocks"};
+    private static final String[] COLUMNS = {"", "Route", "Time", "Length", "Success", "Index", "Roadblocks"};
     private static final String[] TIPS = {"Colour of the route on the map", "Label of the route",
         "Travel time under the current conditions", "Length of the route",
+        "Success probability: the chance to arrive without being stopped by soft ground, a slope or a threat"
+            + " (0 to 1; slope x bearing x exposure)",
         "Robustness index: 0 (fragile) to 1 (robust), the factors in the details below",
         "Roadblock simulation: median extra time of a detour, and how many blocks cut the route"};
     /** Preferred column widths, pixels. */
-    static final int[] WIDTHS = {22, 46, 70, 64, 50, 150};
+    static final int[] WIDTHS = {22, 46, 64, 60, 56, 46, 130};
     private transient List<PlannedRoute> routes = List.of();
 
     /** Replaces the rows. */
@@ -56,9 +60,16 @@ public final class RouteTableModel extends AbstractTableModel {
             case 1 -> r.label();
             case 2 -> formatMinutes(r.timeS());
             case 3 -> String.format(Locale.ROOT, "%.1f km", r.lengthM() / 1000);
-            case 4 -> r.robustness() == null ? "-" : String.format(Locale.ROOT, "%.2f", r.robustness().index());
+            case 4 -> formatSuccess(r.robustness());
+            case 5 -> r.robustness() == null ? "-" : String.format(Locale.ROOT, "%.2f", r.robustness().index());
             default -> simulationText(r);
         };
+    }
+
+    /** @return the success probability with three decimals (as the CLI prints it), "-" when not computed */
+    static String formatSuccess(RobustnessView r) {
+        return r == null || Double.isNaN(r.successProbability()) ? "-"
+                : String.format(Locale.ROOT, "%.3f", r.successProbability());
     }
 
     static String formatMinutes(double seconds) {

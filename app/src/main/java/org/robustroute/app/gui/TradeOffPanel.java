@@ -51,10 +51,12 @@ final class TradeOffPanel extends JPanel {
         time.setNumberFormatOverride(new java.text.DecimalFormat("0.0"));
         time.setAutoRangeMinimumSize(1.0);
         time.setAutoRangeIncludesZero(false);
-        NumberAxis chance = (NumberAxis) plot.getRangeAxis();
+        // a probability: the axis never runs past 0 or 1, whatever margin auto-ranging would add
+        NumberAxis chance = new ProbabilityAxis("Success probability");
         chance.setNumberFormatOverride(new java.text.DecimalFormat("0.00"));
         chance.setAutoRangeMinimumSize(0.1);
         chance.setAutoRangeIncludesZero(false);
+        plot.setRangeAxis(chance);
         XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, true);
         r.setSeriesPaint(0, new Color(0x1565C0));
         r.setDefaultToolTipGenerator((data, s, i) -> tooltip(points.get(i)));
@@ -85,7 +87,9 @@ final class TradeOffPanel extends JPanel {
     /** Shows the front, fastest first. */
     void show(List<RoutePlanner.FrontRoute> routes) {
         front = List.copyOf(routes);
-        points = front.stream().map(f -> new Point(f.route().timeS(), f.route().probability(), f.kind())).toList();
+        // the exact success probability (ground units), as the route list shows it, not the search's estimate
+        points = front.stream().map(f -> new Point(f.route().timeS(), f.robustness() == null
+                ? f.route().probability() : f.robustness().successProbability(), f.kind())).toList();
         series.clear();
         for (Point p : points) {
             series.add(p.timeS() / 60, p.probability());
@@ -105,6 +109,32 @@ final class TradeOffPanel extends JPanel {
     /** @return the chart panel (tests click it) */
     ChartPanel chartPanel() {
         return chartPanel;
+    }
+
+    /** A number axis whose range, automatic or set, is clipped to [0, 1]. */
+    static final class ProbabilityAxis extends NumberAxis {
+        private static final long serialVersionUID = 1L;
+
+        ProbabilityAxis(String label) {
+            super(label);
+        }
+
+        @Override
+        public void setRange(org.jfree.data.Range range, boolean turnOffAutoRange, boolean notify) {
+            super.setRange(clip(range), turnOffAutoRange, notify);
+        }
+
+        /** @return the range within [0, 1], at least {@link #getAutoRangeMinimumSize()} wide */
+        org.jfree.data.Range clip(org.jfree.data.Range r) {
+            double width = Math.min(1, Math.max(r.getLength(), getAutoRangeMinimumSize()));
+            double lo = Math.max(0, r.getLowerBound());
+            double hi = Math.min(1, r.getUpperBound());
+            if (hi - lo < width) {  // widen inside [0, 1]: downwards at the top, upwards at the bottom
+                lo = Math.max(0, hi - width);
+                hi = Math.min(1, lo + width);
+            }
+            return new org.jfree.data.Range(lo, hi);
+        }
     }
 
     static String tooltip(Point p) {

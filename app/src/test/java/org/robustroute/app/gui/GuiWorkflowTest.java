@@ -273,12 +273,26 @@ class GuiWorkflowTest {
                         .isNotEqualTo(routes.get(0).path().edges());
             }
         }
+        // the success probability column: each route scored again here with the robustness module, as the CLI does
+        org.robustroute.robustness.ConditionsWeighting cw = referenceWeighting();
+        for (int i = 0; i < GENERATED_ROUTES; i++) {
+            double p = org.robustroute.robustness.index.RouteRobustness.evaluate(routes.get(i).path(), cw)
+                    .successProbability();
+            assertThat(table.valueAt(org.assertj.swing.data.TableCell.row(i).column(4)))
+                    .isEqualTo(String.format(java.util.Locale.ROOT, "%.3f", p));
+        }
+        assertThat(RouteTableModel.columnTip(4)).startsWith("Success probability: the chance to arrive");
+        // the default route by the rule of route --weather: in dry summer route A, the fastest, reaches 0.90
+        String pA = table.valueAt(org.assertj.swing.data.TableCell.row(0).column(4));
+        assertThat(GuiActionRunner.execute(() -> frame.planningPanel().defaultRouteText()))
+                .isEqualTo("Default: route A, the fastest route; its success " + pA + " reaches 0.90.");
         PlannedRoute a = routes.get(0);
         // crossing the river from Heinersreuth to Bindlach is several kilometres
         assertThat(a.lengthM()).isBetween(6_000.0, 25_000.0);
         String details = GuiActionRunner.execute(() -> frame.detailsText());
         assertThat(details).startsWith("Route A: " + String.format(java.util.Locale.ROOT, "%.1f min, %.2f km",
-                a.timeS() / 60, a.lengthM() / 1000));
+                a.timeS() / 60, a.lengthM() / 1000)).contains("Default: route A, the fastest route")
+                .contains("Success probability " + pA + ": the chance to arrive without being stopped");
         // plain words: what could stop the vehicle, no internal ids or rule names
         assertThat(details).contains("Steep ground (100 % chance to pass): no slope on this route is too steep",
                 "Soft ground", "Threats (100 % chance to pass): no threat sees the route")
@@ -309,6 +323,17 @@ class GuiWorkflowTest {
         awaitIdle(120_000);
         java.util.List<RoutePlanner.FrontRoute> front = GuiActionRunner.execute(() -> frame.planningPanel().front());
         assertThat(front.size()).as("routes on the front with a radar beside the road").isGreaterThan(1);
+        // the default route is the one the CLI's rule picks, computed here on the test's own copy of the graph
+        org.robustroute.robustness.index.RobustEnoughRoute.Choice rule = referenceChoice();
+        PlannedRoute chosen = GuiActionRunner.execute(() -> frame.model().selectedRoute());
+        assertThat(chosen.path().edges()).as("default route selected after Generate")
+                .isEqualTo(rule.chosen().path().edges());
+        String reason = GuiActionRunner.execute(() -> frame.planningPanel().defaultRouteText());
+        assertThat(reason).startsWith("Default: route " + chosen.label() + ", ")
+                .contains(String.format(java.util.Locale.ROOT, "%.3f", rule.chosen().successProbability()))
+                .contains(rule.reachesTarget() ? "reach" : "no route reaches success 0.90");
+        assertThat(GuiActionRunner.execute(() -> frame.detailsText())).contains(reason);
+        GuiTestSupport.screenshot(frame, "11a-default-route-under-threats");
         for (int i = 1; i < front.size(); i++) {
             assertThat(front.get(i).route().timeS()).isGreaterThan(front.get(i - 1).route().timeS());
             assertThat(front.get(i).route().probability()).isGreaterThan(front.get(i - 1).route().probability());
@@ -397,7 +422,7 @@ class GuiWorkflowTest {
         double[] finiteA = simulatedA.simulation().samples().stream().filter(x -> !x.isCut())
                 .mapToDouble(SimulationView.Sample::penaltyS).sorted().toArray();
         long cutA = simulatedA.simulation().samples().stream().filter(SimulationView.Sample::isCut).count();
-        assertThat(window.table("routeTable").valueAt(org.assertj.swing.data.TableCell.row(0).column(5)))
+        assertThat(window.table("routeTable").valueAt(org.assertj.swing.data.TableCell.row(0).column(6)))
                 .isEqualTo(String.format(java.util.Locale.ROOT, "+%.1f min", finiteA[finiteA.length / 2] / 60)
                         + (cutA > 0 ? ", " + cutA + " cut" : ""));
         // the legend explains the penalty colours: the scale up to the worst finite penalty of all routes, and cut
@@ -599,6 +624,25 @@ class GuiWorkflowTest {
         window.menuItem("undo").click();
         window.table("routeTable").requireRowCount(n + 1);
         assertThat(GuiActionRunner.execute(() -> frame.model().routes().get(n).label())).isEqualTo("Scout");
+    }
+
+    /** @return the conditions weighting of the window's conditions over the test's own copy of the graph */
+    private org.robustroute.robustness.ConditionsWeighting referenceWeighting() {
+        org.robustroute.robustness.Conditions c = GuiActionRunner.execute(() -> frame.conditions());
+        return new org.robustroute.robustness.ConditionsWeighting(graph, RoadConfig.load(
+                new org.robustroute.graph.ConfigSource(config)), c);
+    }
+
+    /** @return the default route of START to DESTINATION by the rule of {@code route --weather} */
+    private org.robustroute.robustness.index.RobustEnoughRoute.Choice referenceChoice() {
+        org.robustroute.robustness.ConditionsWeighting cw = referenceWeighting();
+        LocationIndex index = new LocationIndex(graph);
+        double maxM = org.robustroute.graph.routing.RoutingConfig.load(new org.robustroute.graph.ConfigSource(config))
+                .snapMaxDistanceM();
+        java.util.function.IntPredicate open = e -> cw.weight(e) < Double.POSITIVE_INFINITY;
+        return org.robustroute.robustness.index.RobustEnoughRoute.choose(cw,
+                index.snap(START.lat(), START.lon(), maxM, open),
+                index.snap(DESTINATION.lat(), DESTINATION.lon(), maxM, open));
     }
 
     /** @return a point of route i at least 40 px (in the current view) from every other route */
