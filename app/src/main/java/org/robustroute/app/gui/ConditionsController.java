@@ -35,13 +35,17 @@ final class ConditionsController {
     private final PlanningModel model;
     private final TaskPanel tasks;
     private final List<Runnable> listeners = new CopyOnWriteArrayList<>();
+    private final UndoHistory history;
     private WeightingFactory weightings;
 
-    ConditionsController(Window parent, ConfigSource config, PlanningModel model, TaskPanel tasks) {
+    ConditionsController(Window parent, ConfigSource config, PlanningModel model, TaskPanel tasks,
+                         UndoHistory history) {
         this.parent = parent;
         this.config = config;
         this.model = model;
         this.tasks = tasks;
+        this.history = history;
+        history.bindConditions(this::conditions, this::putInForce);
         this.weightings = initialWeightings(config);
     }
 
@@ -80,17 +84,19 @@ final class ConditionsController {
     }
 
     /**
-     * Puts new conditions in force: every listed route is planned again through its checkpoints and its
-     * simulation is marked stale.
+     * Puts new conditions in force as one undo step: every listed route is planned again through its checkpoints
+     * and its simulation is marked stale.
      */
     void setConditions(Conditions c) {
         if (!(weightings instanceof ConditionsWeightingFactory cf)) {
             return;
         }
-        weightings = cf.with(c);
-        listeners.forEach(Runnable::run);
-        model.conditionsChanged();
-        replan();
+        history.step(() -> {
+            weightings = cf.with(c);
+            listeners.forEach(Runnable::run);
+            model.conditionsChanged();
+            replan();
+        });
     }
 
     /**
@@ -161,9 +167,11 @@ final class ConditionsController {
             return new Replanned(out, dropped);
         }, res -> {
             if (model.routes() != staleRoutes) {
+                history.replaced(staleRoutes, List.copyOf(res.routes));  // for a redo of the undone change
                 return;  // the operator changed the routes meanwhile; theirs win
             }
             model.setRoutes(res.routes);
+            history.replaced(staleRoutes, model.routes());
             if (!res.dropped.isEmpty()) {
                 ErrorDialogs.advise(parent, "Re-planning", "These routes cannot be driven under the new conditions "
                         + "and were removed: " + String.join("; ", res.dropped));

@@ -80,7 +80,8 @@ public final class MainFrame extends JFrame {
         setDefaultCloseOperation(WindowConstants.DO_NOTHING_ON_CLOSE);
         map.setName("mapView");
         MapMover mover = MapMover.install(map);
-        conditions = new ConditionsController(this, config, model, tasks);
+        UndoHistory history = new UndoHistory(model);
+        conditions = new ConditionsController(this, config, model, tasks, history);
         routesLayer = new RoutesLayer(model);
         threatsLayer = new ThreatsLayer(() -> conditions.conditions() == null ? null
                 : conditions.conditions().threats());
@@ -88,11 +89,12 @@ public final class MainFrame extends JFrame {
         legendLayer = new LegendLayer(model, routesLayer, map::layers);
         terrain = new TerrainLayers(map, tasks, this);
         simulation = new SimulationPanel(model, conditions, routesLayer, tasks);
-        edits = new RouteEditActions(model, conditions, tasks, () -> this);
+        edits = new RouteEditActions(model, conditions, tasks, () -> this, history);
         editor = new RouteEditor(map, markersLayer, edits::editorChanged);
-        MapClicks clicks = new MapClicks(map, mover, model, conditions, markersLayer, threatsLayer, editor,
+        MapClicks clicks = new MapClicks(map, mover, model, conditions, history, markersLayer, threatsLayer, editor,
                 this::showDetailsText);
-        planning = new PlanningPanel(model, conditions, clicks, edits, simulation, tasks, this::zoomToRoutes);
+        planning = new PlanningPanel(model, conditions, history, clicks, edits, simulation, tasks,
+                this::zoomToRoutes);
         edits.addActiveListener(on -> {
             if (on) {
                 clicks.setMode(MapClicks.ClickMode.NONE);
@@ -288,19 +290,7 @@ public final class MainFrame extends JFrame {
 
     /** Zooms the map to the listed routes with the start and destination pins. */
     void zoomToRoutes() {
-        BBox b = BBox.empty();
-        for (PlannedRoute r : model.routes()) {
-            double[][] pl = r.path().polyline();
-            for (int i = 0; i < pl[0].length; i++) {
-                b = b.extend(pl[0][i], pl[1][i]);
-            }
-        }
-        for (org.robustroute.app.gui.map.LatLon p : new org.robustroute.app.gui.map.LatLon[]{model.start(),
-            model.destination()}) {
-            if (p != null && !b.isEmpty()) {
-                b = b.extend(p.lat(), p.lon());
-            }
-        }
+        BBox b = model.routesBounds();
         if (!b.isEmpty()) {
             map.zoomTo(b, ROUTES_MARGIN_PX);
         }

@@ -33,6 +33,7 @@ final class MapClicks {
     private final MapMover mover;
     private final PlanningModel model;
     private final ConditionsController conditions;
+    private final UndoHistory history;
     private final MarkersLayer markers;
     private final ThreatsLayer threats;
     private final RouteEditor editor;
@@ -44,8 +45,9 @@ final class MapClicks {
     /**
      * @param details shows a text in the route details box
      */
-    MapClicks(MapView map, MapMover mover, PlanningModel model, ConditionsController conditions, MarkersLayer markers,
-              ThreatsLayer threats, RouteEditor editor, Consumer<String> details) {
+    MapClicks(MapView map, MapMover mover, PlanningModel model, ConditionsController conditions, UndoHistory history,
+              MarkersLayer markers, ThreatsLayer threats, RouteEditor editor, Consumer<String> details) {
+        this.history = history;
         this.map = map;
         this.mover = mover;
         this.model = model;
@@ -125,11 +127,11 @@ final class MapClicks {
         }
         switch (mode) {
             case START -> {
-                model.setStart(p);
+                history.step(() -> model.setStart(p));
                 setMode(model.destination() == null ? ClickMode.DESTINATION : ClickMode.NONE);
             }
             case DESTINATION -> {
-                model.setDestination(p);
+                history.step(() -> model.setDestination(p));
                 setMode(ClickMode.NONE);
             }
             case THREAT -> {

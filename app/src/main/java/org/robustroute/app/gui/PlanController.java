@@ -17,6 +17,8 @@ import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.config.VehicleLoader;
+import org.robustroute.robustness.sim.SimulationConfig;
+import org.robustroute.robustness.sim.SimulationSettings;
 import org.robustroute.graph.util.Checksums;
 
 /**
@@ -60,6 +62,7 @@ final class PlanController {
                 revision++;
             }
         });
+        simulation.onSettingsChanged(() -> revision++);  // the settings are part of the plan
     }
 
     /** Runs after the recent plans changed (the menu lists them again). */
@@ -165,8 +168,12 @@ final class PlanController {
     void write(Path file, Runnable then) {
         Plan plan = capture();
         long at = revision;
+        SimulationSettings chosen = simulation.settingsOverride();
+        org.robustroute.graph.ConfigSource cs = conditions.config();
         BackgroundTask.start("Saving plan " + file.getFileName(), p -> {
-            PlanFile.write(plan, file);
+            // the settings in force: the dialog's, else config/simulation.yaml's (read here, off the event thread)
+            PlanFile.write(plan.withSimulation(Plan.Simulation.of(chosen != null ? chosen : SimulationConfig.load(cs))),
+                    file);
             return file;
         }, f -> {
             planFile = f;
@@ -192,7 +199,7 @@ final class PlanController {
         }
         return new Plan(frame.graphFile().toAbsolutePath(), frame.graphSha256(), model.start(), model.destination(),
                 c == null ? null : c.vehicle().name(), c == null ? null : c.weather(),
-                c == null ? org.robustroute.robustness.exposure.Threats.NONE : c.threats(), simulated, routes);
+                c == null ? org.robustroute.robustness.exposure.Threats.NONE : c.threats(), simulated, null, routes);
     }
 
     /** Asks for a plan file and opens it (after the unsaved-changes question). */
@@ -240,6 +247,9 @@ final class PlanController {
                     c = c.withVehicle(VehicleLoader.load(conditions.config(), plan.vehicle()));
                 }
             }
+            // a version 1 plan has no simulation settings: those in force stay
+            SimulationSettings sim = plan.simulation() == null ? null
+                    : plan.simulation().over(SimulationConfig.load(conditions.config()));
             RoutePlanner planner = conditions.plannerFor(g, lookup, c).get();
             List<PlannedRoute> routes = new ArrayList<>();
             for (int i = 0; i < plan.routes().size(); i++) {
@@ -249,12 +259,12 @@ final class PlanController {
                 routes.add(new PlannedRoute(r.label(), new java.awt.Color(r.colourRgb()), r.checkpoints(), path,
                         planner.robustness(path), null, false));
             }
-            return new Opened(plan, g, lookup, sha, reuse, c, routes);
+            return new Opened(plan, g, lookup, sha, reuse, c, sim, routes);
         }, o -> shown(file, o), null, frame, tasks);
     }
 
     private record Opened(Plan plan, Graph graph, LocationIndex lookup, String sha, boolean reused,
-                          Conditions conditions, List<PlannedRoute> routes) {
+                          Conditions conditions, SimulationSettings simulation, List<PlannedRoute> routes) {
     }
 
     private void shown(Path file, Opened o) {
@@ -263,6 +273,9 @@ final class PlanController {
         }
         if (o.conditions != null) {
             conditions.putInForce(o.conditions);
+        }
+        if (o.simulation != null) {
+            simulation.useSettings(o.simulation);
         }
         model.setStart(o.plan.start());
         model.setDestination(o.plan.destination());

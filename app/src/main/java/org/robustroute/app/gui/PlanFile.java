@@ -22,9 +22,10 @@ import org.robustroute.robustness.exposure.ThreatKind;
 import org.robustroute.robustness.exposure.ThreatZone;
 import org.robustroute.robustness.exposure.Threats;
 import org.robustroute.robustness.model.Wetness;
+import org.robustroute.robustness.sim.PenaltyModel;
 
 /**
- * Reads and writes plan files ({@code .rrplan}): JSON of this form (version 1), units in the key names.
+ * Reads and writes plan files ({@code .rrplan}): JSON of this form (version 2), units in the key names.
  * <pre>
  * {
  *   "format": "robustroute-plan", "version": 1,
@@ -38,11 +39,14 @@ import org.robustroute.robustness.model.Wetness;
  *               "zones": [{"name": "no-go 1", "mode": "no_go", "penalty_s_per_s": 0,
  *                          "rings": [[[50.0, 11.5], [50.01, 11.5], [50.01, 11.51]]]}]},
  *   "simulated": true,
+ *   "simulation": {"spacing_m": 50, "random_points": 0, "random_seed": 42, "radius_m": 30, "tolerance_s": 900,
+ *                  "model": "discovered"},
  *   "routes": [{"label": "A", "colour": "#1e88e5", "checkpoints": [{"lat": 49.995, "lon": 11.493}, ...]}]
  * }
  * </pre>
- * "start", "destination", "vehicle" and "weather" may be null. A reader refuses another format or version and
- * names the field of anything missing or malformed.
+ * "start", "destination", "vehicle" and "weather" may be null. Version 1 is the same without "simulation" (the
+ * settings were not stored); it is still read. A reader refuses another format or a newer version and names the
+ * field of anything missing or malformed.
  */
 final class PlanFile {
     /** The extension of plan files, without the dot. */
@@ -104,6 +108,14 @@ final class PlanFile {
             }
         }
         root.put("simulated", plan.simulated());
+        Plan.Simulation sim = plan.simulation();
+        if (sim == null) {
+            root.putNull("simulation");
+        } else {
+            root.putObject("simulation").put("spacing_m", sim.spacingM()).put("random_points", sim.randomPoints())
+                    .put("random_seed", sim.seed()).put("radius_m", sim.radiusM()).put("tolerance_s", sim.toleranceS())
+                    .put("model", sim.model().cliName());
+        }
         ArrayNode routes = root.putArray("routes");
         for (Plan.Route r : plan.routes()) {
             ObjectNode rn = routes.addObject();
@@ -152,10 +164,12 @@ final class PlanFile {
             throw new DataException("file " + file + " is not a RobustRoute plan (no \"format\": \"" + FORMAT
                     + "\"): open a .rrplan file saved by RobustRoute");
         }
-        int version = root.path("version").asInt(-1);
-        if (version != Plan.VERSION) {
-            throw new DataException("plan file " + file + ": unexpected version " + root.path("version")
-                    + ", this program reads version " + Plan.VERSION + "; save the plan again with this version");
+        JsonNode v = root.path("version");
+        int version = v.isInt() ? v.asInt() : -1;
+        if (version < Plan.OLDEST_VERSION || version > Plan.VERSION) {
+            throw new DataException("plan file " + file + ": unexpected version " + v + ", this program reads "
+                    + "versions " + Plan.OLDEST_VERSION + " to " + Plan.VERSION + "; open it with the RobustRoute "
+                    + "that saved it, or save the plan again");
         }
         JsonNode graph = r.object(root, "graph");
         Path graphFile = Path.of(r.text(graph, "graph.path"));
@@ -197,8 +211,36 @@ final class PlanFile {
             }
             routes.add(new Plan.Route(r.text(rn, at + ".label"), Integer.parseInt(colour.substring(1), 16), cps));
         }
+        Plan.Simulation sim = version >= 2 && !root.path("simulation").isNull()
+                ? readSimulation(r, r.object(root, "simulation")) : null;
         return new Plan(graphFile, sha, start, destination, vehicle, weather, threats,
-                root.path("simulated").asBoolean(false), routes);
+                root.path("simulated").asBoolean(false), sim, routes);
+    }
+
+    private static Plan.Simulation readSimulation(Reader r, JsonNode s) {
+        double spacing = r.number(s, "simulation.spacing_m");
+        if (!(spacing > 0) || Double.isInfinite(spacing)) {
+            throw r.bad("simulation.spacing_m", spacing + " m is not allowed; use a positive distance");
+        }
+        JsonNode points = s.path("random_points");
+        if (!points.isInt() || points.asInt() < 0) {
+            throw r.bad("simulation.random_points", points.isMissingNode() ? "missing"
+                    : points + " is not allowed; use a whole number 0 or more");
+        }
+        JsonNode seed = s.path("random_seed");
+        if (!seed.isIntegralNumber() || !seed.canConvertToLong()) {
+            throw r.bad("simulation.random_seed", seed.isMissingNode() ? "missing" : seed + " is not a whole number");
+        }
+        double radius = r.notNegative(s, "simulation.radius_m");
+        double tolerance = r.notNegative(s, "simulation.tolerance_s");
+        String model = r.text(s, "simulation.model");
+        PenaltyModel m;
+        try {
+            m = PenaltyModel.parse(model);
+        } catch (IllegalArgumentException e) {
+            throw r.bad("simulation.model", e.getMessage());
+        }
+        return new Plan.Simulation(spacing, points.asInt(), seed.asLong(), radius, tolerance, m);
     }
 
     private static Threats readThreats(Reader r, JsonNode t) {
@@ -289,6 +331,14 @@ final class PlanFile {
                 throw bad(field, n.isMissingNode() ? "missing" : "expected a number, found " + n);
             }
             return n.asDouble();
+        }
+
+        double notNegative(JsonNode parent, String field) {
+            double x = number(parent, field);
+            if (!(x >= 0) || Double.isInfinite(x)) {
+                throw bad(field, x + " is not allowed; use 0 or more");
+            }
+            return x;
         }
 
         LatLon point(JsonNode n, String field) {

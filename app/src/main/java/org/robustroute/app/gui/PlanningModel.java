@@ -107,6 +107,23 @@ public final class PlanningModel {
         fire(Change.CONDITIONS);
     }
 
+    /** @return the box around the listed routes and, when there are routes, the start and destination pins */
+    public org.robustroute.graph.BBox routesBounds() {
+        org.robustroute.graph.BBox b = org.robustroute.graph.BBox.empty();
+        for (PlannedRoute r : routes) {
+            double[][] pl = r.path().polyline();
+            for (int i = 0; i < pl[0].length; i++) {
+                b = b.extend(pl[0][i], pl[1][i]);
+            }
+        }
+        for (LatLon p : new LatLon[]{start, destination}) {
+            if (p != null && !b.isEmpty()) {
+                b = b.extend(p.lat(), p.lon());
+            }
+        }
+        return b;
+    }
+
     /** @return index of the selected route, -1 when none */
     public int selectedIndex() {
         return selected;

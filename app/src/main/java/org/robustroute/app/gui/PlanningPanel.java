@@ -34,6 +34,7 @@ final class PlanningPanel extends JPanel {
     private final transient PlanningModel model;
     private final transient ConditionsController conditions;
     private final transient MapClicks clicks;
+    private final transient UndoHistory history;
     private final TaskPanel tasks;
     private final transient Runnable afterGenerate;
     private final JTextField startField = new JTextField(12);
@@ -62,9 +63,10 @@ final class PlanningPanel extends JPanel {
     /**
      * @param afterGenerate run after new routes were listed (zooms the map to them)
      */
-    PlanningPanel(PlanningModel model, ConditionsController conditions, MapClicks clicks, RouteEditActions edits,
-                  SimulationPanel simulation, TaskPanel tasks, Runnable afterGenerate) {
+    PlanningPanel(PlanningModel model, ConditionsController conditions, UndoHistory history, MapClicks clicks,
+                  RouteEditActions edits, SimulationPanel simulation, TaskPanel tasks, Runnable afterGenerate) {
         super(new GridBagLayout());
+        this.history = history;
         this.model = model;
         this.conditions = conditions;
         this.clicks = clicks;
@@ -227,11 +229,7 @@ final class PlanningPanel extends JPanel {
     private void applyTyped(JTextField field, boolean isStart) {
         try {
             LatLon p = LatLon.parse(field.getText());
-            if (isStart) {
-                model.setStart(p);
-            } else {
-                model.setDestination(p);
-            }
+            history.step(isStart ? () -> model.setStart(p) : () -> model.setDestination(p));
         } catch (IllegalArgumentException ex) {
             ErrorDialogs.advise(owner(), isStart ? "Start" : "Destination", ex.getMessage());
         }

@@ -57,11 +57,25 @@ public final class RecentFiles {
                 prefs.remove(key + i);
             }
         }
-        try {
-            prefs.flush();
-        } catch (java.util.prefs.BackingStoreException e) {
-            java.util.logging.Logger.getLogger(RecentFiles.class.getName())
-                    .warning("could not save the recent files list: " + e.getMessage());
-        }
+        // written to disk on another thread: the preferences file is XML, and writing it held the event thread up
+        // to a second on a busy machine; the list itself is in memory at once
+        FLUSHER.execute(() -> {
+            try {
+                prefs.flush();
+            } catch (java.util.prefs.BackingStoreException e) {
+                java.util.logging.Logger.getLogger(RecentFiles.class.getName())
+                        .warning("could not save the recent files list: " + e.getMessage());
+            } catch (IllegalStateException e) {
+                // the node was removed meanwhile (a test's own node): nothing left to save
+            }
+        });
     }
+
+    /** One daemon thread that writes the preferences, in the order of the changes. */
+    private static final java.util.concurrent.Executor FLUSHER = java.util.concurrent.Executors
+            .newSingleThreadExecutor(r -> {
+                Thread t = new Thread(r, "recent-files-flush");
+                t.setDaemon(true);
+                return t;
+            });
 }

@@ -14,8 +14,8 @@ import org.robustroute.graph.routing.EdgePath;
 /**
  * The buttons of the route editor (Edit route, Draw new, Save, Cancel) and what they do: Save routes through the
  * edited checkpoints in the background and replaces the route, or adds the drawn one (refused when it runs exactly
- * like another listed route). Deleting and renaming routes; undo and redo of the checkpoints while editing and of
- * the route list (saved edits, deletes, renames) otherwise. Event thread only.
+ * like another listed route). Deleting and renaming routes; undo and redo of the checkpoints while editing, and
+ * otherwise of the plan's steps ({@link UndoHistory}: route list, conditions, end points). Event thread only.
  */
 final class RouteEditActions {
     private final PlanningModel model;
@@ -30,14 +30,12 @@ final class RouteEditActions {
     private final List<Consumer<Boolean>> activeListeners = new ArrayList<>();
     private RouteEditor editor;
     private int editedIndex = -1;
-    private final java.util.ArrayDeque<List<PlannedRoute>> undoRoutes = new java.util.ArrayDeque<>();
-    private final java.util.ArrayDeque<List<PlannedRoute>> redoRoutes = new java.util.ArrayDeque<>();
-    /** The route list this history ends in; when the model holds another, something else changed it. */
-    private List<PlannedRoute> lastAfter;
+    private final UndoHistory history;
 
     RouteEditActions(PlanningModel model, ConditionsController conditions, TaskPanel tasks,
-                     Supplier<Component> parent) {
+                     Supplier<Component> parent, UndoHistory history) {
         this.model = model;
+        this.history = history;
         this.conditions = conditions;
         this.tasks = tasks;
         this.parent = parent;
@@ -174,38 +172,23 @@ final class RouteEditActions {
 
     /** Replaces the route list as one undo step and selects a route. */
     private void changeRoutes(List<PlannedRoute> next, int select) {
-        if (model.routes() != lastAfter) {
-            undoRoutes.clear();  // the list changed otherwise (generated, re-planned): older steps do not apply
-            redoRoutes.clear();
-        }
-        undoRoutes.push(model.routes());
-        redoRoutes.clear();
-        model.setRoutes(next);
-        lastAfter = model.routes();
-        model.setSelectedIndex(select);
+        history.step(() -> {
+            model.setRoutes(next);
+            model.setSelectedIndex(select);
+        });
     }
 
-    /** Undoes the last change of the checkpoints while editing, otherwise the last change of the route list. */
+    /**
+     * Undoes the last change of the checkpoints while editing, otherwise the last step of the plan: a change of
+     * the route list, the conditions (weather, vehicle, threats) or the end points.
+     */
     boolean undo() {
-        return editor.isActive() ? editor.undo() : swapRoutes(undoRoutes, redoRoutes);
+        return editor.isActive() ? editor.undo() : history.undo();
     }
 
     /** Redoes what {@link #undo} took back. */
     boolean redo() {
-        return editor.isActive() ? editor.redo() : swapRoutes(redoRoutes, undoRoutes);
-    }
-
-    private boolean swapRoutes(java.util.ArrayDeque<List<PlannedRoute>> from,
-                               java.util.ArrayDeque<List<PlannedRoute>> to) {
-        if (from.isEmpty() || model.routes() != lastAfter) {
-            return false;
-        }
-        int sel = model.selectedIndex();
-        to.push(model.routes());
-        model.setRoutes(from.pop());
-        lastAfter = model.routes();
-        model.setSelectedIndex(Math.min(sel, model.routes().size() - 1));
-        return true;
+        return editor.isActive() ? editor.redo() : history.redo();
     }
 
     /** Shows a route of the trade-off view: selects it when it is listed, else adds it to the list. */

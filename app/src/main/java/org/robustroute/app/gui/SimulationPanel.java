@@ -42,6 +42,7 @@ final class SimulationPanel extends JPanel {
     /** The last simulation run, for the report; it belongs to the routes listed when it finished. */
     private transient SimulationRun lastRun;
     private boolean running;
+    private transient Runnable settingsChanged = () -> { };
 
     SimulationPanel(PlanningModel model, ConditionsController conditions, RoutesLayer routesLayer, TaskPanel tasks) {
         super(new BorderLayout(0, 6));
@@ -137,8 +138,19 @@ final class SimulationPanel extends JPanel {
         SimulationDialog d = new SimulationDialog(javax.swing.SwingUtilities.getWindowAncestor(this), current);
         d.setVisible(true);
         if (d.result() != null) {
-            override = d.result();
+            useSettings(d.result());
         }
+    }
+
+    /** Puts simulation settings in force for the next runs (the dialog's, or a plan's). */
+    void useSettings(SimulationSettings s) {
+        override = s;
+        settingsChanged.run();
+    }
+
+    /** Runs after the settings in force changed. */
+    void onSettingsChanged(Runnable r) {
+        settingsChanged = r;
     }
 
     /** @return the settings chosen in the dialog, or null while config/simulation.yaml is used */

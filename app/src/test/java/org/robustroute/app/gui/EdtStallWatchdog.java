@@ -9,7 +9,8 @@ import javax.swing.SwingUtilities;
  * Measures how long the event thread keeps a tiny task waiting: every {@link #PERIOD_MS} a daemon thread posts a
  * no-op and records the time until it ran. The longest wait is the longest stall of the window (a frozen UI), with
  * the phase (test step) it happened in and what the event thread was doing then (its stack, sampled once the
- * wait passed {@link #SAMPLE_AFTER_MS}). It only reports; a test does not fail on timing.
+ * wait passed {@link #SAMPLE_AFTER_MS} and again just before it ended, so that a stall of two parts shows both).
+ * The longest stall of each phase is kept too. It only reports; a test does not fail on timing.
  */
 final class EdtStallWatchdog {
     /** Milliseconds between probes. */
@@ -24,6 +25,8 @@ final class EdtStallWatchdog {
     private long longestNs;
     private String longestPhase = "";
     private StackTraceElement[] longestStack = new StackTraceElement[0];
+    private StackTraceElement[] longestLastStack = new StackTraceElement[0];
+    private final java.util.Map<String, Long> longestByPhase = new java.util.LinkedHashMap<>();
 
     EdtStallWatchdog() {
         thread = new Thread(this::run, "edt-stall-watchdog");
@@ -52,17 +55,23 @@ final class EdtStallWatchdog {
                     ran.countDown();
                 });
                 StackTraceElement[] stack = null;
+                StackTraceElement[] last = null;
                 if (!ran.await(SAMPLE_AFTER_MS, TimeUnit.MILLISECONDS)) {
                     Thread e = edt;
                     stack = e == null ? null : e.getStackTrace();
+                    while (e != null && !ran.await(PERIOD_MS, TimeUnit.MILLISECONDS)) {
+                        last = e.getStackTrace();
+                    }
                     ran.await();
                 }
                 long waited = System.nanoTime() - t0;
                 synchronized (this) {
+                    longestByPhase.merge(at, waited, Math::max);
                     if (waited > longestNs) {
                         longestNs = waited;
                         longestPhase = at;
                         longestStack = stack == null ? new StackTraceElement[0] : stack;
+                        longestLastStack = last == null ? new StackTraceElement[0] : last;
                     }
                 }
                 Thread.sleep(PERIOD_MS);
@@ -86,6 +95,16 @@ final class EdtStallWatchdog {
         for (int i = 0; i < Math.min(14, longestStack.length); i++) {
             sb.append("\n    at ").append(longestStack[i]);
         }
+        if (longestLastStack.length > 0) {
+            sb.append("\n  and just before it ended:");
+            for (int i = 0; i < Math.min(14, longestLastStack.length); i++) {
+                sb.append("\n    at ").append(longestLastStack[i]);
+            }
+        }
+        sb.append("\n  longest stall per step, longest first:");
+        longestByPhase.entrySet().stream().sorted((a, b) -> Long.compare(b.getValue(), a.getValue())).limit(8)
+                .forEach(e -> sb.append(String.format(Locale.ROOT, "\n    %6.0f ms  %s", e.getValue() / 1e6,
+                        e.getKey())));
         return sb.toString();
     }
 }

@@ -88,15 +88,17 @@ class GuiWorkflowTest {
         FailOnThreadViolationRepaintManager.install();
         prefs = Preferences.userRoot().node("org/robustroute/gui-test-" + System.nanoTime());
         robot = BasicRobot.robotWithNewAwtHierarchy();
-        frame = GuiActionRunner.execute(() -> {
-            RobustRouteApp.installLookAndFeel();
-            return new MainFrame(new org.robustroute.graph.ConfigSource(config), LocationIndex::new,
-                    new RecentFiles(prefs));
-        });
+        // the watchdog runs from before the window is built: building it must not hold the event thread either
+        WATCHDOG.start();
+        WATCHDOG.phase("installing the look and feel");
+        GuiActionRunner.execute(() -> RobustRouteApp.installLookAndFeel());
+        WATCHDOG.phase("building the window");
+        frame = GuiActionRunner.execute(() -> new MainFrame(new org.robustroute.graph.ConfigSource(config),
+                LocationIndex::new, new RecentFiles(prefs)));
+        WATCHDOG.phase("showing the window");
         window = new FrameFixture(robot, frame);
         window.show(new java.awt.Dimension(1400, 900));
         window.moveTo(new Point(0, 0));
-        WATCHDOG.start();
     }
 
     @org.junit.jupiter.api.BeforeEach
@@ -164,7 +166,7 @@ class GuiWorkflowTest {
                 .contains(bad.toString());
         GuiTestSupport.screenshot(javax.swing.SwingUtilities.getWindowAncestor(pane.target()), "00-error-dialog");
         javax.swing.JButton ok = pane.okButton().target();
-        GuiActionRunner.execute(() -> ok.doClick());  // robot clicks on a dialog need a focus Xvfb may not give
+        GuiActionRunner.execute(() -> ok.doClick(0));  // robot clicks on a dialog need a focus Xvfb may not give
         awaitIdle(10_000);
         assertThat(GuiActionRunner.execute(() -> frame.model().graph())).isNull();
         assertThat(new RecentFiles(prefs).list()).isEmpty();
@@ -241,11 +243,32 @@ class GuiWorkflowTest {
 
     @Test
     @Order(30)
-    void typedCoordinatesReplaceTheClickedOnes() {
+    void typedCoordinatesReplaceTheClickedOnesAndUndoGivesTheClickedOnesBack() {
+        LatLon clickedStart = GuiActionRunner.execute(() -> frame.model().start());
+        LatLon clicked = GuiActionRunner.execute(() -> frame.model().destination());
         window.textBox("startField").deleteText().enterText(START.format() + "\n");
         window.textBox("destinationField").deleteText().enterText(DESTINATION.format() + "\n");
         assertThat(GuiActionRunner.execute(() -> frame.model().start())).isEqualTo(START);
         assertThat(GuiActionRunner.execute(() -> frame.model().destination())).isEqualTo(DESTINATION);
+        // each placed end point is one undo step
+        assertThat(clicked).isNotEqualTo(DESTINATION);
+        menu("undo");
+        assertThat(GuiActionRunner.execute(() -> frame.model().destination())).isEqualTo(clicked);
+        assertThat(GuiActionRunner.execute(() -> frame.model().start())).isEqualTo(START);
+        window.textBox("destinationField").requireText(clicked.format());
+        menu("undo");
+        assertThat(GuiActionRunner.execute(() -> frame.model().start())).isEqualTo(clickedStart);
+        menu("redo");
+        menu("redo");
+        assertThat(GuiActionRunner.execute(() -> frame.model().start())).isEqualTo(START);
+        assertThat(GuiActionRunner.execute(() -> frame.model().destination())).isEqualTo(DESTINATION);
+    }
+
+    /** Presses an item of the Routes menu (undo, redo, deleteRoute). */
+    private void menu(String item) {
+        window.menuItem("routesMenu").click();
+        window.menuItem(item).click();
+        robot.waitForIdle();
     }
 
     @Test
@@ -331,7 +354,9 @@ class GuiWorkflowTest {
         String reason = GuiActionRunner.execute(() -> frame.planningPanel().defaultRouteText());
         assertThat(reason).startsWith("Default: route " + chosen.label() + ", ")
                 .contains(String.format(java.util.Locale.ROOT, "%.3f", rule.chosen().successProbability()))
-                .contains(rule.reachesTarget() ? "reach" : "no route reaches success 0.90");
+                .contains(!rule.reachesTarget() ? "the most robust: no route reaches success 0.90"
+                        : rule.chosen() == rule.candidates().get(0) ? "the fastest route; its success"
+                        : "the fastest route with success \u2265 0.90");
         assertThat(GuiActionRunner.execute(() -> frame.detailsText())).contains(reason);
         GuiTestSupport.screenshot(frame, "11a-default-route-under-threats");
         for (int i = 1; i < front.size(); i++) {
@@ -362,8 +387,9 @@ class GuiWorkflowTest {
      */
     private static void press(org.assertj.swing.fixture.JButtonFixture button) {
         javax.swing.JButton b = button.target();
-        // invokeLater: the button may open a modal dialog (or be refused and stay), which must not block the test
-        SwingUtilities.invokeLater(b::doClick);
+        // invokeLater: the button may open a modal dialog (or be refused and stay), which must not block the test;
+        // pressed for 0 ms: doClick() holds the event thread 68 ms, which the watchdog would count as a stall
+        SwingUtilities.invokeLater(() -> b.doClick(0));
         try {
             javax.swing.SwingUtilities.invokeAndWait(() -> { });
         } catch (Exception e) {
@@ -402,7 +428,7 @@ class GuiWorkflowTest {
         javax.swing.JButton simulate = (javax.swing.JButton) window.button("simulate").target();
         // the button says that work is running until the simulation ends: read it in the same event as the press
         String during = GuiActionRunner.execute(() -> {
-            simulate.doClick();
+            simulate.doClick(0);
             return simulate.getText() + (simulate.isEnabled() ? ", enabled" : ", disabled");
         });
         assertThat(during).isEqualTo("Simulating..., disabled");
@@ -596,7 +622,7 @@ class GuiWorkflowTest {
         assertThat(same.target().getMessage().toString().replaceAll("\\s+", " "))
                 .contains("runs exactly like route B");
         javax.swing.JButton ok = same.okButton().target();
-        GuiActionRunner.execute(() -> ok.doClick());
+        GuiActionRunner.execute(() -> ok.doClick(0));
         awaitIdle(10_000);
         window.table("routeTable").requireRowCount(n);
         window.button("cancelEdit").click();
@@ -710,6 +736,15 @@ class GuiWorkflowTest {
         assertThat(after).isNotEqualTo(before);
         assertThat(after).anyMatch(r -> r.contains("stale: +"));
         assertThat(window.label("conditionsLabel").text()).contains("after-rain");
+        // undo puts the dry summer back with the routes as they were, simulations current; redo the rain again
+        menu("undo");
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("dry-summer");
+        assertThat(tableRows()).isEqualTo(before);
+        assertThat(window.label("conditionsLabel").text()).contains("dry-summer");
+        menu("redo");
+        awaitIdle(60_000);
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("after-rain");
+        assertThat(tableRows()).isEqualTo(after);
         GuiTestSupport.screenshot(frame, "10-weather-changed-routes-stale");
     }
 
@@ -743,6 +778,13 @@ class GuiWorkflowTest {
         for (int i = 0; i < nl[0].length; i++) {
             assertThat(zone.contains(nl[0][i], nl[1][i])).as("route point " + i + " inside the no-go area").isFalse();
         }
+        // undo takes the area away with the route around it; redo puts both back
+        menu("undo");
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().zones())).isEmpty();
+        assertThat(GuiActionRunner.execute(() -> frame.model().routes().get(0))).isSameAs(before);
+        menu("redo");
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().zones())).hasSize(1);
+        assertThat(GuiActionRunner.execute(() -> frame.model().routes().get(0))).isSameAs(after);
         // a point threat: the dialog checks its fields
         window.toggleButton("placeThreat").click();
         clickMap(new LatLon(line[0][line[0].length * 7 / 10], line[1][line[0].length * 7 / 10]));
@@ -764,6 +806,12 @@ class GuiWorkflowTest {
         assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().points())).hasSize(1)
                 .allMatch(t -> t.rangeM() == 800)
                 .allMatch(t -> t.kind() == org.robustroute.robustness.exposure.ThreatKind.RADAR);
+        menu("undo");
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().points())).isEmpty();
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().zones())).hasSize(1);
+        menu("redo");
+        awaitIdle(60_000);
+        assertThat(GuiActionRunner.execute(() -> frame.conditions().threats().points())).hasSize(1);
         GuiTestSupport.screenshot(frame, "11-no-go-area-and-threat");
     }
 
@@ -847,7 +895,9 @@ class GuiWorkflowTest {
         awaitIdle(30_000);
         assertThat(GuiActionRunner.execute(() -> frame.plans().isDirty())).as("dirty after saving").isFalse();
         String json = java.nio.file.Files.readString(plan);
-        assertThat(json).contains("\"format\" : \"robustroute-plan\"").contains("\"version\" : 1")
+        assertThat(json).contains("\"format\" : \"robustroute-plan\"").contains("\"version\" : 2")
+                // no settings chosen in the dialog yet: those of config/simulation.yaml (a block every 50 m)
+                .contains("\"spacing_m\" : 50.0")
                 .contains("\"sha256\" : \"" + sha256(graphFile) + "\"");
         // a change (the threats cleared: routes re-planned, simulations stale), then the plan again
         window.button("clearThreats").click();
@@ -886,7 +936,7 @@ class GuiWorkflowTest {
                 .contains("changed since the plan was saved")
                 .contains(graphFile.getFileName().toString());
         javax.swing.JButton ok = pane.okButton().target();
-        GuiActionRunner.execute(() -> ok.doClick());
+        GuiActionRunner.execute(() -> ok.doClick(0));
         awaitIdle(180_000);
     }
 
@@ -902,7 +952,7 @@ class GuiWorkflowTest {
         assertThat(pane.target().getMessage().toString()).contains("unsaved changes");
         GuiTestSupport.screenshot(javax.swing.SwingUtilities.getWindowAncestor(pane.target()), "17-unsaved-changes");
         javax.swing.JButton b = pane.buttonWithText(button).target();
-        GuiActionRunner.execute(() -> b.doClick());
+        GuiActionRunner.execute(() -> b.doClick(0));
         robot.waitForIdle();
     }
 
@@ -919,14 +969,14 @@ class GuiWorkflowTest {
         d.label("simulation.random_points.error").requireText("'2.5' is not a whole number");
         // pressed on the event thread: robot clicks on a dialog need a focus Xvfb may not give
         javax.swing.JButton ok = (javax.swing.JButton) d.button("simulationOk").target();
-        GuiActionRunner.execute(() -> ok.doClick());
+        GuiActionRunner.execute(() -> ok.doClick(0));
         d.requireVisible();  // OK refuses while a field is wrong
         GuiTestSupport.screenshot(d.target(), "18-simulation-settings-validation");
         d.textBox("simulation.spacing_m").deleteText().enterText("100");
         d.textBox("simulation.radius_m").deleteText().enterText("30");
         d.textBox("simulation.random_points").deleteText().enterText("0");
         d.label("simulation.spacing_m.error").requireText(" ");
-        GuiActionRunner.execute(() -> ok.doClick());
+        GuiActionRunner.execute(() -> ok.doClick(0));
         d.requireNotVisible();
         assertThat(GuiActionRunner.execute(() -> frame.simulationPanel().settingsOverride().spacingM()))
                 .isEqualTo(100.0);
@@ -935,6 +985,26 @@ class GuiWorkflowTest {
         for (PlannedRoute r : GuiActionRunner.execute(() -> frame.model().routes())) {
             // one block every 100 m along the route, where config/simulation.yaml says 50
             assertThat((double) r.simulation().samples().size()).as("blocks on route " + r.label())
+                    .isCloseTo(r.lengthM() / 100, within(3.0));
+        }
+        // a plan keeps the settings: saved, other settings put in force, the plan opened again
+        Path plan = tmp.resolve("settings.rrplan");
+        GuiActionRunner.execute(() -> frame.savePlan(plan));
+        awaitIdle(30_000);
+        org.robustroute.robustness.sim.SimulationSettings other = GuiActionRunner.execute(() ->
+                frame.simulationPanel().settingsOverride().withSpacing(400).withRadius(5));
+        GuiActionRunner.execute(() -> frame.simulationPanel().useSettings(other));
+        SwingUtilities.invokeLater(() -> frame.openPlan(plan));
+        answerUnsavedChanges(PlanController.DISCARD);
+        awaitIdle(180_000);
+        org.robustroute.robustness.sim.SimulationSettings back = GuiActionRunner.execute(() ->
+                frame.simulationPanel().settingsOverride());
+        assertThat(back.spacingM()).isEqualTo(100.0);
+        assertThat(back.radiusM()).isEqualTo(30.0);
+        assertThat(back.randomPoints()).isZero();
+        for (PlannedRoute r : GuiActionRunner.execute(() -> frame.model().routes())) {
+            // the plan's simulation ran again with its own settings, not the 400 m put in force before opening
+            assertThat((double) r.simulation().samples().size()).as("blocks on reopened route " + r.label())
                     .isCloseTo(r.lengthM() / 100, within(3.0));
         }
     }

@@ -16,6 +16,9 @@ import org.robustroute.robustness.exposure.ThreatKind;
 import org.robustroute.robustness.exposure.ThreatZone;
 import org.robustroute.robustness.exposure.Threats;
 import org.robustroute.robustness.model.Wetness;
+import org.robustroute.robustness.sim.PenaltyModel;
+import org.robustroute.robustness.sim.SimulationConfig;
+import org.robustroute.robustness.sim.SimulationSettings;
 
 class PlanFileTest {
     @TempDir
@@ -28,6 +31,7 @@ class PlanFileTest {
         return new Plan(Path.of("/data/north-bayreuth.rrg"), "ab".repeat(32), new LatLon(49.995, 11.493),
                 new LatLon(50.03, 11.57), "radar-truck",
                 new Weather("after-rain", 28, 15, 12, 0, 0, Wetness.Model.THRESHOLD), threats, true,
+                new Plan.Simulation(75, 40, 1234567890123L, 25, 600, PenaltyModel.KNOWN),
                 List.of(new Plan.Route("A", 0x1E88E5, List.of(new LatLon(49.995, 11.493), new LatLon(50.03, 11.57))),
                         new Plan.Route("B", 0x8E24AA, List.of(new LatLon(49.995, 11.493), new LatLon(50.01, 11.53),
                                 new LatLon(50.03, 11.57)))));
@@ -49,28 +53,106 @@ class PlanFileTest {
         assertThat(q.threats().zones()).hasSize(1);
         assertThat(q.threats().zones().get(0).rings().get(0)[1]).containsExactly(11.5, 11.5, 11.51);
         assertThat(q.simulated()).isTrue();
+        assertThat(q.simulation()).isEqualTo(new Plan.Simulation(75, 40, 1234567890123L, 25, 600,
+                PenaltyModel.KNOWN));
         assertThat(q.routes()).isEqualTo(p.routes());
     }
 
     @Test
     void aPlanWithoutEndPointsOrConditionsReadsBackAsNulls() {
         Path f = tmp.resolve("empty.rrplan");
-        PlanFile.write(new Plan(Path.of("/g.rrg"), "00", null, null, null, null, Threats.NONE, false, List.of()), f);
+        PlanFile.write(new Plan(Path.of("/g.rrg"), "00", null, null, null, null, Threats.NONE, false, null,
+                List.of()), f);
         Plan q = PlanFile.read(f);
         assertThat(q.start()).isNull();
         assertThat(q.weather()).isNull();
         assertThat(q.vehicle()).isNull();
         assertThat(q.routes()).isEmpty();
+        assertThat(q.simulation()).isNull();
     }
 
     @Test
-    void anotherVersionIsRefusedWithBothNumbers() throws Exception {
+    void theStoredSimulationSettingsGoOverTheMachinesOwn() {
+        SimulationSettings base = SimulationConfig.load(GuiTestSupport.config());
+        SimulationSettings s = new Plan.Simulation(75, 40, 99, 25, 600, PenaltyModel.KNOWN).over(base);
+        assertThat(s.spacingM()).isEqualTo(75);
+        assertThat(s.randomPoints()).isEqualTo(40);
+        assertThat(s.seed()).isEqualTo(99);
+        assertThat(s.radiusM()).isEqualTo(25);
+        assertThat(s.toleranceS()).isEqualTo(600);
+        assertThat(s.model()).isEqualTo(PenaltyModel.KNOWN);
+        assertThat(s.threads()).isEqualTo(base.threads());
+        assertThat(s.method()).isEqualTo(base.method());
+        assertThat(Plan.Simulation.of(s)).isEqualTo(new Plan.Simulation(75, 40, 99, 25, 600, PenaltyModel.KNOWN));
+    }
+
+    /** A plan as version 1 wrote it (before the simulation settings were stored). */
+    static final String VERSION_1 = """
+            {
+              "format" : "robustroute-plan",
+              "version" : 1,
+              "graph" : {"path" : "/data/north-bayreuth.rrg", "sha256" : "%s"},
+              "start" : {"lat" : 49.995, "lon" : 11.493},
+              "destination" : {"lat" : 50.03, "lon" : 11.57},
+              "vehicle" : "radar-truck",
+              "weather" : {"name" : "dry-summer", "season_moisture_pct" : 18.0, "rain_24h_mm" : 0.0,
+                           "temperature_c" : 22.0, "days_below_zero" : 0.0, "ice_thickness_cm" : 0.0,
+                           "wetness_model" : null},
+              "threats" : {"points" : [], "zones" : []},
+              "simulated" : true,
+              "routes" : [{"label" : "A", "colour" : "#1e88e5",
+                           "checkpoints" : [{"lat" : 49.995, "lon" : 11.493}, {"lat" : 50.03, "lon" : 11.57}]}]
+            }
+            """.formatted("cd".repeat(32));
+
+    @Test
+    void aVersion1PlanStillOpensWithoutSimulationSettings() throws Exception {
+        Path f = tmp.resolve("old.rrplan");
+        Files.writeString(f, VERSION_1);
+        Plan q = PlanFile.read(f);
+        assertThat(q.graphSha256()).isEqualTo("cd".repeat(32));
+        assertThat(q.weather().name()).isEqualTo("dry-summer");
+        assertThat(q.simulated()).isTrue();
+        assertThat(q.simulation()).as("version 1 stored no simulation settings").isNull();
+        assertThat(q.routes()).hasSize(1);
+        assertThat(q.routes().get(0).checkpoints()).containsExactly(new LatLon(49.995, 11.493),
+                new LatLon(50.03, 11.57));
+    }
+
+    @Test
+    void aPlanIsWrittenAsVersion2WithItsSimulationSettings() throws Exception {
         Path f = tmp.resolve("v2.rrplan");
         PlanFile.write(plan(), f);
-        Files.writeString(f, Files.readString(f).replace("\"version\" : 1", "\"version\" : 2"));
+        String json = Files.readString(f).replaceAll("\\s+", " ");
+        assertThat(json).contains("\"version\" : 2").contains("\"simulation\" : { \"spacing_m\" : 75.0, "
+                + "\"random_points\" : 40, \"random_seed\" : 1234567890123, \"radius_m\" : 25.0, "
+                + "\"tolerance_s\" : 600.0, \"model\" : \"known\" }");
+    }
+
+    @Test
+    void aBadSimulationSettingIsNamedByItsField() throws Exception {
+        Path f = tmp.resolve("sim.rrplan");
+        PlanFile.write(plan(), f);
+        String json = Files.readString(f);
+        Files.writeString(f, json.replace("\"spacing_m\" : 75.0", "\"spacing_m\" : -5"));
+        assertThatThrownBy(() -> PlanFile.read(f)).hasMessage("plan file " + f + ", field simulation.spacing_m: "
+                + "-5.0 m is not allowed; use a positive distance; fix the file or save the plan again");
+        Files.writeString(f, json.replace("\"model\" : \"known\"", "\"model\" : \"psychic\""));
+        assertThatThrownBy(() -> PlanFile.read(f)).hasMessage("plan file " + f + ", field simulation.model: "
+                + "unknown penalty model 'psychic'; use discovered or known; fix the file or save the plan again");
+        Files.writeString(f, json.replace("\"random_points\" : 40", "\"random_points\" : 2.5"));
+        assertThatThrownBy(() -> PlanFile.read(f)).hasMessage("plan file " + f + ", field simulation.random_points: "
+                + "2.5 is not allowed; use a whole number 0 or more; fix the file or save the plan again");
+    }
+
+    @Test
+    void aNewerVersionIsRefusedWithTheVersionsRead() throws Exception {
+        Path f = tmp.resolve("v3.rrplan");
+        PlanFile.write(plan(), f);
+        Files.writeString(f, Files.readString(f).replace("\"version\" : 2", "\"version\" : 3"));
         assertThatThrownBy(() -> PlanFile.read(f)).isInstanceOf(DataException.class)
-                .hasMessage("plan file " + f + ": unexpected version 2, this program reads version 1; save the plan "
-                        + "again with this version");
+                .hasMessage("plan file " + f + ": unexpected version 3, this program reads versions 1 to 2; open it "
+                        + "with the RobustRoute that saved it, or save the plan again");
     }
 
     @Test
