@@ -25,6 +25,8 @@ import org.robustroute.robustness.exposure.Threats;
 /**
  * The conditions routes are planned under (vehicle, weather, threats) and the planner built from them. A change
  * re-plans every listed route through its checkpoints in the background and marks its simulation stale.
+ * The conditions model (config files, the default vehicle and weather, the vehicles offered) is loaded in the
+ * background when the window is built; until it is, the listeners have not been told and planners wait for it.
  * Event thread only.
  */
 final class ConditionsController {
@@ -36,7 +38,12 @@ final class ConditionsController {
     private final TaskPanel tasks;
     private final List<Runnable> listeners = new CopyOnWriteArrayList<>();
     private final UndoHistory history;
+    /** The weightings in force; null while the conditions model loads. */
     private WeightingFactory weightings;
+    /** Completes with the first weightings (the conditions model, or plain fastest routing when it failed). */
+    private final java.util.concurrent.CompletableFuture<WeightingFactory> loaded =
+            new java.util.concurrent.CompletableFuture<>();
+    private List<String> vehicleNames = List.of();
 
     ConditionsController(Window parent, ConfigSource config, PlanningModel model, TaskPanel tasks,
                          UndoHistory history) {
@@ -46,17 +53,45 @@ final class ConditionsController {
         this.tasks = tasks;
         this.history = history;
         history.bindConditions(this::conditions, this::putInForce);
-        this.weightings = initialWeightings(config);
+        // read off the event thread: the config files, every vehicle file and the packaged ones; a Cancel of the
+        // task does not stop it (it is short, and without it nothing can be planned): the result is used anyway
+        java.util.concurrent.atomic.AtomicReference<Loaded> result = new java.util.concurrent.atomic.AtomicReference<>();
+        BackgroundTask.start("Loading the vehicle and weather model", p -> {
+            String failure = null;
+            WeightingFactory w;
+            try {
+                w = new ConditionsWeightingFactory(RoadConfig.load(config), Conditions.load(config, null, null, null));
+            } catch (DataException e) {
+                failure = "conditions model unavailable, planning plain fastest routes: " + e.getMessage();
+                LOG.warning(failure);
+                w = new FastestWeightingFactory(config);
+            }
+            result.set(new Loaded(w, w instanceof ConditionsWeightingFactory ? VehicleCatalog.names(config)
+                    : List.of(), failure));
+            return result.get();
+        }, l -> { }, () -> {
+            Loaded l = result.get();
+            if (l == null) {  // failed (the dialog said why): planners must not wait forever
+                loaded.completeExceptionally(new DataException("the configuration in " + config + " could not be "
+                        + "loaded (see the message shown at start-up): fix it and open RobustRoute again"));
+                return;
+            }
+            weightings = l.weightings;
+            vehicleNames = List.copyOf(l.vehicles);
+            loaded.complete(l.weightings);
+            listeners.forEach(Runnable::run);
+            if (l.failure != null) {
+                tasks.message(Character.toUpperCase(l.failure.charAt(0)) + l.failure.substring(1));
+            }
+        }, parent, tasks);
     }
 
-    /** The conditions model with the default vehicle and weather; plain fastest routing if it cannot load. */
-    private static WeightingFactory initialWeightings(ConfigSource config) {
-        try {
-            return new ConditionsWeightingFactory(RoadConfig.load(config), Conditions.load(config, null, null, null));
-        } catch (DataException e) {
-            LOG.warning("conditions model unavailable, planning plain fastest routes: " + e.getMessage());
-            return new FastestWeightingFactory(config);
-        }
+    private record Loaded(WeightingFactory weightings, List<String> vehicles, String failure) {
+    }
+
+    /** @return true once the conditions model (or plain fastest routing, when it failed) is loaded */
+    boolean isLoaded() {
+        return weightings != null;
     }
 
     /** Calls the listener after every change of the conditions. */
@@ -80,7 +115,7 @@ final class ConditionsController {
 
     /** @return the one-line description of what routes are planned for */
     String describe() {
-        return weightings.describe();
+        return weightings == null ? "loading the vehicle and weather model..." : weightings.describe();
     }
 
     /**
@@ -107,7 +142,27 @@ final class ConditionsController {
      * @return a supplier of a planner over the current graph and conditions
      */
     Supplier<RoutePlanner> planner() {
-        return plannerFor(model.graph(), model.lookup(), weightings);
+        WeightingFactory w = weightings;
+        return plannerFor(model.graph(), model.lookup(), w != null ? () -> w : this::awaitWeightings);
+    }
+
+    /** @return the first weightings, waiting for the conditions model to load; call off the event thread */
+    private WeightingFactory awaitWeightings() {
+        try {
+            return loaded.join();
+        } catch (java.util.concurrent.CompletionException e) {
+            throw e.getCause() instanceof DataException d ? d : e;
+        }
+    }
+
+    /**
+     * @return the conditions in force, for a background task: read now when the model is loaded, else (off the
+     * event thread) once it is; null with plain fastest routing
+     */
+    Supplier<Conditions> conditionsWhenLoaded() {
+        Conditions c = conditions();
+        return weightings != null ? () -> c
+                : () -> awaitWeightings() instanceof ConditionsWeightingFactory cf ? cf.conditions() : null;
     }
 
     /**
@@ -115,15 +170,17 @@ final class ConditionsController {
      * @return a supplier (to call off the event thread) of a planner over the graph under the conditions
      */
     Supplier<RoutePlanner> plannerFor(Graph g, LocationIndex lookup, Conditions c) {
-        return plannerFor(g, lookup, c != null && weightings instanceof ConditionsWeightingFactory cf ? cf.with(c)
-                : weightings);
+        return plannerFor(g, lookup, () -> {
+            WeightingFactory w = awaitWeightings();  // off the event thread; done at once after the start-up
+            return c != null && w instanceof ConditionsWeightingFactory cf ? cf.with(c) : w;
+        });
     }
 
-    private Supplier<RoutePlanner> plannerFor(Graph g, LocationIndex lookup, WeightingFactory factory) {
+    private Supplier<RoutePlanner> plannerFor(Graph g, LocationIndex lookup, Supplier<WeightingFactory> factory) {
         ConfigSource cs = config;
         return () -> {
             RoutingConfig rc = RoutingConfig.load(cs);
-            return new RoutePlanner(g, lookup, factory.create(g), rc.algorithm(), rc.snapMaxDistanceM())
+            return new RoutePlanner(g, lookup, factory.get().create(g), rc.algorithm(), rc.snapMaxDistanceM())
                     .withAlternativeParams(AlternativeConfig.load(cs));
         };
     }
@@ -182,9 +239,9 @@ final class ConditionsController {
     private record Replanned(List<PlannedRoute> routes, List<String> dropped) {
     }
 
-    /** @return the vehicles of the config folder and of the packaged defaults */
+    /** @return the vehicles of the config folder and of the packaged defaults; empty until the model loaded */
     List<String> vehicleNames() {
-        return VehicleCatalog.names(config);
+        return vehicleNames;
     }
 
     /** Loads the named vehicle and puts it in force. */

@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.Function;
+import java.util.function.Supplier;
 import javax.swing.JFileChooser;
 import javax.swing.JOptionPane;
 import javax.swing.filechooser.FileNameExtensionFilter;
@@ -222,7 +223,7 @@ final class PlanController {
         LocationIndex shownLookup = model.lookup();
         Path shownFile = frame.graphFile();
         String shownSha = frame.graphSha256();
-        Conditions current = conditions.conditions();
+        Supplier<Conditions> current = conditions.conditionsWhenLoaded();
         BackgroundTask.start("Opening plan " + file.getFileName(), p -> {
             Plan plan = PlanFile.read(file);
             if (!Files.isRegularFile(plan.graphFile())) {
@@ -240,7 +241,7 @@ final class PlanController {
                 p.update("indexing edges", -1, -1);
                 lookup = lookupFactory.apply(g);
             }
-            Conditions c = current;
+            Conditions c = current.get();
             if (c != null && plan.weather() != null) {
                 c = c.withWeather(plan.weather()).withThreats(plan.threats());
                 if (plan.vehicle() != null && !plan.vehicle().equals(c.vehicle().name())) {

@@ -42,6 +42,7 @@ final class PlanningPanel extends JPanel {
     private final JToggleButton pickStart = new JToggleButton("Pick");
     private final JToggleButton pickDestination = new JToggleButton("Pick");
     private final JComboBox<String> vehicle = new JComboBox<>();
+    private boolean fillingVehicles;
     private final JButton weatherButton = new JButton("Weather...");
     private final JToggleButton placeThreat = new JToggleButton("Threat");
     private final JToggleButton drawNoGo = new JToggleButton("No-go");
@@ -140,21 +141,12 @@ final class PlanningPanel extends JPanel {
         vehicle.setName("vehicle");
         weatherButton.setName("weatherButton");
         weatherButton.setMnemonic(java.awt.event.KeyEvent.VK_W);
-        for (String v : conditions.vehicleNames()) {
-            vehicle.addItem(v);
-        }
-        if (conditions.available()) {
-            vehicle.setSelectedItem(conditions.conditions().vehicle().name());
-        } else {
-            vehicle.setEnabled(false);
-            weatherButton.setEnabled(false);
-        }
-        vehicle.addActionListener(e -> conditions.chooseVehicle((String) vehicle.getSelectedItem()));
-        conditions.addListener(() -> {
-            if (conditions.conditions() != null) {
-                vehicle.setSelectedItem(conditions.conditions().vehicle().name());  // a plan brings its vehicle
+        vehicle.addActionListener(e -> {
+            if (!fillingVehicles) {
+                conditions.chooseVehicle((String) vehicle.getSelectedItem());
             }
         });
+        conditions.addListener(this::conditionsChanged);
         weatherButton.addActionListener(e -> conditions.editWeather());
         addRow(new JLabel("Vehicle"), vehicle, weatherButton);
         placeThreat.setName("placeThreat");
@@ -173,9 +165,31 @@ final class PlanningPanel extends JPanel {
         JPanel threatRow = new JPanel(new GridLayout(1, 4, 4, 0));
         for (JComponent c : new JComponent[]{placeThreat, drawNoGo, finishNoGo, clearThreats}) {
             threatRow.add(c);
-            c.setEnabled(conditions.available());
         }
         addFull(threatRow);
+        conditionsChanged();
+    }
+
+    /**
+     * Fills the vehicles once the conditions model has loaded (in the background), enables what needs it, and
+     * shows the vehicle in force (a plan brings its own).
+     */
+    private void conditionsChanged() {
+        if (vehicle.getItemCount() == 0 && !conditions.vehicleNames().isEmpty()) {
+            fillingVehicles = true;  // adding items selects the first: that is no choice of the operator
+            conditions.vehicleNames().forEach(vehicle::addItem);
+            fillingVehicles = false;
+        }
+        boolean on = conditions.available();
+        for (JComponent c : new JComponent[]{vehicle, weatherButton, placeThreat, drawNoGo, finishNoGo,
+            clearThreats}) {
+            c.setEnabled(on);
+        }
+        if (on) {
+            fillingVehicles = true;
+            vehicle.setSelectedItem(conditions.conditions().vehicle().name());
+            fillingVehicles = false;
+        }
     }
 
     private void buildTable() {
