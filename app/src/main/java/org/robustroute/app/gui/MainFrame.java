@@ -307,9 +307,14 @@ public final class MainFrame extends JFrame {
         exports.write(kind, file);
     }
 
-    /** @return the conditions in force, or null when planning plain fastest routes */
+    /** @return the conditions in force, or null when planning plain fastest routes (or still loading them) */
     public Conditions conditions() {
         return conditions.conditions();
+    }
+
+    /** @return true once the conditions model, read in the background when the window is built, is in force */
+    public boolean conditionsLoaded() {
+        return conditions.isLoaded();
     }
 
     /** Puts new conditions in force; every listed route is re-planned and its simulation marked stale. */

@@ -138,14 +138,15 @@ public final class RoutePlanner {
             String label = routes.get(defaultIndex).label();
             double p = choice.chosen().successProbability();
             if (!choice.reachesTarget()) {
-                return String.format(Locale.ROOT, "Default: route %s, the most robust: no route reaches success "
-                        + "%.2f (best %.3f).", label, choice.target(), p);
+                return String.format(Locale.ROOT, "Default route %s: no route reaches the target success "
+                        + "probability %.2f, so the most robust is shown (%.3f).", label, choice.target(), p);
             }
             return choice.chosen() == choice.candidates().get(0)
-                    ? String.format(Locale.ROOT, "Default: route %s, the fastest route; its success %.3f reaches "
-                            + "%.2f.", label, p, choice.target())
-                    : String.format(Locale.ROOT, "Default: route %s, the fastest route with success \u2265 %.2f "
-                            + "(%.3f); the faster ones are less likely to arrive.", label, choice.target(), p);
+                    ? String.format(Locale.ROOT, "Default route %s: the fastest route, and its success probability "
+                            + "%.3f reaches the target %.2f.", label, p, choice.target())
+                    : String.format(Locale.ROOT, "Default route %s: the fastest route with success probability "
+                            + "\u2265 %.2f (%.3f); the faster routes are less likely to arrive.", label,
+                            choice.target(), p);
         }
     }
 

@@ -41,6 +41,14 @@ final class RouteTable extends JTable {
                 return c < 0 ? null : RouteTableModel.columnTip(convertColumnIndexToModel(c));
             }
         });
+        // no column narrower than its title: a cut title ("Succ...") says nothing
+        for (int c = 1; c < getColumnCount(); c++) {
+            javax.swing.table.TableColumn col = getColumnModel().getColumn(c);
+            int title = getTableHeader().getDefaultRenderer().getTableCellRendererComponent(this,
+                    col.getHeaderValue(), false, false, -1, c).getPreferredSize().width + 6;
+            col.setMinWidth(Math.max(col.getMinWidth(), title));
+            col.setPreferredWidth(Math.max(col.getPreferredWidth(), title));
+        }
         setDefaultRenderer(Color.class, new DefaultTableCellRenderer() {
             private static final long serialVersionUID = 1L;
 

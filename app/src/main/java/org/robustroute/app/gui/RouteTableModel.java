@@ -18,7 +18,7 @@ public final class RouteTableModel extends AbstractTableModel {
         "Robustness index: 0 (fragile) to 1 (robust), the factors in the details below",
         "Roadblock simulation: median extra time of a detour, and how many blocks cut the route"};
     /** Preferred column widths, pixels. */
-    static final int[] WIDTHS = {22, 46, 64, 60, 56, 46, 130};
+    static final int[] WIDTHS = {22, 46, 62, 58, 60, 46, 110};
     private transient List<PlannedRoute> routes = List.of();
 
     /** Replaces the rows. */

@@ -21,6 +21,8 @@ public final class SimulationProgress extends JPanel {
     private final List<JProgressBar> bars = new ArrayList<>();
     private final List<JLabel> lefts = new ArrayList<>();
     private final List<String> names = new ArrayList<>();
+    /** Counts the runs: an update queued by an earlier run's worker must not paint a later run's rows. */
+    private final java.util.concurrent.atomic.AtomicInteger runs = new java.util.concurrent.atomic.AtomicInteger();
 
     public SimulationProgress() {
         super(new BorderLayout());
@@ -86,6 +88,7 @@ public final class SimulationProgress extends JPanel {
         }
         double total = sum;
         long start = System.nanoTime();
+        int run = runs.incrementAndGet();
         return new Progress() {
             volatile long last;
 
@@ -103,6 +106,11 @@ public final class SimulationProgress extends JPanel {
                 double elapsed = (now - start) / 1e9;
                 double rate = done / Math.max(1e-9, elapsed);
                 SwingUtilities.invokeLater(() -> {
+                    // a worker's last update can arrive after the task ended: after a cancel it must not turn
+                    // "cancelled" back into a percentage (the race that made the cancel test flaky)
+                    if (outer.isCancelled() || run != runs.get()) {
+                        return;
+                    }
                     for (int i = 0; i < bars.size() && i + 1 < cum.length; i++) {
                         double from = cum[i] / total * all;
                         double to = cum[i + 1] / total * all;

@@ -111,9 +111,14 @@ final class TradeOffPanel extends JPanel {
         return chartPanel;
     }
 
-    /** A number axis whose range, automatic or set, is clipped to [0, 1]. */
+    /**
+     * A number axis for a probability: its range, automatic or set, is clipped to [0, 1] but for a headroom of
+     * {@link #HEADROOM} of its length, so that a point at 0 or 1 is drawn whole; no tick lies outside [0, 1].
+     */
     static final class ProbabilityAxis extends NumberAxis {
         private static final long serialVersionUID = 1L;
+        /** Room beyond 0 and 1 for the points' shapes, a share of the axis length. */
+        static final double HEADROOM = 0.03;
 
         ProbabilityAxis(String label) {
             super(label);
@@ -124,7 +129,7 @@ final class TradeOffPanel extends JPanel {
             super.setRange(clip(range), turnOffAutoRange, notify);
         }
 
-        /** @return the range within [0, 1], at least {@link #getAutoRangeMinimumSize()} wide */
+        /** @return the range within [0, 1] (plus the headroom), at least {@link #getAutoRangeMinimumSize()} wide */
         org.jfree.data.Range clip(org.jfree.data.Range r) {
             double width = Math.min(1, Math.max(r.getLength(), getAutoRangeMinimumSize()));
             double lo = Math.max(0, r.getLowerBound());
@@ -133,7 +138,23 @@ final class TradeOffPanel extends JPanel {
                 lo = Math.max(0, hi - width);
                 hi = Math.min(1, lo + width);
             }
-            return new org.jfree.data.Range(lo, hi);
+            double room = HEADROOM * (hi - lo);
+            return new org.jfree.data.Range(lo == 0 ? -room : lo, hi == 1 ? 1 + room : hi);
+        }
+
+        @Override
+        public java.util.List refreshTicks(java.awt.Graphics2D g2, org.jfree.chart.axis.AxisState state,
+                                           java.awt.geom.Rectangle2D dataArea,
+                                           org.jfree.chart.ui.RectangleEdge edge) {
+            java.util.List<?> all = super.refreshTicks(g2, state, dataArea, edge);
+            java.util.List<Object> in = new java.util.ArrayList<>();
+            for (Object t : all) {
+                double v = ((org.jfree.chart.axis.ValueTick) t).getValue();
+                if (v >= -1e-9 && v <= 1 + 1e-9) {
+                    in.add(t);
+                }
+            }
+            return in;
         }
     }
 

@@ -31,13 +31,20 @@ final class OpenedWindow {
         return new OpenedWindow(args);
     }
 
-    /** @return the main window the command opened, once it shows (fails after the timeout, seconds) */
-    MainFrame awaitWindow(int timeoutS) throws InterruptedException {
+    /**
+     * @return the main window the command opened, once it shows and has loaded its conditions model (in the
+     * background), failing after the timeout, seconds
+     */
+    MainFrame awaitWindow(int timeoutS) throws Exception {
         long end = System.nanoTime() + timeoutS * 1_000_000_000L;
         while (System.nanoTime() < end) {
             List<MainFrame> opened = Arrays.stream(Frame.getFrames()).filter(f -> !before.contains(f))
                     .filter(f -> f instanceof MainFrame && f.isShowing()).map(f -> (MainFrame) f).toList();
+            java.util.concurrent.atomic.AtomicBoolean loaded = new java.util.concurrent.atomic.AtomicBoolean();
             if (!opened.isEmpty()) {
+                SwingUtilities.invokeAndWait(() -> loaded.set(opened.get(0).conditionsLoaded()));
+            }
+            if (loaded.get()) {
                 return opened.get(0);
             }
             assertThat(thread.isAlive() || result.get() == null).as("the command ended without a window: %s",

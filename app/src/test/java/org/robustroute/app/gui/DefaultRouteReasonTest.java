@@ -31,7 +31,8 @@ class DefaultRouteReasonTest {
         RobustEnoughRoute.Candidate fast = candidate(0.95);
         var choice = new RobustEnoughRoute.Choice(fast, true, 0.9, List.of(fast, candidate(1)));
         assertThat(new RoutePlanner.Generated(routes(3), 0, choice).defaultReason())
-                .isEqualTo("Default: route A, the fastest route; its success 0.950 reaches 0.90.");
+                .isEqualTo("Default route A: the fastest route, and its success probability 0.950 reaches the "
+                        + "target 0.90.");
     }
 
     @Test
@@ -40,8 +41,8 @@ class DefaultRouteReasonTest {
         RobustEnoughRoute.Candidate safe = candidate(0.93);
         var choice = new RobustEnoughRoute.Choice(safe, true, 0.9, List.of(fast, safe));
         assertThat(new RoutePlanner.Generated(routes(4), 3, choice).defaultReason()).isEqualTo(
-                "Default: route D, the fastest route with success \u2265 0.90 (0.930); the faster ones are less "
-                        + "likely to arrive.");
+                "Default route D: the fastest route with success probability \u2265 0.90 (0.930); the faster "
+                        + "routes are less likely to arrive.");
     }
 
     @Test
@@ -50,7 +51,8 @@ class DefaultRouteReasonTest {
         RobustEnoughRoute.Candidate best = candidate(0.48);
         var choice = new RobustEnoughRoute.Choice(best, false, 0.9, List.of(fast, best));
         assertThat(new RoutePlanner.Generated(routes(2), 1, choice).defaultReason())
-                .isEqualTo("Default: route B, the most robust: no route reaches success 0.90 (best 0.480).");
+                .isEqualTo("Default route B: no route reaches the target success probability 0.90, so the most "
+                        + "robust is shown (0.480).");
     }
 
     @Test

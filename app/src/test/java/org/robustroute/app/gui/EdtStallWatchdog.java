@@ -10,7 +10,9 @@ import javax.swing.SwingUtilities;
  * no-op and records the time until it ran. The longest wait is the longest stall of the window (a frozen UI), with
  * the phase (test step) it happened in and what the event thread was doing then (its stack, sampled once the
  * wait passed {@link #SAMPLE_AFTER_MS} and again just before it ended, so that a stall of two parts shows both).
- * The longest stall of each phase is kept too. It only reports; a test does not fail on timing.
+ * The longest stall of each phase is kept too. A stall in which the event thread runs AssertJ Swing's own work
+ * (formatting the component tree, finding components) belongs to the test, not to the application: it is
+ * reported apart. It only reports; a test does not fail on timing.
  */
 final class EdtStallWatchdog {
     /** Milliseconds between probes. */
@@ -22,11 +24,53 @@ final class EdtStallWatchdog {
     private volatile boolean running = true;
     private volatile String phase = "start-up";
     private volatile Thread edt;
-    private long longestNs;
-    private String longestPhase = "";
-    private StackTraceElement[] longestStack = new StackTraceElement[0];
-    private StackTraceElement[] longestLastStack = new StackTraceElement[0];
+    /** The longest stall of the application and the longest of the test's own work on the event thread. */
+    private final Longest application = new Longest();
+    private final Longest harness = new Longest();
     private final java.util.Map<String, Long> longestByPhase = new java.util.LinkedHashMap<>();
+
+    /** A longest stall with its step and the event thread's stack early in it and just before it ended. */
+    private static final class Longest {
+        long ns;
+        String phase = "";
+        StackTraceElement[] first = new StackTraceElement[0];
+        StackTraceElement[] last = new StackTraceElement[0];
+
+        void offer(long waited, String at, StackTraceElement[] f, StackTraceElement[] l) {
+            if (waited > ns) {
+                ns = waited;
+                phase = at;
+                first = f == null ? new StackTraceElement[0] : f;
+                last = l == null ? new StackTraceElement[0] : l;
+            }
+        }
+
+        void describe(StringBuilder sb) {
+            sb.append(String.format(Locale.ROOT, "%.0f ms (during %s)", ns / 1e6, phase));
+            for (int i = 0; i < Math.min(14, first.length); i++) {
+                sb.append("\n    at ").append(first[i]);
+            }
+            if (last.length > 0) {
+                sb.append("\n  and just before it ended:");
+                for (int i = 0; i < Math.min(14, last.length); i++) {
+                    sb.append("\n    at ").append(last[i]);
+                }
+            }
+        }
+    }
+
+    /** @return true when a stack shows AssertJ Swing working on the event thread (not just running a task) */
+    static boolean isHarness(StackTraceElement[] stack) {
+        if (stack != null) {
+            for (StackTraceElement e : stack) {
+                String c = e.getClassName();
+                if (c.startsWith("org.assertj.swing.") && !c.startsWith("org.assertj.swing.edt.")) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
 
     EdtStallWatchdog() {
         thread = new Thread(this::run, "edt-stall-watchdog");
@@ -66,12 +110,11 @@ final class EdtStallWatchdog {
                 }
                 long waited = System.nanoTime() - t0;
                 synchronized (this) {
-                    longestByPhase.merge(at, waited, Math::max);
-                    if (waited > longestNs) {
-                        longestNs = waited;
-                        longestPhase = at;
-                        longestStack = stack == null ? new StackTraceElement[0] : stack;
-                        longestLastStack = last == null ? new StackTraceElement[0] : last;
+                    if (isHarness(stack) || isHarness(last)) {
+                        harness.offer(waited, at, stack, last);
+                    } else {
+                        longestByPhase.merge(at, waited, Math::max);
+                        application.offer(waited, at, stack, last);
                     }
                 }
                 Thread.sleep(PERIOD_MS);
@@ -81,26 +124,19 @@ final class EdtStallWatchdog {
         }
     }
 
-    /** @return the longest stall so far, milliseconds */
+    /** @return the longest stall of the application so far, milliseconds */
     synchronized double longestMs() {
-        return longestNs / 1e6;
+        return application.ns / 1e6;
     }
 
     /** Stops probing and returns the longest stall, its step and the event thread's stack during it. */
     synchronized String stopAndReport() {
         running = false;
         thread.interrupt();
-        StringBuilder sb = new StringBuilder(String.format(Locale.ROOT,
-                "longest event-thread stall: %.0f ms (during %s)", longestNs / 1e6, longestPhase));
-        for (int i = 0; i < Math.min(14, longestStack.length); i++) {
-            sb.append("\n    at ").append(longestStack[i]);
-        }
-        if (longestLastStack.length > 0) {
-            sb.append("\n  and just before it ended:");
-            for (int i = 0; i < Math.min(14, longestLastStack.length); i++) {
-                sb.append("\n    at ").append(longestLastStack[i]);
-            }
-        }
+        StringBuilder sb = new StringBuilder("longest event-thread stall: ");
+        application.describe(sb);
+        sb.append("\n  longest stall of the test's own work on the event thread (AssertJ Swing), not counted: ");
+        harness.describe(sb);
         sb.append("\n  longest stall per step, longest first:");
         longestByPhase.entrySet().stream().sorted((a, b) -> Long.compare(b.getValue(), a.getValue())).limit(8)
                 .forEach(e -> sb.append(String.format(Locale.ROOT, "\n    %6.0f ms  %s", e.getValue() / 1e6,

@@ -67,6 +67,28 @@ final class GuiTestSupport {
         throw new AssertionError("timed out after " + timeoutMs + " ms waiting for " + what);
     }
 
+    /** @return the component of the type and name inside the container (searched on the event thread) */
+    static <T extends java.awt.Component> T find(java.awt.Container in, Class<T> type, String name) {
+        T found = GuiActionRunner.execute(() -> findIn(in, type, name));
+        assertThat(found).as(type.getSimpleName() + " named " + name).isNotNull();
+        return found;
+    }
+
+    private static <T extends java.awt.Component> T findIn(java.awt.Container in, Class<T> type, String name) {
+        for (java.awt.Component c : in.getComponents()) {
+            if (type.isInstance(c) && name.equals(c.getName())) {
+                return type.cast(c);
+            }
+            if (c instanceof java.awt.Container k) {
+                T t = findIn(k, type, name);
+                if (t != null) {
+                    return t;
+                }
+            }
+        }
+        return null;
+    }
+
     /** Captures the screen area of the frame (dialogs in front included) as BUILD_DIR/screenshots/NAME.png. */
     static Path screenshot(java.awt.Window window, String name) {
         if (window instanceof MainFrame f) {

@@ -308,13 +308,14 @@ class GuiWorkflowTest {
         // the default route by the rule of route --weather: in dry summer route A, the fastest, reaches 0.90
         String pA = table.valueAt(org.assertj.swing.data.TableCell.row(0).column(4));
         assertThat(GuiActionRunner.execute(() -> frame.planningPanel().defaultRouteText()))
-                .isEqualTo("Default: route A, the fastest route; its success " + pA + " reaches 0.90.");
+                .isEqualTo("Default route A: the fastest route, and its success probability " + pA
+                        + " reaches the target 0.90.");
         PlannedRoute a = routes.get(0);
         // crossing the river from Heinersreuth to Bindlach is several kilometres
         assertThat(a.lengthM()).isBetween(6_000.0, 25_000.0);
         String details = GuiActionRunner.execute(() -> frame.detailsText());
         assertThat(details).startsWith("Route A: " + String.format(java.util.Locale.ROOT, "%.1f min, %.2f km",
-                a.timeS() / 60, a.lengthM() / 1000)).contains("Default: route A, the fastest route")
+                a.timeS() / 60, a.lengthM() / 1000)).contains("Default route A: the fastest route")
                 .contains("Success probability " + pA + ": the chance to arrive without being stopped");
         // plain words: what could stop the vehicle, no internal ids or rule names
         assertThat(details).contains("Steep ground (100 % chance to pass): no slope on this route is too steep",
@@ -352,11 +353,11 @@ class GuiWorkflowTest {
         assertThat(chosen.path().edges()).as("default route selected after Generate")
                 .isEqualTo(rule.chosen().path().edges());
         String reason = GuiActionRunner.execute(() -> frame.planningPanel().defaultRouteText());
-        assertThat(reason).startsWith("Default: route " + chosen.label() + ", ")
+        assertThat(reason).startsWith("Default route " + chosen.label() + ": ")
                 .contains(String.format(java.util.Locale.ROOT, "%.3f", rule.chosen().successProbability()))
-                .contains(!rule.reachesTarget() ? "the most robust: no route reaches success 0.90"
-                        : rule.chosen() == rule.candidates().get(0) ? "the fastest route; its success"
-                        : "the fastest route with success \u2265 0.90");
+                .contains(!rule.reachesTarget() ? "no route reaches the target success probability 0.90"
+                        : rule.chosen() == rule.candidates().get(0) ? "the fastest route, and its success"
+                        : "the fastest route with success probability \u2265 0.90");
         assertThat(GuiActionRunner.execute(() -> frame.detailsText())).contains(reason);
         GuiTestSupport.screenshot(frame, "11a-default-route-under-threats");
         for (int i = 1; i < front.size(); i++) {
