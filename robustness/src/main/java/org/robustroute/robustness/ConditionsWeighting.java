@@ -8,6 +8,7 @@ import org.robustroute.graph.LasClass;
 import org.robustroute.graph.RiskWeighting;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.rules.RuleVerdicts;
+import org.robustroute.graph.rules.RulesWeighting;
 import org.robustroute.robustness.config.ModelSettings;
 import org.robustroute.robustness.config.SoilCatalog;
 import org.robustroute.robustness.exposure.EdgeExposure;
@@ -31,8 +32,8 @@ import org.robustroute.robustness.model.SuccessProbability;
  * cross-slope reaches the smaller of the tipping angle and the sliding angle atan(mu), the soil does not carry the
  * vehicle, a factor's success probability is below {@code edges.min_success_probability}, it touches a no-go zone,
  * or a road rule closes it to the vehicle (a limit below its size or mass, an access tag, a barrier, a banned turn:
- * {@link RuleVerdicts}; destination-only roads stay open here and are limited to the ends of a route by
- * {@link org.robustroute.graph.rules.RulesWeighting}). Otherwise its time is {@code length / v} with
+ * {@link RuleVerdicts}), or it is destination-only and away from the ends of the route ({@link #withDestinationsAt};
+ * a weighting not yet told the ends leaves destination-only roads open). Otherwise its time is {@code length / v} with
  * {@code v = v0 cos(pi/2 theta / theta_max)}, and its cost adds the penalty-zone seconds.
  * <p>
  * {@link #risk} is the edge-additive search cost of MODELS.md section 2 for the success probability (product of
@@ -60,7 +61,7 @@ public final class ConditionsWeighting implements RiskWeighting {
     private final Conditions conditions;
     private final FastestWeighting flat;
     private final GroundFriction friction;
-    private final BearingAssessment[] bearingByClass = new BearingAssessment[256];
+    private final BearingAssessment[] bearingByClass;
     private final EdgeExposure exposure;
     private final RuleVerdicts rules;
     private final double[] weight;
@@ -71,6 +72,10 @@ public final class ConditionsWeighting implements RiskWeighting {
     private final double[] risk;
     private final int[] ground;
     private final double minWeightPerMetre;
+    /** Destination-only edges closed because they are away from the route's ends; null: none closed. */
+    private final java.util.BitSet closedDestinations;
+    /** The weighting with every destination-only edge open that this one derives from (itself if none). */
+    private final ConditionsWeighting unrestricted;
 
     /** Binds conditions to a graph, with line of sight over the elevations of the graph's nodes. */
     public ConditionsWeighting(Graph graph, RoadSpeeds speeds, Conditions conditions) {
@@ -88,6 +93,9 @@ public final class ConditionsWeighting implements RiskWeighting {
         this.flat = new FastestWeighting(graph, speeds, v.topSpeedKmh(), v.offRoadSpeedKmh());
         this.friction = new GroundFriction(s, conditions.weather());
         this.rules = v.roadRules() == null ? null : new RuleVerdicts(graph, v.roadRules());
+        this.closedDestinations = null;
+        this.unrestricted = this;
+        this.bearingByClass = new BearingAssessment[256];
         BearingModel bearing = new BearingModel(s, v);
         SoilCatalog soils = s.soils();
         for (int c = 0; c < 256; c++) {
@@ -260,6 +268,9 @@ public final class ConditionsWeighting implements RiskWeighting {
         if (closed == null && rules != null && rules.verdict(e) == RuleVerdicts.CLOSED) {
             closed = explain ? rules.explain(e) : CLOSED;
         }
+        if (closed == null && closedDestinations != null && closedDestinations.get(e)) {
+            closed = !explain ? CLOSED : rules.explain(e) + "; open only around the start and end of a route";
+        }
         // ground the vehicle cannot cross at all fails the bearing factor, and a no-go zone the exposure factor,
         // so that the index of a route scored under other conditions shows them
         if (impassable) {
@@ -283,6 +294,67 @@ public final class ConditionsWeighting implements RiskWeighting {
                 Math.toDegrees(phi), Math.toDegrees(tip), v0 * 3.6, speed * 3.6, closed == null ? t
                 : Double.POSITIVE_INFINITY, cost, ps, pb, pe, bearing, water ? w.iceThicknessCm() : Double.NaN,
                 iceNeeded, exposure.worstThreat(e), penalty);
+    }
+
+    /** A copy with other weights, times and risks (the destination-only edges closed away from the ends). */
+    private ConditionsWeighting(ConditionsWeighting o, double[] weight, double[] time, double[] risk,
+                                java.util.BitSet closedDestinations) {
+        this.graph = o.graph;
+        this.conditions = o.conditions;
+        this.flat = o.flat;
+        this.friction = o.friction;
+        this.bearingByClass = o.bearingByClass;
+        this.exposure = o.exposure;
+        this.rules = o.rules;
+        this.weight = weight;
+        this.time = time;
+        this.pSlope = o.pSlope;
+        this.pBearing = o.pBearing;
+        this.pExposure = o.pExposure;
+        this.risk = risk;
+        this.ground = o.ground;
+        // closing edges only raises costs: the minimum stays a lower bound
+        this.minWeightPerMetre = o.minWeightPerMetre;
+        this.closedDestinations = closedDestinations;
+        this.unrestricted = o.unrestricted;
+    }
+
+    /**
+     * Destination-only roads are open only at the start or end of a route (as GraphHopper and OSRM treat them):
+     * in the zones of destination-only edges connected to the edges the route's points snap to
+     * ({@link RulesWeighting#destinationZones}). Every search of the route (alternatives, the default route, the
+     * Pareto front, roadblock detours) should run on the weighting this returns.
+     *
+     * @param endEdges the edges of the route's snapped points (start, via points, destination)
+     * @return a weighting that closes every other destination-only edge (whatever ends an earlier call gave); the
+     * unrestricted one when nothing is to be closed
+     */
+    public ConditionsWeighting withDestinationsAt(int... endEdges) {
+        if (rules == null) {
+            return this;
+        }
+        java.util.BitSet open = RulesWeighting.destinationZones(rules, endEdges);
+        java.util.BitSet closing = new java.util.BitSet();
+        for (int e = 0, m = graph.edgeCount(); e < m; e++) {
+            if (rules.verdict(e) == RuleVerdicts.DESTINATION && !open.get(e)
+                    && unrestricted.weight[e] < Double.POSITIVE_INFINITY) {
+                closing.set(e);
+            }
+        }
+        if (closing.isEmpty()) {
+            return unrestricted;
+        }
+        // from the unrestricted arrays: the zones are those of these ends only
+        ConditionsWeighting u = unrestricted;
+        double[] w = u.weight.clone();
+        double[] t = u.time.clone();
+        double[] r = u.risk.clone();
+        for (int e = closing.nextSetBit(0); e >= 0; e = closing.nextSetBit(e + 1)) {
+            w[e] = Double.POSITIVE_INFINITY;
+            t[e] = Double.POSITIVE_INFINITY;
+            r[e] = Double.POSITIVE_INFINITY;
+        }
+        return new ConditionsWeighting(this, w, t, r, closing);
     }
 
     @Override

@@ -114,6 +114,9 @@ public final class DemoCommand implements Callable<Integer> {
                                  ConsoleProgress progress) throws IOException {
         Snap from = RouteCommand.snap(index, w, "start", START, setup.routing);
         Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, setup.routing);
+        // placed with every destination-only road open; planned with them open only around the ends
+        w = w.withDestinationsAt(from.edge(), to.edge());
+        setup = new SimulateCommand.Setup(w, setup.routing, true);
         AlternativeSet set = new AlternativeRoutes(w, AlternativeConfig.load(cs)).find(from, to);
         if (!set.found()) {
             throw new org.robustroute.graph.DataException("demo: no route across the Roter Main for the "
@@ -207,6 +210,7 @@ public final class DemoCommand implements Callable<Integer> {
     private static void paretoFront(ConditionsWeighting w, LocationIndex index, RoutingConfig rc, ParetoGaps gaps) {
         Snap from = RouteCommand.snap(index, w, "start", START, rc);
         Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, rc);
+        w = w.withDestinationsAt(from.edge(), to.edge());
         List<ParetoRoute> front = new ParetoRoutes(w, gaps).front(from, to);
         System.out.printf(Locale.ROOT, "%n=== time against robustness (%s, %s): %d route(s) on the front ===%n",
                 VEHICLE, WEATHERS.get(0), front.size());

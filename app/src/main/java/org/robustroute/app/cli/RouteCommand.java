@@ -164,7 +164,8 @@ public final class RouteCommand implements Callable<Integer> {
         if (!(target >= 0 && target <= 1)) {
             throw new DataException("--min-success " + target + " is outside the allowed range 0 .. 1");
         }
-        RobustEnoughRoute.Choice c = RobustEnoughRoute.choose(conditions, a, b, target, s.defaultRouteCandidates());
+        RobustEnoughRoute.Choice c = RobustEnoughRoute.choose(conditions.withDestinationsAt(a.edge(), b.edge()), a, b,
+                target, s.defaultRouteCandidates());
         if (c == null) {
             throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
                     + graph.file() + " for this vehicle and weather");
@@ -183,7 +184,7 @@ public final class RouteCommand implements Callable<Integer> {
     }
 
     private void printPareto(Snap a, Snap b, ParetoGaps gaps) {
-        List<ParetoRoute> front = new ParetoRoutes(conditions, gaps).front(a, b);
+        List<ParetoRoute> front = new ParetoRoutes(conditions.withDestinationsAt(a.edge(), b.edge()), gaps).front(a, b);
         if (front.isEmpty()) {
             throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to() + " in "
                     + graph.file()

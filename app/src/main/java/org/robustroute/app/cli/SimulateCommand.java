@@ -127,6 +127,8 @@ public final class SimulateCommand implements Callable<Integer> {
         LocationIndex index = new LocationIndex(g);
         Snap a = RouteCommand.snap(index, setup.weighting, "--from", endpoints.from(), setup.routing);
         Snap b = RouteCommand.snap(index, setup.weighting, "--to", endpoints.to(), setup.routing);
+        // placed with every destination-only road open; routed and simulated with them open only around the ends
+        setup = setup.withEnds(a, b);
         List<String> labels = new ArrayList<>();
         List<EdgePath> paths = routes(setup, cs, a, b, labels);
         ConsoleProgress progress = new ConsoleProgress(System.err);
@@ -256,6 +258,21 @@ public final class SimulateCommand implements Callable<Integer> {
             this.weighting = weighting;
             this.routing = routing;
             this.conditions = conditions;
+        }
+
+        /**
+         * @return this setup for a route between the snapped points: destination-only roads open only in the zones
+         * around them (GraphHopper's and OSRM's rule)
+         */
+        Setup withEnds(Snap... ends) {
+            int[] edges = java.util.Arrays.stream(ends).mapToInt(Snap::edge).toArray();
+            if (weighting instanceof ConditionsWeighting c) {
+                return new Setup(c.withDestinationsAt(edges), routing, conditions);
+            }
+            if (weighting instanceof org.robustroute.graph.rules.RulesWeighting r) {
+                return new Setup(r.withEnds(edges), routing, conditions);
+            }
+            return this;
         }
 
         /** Plain fastest routing, or the vehicle + weather model (and threats) when any of them is named. */

@@ -59,40 +59,49 @@ public final class RulesWeighting implements Weighting {
      * @return this weighting with the destination-only zones around those edges open
      */
     public RulesWeighting withEnds(int... endEdges) {
-        Graph g = graph();
+        return new RulesWeighting(base, verdicts, destinationZones(verdicts, endEdges));
+    }
+
+    /**
+     * @param endEdges the edges a route starts or ends on (the edges of its snapped points)
+     * @return the destination-only edges of the zones around those edges: the destination-only edges connected to
+     * an end edge (either direction, any turn-state copy) through other destination-only edges
+     */
+    public static BitSet destinationZones(RuleVerdicts verdicts, int... endEdges) {
+        Graph g = verdicts.graph();
         BitSet open = new BitSet();
         ArrayDeque<Integer> queue = new ArrayDeque<>();
         for (int e : endEdges) {
-            for (int t : g.edgeTwins(e)) {
-                if (verdicts.verdict(t) == RuleVerdicts.DESTINATION && !open.get(t)) {
-                    open.set(t);
-                    queue.add(t);
-                }
-            }
+            openTwins(verdicts, g.edgeTwins(e), open, queue);
             int r = g.reverseEdge(e);
             if (r >= 0) {
-                for (int t : g.edgeTwins(r)) {
-                    if (verdicts.verdict(t) == RuleVerdicts.DESTINATION && !open.get(t)) {
-                        open.set(t);
-                        queue.add(t);
-                    }
-                }
+                openTwins(verdicts, g.edgeTwins(r), open, queue);
             }
         }
         // spread over destination-only edges meeting at a node, in either direction
         while (!queue.isEmpty()) {
             int e = queue.poll();
             for (int node : new int[]{g.baseNode(g.source(e)), g.baseNode(g.target(e))}) {
-                spread(g, node, open, queue);
+                spread(verdicts, node, open, queue);
                 for (int c : g.turnCopies(node)) {
-                    spread(g, c, open, queue);
+                    spread(verdicts, c, open, queue);
                 }
             }
         }
-        return new RulesWeighting(base, verdicts, open);
+        return open;
     }
 
-    private void spread(Graph g, int node, BitSet open, ArrayDeque<Integer> queue) {
+    private static void openTwins(RuleVerdicts verdicts, int[] twins, BitSet open, ArrayDeque<Integer> queue) {
+        for (int t : twins) {
+            if (verdicts.verdict(t) == RuleVerdicts.DESTINATION && !open.get(t)) {
+                open.set(t);
+                queue.add(t);
+            }
+        }
+    }
+
+    private static void spread(RuleVerdicts verdicts, int node, BitSet open, ArrayDeque<Integer> queue) {
+        Graph g = verdicts.graph();
         for (int f = g.edgesFrom(node); f < g.edgesFromEnd(node); f++) {
             if (verdicts.verdict(f) == RuleVerdicts.DESTINATION && !open.get(f)) {
                 open.set(f);
