@@ -176,6 +176,7 @@ public final class RouteCommand implements Callable<Integer> {
         System.out.println(c.message());
         System.out.print(RouteDescription.format(p));
         System.out.print(RouteConditions.describe(conditions, p));
+        System.out.print(rulesOf(p));
         java.util.Map<String, Object> f = new java.util.LinkedHashMap<>();
         f.put("target_success_probability", target);
         f.put("reaches_target", c.reachesTarget());
