@@ -92,7 +92,8 @@ public final class RoutePlanner {
             String role = i == 0 ? "start" : i == checkpoints.size() - 1 ? "destination" : "checkpoint " + (i + 1);
             snaps.add(snap(checkpoints.get(i), role));
         }
-        Router router = new Router(weighting, algorithm);
+        Weighting w = at(snaps.toArray(new Snap[0]));
+        Router router = new Router(w, algorithm);
         List<EdgePath> legs = router.routeLegs(snaps);
         if (legs == null) {
             for (int i = 1; i < snaps.size(); i++) {
@@ -104,7 +105,23 @@ public final class RoutePlanner {
             }
             throw new DataException("no path through the checkpoints under the current conditions");
         }
-        return EdgePath.concat(weighting, legs);
+        return EdgePath.concat(w, legs);
+    }
+
+    /**
+     * @return the weighting for a route through these snapped points: destination-only roads open only in the
+     * zones around them (as {@code route} and the demo have it); the points themselves are snapped with every
+     * destination-only road open
+     */
+    private Weighting at(Snap... ends) {
+        int[] edges = java.util.Arrays.stream(ends).mapToInt(Snap::edge).toArray();
+        if (weighting instanceof ConditionsWeighting cw) {
+            return cw.withDestinationsAt(edges);
+        }
+        if (weighting instanceof org.robustroute.graph.rules.RulesWeighting rw) {
+            return rw.withEnds(edges);
+        }
+        return weighting;
     }
 
     /** @return the robustness index of the path under the planner's conditions, or null for plain weightings */
@@ -160,7 +177,8 @@ public final class RoutePlanner {
         progress.update("searching the fastest route and its alternatives", -1, -1);
         Snap s = snap(start, "start");
         Snap d = snap(destination, "destination");
-        AlternativeSet set = new AlternativeRoutes(weighting, alternativeParams).find(s, d);
+        Weighting w = at(s, d);
+        AlternativeSet set = new AlternativeRoutes(w, alternativeParams).find(s, d);
         progress.checkCancelled();
         if (!set.found()) {
             throw new DataException("no route from the start " + start.format() + " to the destination "
@@ -177,7 +195,7 @@ public final class RoutePlanner {
             out.add(new PlannedRoute(RouteColours.label(i), RouteColours.colour(i), cps, a.path(),
                     robustness(a.path()), null, false));
         }
-        if (!(weighting instanceof ConditionsWeighting cw)) {
+        if (!(w instanceof ConditionsWeighting cw)) {
             return new Generated(out, -1, null);
         }
         progress.update("choosing the default route: robust enough, else the most robust", -1, -1);
@@ -236,11 +254,13 @@ public final class RoutePlanner {
      * when the weighting has no risk (plain fastest routing)
      */
     public List<FrontRoute> front(LatLon start, LatLon destination) {
-        if (!(weighting instanceof RiskWeighting rw)) {
+        if (!(weighting instanceof RiskWeighting)) {
             return List.of();
         }
         List<FrontRoute> out = new ArrayList<>();
-        for (ParetoRoute p : new ParetoRoutes(rw).front(snap(start, "start"), snap(destination, "destination"))) {
+        Snap s = snap(start, "start");
+        Snap d = snap(destination, "destination");
+        for (ParetoRoute p : new ParetoRoutes((RiskWeighting) at(s, d)).front(s, d)) {
             out.add(new FrontRoute(p, followingCheckpoints(start, p.path(), destination), robustness(p.path())));
         }
         return out;
