@@ -35,6 +35,9 @@ final class GraphInfo {
         if (!g.metadata().isEmpty()) {
             sb.append("build parameters:\n");
             for (Map.Entry<String, String> e : g.metadata().entrySet()) {
+                if (e.getKey().startsWith(RuleCounts.PREFIX)) {
+                    continue; // summed up under "road rules" above
+                }
                 sb.append("    ").append(e.getKey()).append(" = ").append(e.getValue()).append('\n');
             }
         }

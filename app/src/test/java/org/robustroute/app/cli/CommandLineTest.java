@@ -41,6 +41,8 @@ class CommandLineTest {
         assertThat(r.exit()).isZero();
         assertThat(r.out()).contains("nodes: 2533 (road 2462, terrain 0, turn-state copies 71)")
                 .contains("road rules: 75 distinct rules on 380 edges")
+                .contains("    turn restrictions: read 40, not_applied 5, applied 35")
+                .doesNotContain("rules.restriction.read = 40")
                 .contains("source.osm.sha256 = ff9ef030cd5d2eeef466496e93668599024399721aa847a1bb2f9fd010439391");
     }
 
