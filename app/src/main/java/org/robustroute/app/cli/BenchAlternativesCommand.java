@@ -87,9 +87,10 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         }
         RoadSpeeds speeds = RoadConfig.load(cs);
         RoutingConfig rc = RoutingConfig.load(cs);
+        List<BenchPairs.Line> pairLines = pairsFile != null ? BenchPairs.parse(pairsFile) : null;
         Graph g = graph.load();
         FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(w, pairs, seed, graph.file());
+        List<Snap[]> queries = pairLines != null ? BenchPairs.snap(pairLines, w, rc) : BenchPairs.random(w, pairs, seed, graph.file());
         BenchJson.of("alternatives", "graph").with("nodes", g.nodeCount()).with("edges", g.edgeCount())
                 .with("pairs", queries.size()).with("seed", seed).print();
 

@@ -66,7 +66,7 @@ final class BenchPairs {
      *
      * @throws DataException when it is missing, a directory or larger than {@link InputLimits#PAIRS_FILE_MB}
      */
-    static void checkReadable(Path pairsFile) {
+    private static void checkReadable(Path pairsFile) {
         if (Files.isDirectory(pairsFile)) {
             throw new DataException("pairs file " + pairsFile + " is a directory; give a CSV file with lines"
                     + " id,lat1,lon1,lat2,lon2");
@@ -86,11 +86,18 @@ final class BenchPairs {
         }
     }
 
-    /** @return the pairs of the CSV file, snapped to edges the weighting allows */
-    static List<Snap[]> read(Path pairsFile, Weighting w, RoutingConfig rc) {
+    /** One pair of a pairs file: where it stands (file and line, for messages) and its two points as text. */
+    record Line(String where, String from, String to) {
+    }
+
+    /**
+     * Reads and checks the whole pairs file (text, five fields a line, coordinates on earth), so that a file that
+     * is not a pairs file is refused before the benchmark spends time on the graph.
+     *
+     * @throws DataException naming the file, and the line where one is at fault
+     */
+    static List<Line> parse(Path pairsFile) {
         checkReadable(pairsFile);
-        LocationIndex index = new LocationIndex(w.graph());
-        List<Snap[]> out = new ArrayList<>();
         List<String> lines;
         try {
             lines = Files.readAllLines(pairsFile);
@@ -100,6 +107,7 @@ final class BenchPairs {
         } catch (IOException e) {
             throw new DataException("pairs file " + pairsFile + ": cannot read it (" + e.getMessage() + ")", e);
         }
+        List<Line> out = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
             String line = lines.get(i).trim();
             if (line.isEmpty() || (i == 0 && line.startsWith("id"))) {
@@ -110,12 +118,30 @@ final class BenchPairs {
             if (f.length != 5) {
                 throw new DataException(where + ": expected id,lat1,lon1,lat2,lon2");
             }
-            out.add(new Snap[]{RouteCommand.snap(index, w, where, f[1] + "," + f[2], rc),
-                    RouteCommand.snap(index, w, where, f[3] + "," + f[4], rc)});
+            Line pair = new Line(where, f[1] + "," + f[2], f[3] + "," + f[4]);
+            CliSupport.parseLatLon(where, pair.from());
+            CliSupport.parseLatLon(where, pair.to());
+            out.add(pair);
         }
         if (out.isEmpty()) {
             throw new DataException(pairsFile + " holds no pairs; expected lines id,lat1,lon1,lat2,lon2");
         }
         return out;
+    }
+
+    /** @return the pairs, snapped to edges the weighting allows */
+    static List<Snap[]> snap(List<Line> pairs, Weighting w, RoutingConfig rc) {
+        LocationIndex index = new LocationIndex(w.graph());
+        List<Snap[]> out = new ArrayList<>();
+        for (Line p : pairs) {
+            out.add(new Snap[]{RouteCommand.snap(index, w, p.where(), p.from(), rc),
+                    RouteCommand.snap(index, w, p.where(), p.to(), rc)});
+        }
+        return out;
+    }
+
+    /** @return the pairs of the CSV file, snapped to edges the weighting allows */
+    static List<Snap[]> read(Path pairsFile, Weighting w, RoutingConfig rc) {
+        return snap(parse(pairsFile), w, rc);
     }
 }

@@ -62,9 +62,8 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         if (graph == null && osm == null) {
             throw new DataException("bench routing needs --graph FILE.rrg, or --osm FILE to import first");
         }
-        if (pairsFile != null) {
-            BenchPairs.checkReadable(pairsFile);
-        }
+        // the whole pairs file is read and checked before the import and the graph loads take their time
+        List<BenchPairs.Line> pairLines = pairsFile != null ? BenchPairs.parse(pairsFile) : null;
         if (osm != null) {
             new OutputCheck().input("--osm", osm).input("--pairs-file", pairsFile).output("--graph", graph).check();
         }
@@ -105,7 +104,7 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         RuleVerdicts verdicts = new RuleVerdicts(g, VehicleLoader.load(cs, VehicleLoader.DEFAULT).roadRules());
         Weighting w = new RulesWeighting(new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh()),
                 verdicts);
-        List<Snap[]> queries = pairsFile != null ? BenchPairs.read(pairsFile, w, rc) : BenchPairs.random(w, pairs, seed, graph);
+        List<Snap[]> queries = pairLines != null ? BenchPairs.snap(pairLines, w, rc) : BenchPairs.random(w, pairs, seed, graph);
         for (AlgorithmKind kind : AlgorithmKind.values()) {
             Router router = new Router(w, kind);
             for (int i = 0; i < Math.min(200, queries.size()); i++) {      // JIT warm-up

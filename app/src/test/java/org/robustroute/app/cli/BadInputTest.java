@@ -186,6 +186,34 @@ class BadInputTest {
     }
 
     @Test
+    void binaryPairsFileIsRefusedBeforeTheGraphIsImportedOrRead() throws IOException {
+        byte[] junk = new byte[3000];
+        new Random(5).nextBytes(junk);
+        Path bin = Files.write(dir.resolve("early-bin.csv"), junk);
+        String notText = "pairs file " + bin + " is not text (not UTF-8); give a CSV file with lines"
+                + " id,lat1,lon1,lat2,lon2";
+        // no such graph: were the graph read first, the refusal would name the graph instead
+        Path noGraph = dir.resolve("not-written.rrg");
+        for (String bench : new String[] {"routing", "alternatives"}) {
+            assertRefused(CliRun.run("bench", bench, "--graph", noGraph.toString(), "--pairs-file", bin.toString()),
+                    notText);
+        }
+        // with --osm, the import (and its import_s figure on standard output) would come first
+        CliRun.Run r = CliRun.run("bench", "routing", "--osm", OSM.toString(), "--pairs-file", bin.toString());
+        assertRefused(r, notText);
+        assertThat(r.out()).isEmpty();
+    }
+
+    @Test
+    void pairsFileWithAnUnusablePointIsRefusedBeforeTheGraphIsRead() throws IOException {
+        Path csv = Files.writeString(dir.resolve("nan-pairs.csv"), "id,lat1,lon1,lat2,lon2\n1,50.03,11.56,49.98,11.49"
+                + "\n2,NaN,11.56,49.98,11.49\n");
+        assertRefused(CliRun.run("bench", "routing", "--graph", dir.resolve("not-written.rrg").toString(),
+                "--pairs-file", csv.toString()), csv + " line 3 'NaN,11.56': latitude and longitude must be numbers"
+                + " in degrees, for example 50.03,11.56");
+    }
+
+    @Test
     void pairsFileLargerThanTheLimitIsRefusedBeforeItIsRead() throws IOException {
         Path big = Files.write(dir.resolve("big.csv"), new byte[(3 << 20) / 2]);
         System.setProperty("robustroute.limit.pairsFileMb", "1");
