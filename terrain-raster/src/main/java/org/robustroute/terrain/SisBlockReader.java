@@ -143,6 +143,12 @@ final class SisBlockReader implements BlockReader {
     public void read(int x0, int y0, int w, int h, float[] out) {
         GridExtent sub = new GridExtent(null, new long[]{x0, y0}, new long[]{x0 + w - 1L, y0 + h - 1L}, true);
         GridGeometry domain = new GridGeometry(sub, PixelInCell.CELL_CENTER, gridToCrs, crs());
+        try (StallWatchdog watchdog = StallWatchdog.watch()) {
+            read(domain, x0, y0, w, h, out, watchdog);
+        }
+    }
+
+    private void read(GridGeometry domain, int x0, int y0, int w, int h, float[] out, StallWatchdog watchdog) {
         try {
             GridCoverage cov = resource.read(domain, 0).forConvertedValues(false);
             GridExtent got = cov.getGridGeometry().getExtent();
@@ -153,8 +159,14 @@ final class SisBlockReader implements BlockReader {
             Raster ras = img.getData(new Rectangle(ix, iy, w, h));
             ras.getSamples(ix, iy, w, h, 0, out);
         } catch (DataStoreException | RuntimeException e) {
-            throw new DataException(file + ": cannot decode pixels " + x0 + ".." + (x0 + w - 1) + " x " + y0 + ".."
-                    + (y0 + h - 1) + " (" + e.getMessage() + "); the file may be corrupt", e);
+            String pixels = x0 + ".." + (x0 + w - 1) + " x " + y0 + ".." + (y0 + h - 1);
+            if (watchdog.stalled()) {
+                throw new DataException(file + " is corrupt: decoding pixels " + pixels + " stalled (a strip or tile"
+                        + " holds less data than the image needs once decompressed). Download or export the file"
+                        + " again, for example with `gdal_translate in.tif out.tif`", e);
+            }
+            throw new DataException(file + ": cannot decode pixels " + pixels + " (" + e.getMessage() + "); the file"
+                    + " may be corrupt", e);
         }
     }
 

@@ -16,6 +16,7 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.robustroute.graph.BBox;
 import org.robustroute.graph.ConfigSource;
@@ -341,5 +342,41 @@ class RastersTest {
         } finally {
             System.clearProperty("robustroute.limit.tiffBlockMb");
         }
+    }
+
+    @Test
+    @Timeout(60)
+    void predictorStripsShortOfTheirSamplesAreRefusedInsteadOfHangingTheReader() throws Exception {
+        // a Deflate strip with the horizontal predictor that decompresses to less than the header says it holds:
+        // one band written, 33 samples per pixel claimed. Apache SIS 1.6 waits for the missing bytes forever
+        Path f = dir.resolve("bands33.tif");
+        new GeoTiffWriter(16, 16, GeoTiffWriter.SampleType.UINT8).georeference(4326, 11.5, 50.0, 0.001)
+                .rowsPerStrip(4).predictor(2).write(f, new double[16 * 16]);
+        setShortTag(f, 277, 33);
+        try (GridRaster r = Rasters.open(f, 1 << 20, true)) {
+            assertThatThrownBy(() -> r.value(0, 0)).isInstanceOf(DataException.class)
+                    .hasMessage(f + " is corrupt: decoding pixels 0..15 x 0..3 stalled (a strip or tile holds less"
+                            + " data than the image needs once decompressed). Download or export the file again, for"
+                            + " example with `gdal_translate in.tif out.tif`");
+            // the reading thread is left without the watchdog's interrupt
+            assertThat(Thread.currentThread().isInterrupted()).isFalse();
+        }
+    }
+
+    /** Sets the inline SHORT value of a tag in the first directory of a little-endian classic TIFF. */
+    private static void setShortTag(Path f, int tag, int value) throws java.io.IOException {
+        byte[] b = Files.readAllBytes(f);
+        ByteBuffer bb = ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN);
+        int ifd = bb.getInt(4);
+        int n = bb.getShort(ifd) & 0xFFFF;
+        for (int i = 0; i < n; i++) {
+            int at = ifd + 2 + 12 * i;
+            if ((bb.getShort(at) & 0xFFFF) == tag) {
+                bb.putShort(at + 8, (short) value);
+                Files.write(f, b);
+                return;
+            }
+        }
+        throw new AssertionError("no tag " + tag + " in " + f);
     }
 }
