@@ -32,3 +32,14 @@ link_radius_diagonals: 1.0
 # Memory for decoded raster blocks, per raster file, megabytes. Rasters are read block by block, so memory
 # stays bounded by this however large the raster is.
 tile_cache_mb: 48
+
+# Road grades (MODELS.md section 3): the largest grade sustained over this window along the road's geometry,
+# sampled at the DEM's resolution; bridges and tunnels take the straight line between their ends. Metres.
+road_grade_window_m: 50
+# The window is never shorter than this many of the DEM's largest pixel sides: a slope estimate from a DEM spans
+# at least two pixel spacings (Horn's 3x3 estimator), a grade over less is below the DEM's resolution and mostly its
+# noise. SRTM3 at 50 N has 93 m pixels, so the window is 185 m there. Measured on North Bayreuth (share of road
+# length over 12 % / over 25 %): net rise 2.4 % / 0.017 %; window 50 m 1.19 % over 25 %; 93 m 14.4 % / 0.12 %;
+# 185 m 6.9 % / 0.003 %.
+# 0 turns the floor off.
+road_grade_window_min_dem_pixels: 2

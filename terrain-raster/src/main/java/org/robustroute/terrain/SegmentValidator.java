@@ -56,7 +56,18 @@ final class SegmentValidator {
         }
     }
 
-    private static double minPixelM(RasterLayer layer) {
+    /** @return the largest pixel side of the layer's rasters, metres (1 when unknown) */
+    static double maxPixelM(RasterLayer layer) {
+        double m = 0;
+        for (GridRaster r : layer.rasters) {
+            double[] px = r.pixelSizeMetres();
+            m = Math.max(m, Math.max(px[0], px[1]));
+        }
+        return Double.isFinite(m) && m > 0 ? m : 1;
+    }
+
+    /** @return the smallest pixel size of the layer's rasters, metres (1 when unknown) */
+    static double minPixelM(RasterLayer layer) {
         double m = Double.POSITIVE_INFINITY;
         for (GridRaster r : layer.rasters) {
             double[] px = r.pixelSizeMetres();

@@ -25,7 +25,9 @@ import org.robustroute.graph.util.Checksums;
  *   supercover walk over the class raster's own pixels, corners included) is buildable and the DEM has data
  *   along it. The edge stores the most restrictive class crossed, the WATER flag when it crosses water, the
  *   signed grade between its end heights and the largest cross-slope sampled at the DEM's pixel spacing.</li>
- *   <li>Road nodes get heights, road edges grades; each road node that is not only on bridge or tunnel edges is
+ *   <li>Road nodes get heights, road edges grades ({@link RoadGrades}: the largest grade sustained over
+ *   {@code road_grade_window_m} along the geometry; nodes inside a bridge or tunnel on the straight line between
+ *   its ends, not on the DEM); each road node that is not only on bridge or tunnel edges is
  *   linked both ways to its nearest terrain nodes (up to the configured number within the link radius), each
  *   link validated like a terrain edge.</li>
  * </ul>
@@ -138,16 +140,15 @@ public final class TerrainMerger {
         if (dem == null) {
             return;
         }
-        for (int n = 0; n < roads.nodeCount(); n++) {
-            builder.setElevation(n, (float) dem.elevation(roads.lon(n), roads.lat(n)));
+        RoadGrades grades = new RoadGrades(roads, dem, p.roadGradeWindowM(), p.roadGradeWindowMinPixels());
+        float[] z = grades.nodeHeights();
+        for (int n = 0; n < z.length; n++) {
+            builder.setElevation(n, z[n]);
         }
         for (int e = 0; e < roads.edgeCount(); e++) {
-            float zs = builder.elevation(roads.source(e));
-            float zt = builder.elevation(roads.target(e));
-            double len = roads.length(e);
-            if (Float.isFinite(zs) && Float.isFinite(zt) && len > 0) {
-                // net rise over the length along the road's geometry
-                builder.setGrade(e, (float) ((zt - zs) / len));
+            float g = grades.grade(e, z);
+            if (!Float.isNaN(g)) {
+                builder.setGrade(e, g);
             }
         }
     }
@@ -278,6 +279,9 @@ public final class TerrainMerger {
         builder.putMetadata("terrain.neighbours", String.valueOf(p.neighbours()));
         builder.putMetadata("terrain.area", grid.area.toString());
         builder.putMetadata("terrain.grid", grid.nx + "x" + grid.ny);
+        // the road grade rule is part of what the graph was built with: a cache built under another is stale
+        builder.putMetadata("terrain.road_grade_window_m", fmt(p.roadGradeWindowM()));
+        builder.putMetadata("terrain.road_grade_window_min_dem_pixels", fmt(p.roadGradeWindowMinPixels()));
         putFiles("terrain.classes", classes);
         if (dem != null) {
             putFiles("terrain.dem", dem);

@@ -28,9 +28,14 @@ public final class TerrainParams {
     private final double linkRadiusDiagonals;
     private final long cacheBytes;
     private final BBox bbox;
+    private final double roadGradeWindowM;
+    private final double roadGradeWindowMinPixels;
 
     private TerrainParams(double spacingM, int neighbours, int[] buildableCodes, int[] waterCodes, int[] knownCodes,
-                          int[] order, int linkMax, double linkRadiusDiagonals, long cacheBytes, BBox bbox) {
+                          int[] order, int linkMax, double linkRadiusDiagonals, long cacheBytes,
+                          double roadGradeWindowM, double roadGradeWindowMinPixels, BBox bbox) {
+        this.roadGradeWindowM = roadGradeWindowM;
+        this.roadGradeWindowMinPixels = roadGradeWindowMinPixels;
         this.spacingM = spacingM;
         this.neighbours = neighbours;
         for (int c : buildableCodes) {
@@ -57,11 +62,14 @@ public final class TerrainParams {
     public static TerrainParams load(ConfigSource config) {
         ConfigNode n = ConfigFiles.open(config, FILE);
         n.allowOnly("spacing_m", "neighbours", "buildable_classes", "water_classes", "known_classes",
-                "restrictiveness_order", "link_max_per_road_node", "link_radius_diagonals", "tile_cache_mb");
+                "restrictiveness_order", "link_max_per_road_node", "link_radius_diagonals", "tile_cache_mb",
+                "road_grade_window_m", "road_grade_window_min_dem_pixels");
         return create(n.number("spacing_m"), n.integer("neighbours"), classCodes(n, "buildable_classes"),
                 classCodes(n, "water_classes"), classCodes(n, "known_classes"), classCodes(n, "restrictiveness_order"),
                 n.integer("link_max_per_road_node"), n.number("link_radius_diagonals"),
-                (long) (n.number("tile_cache_mb", 1, 1 << 20, "MB") * (1 << 20)), null, n.file());
+                (long) (n.number("tile_cache_mb", 1, 1 << 20, "MB") * (1 << 20)),
+                n.number("road_grade_window_m", 1, 10_000, "m"),
+                n.number("road_grade_window_min_dem_pixels", 0, 10, "DEM pixels"), null, n.file());
     }
 
     private static int[] classCodes(ConfigNode n, String key) {
@@ -74,8 +82,8 @@ public final class TerrainParams {
      * @param where name of the source, for messages
      */
     static TerrainParams create(double spacing, int neighbours, int[] buildable, int[] water, int[] known,
-                                int[] order, int linkMax, double radius, long cacheBytes, BBox bbox,
-                                String where) {
+                                int[] order, int linkMax, double radius, long cacheBytes, double gradeWindowM,
+                                double gradeWindowMinPixels, BBox bbox, String where) {
         if (!(spacing >= 1 && spacing <= 10_000)) {
             throw new DataException(where + ": spacing_m must be between 1 and 10000 metres, not " + spacing);
         }
@@ -110,8 +118,16 @@ public final class TerrainParams {
                 throw new DataException(where + ": buildable class " + c + " is not in known_classes");
             }
         }
+        if (!(gradeWindowM >= 1 && gradeWindowM <= 10_000)) {
+            throw new DataException(where + ": road_grade_window_m must be between 1 and 10000 metres, not "
+                    + gradeWindowM);
+        }
+        if (!(gradeWindowMinPixels >= 0 && gradeWindowMinPixels <= 10)) {
+            throw new DataException(where + ": road_grade_window_min_dem_pixels must be between 0 and 10, not "
+                    + gradeWindowMinPixels);
+        }
         return new TerrainParams(spacing, neighbours, buildable, water, known, order, linkMax, radius, cacheBytes,
-                bbox);
+                gradeWindowM, gradeWindowMinPixels, bbox);
     }
 
     private static boolean contains(int[] a, int v) {
@@ -180,24 +196,46 @@ public final class TerrainParams {
     /** @return a copy with another grid spacing, metres */
     public TerrainParams withSpacing(double metres) {
         return create(metres, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
-                linkRadiusDiagonals, cacheBytes, bbox, "spacing");
+                linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels, bbox, "spacing");
     }
 
     /** @return a copy with 8 or 16 neighbours */
     public TerrainParams withNeighbours(int n) {
         return create(spacingM, n, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
-                linkRadiusDiagonals, cacheBytes, bbox, "neighbours");
+                linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels, bbox, "neighbours");
     }
 
     /** @return a copy restricted to an explicit area (null: the road graph's box intersected with the rasters) */
     public TerrainParams withBbox(BBox box) {
         return new TerrainParams(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order,
-                linkMax, linkRadiusDiagonals, cacheBytes, box);
+                linkMax, linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels, box);
     }
 
     /** @return a copy with another block cache size per raster, bytes */
     public TerrainParams withCacheBytes(long bytes) {
         return create(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
-                linkRadiusDiagonals, bytes, bbox, "cache");
+                linkRadiusDiagonals, bytes, roadGradeWindowM, roadGradeWindowMinPixels, bbox, "cache");
+    }
+
+    /** @return a copy with another road grade window, metres (1 to 10 000) */
+    public TerrainParams withRoadGradeWindow(double metres) {
+        return create(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
+                linkRadiusDiagonals, cacheBytes, metres, roadGradeWindowMinPixels, bbox, "road grade window");
+    }
+
+    /**
+     * @return the window over which a road's sustained grade is taken ({@code road_grade_window_m} in
+     * terrain.yaml; MODELS.md section 3), metres
+     */
+    public double roadGradeWindowM() {
+        return roadGradeWindowM;
+    }
+
+    /**
+     * @return the shortest grade window in DEM pixels ({@code road_grade_window_min_dem_pixels}): the window is
+     * widened to this many of the DEM's largest pixel sides, since a DEM cannot resolve a grade over less
+     */
+    public double roadGradeWindowMinPixels() {
+        return roadGradeWindowMinPixels;
     }
 }

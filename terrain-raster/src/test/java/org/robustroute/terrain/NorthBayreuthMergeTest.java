@@ -1,6 +1,7 @@
 package org.robustroute.terrain;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import java.awt.image.Raster;
 import org.junit.jupiter.api.BeforeAll;
@@ -44,6 +45,93 @@ class NorthBayreuthMergeTest {
             merged = r.graph();
             report = r.report();
         }
+    }
+
+    @Test
+    void bridgesAndTunnelsReadTheGradeBetweenTheirEndsAndRoadsTheirSustainedGrade() throws Exception {
+        Raster classes = RastersTest.readWithImageIo(TestData.shared("north-bayreuth_landclass_las.tif"));
+        int structures = 0;
+        int steepBefore = 0;
+        int steepAfter = 0;
+        int overWater = 0;
+        double steepestOverWater = 0;
+        double roadM = 0;
+        double over12Before = 0;
+        double over12After = 0;
+        double over25Before = 0;
+        double over25After = 0;
+        try (ElevationSource dem = Rasters.openElevation(TestData.shared("north-bayreuth_srtm3_dem.tif"))) {
+            for (int e = 0; e < merged.edgeCount(); e++) {
+                if (merged.edgeKind(e) != EdgeKind.ROAD || Float.isNaN(merged.grade(e))) {
+                    continue;
+                }
+                int s = merged.source(e);
+                int t = merged.target(e);
+                double len = merged.length(e);
+                // the old rule: the net rise between the DEM heights of the end nodes
+                double before = (dem.elevation(merged.lon(t), merged.lat(t)) - dem.elevation(merged.lon(s),
+                        merged.lat(s))) / len;
+                double after = merged.grade(e);
+                roadM += len;
+                over12Before += Math.abs(before) > 0.12 ? len : 0;
+                over12After += Math.abs(after) > 0.12 ? len : 0;
+                over25Before += Math.abs(before) > 0.25 ? len : 0;
+                over25After += Math.abs(after) > 0.25 ? len : 0;
+                if (!merged.hasFlag(e, EdgeFlags.BRIDGE) && !merged.hasFlag(e, EdgeFlags.TUNNEL)) {
+                    continue;
+                }
+                structures++;
+                steepBefore += Math.abs(before) > 0.12 ? 1 : 0;
+                steepAfter += Math.abs(after) > 0.12 ? 1 : 0;
+                // every structure edge reads the straight line its end nodes lie on
+                assertThat(after).as("structure edge %d", e).isCloseTo(
+                        (merged.elevation(t) - merged.elevation(s)) / len, within(1e-4));
+                if (merged.hasFlag(e, EdgeFlags.BRIDGE) && crossesWater(classes, e)) {
+                    overWater++;
+                    steepestOverWater = Math.max(steepestOverWater, Math.abs(after));
+                }
+            }
+        }
+        System.out.printf(java.util.Locale.ROOT, "road grades: %d bridge or tunnel edges, over 12 %%: %d before"
+                        + " (net rise on the DEM), %d after; %d bridge edges over water, steepest %.3f; road length"
+                        + " over 12 %%: %.2f %% before, %.2f %% after; over 25 %%: %.3f %% before, %.3f %% after, of"
+                        + " %.0f km%n", structures, steepBefore, steepAfter, overWater, steepestOverWater,
+                100 * over12Before / roadM, 100 * over12After / roadM, 100 * over25Before / roadM,
+                100 * over25After / roadM, roadM / 1000);
+        assertThat(structures).isEqualTo(67);
+        // North Bayreuth's structures are single edges between junctions, so the straight line between their ends
+        // is the net rise; the four over 12 % are two footbridges (56 and 77 m) whose ends SRTM puts 8 and 12 m
+        // apart in height
+        assertThat(steepAfter).isEqualTo(steepBefore).isEqualTo(4);
+        // the bridges over the Roter Main and its ponds
+        assertThat(overWater).isEqualTo(8);
+        assertThat(steepestOverWater).isLessThan(0.08);
+        // roads: the steepest 185 m (two SRTM3 pixels) along each edge instead of its net rise. More road length is
+        // over 12 % (a road over a hill and down again no longer reads 0); less over 25 % (a short edge no longer
+        // reads its few metres of DEM)
+        assertThat(100 * over12Before / roadM).isCloseTo(2.43, within(0.01));
+        assertThat(100 * over12After / roadM).isCloseTo(6.90, within(0.01));
+        assertThat(100 * over25Before / roadM).isCloseTo(0.017, within(0.001));
+        assertThat(100 * over25After / roadM).isCloseTo(0.003, within(0.001));
+    }
+
+    /** @return true when a class pixel along the edge's straight line is water */
+    private static boolean crossesWater(Raster classes, int e) {
+        double lon0 = merged.lon(merged.source(e));
+        double lat0 = merged.lat(merged.source(e));
+        double lon1 = merged.lon(merged.target(e));
+        double lat1 = merged.lat(merged.target(e));
+        int n = (int) Math.ceil(merged.length(e)) + 1;
+        for (int k = 0; k <= n; k++) {
+            double t = (double) k / n;
+            int col = (int) Math.floor((lon0 + (lon1 - lon0) * t - WEST) * 3600);
+            int row = (int) Math.floor((NORTH - (lat0 + (lat1 - lat0) * t)) * 3600);
+            if (col >= 0 && row >= 0 && col < classes.getWidth() && row < classes.getHeight()
+                    && classes.getSample(col, row, 0) == LasClass.WATER) {
+                return true;
+            }
+        }
+        return false;
     }
 
     @Test
@@ -183,12 +271,23 @@ class NorthBayreuthMergeTest {
             }
             assertThat(south).isGreaterThan(10_000);
             assertThat(north).isGreaterThan(10_000);
+            double roadGradeDiff = 0;
             for (int e = 0; e < g.edgeCount(); e++) {
                 assertThat(g.target(e)).isEqualTo(merged.target(e));
-                // the rise along the edge agrees to float precision of the heights (short links included)
+                if (g.edgeKind(e) == EdgeKind.ROAD) {
+                    // a road is sampled every half DEM pixel, measured in each raster's middle (60.2 m wide in
+                    // N49E011, 59.8 m in the GeoTIFF): the samples sit a little apart, so its steepest window may
+                    // differ by a few tenths of a per cent
+                    roadGradeDiff = Math.max(roadGradeDiff, Math.abs(g.grade(e) - merged.grade(e)));
+                    continue;
+                }
+                // the rise along a terrain or link edge agrees to float precision of the heights (short links too)
                 assertThat((g.grade(e) - merged.grade(e)) * g.length(e)).as("rise along edge %d", e)
                         .isCloseTo(0, org.assertj.core.api.Assertions.within(0.02));
             }
+            System.out.printf(java.util.Locale.ROOT, "HGT vs GeoTIFF: road grades differ by at most %.5f%n",
+                    roadGradeDiff);
+            assertThat(roadGradeDiff).isLessThan(0.002);
             assertThat(g.metadata().get("terrain.dem.files")).isEqualTo("N49E011.hgt.zip,N50E011.hgt.zip");
         }
     }

@@ -191,7 +191,10 @@ class TerrainMergerTest {
         assertThat(links2).isEqualTo(4);
         assertThat(g.elevation(0)).isEqualTo(100f);
         int road = g.findEdge(0, 1);
-        assertThat(g.grade(road)).isCloseTo((float) (10 / g.length(road)), within(1e-5f));
+        // the road climbs the 10 m step of the DEM within a few metres: its steepest 50 m (road_grade_window_m)
+        // hold the whole step, so the grade is 10 / 50, not the net rise 10 m over its 224 m
+        assertThat(g.length(road)).isGreaterThan(200);
+        assertThat(g.grade(road)).isCloseTo(10f / 50, within(1e-4f));
         assertThat(g.metadata()).containsEntry("terrain.spacing_m", "20")
                 .containsEntry("terrain.classes.files", "classes.tif")
                 .containsKey("terrain.dem.sha256");

@@ -28,6 +28,8 @@ class TerrainParamsTest {
         assertThat(p.restrictiveness(9)).isGreaterThan(p.restrictiveness(5));
         assertThat(p.restrictiveness(5)).isGreaterThan(p.restrictiveness(2));
         assertThat(p.linkRadiusM()).isEqualTo(20 * Math.sqrt(2));
+        assertThat(p.roadGradeWindowM()).isEqualTo(50);
+        assertThat(p.withSpacing(10).roadGradeWindowM()).as("kept by a copy").isEqualTo(50);
     }
 
     private String defaults() throws Exception {
@@ -54,6 +56,11 @@ class TerrainParamsTest {
         assertThatThrownBy(() -> TerrainParams.load(new ConfigSource(dir))).isInstanceOf(DataException.class)
                 .hasMessageContaining(": field 'water_classes[1]' is 300, outside the allowed range 0 .. 255 (LAS class"
                         + " code)");
+        Files.writeString(dir.resolve("terrain.yaml"), defaults().replace("road_grade_window_m: 50",
+                "road_grade_window_m: 0.5"));
+        assertThatThrownBy(() -> TerrainParams.load(new ConfigSource(dir))).isInstanceOf(DataException.class)
+                .hasMessageContaining(dir.resolve("terrain.yaml").toString())
+                .hasMessageContaining("'road_grade_window_m' is 0.5, outside the allowed range 1 .. 10000 m");
     }
 
     @Test
@@ -62,5 +69,8 @@ class TerrainParamsTest {
         assertThat(p.withSpacing(10).spacingM()).isEqualTo(10);
         assertThatThrownBy(() -> p.withNeighbours(12)).isInstanceOf(DataException.class)
                 .hasMessageContaining("neighbours must be 8 or 16, not 12");
+        assertThat(p.withRoadGradeWindow(100).withBbox(null).roadGradeWindowM()).isEqualTo(100);
+        assertThatThrownBy(() -> p.withRoadGradeWindow(20_000)).isInstanceOf(DataException.class)
+                .hasMessageContaining("road_grade_window_m must be between 1 and 10000 metres, not 20000.0");
     }
 }

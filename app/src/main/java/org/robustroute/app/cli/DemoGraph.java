@@ -18,7 +18,7 @@ import org.robustroute.terrain.TerrainPreprocessor;
 
 /**
  * The demo's merged road + terrain graph of North Bayreuth: reused from the output folder when it was built from
- * the same OSM file, rasters and grid spacing, otherwise imported, merged and written.
+ * the same OSM file, rasters, grid spacing and road grade window, otherwise imported, merged and written.
  */
 final class DemoGraph {
     private DemoGraph() {
@@ -39,15 +39,19 @@ final class DemoGraph {
                 "source.osm.sha256", Checksums.sha256(osm, "OSM file"),
                 "terrain.dem.sha256", Checksums.sha256(dem, "elevation raster"),
                 "terrain.classes.sha256", Checksums.sha256(classes, "class raster"),
-                "terrain.spacing_m", spacing(params.spacingM()));
+                "terrain.spacing_m", spacing(params.spacingM()),
+                "terrain.road_grade_window_m", spacing(params.roadGradeWindowM()),
+                "terrain.road_grade_window_min_dem_pixels", spacing(params.roadGradeWindowMinPixels()));
         if (Files.isRegularFile(graphFile)) {
             try {
                 Graph g = GraphFile.read(graphFile);
                 if (want.entrySet().stream().allMatch(e -> e.getValue().equals(g.metadata().get(e.getKey())))) {
-                    System.err.println("reusing " + graphFile + " (built from the same data and spacing)");
+                    System.err.println("reusing " + graphFile
+                            + " (built from the same data, spacing and grade window)");
                     return g;
                 }
-                System.err.println(graphFile + " was built from other data or another spacing; rebuilding");
+                System.err.println(graphFile
+                        + " was built from other data, another spacing or grade window; rebuilding");
             } catch (DataException e) {
                 System.err.println("cannot reuse " + graphFile + " (" + e.getMessage() + "); rebuilding");
             }

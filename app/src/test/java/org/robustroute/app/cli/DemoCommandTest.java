@@ -85,7 +85,8 @@ class DemoCommandTest {
                 org.robustroute.app.gui.map.LatLon.parse(DemoCommand.DESTINATION));
         CliRun.Run second = w.close(frame, 60);
         assertThat(second.exit()).as(second.err()).isZero();
-        assertThat(second.err()).contains("reusing " + graph + " (built from the same data and spacing)");
+        assertThat(second.err())
+                .contains("reusing " + graph + " (built from the same data, spacing and grade window)");
         assertThat(Files.getLastModifiedTime(graph)).isEqualTo(built);
         assertThat(Files.size(graph)).isEqualTo(bytes);
         // the same graph gives the same routes, robustness and roadblocks
