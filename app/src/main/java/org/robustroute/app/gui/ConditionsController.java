@@ -259,15 +259,20 @@ final class ConditionsController {
 
     /** Opens the weather dialog and puts its result in force. */
     void editWeather() {
-        Conditions c = conditions();
-        if (c == null) {
+        if (conditions() == null) {
             return;
         }
-        WeatherDialog d = new WeatherDialog(parent, config, c.weather());
-        d.setVisible(true);
-        if (d.result() != null) {
-            setConditions(c.withWeather(d.result()));
-        }
+        ConfigSource cs = config;
+        // the presets are files: read in the background, then the dialog opens once the task has ended
+        BackgroundTask.start("Reading the weather presets", p -> WeatherDialog.loadPresets(cs),
+                presets -> javax.swing.SwingUtilities.invokeLater(() -> {
+                    Conditions c = conditions();
+                    WeatherDialog d = new WeatherDialog(parent, presets, c.weather());
+                    d.setVisible(true);
+                    if (d.result() != null) {
+                        setConditions(c.withWeather(d.result()));
+                    }
+                }), null, parent, tasks);
     }
 
     /** Asks for a point threat at the position and adds it. */

@@ -166,7 +166,7 @@ public final class MainFrame extends JFrame {
         mapPane.add(hints, BorderLayout.NORTH);
         mapPane.add(map, BorderLayout.CENTER);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, westScroll, mapPane);
-        split.setDividerLocation(470);
+        split.setDividerLocation(520);  // room for every column of the route list
         MenuActions.freeHomeKey(split);
         getContentPane().add(split, BorderLayout.CENTER);
         getContentPane().add(status, BorderLayout.SOUTH);

@@ -41,13 +41,20 @@ final class RouteTable extends JTable {
                 return c < 0 ? null : RouteTableModel.columnTip(convertColumnIndexToModel(c));
             }
         });
-        // no column narrower than its title: a cut title ("Succ...") says nothing
+        // no column narrower than its title or its widest figure: a cut "Succ..." or "11.9 ..." says nothing; the
+        // last column (roadblocks) takes what is left
+        java.awt.FontMetrics fm = getFontMetrics(getFont());
         for (int c = 1; c < getColumnCount(); c++) {
             javax.swing.table.TableColumn col = getColumnModel().getColumn(c);
             int title = getTableHeader().getDefaultRenderer().getTableCellRendererComponent(this,
                     col.getHeaderValue(), false, false, -1, c).getPreferredSize().width + 6;
-            col.setMinWidth(Math.max(col.getMinWidth(), title));
-            col.setPreferredWidth(Math.max(col.getPreferredWidth(), title));
+            int figure = c == getColumnCount() - 1 ? 0 : fm.stringWidth(RouteTableModel.WIDEST[c]) + 8;
+            int min = Math.max(title, figure);
+            col.setMinWidth(min);
+            col.setPreferredWidth(Math.max(col.getPreferredWidth(), min));
+            if (c < getColumnCount() - 1) {
+                col.setMaxWidth(Math.max(col.getPreferredWidth(), min) + 12);  // the rest goes to the last column
+            }
         }
         setDefaultRenderer(Color.class, new DefaultTableCellRenderer() {
             private static final long serialVersionUID = 1L;

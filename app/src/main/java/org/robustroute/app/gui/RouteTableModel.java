@@ -17,6 +17,8 @@ public final class RouteTableModel extends AbstractTableModel {
             + " (0 to 1; slope x bearing x exposure)",
         "Robustness index: 0 (fragile) to 1 (robust), the factors in the details below",
         "Roadblock simulation: median extra time of a detour, and how many blocks cut the route"};
+    /** The widest text a column shows in practice, so that no figure is cut ("11.9 ..."). */
+    static final String[] WIDEST = {"", "A", "88.8 min", "88.8 km", "0.888", "0.88", "+18.8 min, 88 cut"};
     /** Preferred column widths, pixels. */
     static final int[] WIDTHS = {22, 46, 62, 58, 60, 46, 110};
     private transient List<PlannedRoute> routes = List.of();

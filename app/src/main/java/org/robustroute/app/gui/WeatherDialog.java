@@ -15,23 +15,28 @@ import org.robustroute.robustness.model.Wetness;
 
 /**
  * Weather settings: a preset fills every field; each field is checked as it is typed and on OK, with the problem
- * written next to the field (ranges from the robustness module's {@link WeatherLoader#validate}).
+ * written next to the field (ranges from the robustness module's {@link WeatherLoader#validate}). The presets are
+ * read before the dialog opens ({@link #loadPresets}, off the event thread).
  */
 public final class WeatherDialog extends FieldDialog<Weather> {
     private static final long serialVersionUID = 1L;
     /** The presets of {@code config/weather/} the combo box offers. */
     public static final List<String> PRESETS = List.of("dry-summer", "after-rain", "frozen");
 
-    private final transient ConfigSource config;
+    /** Each preset's weather, or the DataException that reading it gave. */
+    private final transient Map<String, Object> presets;
     private final JComboBox<String> preset = new JComboBox<>(PRESETS.toArray(new String[0]));
     private final JComboBox<String> wetness = new JComboBox<>(new String[]{"default", "threshold", "continuous"});
     private final transient Map<String, BiFunction<Weather, Double, Weather>> setters = new LinkedHashMap<>();
     private transient Weather base;
 
-    /** @param current the weather in force, shown first */
-    public WeatherDialog(Window owner, ConfigSource config, Weather current) {
+    /**
+     * @param presets what {@link #loadPresets} read
+     * @param current the weather in force, shown first
+     */
+    public WeatherDialog(Window owner, Map<String, Object> presets, Weather current) {
         super(owner, "Weather", "weather");
-        this.config = config;
+        this.presets = Map.copyOf(presets);
         this.base = current;
         preset.setName("weatherPreset");
         wetness.setName("wetnessModel");
@@ -48,11 +53,11 @@ public final class WeatherDialog extends FieldDialog<Weather> {
         preset.addActionListener(e -> {
             String name = (String) preset.getSelectedItem();
             if (name != null) {
-                try {
-                    base = WeatherLoader.load(config, name);
+                if (this.presets.get(name) instanceof Weather w) {
+                    base = w;
                     fill(base);
-                } catch (DataException ex) {
-                    ErrorDialogs.show(this, "Loading weather preset " + name, ex);
+                } else {
+                    ErrorDialogs.show(this, "Loading weather preset " + name, (Throwable) this.presets.get(name));
                 }
             }
         });
@@ -103,11 +108,24 @@ public final class WeatherDialog extends FieldDialog<Weather> {
     }
 
     private Weather presetOrNull() {
-        try {
-            return WeatherLoader.load(config, (String) preset.getSelectedItem());
-        } catch (DataException e) {
-            return null;
+        return presets.get((String) preset.getSelectedItem()) instanceof Weather w ? w : null;
+    }
+
+    /**
+     * Reads the presets of {@code config/weather/}; call off the event thread.
+     *
+     * @return each preset's weather, or the DataException that says why it could not be read
+     */
+    public static Map<String, Object> loadPresets(ConfigSource config) {
+        Map<String, Object> out = new LinkedHashMap<>();
+        for (String name : PRESETS) {
+            try {
+                out.put(name, WeatherLoader.load(config, name));
+            } catch (DataException e) {
+                out.put(name, e);
+            }
         }
+        return out;
     }
 
     /** @return the weather chosen with OK, or null after Cancel */

@@ -305,6 +305,7 @@ class GuiWorkflowTest {
                     .isEqualTo(String.format(java.util.Locale.ROOT, "%.3f", p));
         }
         assertThat(RouteTableModel.columnTip(4)).startsWith("Success probability: the chance to arrive");
+        assertNoCellOrTitleCut();
         // the default route by the rule of route --weather: in dry summer route A, the fastest, reaches 0.90
         String pA = table.valueAt(org.assertj.swing.data.TableCell.row(0).column(4));
         assertThat(GuiActionRunner.execute(() -> frame.planningPanel().defaultRouteText()))
@@ -452,6 +453,7 @@ class GuiWorkflowTest {
         assertThat(window.table("routeTable").valueAt(org.assertj.swing.data.TableCell.row(0).column(6)))
                 .isEqualTo(String.format(java.util.Locale.ROOT, "+%.1f min", finiteA[finiteA.length / 2] / 60)
                         + (cutA > 0 ? ", " + cutA + " cut" : ""));
+        assertNoCellOrTitleCut();
         // the legend explains the penalty colours: the scale up to the worst finite penalty of all routes, and cut
         double worst = GuiActionRunner.execute(() -> frame.model().routes().stream()
                 .flatMap(r -> r.simulation().samples().stream()).filter(x -> !x.isCut())
@@ -653,6 +655,30 @@ class GuiWorkflowTest {
         assertThat(GuiActionRunner.execute(() -> frame.model().routes().get(n).label())).isEqualTo("Scout");
     }
 
+    /** Every title and every cell of the route list fits its column: no "Succ..." or "11.9 ..." */
+    private void assertNoCellOrTitleCut() {
+        javax.swing.JTable t = window.table("routeTable").target();
+        java.util.List<String> cut = GuiActionRunner.execute(() -> {
+            java.util.List<String> out = new java.util.ArrayList<>();
+            for (int c = 1; c < t.getColumnCount(); c++) {
+                int w = t.getColumnModel().getColumn(c).getWidth();
+                int title = t.getTableHeader().getDefaultRenderer().getTableCellRendererComponent(t,
+                        t.getColumnName(c), false, false, -1, c).getPreferredSize().width;
+                if (title > w) {
+                    out.add("title " + t.getColumnName(c) + " (" + title + " px in " + w + ")");
+                }
+                for (int r = 0; r < t.getRowCount(); r++) {
+                    int cell = t.prepareRenderer(t.getCellRenderer(r, c), r, c).getPreferredSize().width;
+                    if (cell > w) {
+                        out.add("row " + r + " " + t.getValueAt(r, c) + " (" + cell + " px in " + w + ")");
+                    }
+                }
+            }
+            return out;
+        });
+        assertThat(cut).as("cut titles or cells of the route list").isEmpty();
+    }
+
     /** @return the conditions weighting of the window's conditions over the test's own copy of the graph */
     private org.robustroute.robustness.ConditionsWeighting referenceWeighting() {
         org.robustroute.robustness.Conditions c = GuiActionRunner.execute(() -> frame.conditions());
@@ -719,7 +745,9 @@ class GuiWorkflowTest {
         assertThat(before).anyMatch(r -> r.contains("| +") && !r.contains("stale"));
         assertThat(GuiActionRunner.execute(() -> frame.conditions().weather().name())).isEqualTo("dry-summer");
         window.button("weatherButton").click();
-        org.assertj.swing.fixture.DialogFixture dialog = window.dialog("weatherDialog");
+        // the presets are read in the background before the dialog opens
+        org.assertj.swing.fixture.DialogFixture dialog = window.dialog("weatherDialog",
+                org.assertj.swing.timing.Timeout.timeout(30_000));
         dialog.textBox("weather.rain_24h_mm").deleteText().enterText("lots");
         dialog.label("weather.rain_24h_mm.error").requireText("'lots' is not a number");
         dialog.textBox("weather.season_moisture_pct").deleteText().enterText("140");
@@ -736,6 +764,7 @@ class GuiWorkflowTest {
         java.util.List<String> after = tableRows();
         assertThat(after).isNotEqualTo(before);
         assertThat(after).anyMatch(r -> r.contains("stale: +"));
+        assertNoCellOrTitleCut();  // "stale: +2.4 min, 4 cut" too
         assertThat(window.label("conditionsLabel").text()).contains("after-rain");
         // undo puts the dry summer back with the routes as they were, simulations current; redo the rain again
         menu("undo");
