@@ -91,6 +91,7 @@ final class PlanningPanel extends JPanel {
                 + "probability reaches<br>default_route.min_success_probability of config/robustness.yaml; "
                 + "else the most robust</html>");
         addFull(defaultRoute);
+        defaultRoute.setVisible(false);  // until a Generate chose a default route
         buildTable();
         addFull(tradeOff);
         addFull(edits.row());
@@ -278,7 +279,7 @@ final class PlanningPanel extends JPanel {
             int chosen = g.routes.defaultIndex();
             defaultPath = chosen >= 0 ? routes.get(chosen).path() : null;
             defaultReason = g.routes.defaultReason();
-            defaultRoute.setText(defaultReason == null ? "" : defaultReason);
+            showDefaultReason();
             if (!routes.isEmpty()) {
                 model.setSelectedIndex(Math.max(chosen, 0));
             }
@@ -314,7 +315,7 @@ final class PlanningPanel extends JPanel {
             tradeOff.show(List.of());  // the front belongs to other end points or conditions
             defaultPath = null;  // and so does the default route
             defaultReason = null;
-            defaultRoute.setText("");
+            showDefaultReason();
         }
         if (sel >= 0 && sel < model.routes().size()) {
             if (routeTable.getSelectedRow() != sel) {
@@ -339,6 +340,13 @@ final class PlanningPanel extends JPanel {
     /** @return the details as the operator reads them, without markup (tests read it) */
     String detailsText() {
         return details.text();
+    }
+
+    /** Shows why the default route is the default; the line takes no room while there is none. */
+    private void showDefaultReason() {
+        defaultRoute.setText(defaultReason == null ? "" : defaultReason);
+        defaultRoute.setVisible(defaultReason != null);
+        revalidate();
     }
 
     /** @return which route the last Generate made the default and why, or "" (tests read it) */

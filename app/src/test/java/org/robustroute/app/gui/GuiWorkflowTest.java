@@ -331,6 +331,12 @@ class GuiWorkflowTest {
         assertThat(front.get(0).route().path().edges()).isEqualTo(a.path().edges());
         assertThat(GuiActionRunner.execute(() -> frame.planningPanel().tradeOff().points())).hasSize(1);
         GuiTestSupport.screenshot(frame, "03-routes-generated");
+        // the details box, scrolled into view for its picture
+        javax.swing.JComponent box = (javax.swing.JComponent) window.textBox("routeDetails").target().getParent()
+                .getParent();
+        GuiActionRunner.execute(() -> box.scrollRectToVisible(new java.awt.Rectangle(box.getSize())));
+        GuiTestSupport.screenshot(frame, "03b-route-details");
+        GuiActionRunner.execute(() -> frame.planningPanel().scrollRectToVisible(new java.awt.Rectangle(0, 0, 1, 1)));
     }
 
     @Test
