@@ -109,6 +109,22 @@ public final class RoutePlanner {
     }
 
     /**
+     * @return the weighting for searches about these routes (the simulator's detours): destination-only roads open
+     * only around the routes' first and last edges
+     */
+    public Weighting forRoutes(List<EdgePath> paths) {
+        List<Snap> ends = new ArrayList<>();
+        for (EdgePath p : paths) {
+            int[] edges = p.edges();
+            if (edges.length > 0) {
+                ends.add(Snap.atSource(graph, edges[0]));
+                ends.add(Snap.atSource(graph, edges[edges.length - 1]));
+            }
+        }
+        return at(ends.toArray(new Snap[0]));
+    }
+
+    /**
      * @return the weighting for a route through these snapped points: destination-only roads open only in the
      * zones around them (as {@code route} and the demo have it); the points themselves are snapped with every
      * destination-only road open

@@ -10,6 +10,7 @@ import javax.swing.JButton;
 import javax.swing.JCheckBox;
 import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JPanel;
+import org.robustroute.graph.routing.EdgePath;
 import org.robustroute.app.gui.layer.RoutesLayer;
 import org.robustroute.graph.index.LocationIndex;
 import org.robustroute.robustness.sim.EdgeLocator;
@@ -190,10 +191,11 @@ final class SimulationPanel extends JPanel {
             SimulationSettings settings = chosen != null ? chosen : SimulationConfig.load(cs);
             double[] expected = routes.stream().mapToDouble(r -> settings.isRandom() ? settings.randomPoints()
                     : r.lengthM() / settings.spacingM() + 1).toArray();
-            RoadblockSimulator sim = new RoadblockSimulator(planner.get().weighting(), new EdgeLocator(index),
+            List<EdgePath> paths = routes.stream().map(PlannedRoute::path).toList();
+            // detours keep destination-only roads for the routes' ends, as planning does
+            RoadblockSimulator sim = new RoadblockSimulator(planner.get().forRoutes(paths), new EdgeLocator(index),
                     settings);
-            SimulationRun done = sim.simulate(routes.stream().map(PlannedRoute::path).toList(),
-                    progress.runProgress(expected, p));
+            SimulationRun done = sim.simulate(paths, progress.runProgress(expected, p));
             // the views hold every detour's polyline: built here, not on the event thread
             return new Simulated(done, done.routes().stream().map(SimulationView::of).toList());
         }, result -> {

@@ -47,8 +47,26 @@ class RoutePlannerDestinationTest {
     }
 
     @Test
-    void aRouteEndingOnADestinationStreetUsesIt() {
-        assertThat(ways(PLANNER.route(List.of(WEST, END_OF_43)))).containsExactly(40L, 41L, 43L);
+    void aRouteEndingOnADestinationStreetUsesItAndItsSimulationKeepsOnlyThatZoneOpen() {
+        EdgePath to7 = PLANNER.route(List.of(WEST, END_OF_43));
+        assertThat(ways(to7)).containsExactly(40L, 41L, 43L);
+        org.robustroute.graph.Weighting sim = PLANNER.forRoutes(List.of(to7));
+        EdgePath east = PLANNER.route(List.of(WEST, EAST));
+        assertThat(sim.weight(to7.edges()[to7.edges().length - 1])).as("street 43, the route's end").isFinite();
+        assertThat(edgesOf(42).stream().mapToDouble(sim::weight).min().orElseThrow())
+                .as("street 42 is destination-only and touches the zone of the route's end: open").isFinite();
+        assertThat(PLANNER.forRoutes(List.of(east)).weight(edgesOf(43).get(0)))
+                .as("for a through route street 43 stays closed to detours").isInfinite();
+    }
+
+    private static List<Integer> edgesOf(long way) {
+        List<Integer> out = new java.util.ArrayList<>();
+        for (int e = 0; e < G.edgeCount(); e++) {
+            if (G.osmWayId(e) == way) {
+                out.add(e);
+            }
+        }
+        return out;
     }
 
     private static List<Long> ways(EdgePath p) {
