@@ -9,6 +9,11 @@ public final class ShortestWeighting implements Weighting {
         this.timeWeighting = timeWeighting;
     }
 
+    /** @return the wrapped weighting that gives travel times and feasibility */
+    public Weighting timeWeighting() {
+        return timeWeighting;
+    }
+
     @Override
     public Graph graph() {
         return timeWeighting.graph();

@@ -54,6 +54,8 @@ public final class ConditionsWeighting implements RiskWeighting {
     public static final String SLOPE = "slope";
     public static final String BEARING = "bearing";
     public static final String EXPOSURE = "exposure";
+    /** Closed reason of an edge that touches a no-go zone (and is open otherwise). */
+    public static final String NO_GO = "inside a no-go zone";
     /** Closed-reason placeholder while filling the arrays; {@link #explain} works out the words. */
     private static final String CLOSED = "closed";
 
@@ -263,7 +265,7 @@ public final class ConditionsWeighting implements RiskWeighting {
                     minP, ps, pb);
         }
         if (closed == null && exposure.noGo(e)) {
-            closed = "inside a no-go zone";
+            closed = NO_GO;
         }
         if (closed == null && rules != null && rules.verdict(e) == RuleVerdicts.CLOSED) {
             closed = explain ? rules.explain(e) : CLOSED;

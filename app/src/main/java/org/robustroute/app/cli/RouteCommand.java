@@ -305,10 +305,10 @@ public final class RouteCommand implements Callable<Integer> {
         if (s == null) {
             Snap closed = index.snap(ll[0], ll[1], rc.snapMaxDistanceM());
             if (closed != null) {
+                // the nearest road's reason is named: the advice differs for a rule, a threat and the weather
                 throw new DataException(option + " " + text + ": the nearest roads (" + Math.round(closed.distanceM())
-                        + " m away) are closed for this vehicle in this weather (or by a no-go threat zone), and no"
-                        + " open road lies within " + (long) rc.snapMaxDistanceM() + " m; pick another point,"
-                        + " vehicle or weather");
+                        + " m away) are " + ClosedRoad.describe(w, closed.edge()) + ", and no open road lies within "
+                        + (long) rc.snapMaxDistanceM() + " m; pick another point, vehicle or weather");
             }
             throw new DataException(option + " " + text + " is farther than " + (long) rc.snapMaxDistanceM()
                     + " m from every usable edge of the graph; pick a point nearer a road (graph box "

@@ -58,9 +58,66 @@ class BadInputTest {
         CliRun.Run r = CliRun.run("route", "--graph", graph.toString(), "--from", DemoCommand.START, "--to",
                 DemoCommand.DESTINATION, "--threats", nogo.toString());
         assertThat(r.err().strip()).matches("error: --from 50.0300,11.5700: the nearest roads \\(\\d+ m away\\) are"
-                + " closed for this vehicle in this weather \\(or by a no-go threat zone\\), and no open road lies"
-                + " within 1000 m; pick another point, vehicle or weather");
+                + " closed by a no-go threat zone, and no open road lies within 1000 m; pick another point, vehicle"
+                + " or weather");
         assertThat(r.exit()).isEqualTo(2);
+    }
+
+    @Test
+    void pointAmongTracksTheRainHasSoftenedSaysTheRoadsAreClosedInThisWeather() throws IOException {
+        // a soil track (tracktype grade5) 3.3 km long, then a residential street: after rain the soil no longer
+        // carries the 15 t truck, and the street is farther than the snap distance from the start
+        Path tracks = remoteRoad("track", "<tag k=\"highway\" v=\"track\"/><tag k=\"tracktype\" v=\"grade5\"/>");
+        String[] route = {"route", "--graph", tracks.toString(), "--from", "50.0003,11.5010", "--to", "50.0400,11.5050",
+            "--weather"};
+        CliRun.Run dry = CliRun.run(concat(route, "dry-summer"));
+        assertThat(dry.exit()).as(dry.err()).isZero();
+        CliRun.Run wet = CliRun.run(concat(route, "after-rain"));
+        // the soil figures come from the bearing model (config/soils.yaml); the sentence around them is pinned
+        assertThat(wet.err().strip()).matches("error: --from 50\\.0003,11\\.5010: the nearest roads \\(71 m away\\)"
+                + " are closed for this vehicle in this weather \\(soil does not carry the vehicle \\(P 0\\.0000\\):"
+                + " black-soil at 37\\.5 % moisture: design q_f \\d+ kPa \\(\\d+ kPa at the moisture\\) vs \\d+ kPa"
+                + " ground pressure \\(V 0\\.30\\)\\), and no open road lies within 1000 m; pick another point,"
+                + " vehicle or weather");
+        assertThat(wet.exit()).isEqualTo(2);
+    }
+
+    /**
+     * Imports a way of 3.3 km with these tags, then a residential street on to 50.04,11.51: a start near the way's
+     * south end lies farther than the snap distance from the street.
+     */
+    private static Path remoteRoad(String name, String tags) throws IOException {
+        Path osm = Files.writeString(dir.resolve(name + ".osm"), "<?xml version=\"1.0\"?>\n<osm version=\"0.6\">\n"
+                + " <node id=\"1\" version=\"1\" lat=\"50.0000\" lon=\"11.5000\"/>\n"
+                + " <node id=\"2\" version=\"1\" lat=\"50.0100\" lon=\"11.5000\"/>\n"
+                + " <node id=\"3\" version=\"1\" lat=\"50.0200\" lon=\"11.5000\"/>\n"
+                + " <node id=\"4\" version=\"1\" lat=\"50.0300\" lon=\"11.5000\"/>\n"
+                + " <node id=\"5\" version=\"1\" lat=\"50.0400\" lon=\"11.5000\"/>\n"
+                + " <node id=\"6\" version=\"1\" lat=\"50.0400\" lon=\"11.5100\"/>\n"
+                + " <way id=\"10\" version=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/><nd ref=\"3\"/><nd ref=\"4\"/>"
+                + tags + "</way>\n"
+                + " <way id=\"11\" version=\"1\"><nd ref=\"4\"/><nd ref=\"5\"/><nd ref=\"6\"/>"
+                + "<tag k=\"highway\" v=\"residential\"/></way>\n</osm>\n");
+        Path graph = dir.resolve(name + ".rrg");
+        CliRun.Run imported = CliRun.run("import", "--osm", osm.toString(), "--out", graph.toString());
+        assertThat(imported.exit()).as(imported.err()).isZero();
+        return graph;
+    }
+
+    @Test
+    void pointAmongRoadsTheRulesCloseSaysWhichRule() throws IOException {
+        Path light = remoteRoad("light", "<tag k=\"highway\" v=\"unclassified\"/><tag k=\"maxweight\" v=\"7.5\"/>");
+        CliRun.Run r = CliRun.run("route", "--graph", light.toString(), "--from", "50.0003,11.5010", "--to",
+                "50.0400,11.5050");
+        assertRefused(r, "--from 50.0003,11.5010: the nearest roads (71 m away) are closed to this vehicle by its road"
+                + " rules (maxweight 7.5 t < vehicle 15 t on way 10), and no open road lies within 1000 m; pick another"
+                + " point, vehicle or weather");
+    }
+
+    private static String[] concat(String[] a, String b) {
+        String[] out = java.util.Arrays.copyOf(a, a.length + 1);
+        out[a.length] = b;
+        return out;
     }
 
     @Test
