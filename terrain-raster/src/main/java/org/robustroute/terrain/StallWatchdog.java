@@ -1,8 +1,7 @@
 package org.robustroute.terrain;
 
-import java.util.concurrent.Executors;
-import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.ScheduledThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 
 /**
@@ -24,17 +23,24 @@ final class StallWatchdog implements AutoCloseable {
     /** Looks in a row that must find the thread waiting on an empty transfer before it counts as stalled. */
     private static final int CHECKS = 6;
 
-    private static final ScheduledExecutorService TIMER = Executors.newSingleThreadScheduledExecutor(r -> {
-        Thread t = new Thread(r, "robustroute-tiff-watchdog");
-        t.setDaemon(true);
-        return t;
-    });
+    private static final ScheduledThreadPoolExecutor TIMER = timer();
 
     private final Thread reader;
     private final ScheduledFuture<?> task;
     private int seen;
     private boolean stalled;
     private boolean done;
+
+    private static ScheduledThreadPoolExecutor timer() {
+        ScheduledThreadPoolExecutor t = new ScheduledThreadPoolExecutor(1, r -> {
+            Thread d = new Thread(r, "robustroute-tiff-watchdog");
+            d.setDaemon(true);
+            return d;
+        });
+        // nearly every read ends before its first check: its cancelled task must not wait in the queue
+        t.setRemoveOnCancelPolicy(true);
+        return t;
+    }
 
     private StallWatchdog() {
         this.reader = Thread.currentThread();
