@@ -43,4 +43,21 @@ public final class EdgeAttributes {
         ruleId = 0;
         return this;
     }
+
+    /** Sets every field to what the graph stores for the edge (to copy the edge into a new graph). */
+    public EdgeAttributes copyOf(Graph g, int e) {
+        lengthM = g.length(e);
+        kind = g.edgeKind(e);
+        roadClass = g.roadClass(e);
+        surface = g.surface(e);
+        speedKmh = g.speedKmh(e);
+        grade = g.grade(e);
+        crossSlope = g.crossSlope(e);
+        landClass = g.landClass(e);
+        flags = g.flags(e);
+        osmWayId = g.osmWayId(e);
+        name = g.name(e);
+        ruleId = g.ruleId(e);
+        return this;
+    }
 }

@@ -73,19 +73,7 @@ public final class GraphBuilder {
             if (s < 0 || t < 0) {
                 continue;
             }
-            a.reset();
-            a.lengthM = g.length(e);
-            a.kind = g.edgeKind(e);
-            a.roadClass = g.roadClass(e);
-            a.surface = g.surface(e);
-            a.speedKmh = g.speedKmh(e);
-            a.grade = g.grade(e);
-            a.crossSlope = g.crossSlope(e);
-            a.landClass = g.landClass(e);
-            a.flags = g.flags(e);
-            a.osmWayId = g.osmWayId(e);
-            a.name = g.name(e);
-            a.ruleId = g.ruleId(e);
+            a.copyOf(g, e);
             int inner = g.pointCount(e) - 2;
             double[] geom = new double[2 * inner];
             for (int i = 0; i < inner; i++) {

@@ -157,19 +157,7 @@ public final class TurnExpansion {
     }
 
     private void copyAttributes(EdgeAttributes a, int e) {
-        a.reset();
-        a.lengthM = g.length(e);
-        a.kind = g.edgeKind(e);
-        a.roadClass = g.roadClass(e);
-        a.surface = g.surface(e);
-        a.speedKmh = g.speedKmh(e);
-        a.grade = g.grade(e);
-        a.crossSlope = g.crossSlope(e);
-        a.landClass = g.landClass(e);
-        a.flags = g.flags(e);
-        a.osmWayId = g.osmWayId(e);
-        a.name = g.name(e);
-        a.ruleId = g.ruleId(e);
+        a.copyOf(g, e);
     }
 
     private static List<Integer> boxed(int[] a, int len) {
