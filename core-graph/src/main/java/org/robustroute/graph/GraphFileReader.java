@@ -272,6 +272,7 @@ final class GraphFileReader {
         checkDegrees("nodeLon", (double[]) a.get("nodeLon"), 180);
         checkDegrees("geomLat", (double[]) a.get("geomLat"), 90);
         checkDegrees("geomLon", (double[]) a.get("geomLon"), 180);
+        checkLengths("edgeLength", (double[]) a.get("edgeLength"));
         checkOffsets("firstEdge", (int[]) a.get("firstEdge"), m);
         checkIds("edgeSource", (int[]) a.get("edgeSource"), n, "node");
         checkIds("edgeTarget", (int[]) a.get("edgeTarget"), n, "node");
@@ -413,6 +414,16 @@ final class GraphFileReader {
             if (!(values[i] >= -limit && values[i] <= limit)) {
                 throw damaged("section '" + section + "' holds " + values[i] + " at index " + i + ", not a"
                         + " coordinate in -" + (int) limit + " .. " + (int) limit + " degrees");
+            }
+        }
+    }
+
+    /** Lengths must be finite and not negative: a NaN length makes every route through the edge NaN seconds. */
+    private void checkLengths(String section, double[] values) {
+        for (int i = 0; i < values.length; i++) {
+            if (!(values[i] >= 0) || Double.isInfinite(values[i])) {
+                throw damaged("section '" + section + "' holds " + values[i] + " at index " + i + ", not a length"
+                        + " in metres (finite, 0 or more)");
             }
         }
     }

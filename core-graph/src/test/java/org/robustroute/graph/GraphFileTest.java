@@ -208,6 +208,21 @@ class GraphFileTest {
     }
 
     @Test
+    void edgeLengthThatIsNotAFiniteDistanceIsRefused() throws IOException {
+        // a consistent file (checksums right) whose writer put a NaN, negative or infinite length: Jazzer's finding
+        byte[] bytes = Files.readAllBytes(written(tiny()));
+        for (double bad : new double[] {Double.NaN, -1, Double.POSITIVE_INFINITY}) {
+            byte[] b = bytes.clone();
+            java.nio.ByteBuffer.wrap(b).order(java.nio.ByteOrder.LITTLE_ENDIAN)
+                    .putDouble(dataOffset(b, "edgeLength") + 8, bad);
+            Path f = withBytes(GraphFileFuzzTest.withValidChecksums(b, false));
+            assertThatThrownBy(() -> GraphFile.read(f)).as("length " + bad).isInstanceOf(DataException.class)
+                    .hasMessage("graph file " + f + ": section 'edgeLength' holds " + bad + " at index 1, not a length"
+                            + " in metres (finite, 0 or more) (file damaged); rebuild it with robustroute import");
+        }
+    }
+
+    @Test
     void flippedByteInEachSectionNamesThatSection() throws IOException {
         Graph g = tiny();
         assertThat(g.geomLat.length).as("fixture has geometry").isPositive();
