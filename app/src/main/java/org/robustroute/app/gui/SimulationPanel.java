@@ -131,8 +131,9 @@ final class SimulationPanel extends JPanel {
             return;
         }
         org.robustroute.graph.ConfigSource cs = conditions.config();
-        BackgroundTask.start("Reading the simulation settings", p -> SimulationConfig.load(cs), this::openSettings,
-                null, owner(), tasks);
+        // the dialog opens once the task has ended: opened inside it, the status bar said "Reading..." all along
+        BackgroundTask.start("Reading the simulation settings", p -> SimulationConfig.load(cs),
+                s -> javax.swing.SwingUtilities.invokeLater(() -> openSettings(s)), null, owner(), tasks);
     }
 
     private void openSettings(SimulationSettings current) {

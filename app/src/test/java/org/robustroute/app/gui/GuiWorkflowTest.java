@@ -996,7 +996,9 @@ class GuiWorkflowTest {
     @Order(250)
     void simulationSettingsAreCheckedPerFieldAndUsedByTheNextRun() {
         window.button("simulationSettings").click();
-        org.assertj.swing.fixture.DialogFixture d = window.dialog("simulationDialog");
+        // config/simulation.yaml is read in the background before the dialog opens
+        org.assertj.swing.fixture.DialogFixture d = window.dialog("simulationDialog",
+                org.assertj.swing.timing.Timeout.timeout(30_000));
         d.textBox("simulation.spacing_m").deleteText().enterText("wide");
         d.label("simulation.spacing_m.error").requireText("'wide' is not a number");
         d.textBox("simulation.radius_m").deleteText().enterText("-5");
