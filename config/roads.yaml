@@ -63,11 +63,12 @@ osm_surfaces:
 
 # osm_track_types: the friction category of a track (any way) with an OSM tracktype=* but no known surface=*
 # (MODELS.md section 4; surface wins where both are tagged). grade1 is solid (paved or heavily compacted), grade2
-# mostly gravel, grade3 a mix of hard and soft material (counted as gravel: firm enough to carry, gravel
-# friction), grade4 and grade5 mostly soil and grass: off-road soil, checked for bearing capacity.
+# mostly gravel, grade3 an even mix of hard and soft material (mixed: gravel friction, and a soil checked for
+# bearing with a reduced moisture effect, see mixed_track in soils.yaml), grade4 and grade5 mostly soil and
+# grass: off-road soil, checked for bearing capacity. Categories: asphalt, concrete, gravel, offroad, mixed.
 osm_track_types:
   grade1: asphalt
   grade2: gravel
-  grade3: gravel
+  grade3: mixed
   grade4: offroad
   grade5: offroad

@@ -76,3 +76,12 @@ land_class_soil:
   2: black-soil
   3: black-soil
   4: black-soil
+
+# Tracks of mixed hard and soft material (tracktype=grade3, MODELS.md section 4; surface "mixed" in roads.yaml):
+# gravel friction, and the unpaved roads' soil (land_class_soil default) checked for bearing at a moisture pulled
+# towards its strongest state, w_eff = reference_moisture_pct + moisture_effect_factor * (w - reference_moisture_pct):
+# the hard part holds no water and keeps its strength. A decision, not a measured law (no source gives a graded
+# track's strength against moisture): 1 makes a grade3 track a field, 0 a track moisture never weakens.
+mixed_track:
+  reference_moisture_pct: 12      # black soil's cohesion peak (Dong et al., MODELS.md section 5), %
+  moisture_effect_factor: 0.5     # share of the moisture's distance from the reference the mixture feels

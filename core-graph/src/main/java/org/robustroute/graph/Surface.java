@@ -3,11 +3,17 @@ package org.robustroute.graph;
 import java.util.Locale;
 
 /**
- * Ground surface of an edge, in the categories of the friction table (MODELS.md section 4).
- * Snow and ice are not stored: they are what the weather makes of a surface at query time.
+ * Ground surface of an edge, in the categories of the friction table (MODELS.md section 4), plus {@link #MIXED}.
+ * Snow and ice are not stored: they are what the weather makes of a surface at query time. New categories are
+ * appended, since graph files store the ordinal.
  */
 public enum Surface {
-    ASPHALT, CONCRETE, GRAVEL, OFFROAD;
+    ASPHALT, CONCRETE, GRAVEL, OFFROAD,
+    /**
+     * An even mixture of hard and soft material ({@code tracktype=grade3}, MODELS.md section 4): gravel friction,
+     * and a soil whose strength the moisture changes less than a field's.
+     */
+    MIXED;
 
     private static final Surface[] VALUES = values();
 

@@ -7,6 +7,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.LasClass;
 import org.robustroute.graph.RiskWeighting;
 import org.robustroute.graph.RoadSpeeds;
+import org.robustroute.graph.Surface;
 import org.robustroute.graph.rules.RuleVerdicts;
 import org.robustroute.graph.rules.RulesWeighting;
 import org.robustroute.robustness.config.ModelSettings;
@@ -20,6 +21,7 @@ import org.robustroute.robustness.model.GoldIce;
 import org.robustroute.robustness.model.ProbabilityForm;
 import org.robustroute.robustness.model.SlopeLimits;
 import org.robustroute.robustness.model.SlopeSpeed;
+import org.robustroute.robustness.model.Soil;
 import org.robustroute.robustness.model.SuccessProbability;
 
 /**
@@ -64,6 +66,8 @@ public final class ConditionsWeighting implements RiskWeighting {
     private final FastestWeighting flat;
     private final GroundFriction friction;
     private final BearingAssessment[] bearingByClass;
+    /** The unpaved roads' soil on a track of mixed hard and soft material (grade3), at its reduced moisture. */
+    private final BearingAssessment mixedTrackBearing;
     private final EdgeExposure exposure;
     private final RuleVerdicts rules;
     private final double[] weight;
@@ -103,6 +107,9 @@ public final class ConditionsWeighting implements RiskWeighting {
         for (int c = 0; c < 256; c++) {
             bearingByClass[c] = bearing.assess(soils.soilFor(c), conditions.weather());
         }
+        Soil roadSoil = soils.soilFor(LasClass.NONE);
+        this.mixedTrackBearing = bearing.assessAt(roadSoil,
+                soils.mixedTrack().moisturePct(bearing.moisture(roadSoil, conditions.weather())), conditions.weather());
         if (conditions.threats().isEmpty()) {
             exposure = new EdgeExposure(graph, conditions.threats(), v.widthM(), v.lengthM(), s.targetHeightM(),
                     new LineOfSight(null, s.lineOfSightStepM()), s.edgeSampleStepM());
@@ -193,6 +200,8 @@ public final class ConditionsWeighting implements RiskWeighting {
         boolean water = !graph.hasFlag(e, EdgeFlags.BRIDGE)
                 && (graph.hasFlag(e, EdgeFlags.WATER) || (offRoad && landClass == LasClass.WATER));
         FrictionSurface stored = offRoad ? FrictionSurface.OFFROAD : FrictionSurface.of(graph.surface(e));
+        // a grade3 track grips like gravel, and its soil part carries with a reduced moisture effect (MODELS.md 4)
+        boolean mixed = !offRoad && graph.surface(e) == Surface.MIXED;
         FrictionSurface surface = water ? FrictionSurface.ICE : friction.effective(stored);
         double mu = water ? s.friction().dry(FrictionSurface.ICE) : friction.mu(stored);
         double climbMax = SlopeLimits.climbAngle(mu);
@@ -239,8 +248,8 @@ public final class ConditionsWeighting implements RiskWeighting {
                 closed = !explain ? CLOSED : h <= 0 ? "open water" : String.format(java.util.Locale.ROOT,
                         "ice %.1f cm is thinner than the %.1f cm the vehicle needs", h, iceNeeded);
             }
-        } else if (stored == FrictionSurface.OFFROAD && (offRoad || s.bearingOnUnpavedRoads())) {
-            bearing = bearingByClass[offRoad ? landClass : LasClass.NONE];
+        } else if ((stored == FrictionSurface.OFFROAD || mixed) && (offRoad || s.bearingOnUnpavedRoads())) {
+            bearing = mixed ? mixedTrackBearing : bearingByClass[offRoad ? landClass : LasClass.NONE];
             pb = bearing.probability();
             if (closed == null && (pb <= 0 || pb < s.minEdgeProbability())) {
                 closed = !explain ? CLOSED : String.format(java.util.Locale.ROOT,
@@ -306,6 +315,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         this.flat = o.flat;
         this.friction = o.friction;
         this.bearingByClass = o.bearingByClass;
+        this.mixedTrackBearing = o.mixedTrackBearing;
         this.exposure = o.exposure;
         this.rules = o.rules;
         this.weight = weight;

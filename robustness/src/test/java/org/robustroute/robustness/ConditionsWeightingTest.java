@@ -13,6 +13,7 @@ import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.GeoMath;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphBuilder;
+import org.robustroute.graph.LasClass;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
@@ -29,12 +30,14 @@ import org.robustroute.robustness.exposure.Threats;
 import org.robustroute.robustness.index.Factor;
 import org.robustroute.robustness.index.RobustnessIndex;
 import org.robustroute.robustness.index.RouteRobustness;
+import org.robustroute.robustness.model.Soil;
 
 class ConditionsWeightingTest {
     private static final double LAT0 = 50.0;
     private static final double LON0 = 11.6;
     private static final RoadSpeeds SPEEDS = new RoadSpeeds(Map.of(RoadClass.TERTIARY, 50.0,
             RoadClass.RESIDENTIAL, 30.0), Map.of());
+    private static final RoadSpeeds SPEEDS_WITH_TRACKS = new RoadSpeeds(Map.of(RoadClass.TRACK, 20.0), Map.of());
 
     private static final Conditions dry = Conditions.load(TestConfig.source(), "radar-truck", "dry-summer", null);
     private static final Conditions rain = Conditions.load(TestConfig.source(), "radar-truck", "after-rain", null);
@@ -138,6 +141,44 @@ class ConditionsWeightingTest {
         assertThat(weak.reason()).contains("closed: soil does not carry the vehicle").contains("black-soil at 37.5 %")
                 .contains("weakest unit 600 m from 0 m along");
         assertThat(iRain.weakest().name()).isEqualTo(ConditionsWeighting.BEARING);
+    }
+
+    @Test
+    void grade3TrackGripsLikeGravelAndCarriesWithHalfTheMoistureEffectOfAField() {
+        EdgeAttributes field = road(300);
+        field.roadClass = RoadClass.TRACK;
+        field.surface = Surface.OFFROAD;
+        EdgeAttributes mixed = road(300);
+        mixed.roadClass = RoadClass.TRACK;
+        mixed.surface = Surface.MIXED;
+        EdgeAttributes gravel = road(300);
+        gravel.roadClass = RoadClass.TRACK;
+        gravel.surface = Surface.GRAVEL;
+        BearingModel model = new BearingModel(rain.settings(), rain.vehicle());
+        Soil soil = rain.settings().soils().soilFor(LasClass.NONE);
+        double w = model.moisture(soil, rain.weather());
+        assertThat(w).as("after rain the road soil is near saturation").isGreaterThan(37);
+        // w_eff = 12 + 0.5 (w - 12) (soils.yaml mixed_track)
+        double expected = model.assessAt(soil, 12 + 0.5 * (w - 12), rain.weather()).probability();
+        ConditionsWeighting onField = new ConditionsWeighting(single(field), SPEEDS_WITH_TRACKS, rain);
+        ConditionsWeighting onMixed = new ConditionsWeighting(single(mixed), SPEEDS_WITH_TRACKS, rain);
+        ConditionsWeighting onGravel = new ConditionsWeighting(single(gravel), SPEEDS_WITH_TRACKS, rain);
+        assertThat(onField.weight(0)).as("a grade4 track closes after rain like a field").isInfinite();
+        // the mixed track carries the truck (P 0.988 at w_eff 24.8 %, design moisture 26.8 %)
+        assertThat(onMixed.bearingProbability(0)).isCloseTo(expected, within(1e-6)).isBetween(0.98, 0.99);
+        assertThat(onMixed.weight(0)).isFinite();
+        assertThat(onMixed.explain(0).bearing().moisturePct()).isCloseTo(12 + 0.5 * (w - 12), within(1e-9));
+        assertThat(onGravel.bearingProbability(0)).as("gravel is not checked for bearing").isEqualTo(1.0);
+        // friction: gravel's
+        assertThat(onMixed.explain(0).mu()).isEqualTo(onGravel.explain(0).mu());
+        assertThat(onMixed.explain(0).surface()).isEqualTo(onGravel.explain(0).surface());
+        // under a heavier load the reduced effect still shows: the mixed track is never weaker than the field
+        for (String weather : List.of("dry-summer", "after-rain", "frozen")) {
+            Conditions c = Conditions.load(TestConfig.source(), "radar-truck", weather, null);
+            assertThat(new ConditionsWeighting(single(mixed), SPEEDS_WITH_TRACKS, c).bearingProbability(0))
+                    .as(weather).isGreaterThanOrEqualTo(
+                            new ConditionsWeighting(single(field), SPEEDS_WITH_TRACKS, c).bearingProbability(0));
+        }
     }
 
     @Test

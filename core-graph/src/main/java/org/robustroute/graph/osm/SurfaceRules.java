@@ -13,7 +13,7 @@ import org.robustroute.graph.Surface;
  * {@code default_surface}).
  * <p>
  * A way without a known {@code surface} but with a {@code tracktype} takes the tracktype's category (grade1 firm,
- * grade2 gravel, grade3 gravel, grade4 and grade5 off-road soil by default): a grade1 track is paved-like and does
+ * grade2 gravel, grade3 mixed, grade4 and grade5 off-road soil by default): a grade1 track is paved-like and does
  * not close after rain like a field. {@code surface} wins where both are tagged, since it says what the ground is;
  * tracktype only says how firm it is.
  */

@@ -269,6 +269,8 @@ class OsmRoadReaderTest {
         assertThat(edgesOfWay(g, 803)).isNotEmpty().allSatisfy(e -> assertThat(g.surface(e)).isEqualTo(Surface.OFFROAD));
         assertThat(edgesOfWay(g, 804)).as("surface=grass wins over grade1").isNotEmpty()
                 .allSatisfy(e -> assertThat(g.surface(e)).isEqualTo(Surface.OFFROAD));
+        assertThat(edgesOfWay(g, 805)).as("grade3: hard and soft mixed").isNotEmpty()
+                .allSatisfy(e -> assertThat(g.surface(e)).isEqualTo(Surface.MIXED));
     }
 
     @Test

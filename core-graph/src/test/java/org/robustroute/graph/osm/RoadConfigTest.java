@@ -123,10 +123,11 @@ class RoadConfigTest {
     @Test
     void trackWithoutSurfaceTakesItsTracktypeAndSurfaceWins() {
         SurfaceRules r = RoadConfig.loadSurfaces(new ConfigSource(null));
-        // grade1 firm (paved-like), grade2 and grade3 gravel, grade4 and grade5 soil
+        // grade1 firm (paved-like), grade2 gravel, grade3 mixed (gravel friction, soil with less moisture effect),
+        // grade4 and grade5 soil
         assertThat(r.surface(null, "grade1", RoadClass.TRACK)).isEqualTo(Surface.ASPHALT);
         assertThat(r.surface(null, "grade2", RoadClass.TRACK)).isEqualTo(Surface.GRAVEL);
-        assertThat(r.surface(null, "grade3", RoadClass.TRACK)).isEqualTo(Surface.GRAVEL);
+        assertThat(r.surface(null, "grade3", RoadClass.TRACK)).isEqualTo(Surface.MIXED);
         assertThat(r.surface(null, "grade4", RoadClass.TRACK)).isEqualTo(Surface.OFFROAD);
         assertThat(r.surface(null, "Grade5 ", RoadClass.TRACK)).isEqualTo(Surface.OFFROAD);
         // surface says what the ground is and wins; an unknown tracktype gives the class default

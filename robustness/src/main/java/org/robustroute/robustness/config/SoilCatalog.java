@@ -11,6 +11,7 @@ import org.robustroute.graph.DataException;
 import org.robustroute.robustness.model.ConeIndexCurve;
 import org.robustroute.robustness.model.DongBlackSoil;
 import org.robustroute.robustness.model.Frost;
+import org.robustroute.robustness.model.MixedTrack;
 import org.robustroute.robustness.model.Soil;
 import org.robustroute.robustness.model.SoilProperties;
 import org.robustroute.robustness.model.TableSoil;
@@ -25,9 +26,11 @@ import org.robustroute.robustness.model.TableSoil;
  * @param topLayerM           depth of the top layer whose moisture rain raises, metres (eq. 3.18)
  * @param frost               how frost enters the bearing capacity
  * @param properties          capacity spread, saturation and frost coefficient per soil name
+ * @param mixedTrack          the reduced moisture effect on tracks of mixed hard and soft material (grade3)
  */
 public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoil, String defaultSoil,
-                          double topLayerM, Frost frost, Map<String, SoilProperties> properties) {
+                          double topLayerM, Frost frost, Map<String, SoilProperties> properties,
+                          MixedTrack mixedTrack) {
     /** The file name inside the config directory. */
     public static final String FILE = "soils.yaml";
     /** Coefficient of variation of a soil's capacity when neither the soil nor the file gives one (MODELS.md 1). */
@@ -71,7 +74,8 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
     }
 
     static SoilCatalog read(ConfigNode n) {
-        n.allowOnly("top_layer_m", "capacity_cov", "specific_gravity", "frost", "soils", "land_class_soil");
+        n.allowOnly("top_layer_m", "capacity_cov", "specific_gravity", "frost", "soils", "land_class_soil",
+                "mixed_track");
         double top = n.number("top_layer_m", 0.01, 2, "m");
         double cov = n.number("capacity_cov", 0.01, 2, "(coefficient of variation)", DEFAULT_CAPACITY_COV);
         double gs = n.number("specific_gravity", 1.5, 4, "(G_s of the solids)", 2.65);
@@ -132,7 +136,11 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
             throw new DataException(n.file() + ": missing field 'land_class_soil.default' (one of "
                     + String.join(", ", soils.keySet()) + ")");
         }
-        return new SoilCatalog(soils, byClass, dflt, top, f, props);
+        ConfigNode mixed = n.child("mixed_track");
+        mixed.allowOnly("reference_moisture_pct", "moisture_effect_factor");
+        MixedTrack mt = new MixedTrack(mixed.number("reference_moisture_pct", 0, 100, "%"),
+                mixed.number("moisture_effect_factor", 0, 1, "(share of the moisture effect)"));
+        return new SoilCatalog(soils, byClass, dflt, top, f, props, mt);
     }
 
     private static ConeIndexCurve readConeIndex(ConfigNode n) {

@@ -17,6 +17,8 @@ public enum FrictionSurface {
             case CONCRETE -> CONCRETE;
             case GRAVEL -> GRAVEL;
             case OFFROAD -> OFFROAD;
+            // a grade3 track grips like gravel; its soil part is checked for bearing (ConditionsWeighting)
+            case MIXED -> GRAVEL;
         };
     }
 
