@@ -27,8 +27,9 @@ import org.robustroute.graph.Graph;
  *   get the height of the straight line between the structure's end nodes (by distance along it) instead of the
  *   DEM, which under a bridge is the valley and above a tunnel the hill. Every structure edge then takes its net
  *   rise. A junction on a bridge ends the structure there and keeps its DEM height.</li>
+ *   <li><b>OSM {@code incline}</b> wins where tagged: the import stores it as the road edge's grade, and an edge
+ *   that has a grade already keeps it.</li>
  * </ul>
- * OSM {@code incline} is not read here: the road graph does not keep the tag.
  */
 final class RoadGrades {
     private final Graph roads;
@@ -74,10 +75,14 @@ final class RoadGrades {
 
     /**
      * @param z the node heights of {@link #nodeHeights()}
-     * @return the signed grade of the road edge (rise over run, positive uphill along the edge); NaN where the
-     * DEM has no data
+     * @return the signed grade of the road edge (rise over run, positive uphill along the edge): its tagged
+     * {@code incline} where it has one, else from the DEM; NaN where the DEM has no data
      */
     float grade(int e, float[] z) {
+        float tagged = roads.grade(e);
+        if (!Float.isNaN(tagged)) {
+            return tagged;
+        }
         if ((roads.flags(e) & (EdgeFlags.BRIDGE | EdgeFlags.TUNNEL)) != 0) {
             float zs = z[roads.source(e)];
             float zt = z[roads.target(e)];

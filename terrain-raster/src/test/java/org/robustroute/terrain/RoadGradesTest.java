@@ -177,6 +177,15 @@ class RoadGradesTest {
         assertThat(netRiseSteepest).isGreaterThan(whole + 0.05);
     }
 
+    @Test
+    void taggedInclineWinsOverTheDem() {
+        int up = roadEdge(11.5010, 11.5074, 50.0030);
+        assertThat(merged.osmWayId(up)).isEqualTo(970);
+        // the DEM reads the ridge's flank (0.77); the tag says 5 % along the way, -5 % the other way
+        assertThat((double) merged.grade(up)).isCloseTo(0.05, within(1e-6));
+        assertThat((double) merged.grade(roadEdge(11.5074, 11.5010, 50.0030))).isCloseTo(-0.05, within(1e-6));
+    }
+
     /** @return true for an edge of the road cut into short pieces (both ends on its latitude) */
     private static boolean onSplitRoad(int e) {
         return merged.edgeKind(e) == EdgeKind.ROAD && Math.abs(merged.lat(merged.source(e)) - 50.0041) < 1e-7

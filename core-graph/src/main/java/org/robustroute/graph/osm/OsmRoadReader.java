@@ -47,6 +47,8 @@ import org.robustroute.graph.util.IntList;
  * graph nodes, so that {@link OsmImporter} can ban passing them. {@code area=yes}
  * ways are left out. Without {@code maxspeed}, an implicit code in {@code maxspeed:type}, {@code source:maxspeed}
  * or {@code zone:maxspeed} gives the speed; {@code maxspeed:forward/backward} override it per direction.
+ * {@code incline} ({@link InclineParser}) becomes the edges' grade, negated on the reverse edge; the terrain merge
+ * keeps a tagged grade instead of the DEM's (MODELS.md section 3).
  * <p>
  * Repairs, each a counted warning: a way that refers to a node missing from the file is split there and kept
  * where its nodes are known (the known node next to the gap becomes a graph node; a way with fewer than two
@@ -93,6 +95,7 @@ public final class OsmRoadReader {
     private long missingNodeRefs;
     private long waysWithEdges;
     private OsmFormat format;
+    private final InclineParser incline;
 
     /**
      * Uses the surface mapping of {@link ConfigSource#defaults()}.
@@ -130,6 +133,7 @@ public final class OsmRoadReader {
         this.warnings = warnings;
         this.progress = progress;
         this.maxSpeed = new MaxSpeedParser(speeds, warnings);
+        this.incline = new InclineParser(warnings);
     }
 
     /**
@@ -340,6 +344,7 @@ public final class OsmRoadReader {
         k.surface = surfaces.surface(tags.get("surface"), tags.get("tracktype"), c);
         k.name = WayTags.name(tags);
         k.rule = rules.intern(ruleTags.wayItems(tags, k.id));
+        k.incline = (float) incline.parse(tags.get("incline"), k.id);
         String ms = tags.get("maxspeed");
         String msKey = "maxspeed";
         if (ms == null) {
@@ -495,7 +500,7 @@ public final class OsmRoadReader {
                 geom[2 * (i - 1)] = nodeLat[seg.get(i)];
                 geom[2 * (i - 1) + 1] = nodeLon[seg.get(i)];
             }
-            fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedForward);
+            fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedForward, w.incline);
             b.addEdge(from, to, a, geom);
         }
         if (w.direction != WayTags.Direction.FORWARD) {
@@ -505,13 +510,15 @@ public final class OsmRoadReader {
                 geom[2 * (i - 1)] = nodeLat[seg.get(j)];
                 geom[2 * (i - 1) + 1] = nodeLon[seg.get(j)];
             }
-            fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedBackward);
+            fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedBackward, -w.incline);
             b.addEdge(to, from, a, geom);
         }
     }
 
-    private static void fill(EdgeAttributes a, KeptWay w, double length, int flags, float speed) {
+    /** @param grade the tagged incline along the edge, rise over run (NaN: untagged, the DEM decides) */
+    private static void fill(EdgeAttributes a, KeptWay w, double length, int flags, float speed, float grade) {
         a.reset();
+        a.grade = grade;
         a.lengthM = length;
         a.kind = EdgeKind.ROAD;
         a.roadClass = w.roadClass;
@@ -534,6 +541,8 @@ public final class OsmRoadReader {
         int rule;
         float speedForward;
         float speedBackward;
+        /** OSM incline along the way's node order, rise over run; NaN when untagged or only up/down. */
+        float incline;
         int[] nodes;
     }
 }

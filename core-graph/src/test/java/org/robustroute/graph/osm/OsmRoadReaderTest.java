@@ -274,6 +274,23 @@ class OsmRoadReaderTest {
     }
 
     @Test
+    void inclineIsTheGradeAlongTheWayAndItsNegativeTheOtherWay() {
+        Graph g = read("incline.osm");
+        int up = g.findEdge(nodeAt(g, 50.0, 11.500), nodeAt(g, 50.0, 11.501));
+        int back = g.findEdge(nodeAt(g, 50.0, 11.501), nodeAt(g, 50.0, 11.500));
+        assertThat(g.grade(up)).isCloseTo(0.12f, within(1e-6f));
+        assertThat(g.grade(back)).isCloseTo(-0.12f, within(1e-6f));
+        assertThat(edgesOfWay(g, 1002)).singleElement().satisfies(e -> assertThat(g.grade(e))
+                .isCloseTo(-0.08f, within(1e-6f)));
+        // a direction without a size, an unreadable value and no tag leave the grade to the DEM
+        assertThat(edgesOfWay(g, 1003)).hasSize(2).allSatisfy(e -> assertThat(g.grade(e)).isNaN());
+        assertThat(edgesOfWay(g, 1004)).hasSize(2).allSatisfy(e -> assertThat(g.grade(e)).isNaN());
+        assertThat(edgesOfWay(g, 1005)).hasSize(2).allSatisfy(e -> assertThat(g.grade(e)).isNaN());
+        assertThat(warnings.first()).containsExactly("way 1004: cannot read incline='steep' (expected a percentage"
+                + " such as 12% or -8%, an angle such as 5°, up or down); the grade from the DEM is used instead");
+    }
+
+    @Test
     void missingNodeSplitsTheWayAndIsACountedWarning() {
         Graph g = read("missing-node.osm");
         List<Integer> es = edgesOfWay(g, 600);
