@@ -18,7 +18,8 @@ import org.robustroute.terrain.TerrainPreprocessor;
 
 /**
  * The demo's merged road + terrain graph of North Bayreuth: reused from the output folder when it was built from
- * the same OSM file, rasters, grid spacing and road grade window, otherwise imported, merged and written.
+ * the same OSM file, rasters, grid spacing and road grade window under the current OSM reading rules
+ * ({@link OsmImporter#READER_VERSION}), otherwise imported, merged and written.
  */
 final class DemoGraph {
     private DemoGraph() {
@@ -45,7 +46,10 @@ final class DemoGraph {
         if (Files.isRegularFile(graphFile)) {
             try {
                 Graph g = GraphFile.read(graphFile);
-                if (want.entrySet().stream().allMatch(e -> e.getValue().equals(g.metadata().get(e.getKey())))) {
+                // the reading rules too: a graph imported under older ones (no incline, grade3 as gravel) is stale
+                String reader = g.metadata().getOrDefault("reader", "");
+                if (want.entrySet().stream().allMatch(e -> e.getValue().equals(g.metadata().get(e.getKey())))
+                        && reader.startsWith("robustroute-osm " + OsmImporter.READER_VERSION + ",")) {
                     System.err.println("reusing " + graphFile
                             + " (built from the same data, spacing and grade window)");
                     return g;

@@ -22,7 +22,7 @@ import org.robustroute.graph.util.Checksums;
  */
 public final class OsmImporter {
     /** Version of the reading rules, recorded in the graph metadata; raise it when the import changes. */
-    public static final String READER_VERSION = "2";
+    public static final String READER_VERSION = "3";
 
     private OsmImporter() {
     }

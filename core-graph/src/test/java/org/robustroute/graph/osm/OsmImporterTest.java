@@ -137,7 +137,7 @@ class OsmImporterTest {
                 .containsEntry("import.ways.read", "2")
                 .containsEntry("import.ways.kept", "2")
                 .containsKey("import.seconds");
-        assertThat(r.graph().metadata().get("reader")).isEqualTo("robustroute-osm 2, osmosis 0.49.2, OSM XML");
+        assertThat(r.graph().metadata().get("reader")).isEqualTo("robustroute-osm 3, osmosis 0.49.2, OSM XML");
         assertThat(Checksums.sha256(fixture("junction-split.osm"), "OSM file")).hasSize(64).matches("[0-9a-f]+");
     }
 
