@@ -288,6 +288,8 @@ final class GraphFileReader {
         checkOffsets("geomStart", (int[]) a.get("geomStart"), hd.geometryPointCount());
         checkOffsets("firstInEdge", (int[]) a.get("firstInEdge"), m);
         checkIds("inEdges", (int[]) a.get("inEdges"), m, "edge");
+        checkAdjacency((int[]) a.get("firstEdge"), (int[]) a.get("edgeSource"), (int[]) a.get("firstInEdge"),
+                (int[]) a.get("inEdges"), (int[]) a.get("edgeTarget"));
         RoadRules rules = checkedRules(a);
         int[] edgeRule = (int[]) a.get("edgeRule");
         checkIds("edgeRule", edgeRule, rules.ruleCount(), "rule");
@@ -414,6 +416,33 @@ final class GraphFileReader {
             if (!(values[i] >= -limit && values[i] <= limit)) {
                 throw damaged("section '" + section + "' holds " + values[i] + " at index " + i + ", not a"
                         + " coordinate in -" + (int) limit + " .. " + (int) limit + " degrees");
+            }
+        }
+    }
+
+    /**
+     * The routers walk the out-edges of a node from firstEdge and its in-edges from firstInEdge: each edge must
+     * start at the node it is listed from, and be listed exactly once into the node it ends at, or a backward
+     * search would miss it or follow it from the wrong node.
+     */
+    private void checkAdjacency(int[] firstEdge, int[] source, int[] firstInEdge, int[] inEdges, int[] target) {
+        for (int v = 0; v + 1 < firstEdge.length; v++) {
+            for (int e = firstEdge[v]; e < firstEdge[v + 1]; e++) {
+                if (source[e] != v) {
+                    throw damaged("section 'edgeSource' holds " + source[e] + " at index " + e + ", but section"
+                            + " 'firstEdge' lists edge " + e + " among the edges from node " + v);
+                }
+            }
+        }
+        java.util.BitSet listed = new java.util.BitSet(inEdges.length);
+        for (int v = 0; v + 1 < firstInEdge.length; v++) {
+            for (int i = firstInEdge[v]; i < firstInEdge[v + 1]; i++) {
+                int e = inEdges[i];
+                if (target[e] != v || listed.get(e)) {
+                    throw damaged("section 'inEdges' lists edge " + e + " among the edges into node " + v + ", but"
+                            + (listed.get(e) ? " it is listed there already" : " it ends at node " + target[e]));
+                }
+                listed.set(e);
             }
         }
     }

@@ -223,6 +223,30 @@ class GraphFileTest {
     }
 
     @Test
+    void edgeListedUnderTheWrongNodeIsRefused() throws IOException {
+        // consistent checksums, but the adjacency the routers walk disagrees with the edges' ends: Jazzer's finding
+        Graph g = tiny();
+        byte[] bytes = Files.readAllBytes(written(g));
+        byte[] swapped = bytes.clone();
+        java.nio.ByteBuffer in = java.nio.ByteBuffer.wrap(swapped).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        int at = dataOffset(swapped, "inEdges");
+        int first = in.getInt(at);
+        in.putInt(at, in.getInt(at + 4)).putInt(at + 4, first);
+        Path f = withBytes(GraphFileFuzzTest.withValidChecksums(swapped, false));
+        assertThatThrownBy(() -> GraphFile.read(f)).isInstanceOf(DataException.class)
+                .hasMessage("graph file " + f + ": section 'inEdges' lists edge 0 among the edges into node 0, but it"
+                        + " ends at node 1 (file damaged); rebuild it with robustroute import");
+        byte[] moved = bytes.clone();
+        java.nio.ByteBuffer.wrap(moved).order(java.nio.ByteOrder.LITTLE_ENDIAN)
+                .putInt(dataOffset(moved, "edgeSource") + 4, 0);
+        Path h = withBytes(GraphFileFuzzTest.withValidChecksums(moved, false));
+        assertThatThrownBy(() -> GraphFile.read(h)).isInstanceOf(DataException.class)
+                .hasMessage("graph file " + h + ": section 'edgeSource' holds 0 at index 1, but section 'firstEdge'"
+                        + " lists edge 1 among the edges from node 1 (file damaged); rebuild it with robustroute"
+                        + " import");
+    }
+
+    @Test
     void flippedByteInEachSectionNamesThatSection() throws IOException {
         Graph g = tiny();
         assertThat(g.geomLat.length).as("fixture has geometry").isPositive();
