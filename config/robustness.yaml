@@ -11,8 +11,10 @@ probability_form: reliability
 bearing_criterion: terzaghi
 
 sigma:
-  slope_deg: 1.0                    # standard deviation of a measured slope, degrees (both forms; grows with
-                                    # the DEM's pixel: about 1 deg for 30 m SRTM on gentle ground)
+  slope_deg: 1.0                    # standard deviation of a measured slope, degrees (both forms), on a DEM of ...
+  slope_reference_dem_pixel_m: 30   # ... this pixel side, metres (about 1 deg for 30 m SRTM on gentle ground); a
+                                    # coarser DEM smooths more away: sigma = slope_deg * pixel / this (SRTM3 at
+                                    # 50 N, 93 m: 3.1 deg), never below slope_deg; a graph without DEM: slope_deg
   bearing_moisture_delta_pct: 2     # reliability: C_design is the lowest q_f over w +- this; study: the sigma is
                                     # the change of q_f caused by +-this moisture ...
   bearing_temperature_delta_c: 2    # ... and +-2 degrees C (study 3.1.2.8; study form only) ...

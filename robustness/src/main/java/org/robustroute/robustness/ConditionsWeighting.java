@@ -68,6 +68,8 @@ public final class ConditionsWeighting implements RiskWeighting {
     private final BearingAssessment[] bearingByClass;
     /** The unpaved roads' soil on a track of mixed hard and soft material (grade3), at its reduced moisture. */
     private final BearingAssessment mixedTrackBearing;
+    /** sigma_theta for the grades of this graph's DEM (ModelSettings.slopeSigmaDeg(pixel)), degrees. */
+    private final double slopeSigmaDeg;
     private final EdgeExposure exposure;
     private final RuleVerdicts rules;
     private final double[] weight;
@@ -102,6 +104,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         this.closedDestinations = null;
         this.unrestricted = this;
         this.bearingByClass = new BearingAssessment[256];
+        this.slopeSigmaDeg = s.slopeSigmaDeg(demPixelM(graph));
         BearingModel bearing = new BearingModel(s, v);
         SoilCatalog soils = s.soils();
         for (int c = 0; c < 256; c++) {
@@ -214,7 +217,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         float cs = graph.crossSlope(e);
         double theta = Float.isNaN(g) ? 0 : SlopeLimits.angleOf(g);
         double phi = Float.isNaN(cs) ? 0 : SlopeLimits.angleOf(cs);
-        double sigma = s.slopeSigmaDeg();
+        double sigma = slopeSigmaDeg;
         ProbabilityForm form = s.probabilityForm();
         double ps = SuccessProbability.additive(form, Math.toDegrees(climbMax - theta), sigma)
                 * SuccessProbability.additive(form, Math.toDegrees(tip - phi), sigma);
@@ -316,6 +319,7 @@ public final class ConditionsWeighting implements RiskWeighting {
         this.friction = o.friction;
         this.bearingByClass = o.bearingByClass;
         this.mixedTrackBearing = o.mixedTrackBearing;
+        this.slopeSigmaDeg = o.slopeSigmaDeg;
         this.exposure = o.exposure;
         this.rules = o.rules;
         this.weight = weight;
@@ -441,6 +445,24 @@ public final class ConditionsWeighting implements RiskWeighting {
     /** @return the road rules decided for the vehicle, or null when it has no road-rule profile */
     public RuleVerdicts roadRules() {
         return rules;
+    }
+
+    /** @return the largest DEM pixel side the graph's grades come from, metres (graph metadata), NaN when unknown */
+    static double demPixelM(Graph graph) {
+        String v = graph.metadata().get("terrain.dem.pixel_m");
+        if (v == null) {
+            return Double.NaN;
+        }
+        try {
+            return Double.parseDouble(v);
+        } catch (NumberFormatException e) {
+            return Double.NaN;   // a hand-edited value: the file's sigma_theta without the pixel's growth
+        }
+    }
+
+    /** @return sigma_theta of the slope factor for this graph's DEM, degrees */
+    public double slopeSigmaDeg() {
+        return slopeSigmaDeg;
     }
 
     /** @return the bearing assessment of the soil under a LAS class for this weather and vehicle */

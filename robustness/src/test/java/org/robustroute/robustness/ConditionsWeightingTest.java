@@ -30,7 +30,9 @@ import org.robustroute.robustness.exposure.Threats;
 import org.robustroute.robustness.index.Factor;
 import org.robustroute.robustness.index.RobustnessIndex;
 import org.robustroute.robustness.index.RouteRobustness;
+import org.robustroute.robustness.model.ProbabilityForm;
 import org.robustroute.robustness.model.Soil;
+import org.robustroute.robustness.model.SuccessProbability;
 
 class ConditionsWeightingTest {
     private static final double LAT0 = 50.0;
@@ -179,6 +181,28 @@ class ConditionsWeightingTest {
                     .as(weather).isGreaterThanOrEqualTo(
                             new ConditionsWeighting(single(field), SPEEDS_WITH_TRACKS, c).bearingProbability(0));
         }
+    }
+
+    @Test
+    void slopeSigmaGrowsWithTheDemPixelAboveTheReference() {
+        assertThat(dry.settings().slopeSigmaDeg(Double.NaN)).isEqualTo(1.0);
+        assertThat(dry.settings().slopeSigmaDeg(20)).as("finer than the 30 m reference").isEqualTo(1.0);
+        assertThat(dry.settings().slopeSigmaDeg(92.6)).isCloseTo(3.087, within(1e-3));
+        // a terrain edge near its climbing limit (28.8 deg of 33.0 on dry soil), on graphs from a 90 m DEM and none
+        EdgeAttributes steep = terrain(100, org.robustroute.graph.LasClass.GROUND, 0.55f);
+        GraphBuilder b = new GraphBuilder();
+        b.addEdge(node(b, 0, 0), node(b, 100, 0), steep, null);
+        b.putMetadata("terrain.dem.pixel_m", "90.0");
+        ConditionsWeighting coarse = new ConditionsWeighting(b.build(), SPEEDS, dry);
+        ConditionsWeighting plain = new ConditionsWeighting(single(steep), SPEEDS, dry);
+        assertThat(coarse.slopeSigmaDeg()).isCloseTo(3.0, within(1e-12));
+        assertThat(plain.slopeSigmaDeg()).isEqualTo(1.0);
+        EdgeState st = coarse.explain(0);
+        double expected = SuccessProbability.additive(ProbabilityForm.RELIABILITY, st.climbMaxDeg() - st.gradeDeg(),
+                3.0) * SuccessProbability.additive(ProbabilityForm.RELIABILITY, st.tippingDeg() - st.crossSlopeDeg(),
+                3.0);
+        assertThat(coarse.slopeProbability(0)).isCloseTo(expected, within(1e-6)).isBetween(0.85, 0.95);
+        assertThat(plain.slopeProbability(0)).isGreaterThan(0.9999);
     }
 
     @Test

@@ -285,6 +285,9 @@ public final class TerrainMerger {
         putFiles("terrain.classes", classes);
         if (dem != null) {
             putFiles("terrain.dem", dem);
+            // the slope factor's sigma_theta grows with the DEM's pixel (MODELS.md 1)
+            builder.putMetadata("terrain.dem.pixel_m", String.format(Locale.ROOT, "%.1f",
+                    SegmentValidator.maxPixelM(dem)));
         }
     }
 

@@ -24,7 +24,8 @@ import org.robustroute.robustness.model.Wetness;
  * @param soils                    soils, soil per land class, frost
  * @param goldAKgPerCm2            Gold's safety constant A, kg/cm2
  * @param iceSigmaCm               standard deviation of the ice thickness, cm
- * @param slopeSigmaDeg            standard deviation of measured slopes, degrees
+ * @param slopeSigmaDeg            standard deviation of measured slopes on a DEM of the reference pixel, degrees
+ * @param slopeReferencePixelM     DEM pixel side at which slopes have {@code slopeSigmaDeg}, metres
  * @param bearingMoistureDeltaPct  moisture error for the bearing sigma, percentage points
  * @param bearingTemperatureDeltaC temperature error for the bearing sigma, degrees C
  * @param bearingMinRelativeSigma  lower bound of the bearing sigma as a share of q_f
@@ -44,7 +45,8 @@ import org.robustroute.robustness.model.Wetness;
  * @param bearingCriterion         Terzaghi's q_f against the ground pressure, or the cone index (NRMM)
  */
 public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog soils, double goldAKgPerCm2,
-                            double iceSigmaCm, double slopeSigmaDeg, double bearingMoistureDeltaPct,
+                            double iceSigmaCm, double slopeSigmaDeg, double slopeReferencePixelM,
+                            double bearingMoistureDeltaPct,
                             double bearingTemperatureDeltaC, double bearingMinRelativeSigma,
                             CombinationRule combination, double minEdgeProbability, boolean bearingOnUnpavedRoads,
                             double threatHeightM, double targetHeightM, double lineOfSightStepM,
@@ -55,7 +57,7 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
     /** @return the same settings with another probability form (for the study's reference figures) */
     public ModelSettings withProbabilityForm(ProbabilityForm form) {
         return new ModelSettings(friction, wetness, soils, goldAKgPerCm2, iceSigmaCm, slopeSigmaDeg,
-                bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
+                slopeReferencePixelM, bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
                 minEdgeProbability, bearingOnUnpavedRoads, threatHeightM, targetHeightM, lineOfSightStepM,
                 edgeSampleStepM, form, slopeCorrelationM, bearingCorrelationM, mmp, defaultRouteMinSuccess,
                 defaultRouteCandidates, bearingCriterion);
@@ -64,10 +66,23 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
     /** @return the same settings with another bearing criterion */
     public ModelSettings withBearingCriterion(BearingCriterion c) {
         return new ModelSettings(friction, wetness, soils, goldAKgPerCm2, iceSigmaCm, slopeSigmaDeg,
-                bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
+                slopeReferencePixelM, bearingMoistureDeltaPct, bearingTemperatureDeltaC, bearingMinRelativeSigma, combination,
                 minEdgeProbability, bearingOnUnpavedRoads, threatHeightM, targetHeightM, lineOfSightStepM,
                 edgeSampleStepM, probabilityForm, slopeCorrelationM, bearingCorrelationM, mmp, defaultRouteMinSuccess,
                 defaultRouteCandidates, c);
+    }
+
+    /**
+     * MODELS.md section 1: sigma_theta grows with the DEM's pixel, since a coarser DEM smooths away more of the
+     * slopes a vehicle meets. Decision: in proportion to the pixel side above the reference (config:
+     * {@code sigma.slope_deg} at {@code sigma.slope_reference_dem_pixel_m}), never below {@code slope_deg}.
+     *
+     * @param demPixelM the largest pixel side of the DEM the grades come from, metres; NaN when unknown
+     * @return the standard deviation of a slope read from that DEM, degrees
+     */
+    public double slopeSigmaDeg(double demPixelM) {
+        return Double.isFinite(demPixelM) ? slopeSigmaDeg * Math.max(1, demPixelM / slopeReferencePixelM)
+                : slopeSigmaDeg;
     }
 
     /** @return the settings of the config source, every file validated */
@@ -143,7 +158,8 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
         ConfigNode dr = r.child("default_route");
         dr.allowOnly("min_success_probability", "candidates");
         ConfigNode sg = r.child("sigma");
-        sg.allowOnly("slope_deg", "bearing_moisture_delta_pct", "bearing_temperature_delta_c",
+        sg.allowOnly("slope_deg", "slope_reference_dem_pixel_m", "bearing_moisture_delta_pct",
+                "bearing_temperature_delta_c",
                 "bearing_min_relative");
         ConfigNode c = r.child("combination");
         c.allowOnly("method", "weights", "default_weight");
@@ -163,6 +179,7 @@ public record ModelSettings(FrictionTable friction, Wetness wetness, SoilCatalog
         x.allowOnly("threat_height_m", "target_height_m", "line_of_sight_step_m", "edge_sample_step_m");
         return new ModelSettings(new FrictionTable(mu), wetness, soils, goldA, iceSigma,
                 sg.number("slope_deg", 0.01, 20, "degrees"),
+                sg.number("slope_reference_dem_pixel_m", 0.1, 10_000, "m"),
                 sg.number("bearing_moisture_delta_pct", 0, 50, "%"),
                 sg.number("bearing_temperature_delta_c", 0, 30, "C"),
                 sg.number("bearing_min_relative", 0.001, 1, "(share of q_f)"),
