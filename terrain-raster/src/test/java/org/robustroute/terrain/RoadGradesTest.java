@@ -178,6 +178,41 @@ class RoadGradesTest {
     }
 
     @Test
+    void shortEdgeAtABridgeLaysItsWindowAwayFromTheBridge() {
+        // a 20 m approach ending at a bridge whose abutment stands on the valley's flank: the window must not
+        // reach past the abutment, where the DEM is the valley under the bridge
+        double lat = 50.0022;
+        double west = 11.50652;
+        double abutment = 11.5068;
+        org.robustroute.graph.GraphBuilder b = new org.robustroute.graph.GraphBuilder();
+        int n0 = b.addNode(lat, west, Float.NaN, org.robustroute.graph.NodeKind.ROAD);
+        int n1 = b.addNode(lat, abutment, Float.NaN, org.robustroute.graph.NodeKind.ROAD);
+        int n2 = b.addNode(lat, 11.5086, Float.NaN, org.robustroute.graph.NodeKind.ROAD);
+        b.addEdge(n0, n1, edge(lat, west, abutment, 0), null);
+        b.addEdge(n1, n2, edge(lat, abutment, 11.5086, EdgeFlags.BRIDGE), null);
+        Graph g = b.build();
+        RoadGrades grades = new RoadGrades(g, dem, 50, 1);
+        float[] z = grades.nodeHeights();
+        double approach = grades.grade(0, z);
+        assertThat(g.length(0)).isBetween(19.0, 21.0);
+        // reference: the 50 m ending at the abutment, on the analytic DEM
+        double perMetre = (abutment - west) / g.length(0);
+        double reference = (height(abutment, lat) - height(abutment - 50 * perMetre, lat)) / 50;
+        assertThat(approach).isCloseTo(reference, within(0.01));
+        // a window centred on the edge would reach 15 m into the valley: steeper downhill
+        double centred = (height(abutment + 15 * perMetre, lat) - height(west - 15 * perMetre, lat)) / 50;
+        assertThat(centred).isLessThan(reference - 0.05);
+    }
+
+    private static org.robustroute.graph.EdgeAttributes edge(double lat, double lonFrom, double lonTo, int flags) {
+        org.robustroute.graph.EdgeAttributes a = new org.robustroute.graph.EdgeAttributes();
+        a.kind = EdgeKind.ROAD;
+        a.lengthM = GeoMath.haversine(lat, lonFrom, lat, lonTo);
+        a.flags = flags;
+        return a;
+    }
+
+    @Test
     void taggedInclineWinsOverTheDem() {
         int up = roadEdge(11.5010, 11.5074, 50.0030);
         assertThat(merged.osmWayId(up)).isEqualTo(970);
