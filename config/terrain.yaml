@@ -43,3 +43,10 @@ road_grade_window_m: 50
 # 185 m 6.9 % / 0.003 %.
 # 0 turns the floor off.
 road_grade_window_min_dem_pixels: 2
+
+# Cross-slope of road edges (MODELS.md section 3), checked against tipping and sliding like a terrain edge's: read
+# from the DEM, one pixel to each side of the road's centre line along its geometry, only where the DEM shows the
+# road itself, that is where its largest pixel side is at most this many metres (a lidar DEM of 1-5 m). A coarser
+# DEM shows the hillside the road is cut into, while a road is built level across: SRTM's 30-93 m pixels would close
+# every hillside road, so there the cross-slope stays unknown (read as 0). Metres; 0 never reads it.
+road_cross_slope_max_dem_pixel_m: 5

@@ -27,7 +27,8 @@ import org.robustroute.graph.util.Checksums;
  *   signed grade between its end heights and the largest cross-slope sampled at the DEM's pixel spacing.</li>
  *   <li>Road nodes get heights, road edges grades ({@link RoadGrades}: the largest grade sustained over
  *   {@code road_grade_window_m} along the geometry; nodes inside a bridge or tunnel on the straight line between
- *   its ends, not on the DEM); each road node that is not only on bridge or tunnel edges is
+ *   its ends, not on the DEM), road edges their cross-slope where the DEM is fine enough to show the road
+ *   ({@link RoadCrossSlopes}); each road node that is not only on bridge or tunnel edges is
  *   linked both ways to its nearest terrain nodes (up to the configured number within the link radius), each
  *   link validated like a terrain edge.</li>
  * </ul>
@@ -145,10 +146,15 @@ public final class TerrainMerger {
         for (int n = 0; n < z.length; n++) {
             builder.setElevation(n, z[n]);
         }
+        RoadCrossSlopes cross = new RoadCrossSlopes(roads, dem, p.roadCrossSlopeMaxDemPixelM());
         for (int e = 0; e < roads.edgeCount(); e++) {
             float g = grades.grade(e, z);
             if (!Float.isNaN(g)) {
                 builder.setGrade(e, g);
+            }
+            float c = cross.crossSlope(e);
+            if (!Float.isNaN(c)) {
+                builder.setCrossSlope(e, c);
             }
         }
     }
@@ -282,6 +288,7 @@ public final class TerrainMerger {
         // the road grade rule is part of what the graph was built with: a cache built under another is stale
         builder.putMetadata("terrain.road_grade_window_m", fmt(p.roadGradeWindowM()));
         builder.putMetadata("terrain.road_grade_window_min_dem_pixels", fmt(p.roadGradeWindowMinPixels()));
+        builder.putMetadata("terrain.road_cross_slope_max_dem_pixel_m", fmt(p.roadCrossSlopeMaxDemPixelM()));
         putFiles("terrain.classes", classes);
         if (dem != null) {
             putFiles("terrain.dem", dem);

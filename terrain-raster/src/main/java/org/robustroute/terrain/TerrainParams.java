@@ -30,11 +30,14 @@ public final class TerrainParams {
     private final BBox bbox;
     private final double roadGradeWindowM;
     private final double roadGradeWindowMinPixels;
+    private final double roadCrossSlopeMaxDemPixelM;
 
     private TerrainParams(double spacingM, int neighbours, int[] buildableCodes, int[] waterCodes, int[] knownCodes,
                           int[] order, int linkMax, double linkRadiusDiagonals, long cacheBytes,
-                          double roadGradeWindowM, double roadGradeWindowMinPixels, BBox bbox) {
+                          double roadGradeWindowM, double roadGradeWindowMinPixels, double roadCrossSlopeMaxDemPixelM,
+                          BBox bbox) {
         this.roadGradeWindowM = roadGradeWindowM;
+        this.roadCrossSlopeMaxDemPixelM = roadCrossSlopeMaxDemPixelM;
         this.roadGradeWindowMinPixels = roadGradeWindowMinPixels;
         this.spacingM = spacingM;
         this.neighbours = neighbours;
@@ -63,13 +66,14 @@ public final class TerrainParams {
         ConfigNode n = ConfigFiles.open(config, FILE);
         n.allowOnly("spacing_m", "neighbours", "buildable_classes", "water_classes", "known_classes",
                 "restrictiveness_order", "link_max_per_road_node", "link_radius_diagonals", "tile_cache_mb",
-                "road_grade_window_m", "road_grade_window_min_dem_pixels");
+                "road_grade_window_m", "road_grade_window_min_dem_pixels", "road_cross_slope_max_dem_pixel_m");
         return create(n.number("spacing_m"), n.integer("neighbours"), classCodes(n, "buildable_classes"),
                 classCodes(n, "water_classes"), classCodes(n, "known_classes"), classCodes(n, "restrictiveness_order"),
                 n.integer("link_max_per_road_node"), n.number("link_radius_diagonals"),
                 (long) (n.number("tile_cache_mb", 1, 1 << 20, "MB") * (1 << 20)),
                 n.number("road_grade_window_m", 1, 10_000, "m"),
-                n.number("road_grade_window_min_dem_pixels", 0, 10, "DEM pixels"), null, n.file());
+                n.number("road_grade_window_min_dem_pixels", 0, 10, "DEM pixels"),
+                n.number("road_cross_slope_max_dem_pixel_m", 0, 1000, "m"), null, n.file());
     }
 
     private static int[] classCodes(ConfigNode n, String key) {
@@ -83,7 +87,7 @@ public final class TerrainParams {
      */
     static TerrainParams create(double spacing, int neighbours, int[] buildable, int[] water, int[] known,
                                 int[] order, int linkMax, double radius, long cacheBytes, double gradeWindowM,
-                                double gradeWindowMinPixels, BBox bbox, String where) {
+                                double gradeWindowMinPixels, double crossSlopeMaxPixelM, BBox bbox, String where) {
         if (!(spacing >= 1 && spacing <= 10_000)) {
             throw new DataException(where + ": spacing_m must be between 1 and 10000 metres, not " + spacing);
         }
@@ -126,8 +130,12 @@ public final class TerrainParams {
             throw new DataException(where + ": road_grade_window_min_dem_pixels must be between 0 and 10, not "
                     + gradeWindowMinPixels);
         }
+        if (!(crossSlopeMaxPixelM >= 0 && crossSlopeMaxPixelM <= 1000)) {
+            throw new DataException(where + ": road_cross_slope_max_dem_pixel_m must be between 0 and 1000 metres, not "
+                    + crossSlopeMaxPixelM);
+        }
         return new TerrainParams(spacing, neighbours, buildable, water, known, order, linkMax, radius, cacheBytes,
-                gradeWindowM, gradeWindowMinPixels, bbox);
+                gradeWindowM, gradeWindowMinPixels, crossSlopeMaxPixelM, bbox);
     }
 
     private static boolean contains(int[] a, int v) {
@@ -196,31 +204,36 @@ public final class TerrainParams {
     /** @return a copy with another grid spacing, metres */
     public TerrainParams withSpacing(double metres) {
         return create(metres, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
-                linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels, bbox, "spacing");
+                linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels,
+                roadCrossSlopeMaxDemPixelM, bbox, "spacing");
     }
 
     /** @return a copy with 8 or 16 neighbours */
     public TerrainParams withNeighbours(int n) {
         return create(spacingM, n, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
-                linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels, bbox, "neighbours");
+                linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels,
+                roadCrossSlopeMaxDemPixelM, bbox, "neighbours");
     }
 
     /** @return a copy restricted to an explicit area (null: the road graph's box intersected with the rasters) */
     public TerrainParams withBbox(BBox box) {
         return new TerrainParams(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order,
-                linkMax, linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels, box);
+                linkMax, linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels,
+                roadCrossSlopeMaxDemPixelM, box);
     }
 
     /** @return a copy with another block cache size per raster, bytes */
     public TerrainParams withCacheBytes(long bytes) {
         return create(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
-                linkRadiusDiagonals, bytes, roadGradeWindowM, roadGradeWindowMinPixels, bbox, "cache");
+                linkRadiusDiagonals, bytes, roadGradeWindowM, roadGradeWindowMinPixels,
+                roadCrossSlopeMaxDemPixelM, bbox, "cache");
     }
 
     /** @return a copy with another road grade window, metres (1 to 10 000) */
     public TerrainParams withRoadGradeWindow(double metres) {
         return create(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
-                linkRadiusDiagonals, cacheBytes, metres, roadGradeWindowMinPixels, bbox, "road grade window");
+                linkRadiusDiagonals, cacheBytes, metres, roadGradeWindowMinPixels,
+                roadCrossSlopeMaxDemPixelM, bbox, "road grade window");
     }
 
     /**
@@ -237,5 +250,21 @@ public final class TerrainParams {
      */
     public double roadGradeWindowMinPixels() {
         return roadGradeWindowMinPixels;
+    }
+
+    /** @return a copy that reads road cross-slopes from DEMs with pixels up to this size, metres (0: never) */
+    public TerrainParams withRoadCrossSlopeMaxDemPixel(double metres) {
+        return create(spacingM, neighbours, codesOf(buildable), codesOf(water), codesOf(known), order, linkMax,
+                linkRadiusDiagonals, cacheBytes, roadGradeWindowM, roadGradeWindowMinPixels, metres, bbox,
+                "road cross-slope pixel");
+    }
+
+    /**
+     * @return the largest DEM pixel side, metres, at which road edges read their cross-slope from the DEM
+     * ({@code road_cross_slope_max_dem_pixel_m}; MODELS.md section 3): a coarser DEM shows the hillside, not the
+     * road, which is built level across
+     */
+    public double roadCrossSlopeMaxDemPixelM() {
+        return roadCrossSlopeMaxDemPixelM;
     }
 }

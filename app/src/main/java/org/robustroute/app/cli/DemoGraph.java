@@ -42,7 +42,8 @@ final class DemoGraph {
                 "terrain.classes.sha256", Checksums.sha256(classes, "class raster"),
                 "terrain.spacing_m", spacing(params.spacingM()),
                 "terrain.road_grade_window_m", spacing(params.roadGradeWindowM()),
-                "terrain.road_grade_window_min_dem_pixels", spacing(params.roadGradeWindowMinPixels()));
+                "terrain.road_grade_window_min_dem_pixels", spacing(params.roadGradeWindowMinPixels()),
+                "terrain.road_cross_slope_max_dem_pixel_m", spacing(params.roadCrossSlopeMaxDemPixelM()));
         if (Files.isRegularFile(graphFile)) {
             try {
                 Graph g = GraphFile.read(graphFile);
