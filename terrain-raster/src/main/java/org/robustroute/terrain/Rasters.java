@@ -161,6 +161,7 @@ public final class Rasters {
                 throw new DataException(file + ": its coordinate system " + crs.getName() + " is not a 2-D"
                         + " horizontal system");
             }
+            checkOnEarth(file, crs, g2c, info.width, info.height);
             MathTransform fromWgs84 = CRS.findOperation(CommonCRS.WGS84.normalizedGeographic(), crs, null)
                     .getMathTransform();
             MathTransform toWgs84 = fromWgs84.inverse();
@@ -179,5 +180,45 @@ public final class Rasters {
             pixels.close();
             throw e;
         }
+    }
+
+    /** Farthest a corner may lie from the CRS origin: 2.5 times the earth's circumference, m. */
+    private static final double MAX_OFFSET_M = 1e8;
+    /** Farthest a corner may lie from the CRS origin in a geographic CRS, degrees (two turns of longitude). */
+    private static final double MAX_OFFSET_DEG = 720;
+
+    /**
+     * Refuses georeferencing that places the raster's corners off the earth (a damaged tiepoint or pixel scale):
+     * worked out from the affine transform alone, because Apache SIS's projections are not meant for such
+     * coordinates (its Transverse Mercator fails an internal assertion on an easting of 1e48 m).
+     */
+    private static void checkOnEarth(Path file, CoordinateReferenceSystem crs, double[] g2c, int w, int h) {
+        double[] limits = new double[2];
+        for (int axis = 0; axis < 2; axis++) {
+            javax.measure.Unit<?> unit = crs.getCoordinateSystem().getAxis(axis).getUnit();
+            if (org.apache.sis.measure.Units.isLinear(unit)) {
+                limits[axis] = MAX_OFFSET_M / standard(unit);
+            } else if (org.apache.sis.measure.Units.isAngular(unit)) {
+                limits[axis] = Math.toRadians(MAX_OFFSET_DEG) / standard(unit);
+            } else {
+                limits[axis] = Double.POSITIVE_INFINITY;
+            }
+        }
+        for (double[] px : new double[][] {{0, 0}, {w, 0}, {0, h}, {w, h}}) {
+            double x = g2c[0] + g2c[1] * px[0] + g2c[2] * px[1];
+            double y = g2c[3] + g2c[4] * px[0] + g2c[5] * px[1];
+            if (!(Math.abs(x) <= limits[0]) || !(Math.abs(y) <= limits[1])) {
+                throw new DataException(String.format(Locale.ROOT, "%s: its georeferencing places pixel corner"
+                        + " (%.0f, %.0f) at %.6g, %.6g in %s, off the earth; the tiepoint or pixel scale is damaged."
+                        + " Georeference it again, for example with"
+                        + " `gdal_translate -a_srs EPSG:4326 -a_ullr WEST NORTH EAST SOUTH in.tif out.tif`",
+                        file, px[0], px[1], x, y, crs.getName().getCode()));
+            }
+        }
+    }
+
+    @SuppressWarnings({"unchecked", "rawtypes"})
+    private static double standard(javax.measure.Unit<?> unit) {
+        return org.apache.sis.measure.Units.toStandardUnit((javax.measure.Unit) unit);
     }
 }

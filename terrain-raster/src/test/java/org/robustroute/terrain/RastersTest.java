@@ -345,6 +345,19 @@ class RastersTest {
     }
 
     @Test
+    void georeferencingOffTheEarthIsRefusedBeforeAnyProjection() {
+        // a damaged tiepoint: UTM easting 1e48 m (Jazzer's finding; SIS's Transverse Mercator fails an assertion)
+        Path f = dir.resolve("far.tif");
+        new GeoTiffWriter(4, 4, GeoTiffWriter.SampleType.FLOAT32).georeference(32632, 1e48, 5_500_000, 10)
+                .write(f, new double[16]);
+        assertThatThrownBy(() -> Rasters.openElevation(f)).isInstanceOf(DataException.class)
+                .hasMessage(f + ": its georeferencing places pixel corner (0, 0) at 1.00000e+48, 5.50000e+06 in"
+                        + " WGS 84 / UTM zone 32N, off the earth; the tiepoint or pixel scale is damaged. Georeference"
+                        + " it again, for example with `gdal_translate -a_srs EPSG:4326 -a_ullr WEST NORTH EAST SOUTH"
+                        + " in.tif out.tif`");
+    }
+
+    @Test
     @Timeout(60)
     void predictorStripsShortOfTheirSamplesAreRefusedInsteadOfHangingTheReader() throws Exception {
         // a Deflate strip with the horizontal predictor that decompresses to less than the header says it holds:
