@@ -155,13 +155,7 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
         for (int i = 0; i < rows.size(); i++) {
             double[] r = rows.get(i);
             String f = "points[" + i + "]";
-            if (!(r[0] >= 0 && r[0] <= 100)) {
-                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + ", outside the allowed range 0 .. 100 %");
-            }
-            if (i > 0 && !(r[0] > w[i - 1])) {
-                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + " %, not above the previous point's "
-                        + ConfigNode.fmt(w[i - 1]) + " %; list points by increasing moisture");
-            }
+            checkMoisture(n, f, r[0], i > 0 ? w[i - 1] : Double.NaN);
             if (!(r[1] >= 0 && r[1] <= 100_000)) {
                 throw n.error(f, "has cone index " + ConfigNode.fmt(r[1]) + ", outside the allowed range 0 .. 100000"
                         + " kPa");
@@ -170,6 +164,17 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
             rci[i] = r[1];
         }
         return new ConeIndexCurve(w, rci, source);
+    }
+
+    /** Refuses a point's moisture outside 0 .. 100 % or not above the previous point's (NaN: the first point). */
+    private static void checkMoisture(ConfigNode n, String field, double w, double previous) {
+        if (!(w >= 0 && w <= 100)) {
+            throw n.error(field, "has moisture " + ConfigNode.fmt(w) + ", outside the allowed range 0 .. 100 %");
+        }
+        if (!Double.isNaN(previous) && !(w > previous)) {
+            throw n.error(field, "has moisture " + ConfigNode.fmt(w) + " %, not above the previous point's "
+                    + ConfigNode.fmt(previous) + " %; list points by increasing moisture");
+        }
     }
 
     private static Soil readSoil(ConfigNode n, String name) {
@@ -190,13 +195,7 @@ public record SoilCatalog(Map<String, Soil> soils, Map<Integer, String> classSoi
         for (int i = 0; i < rows.size(); i++) {
             double[] r = rows.get(i);
             String f = "points[" + i + "]";
-            if (!(r[0] >= 0 && r[0] <= 100)) {
-                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + ", outside the allowed range 0 .. 100 %");
-            }
-            if (i > 0 && !(r[0] > w[i - 1])) {
-                throw n.error(f, "has moisture " + ConfigNode.fmt(r[0]) + " %, not above the previous point's "
-                        + ConfigNode.fmt(w[i - 1]) + " %; list points by increasing moisture");
-            }
+            checkMoisture(n, f, r[0], i > 0 ? w[i - 1] : Double.NaN);
             if (!(r[1] >= 0 && r[1] <= 5000)) {
                 throw n.error(f, "has cohesion " + ConfigNode.fmt(r[1]) + ", outside the allowed range 0 .. 5000 kPa");
             }
