@@ -113,8 +113,19 @@ class TurnBanSimulationTest {
                 .simulate(route, Progress.NONE).samples());
     }
 
+    /**
+     * Whether a route end lies in the block, by the block's own geometry (its local plane): the geodesic distance
+     * differs from it by about 0.3 %, which decided a point 15.04 m from a 15 m block differently (jqwik seed 15,
+     * radius 15: the reference kept the destination's edge closed and expected a cut the simulator rightly did not
+     * make).
+     */
     static boolean inside(SampleResult r, double radiusM, double lat, double lon) {
-        return org.robustroute.graph.GeoMath.distance(r.point().lat(), r.point().lon(), lat, lon) <= radiusM;
+        return new CircleBlock(r.point().lat(), r.point().lon(), radiusM).contains(lat, lon);
+    }
+
+    @org.junit.jupiter.api.Test
+    void aDestinationOnTheBlocksRimCountsAsInsideItAsTheSimulatorHasIt() {
+        penaltiesMatchTheBruteForceTurnSearchWithTheBlockClosed(15, 15);
     }
 
     /** Dijkstra over (node, last edges) of the original graph, refusing closed edges and banned sequences. */
