@@ -84,6 +84,9 @@ public final class ConditionsWeighting implements RiskWeighting {
     private final java.util.BitSet closedDestinations;
     /** The weighting with every destination-only edge open that this one derives from (itself if none). */
     private final ConditionsWeighting unrestricted;
+    /** Of the unrestricted weighting: its open destination-only edges (null until asked) and its latest closure. */
+    private volatile int[] destinationEdges;
+    private volatile ConditionsWeighting lastLimited;
 
     /** Binds conditions to a graph, with line of sight over the elevations of the graph's nodes. */
     public ConditionsWeighting(Graph graph, RoadSpeeds speeds, Conditions conditions) {
@@ -350,18 +353,23 @@ public final class ConditionsWeighting implements RiskWeighting {
             return this;
         }
         java.util.BitSet open = RulesWeighting.destinationZones(rules, endEdges);
+        ConditionsWeighting u = unrestricted;
         java.util.BitSet closing = new java.util.BitSet();
-        for (int e = 0, m = graph.edgeCount(); e < m; e++) {
-            if (rules.verdict(e) == RuleVerdicts.DESTINATION && !open.get(e)
-                    && unrestricted.weight[e] < Double.POSITIVE_INFINITY) {
+        for (int e : u.destinationEdges()) {
+            if (!open.get(e)) {
                 closing.set(e);
             }
         }
         if (closing.isEmpty()) {
-            return unrestricted;
+            return u;
+        }
+        // most routes end on no destination-only street, so one closure serves the next search too (the editor
+        // re-routes on every drag): the per-edge arrays are copied only when the closed edges change
+        ConditionsWeighting last = u.lastLimited;
+        if (last != null && last.closedDestinations.equals(closing)) {
+            return last;
         }
         // from the unrestricted arrays: the zones are those of these ends only
-        ConditionsWeighting u = unrestricted;
         double[] w = u.weight.clone();
         double[] t = u.time.clone();
         double[] r = u.risk.clone();
@@ -370,7 +378,25 @@ public final class ConditionsWeighting implements RiskWeighting {
             t[e] = Double.POSITIVE_INFINITY;
             r[e] = Double.POSITIVE_INFINITY;
         }
-        return new ConditionsWeighting(this, w, t, r, closing);
+        ConditionsWeighting limited = new ConditionsWeighting(this, w, t, r, closing);
+        u.lastLimited = limited;
+        return limited;
+    }
+
+    /** @return the open destination-only edges of the unrestricted weighting, found once (few, even on a region) */
+    private int[] destinationEdges() {
+        int[] d = destinationEdges;
+        if (d == null) {
+            org.robustroute.graph.util.IntList list = new org.robustroute.graph.util.IntList();
+            for (int e = 0, m = graph.edgeCount(); e < m; e++) {
+                if (rules.verdict(e) == RuleVerdicts.DESTINATION && weight[e] < Double.POSITIVE_INFINITY) {
+                    list.add(e);
+                }
+            }
+            d = list.toArray();
+            destinationEdges = d;
+        }
+        return d;
     }
 
     @Override

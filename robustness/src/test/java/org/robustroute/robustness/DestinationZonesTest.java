@@ -41,6 +41,8 @@ class DestinationZonesTest {
         assertThat(limited.explain(shortCut).closedReason())
                 .contains("destination").endsWith("open only around the start and end of a route");
         assertThat(DRY.weight(shortCut)).as("the weighting it came from is unchanged").isFinite();
+        assertThat(DRY.withDestinationsAt(first, last)).as("the same closure is reused, not copied again")
+                .isSameAs(limited);
     }
 
     @Test
