@@ -116,7 +116,7 @@ public final class DemoCommand implements Callable<Integer> {
         Snap to = RouteCommand.snap(index, w, "destination", DESTINATION, setup.routing);
         // placed with every destination-only road open; planned with them open only around the ends
         w = w.withDestinationsAt(from.edge(), to.edge());
-        setup = new SimulateCommand.Setup(w, setup.routing, true);
+        setup = setup.withEnds(from, to);
         AlternativeSet set = new AlternativeRoutes(w, AlternativeConfig.load(cs)).find(from, to);
         if (!set.found()) {
             throw new org.robustroute.graph.DataException("demo: no route across the Roter Main for the "
