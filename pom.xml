@@ -254,6 +254,14 @@
     </build>
 
     <profiles>
+        <!-- Benchmarks against GraphHopper (bench-graphhopper/README.md): only with -Pgraphhopper, so that the
+             default build never downloads or builds GraphHopper, which is no dependency of the product. -->
+        <profile>
+            <id>graphhopper</id>
+            <modules>
+                <module>bench-graphhopper</module>
+            </modules>
+        </profile>
         <!-- Coverage-guided fuzzing with Jazzer for fuzz.duration, one fuzz test class per run:
              mvn -B -o test -Pfuzz -pl core-graph -Dfuzz.test=OsmXmlFuzzTest -Dfuzz.duration=10m
              (-pl terrain-raster -am for a reader of another module; -Drr.target=target-fuzz keeps the classes apart
