@@ -18,29 +18,29 @@ import org.robustroute.graph.rules.RoadRules;
  * than once.
  */
 public final class GraphBuilder {
-    private final DoubleList lat = new DoubleList();
-    private final DoubleList lon = new DoubleList();
-    private final FloatList elevation = new FloatList();
-    private final ByteList nodeKind = new ByteList();
+    private DoubleList lat = new DoubleList();
+    private DoubleList lon = new DoubleList();
+    private FloatList elevation = new FloatList();
+    private ByteList nodeKind = new ByteList();
 
-    private final IntList source = new IntList();
-    private final IntList target = new IntList();
-    private final DoubleList length = new DoubleList();
-    private final ByteList edgeKind = new ByteList();
-    private final ByteList roadClass = new ByteList();
-    private final ByteList surface = new ByteList();
-    private final FloatList speed = new FloatList();
-    private final FloatList grade = new FloatList();
-    private final FloatList crossSlope = new FloatList();
-    private final ByteList landClass = new ByteList();
-    private final IntList flags = new IntList();
-    private final LongList wayId = new LongList();
-    private final IntList nameId = new IntList();
-    private final IntList geomStart = new IntList();
-    private final IntList geomCount = new IntList();
-    private final DoubleList geomLat = new DoubleList();
-    private final DoubleList geomLon = new DoubleList();
-    private final IntList ruleId = new IntList();
+    private IntList source = new IntList();
+    private IntList target = new IntList();
+    private DoubleList length = new DoubleList();
+    private ByteList edgeKind = new ByteList();
+    private ByteList roadClass = new ByteList();
+    private ByteList surface = new ByteList();
+    private FloatList speed = new FloatList();
+    private FloatList grade = new FloatList();
+    private FloatList crossSlope = new FloatList();
+    private ByteList landClass = new ByteList();
+    private IntList flags = new IntList();
+    private LongList wayId = new LongList();
+    private IntList nameId = new IntList();
+    /** Where each edge's inner points start in geomLat/geomLon; the next edge's start (or the end) ends them. */
+    private IntList geomStart = new IntList();
+    private DoubleList geomLat = new DoubleList();
+    private DoubleList geomLon = new DoubleList();
+    private IntList ruleId = new IntList();
     private RoadRules rules = RoadRules.EMPTY;
     private final IntList turnNodes = new IntList();
     private final IntList turnBase = new IntList();
@@ -125,7 +125,6 @@ public final class GraphBuilder {
         }
         int inner = innerLatLon == null ? 0 : innerLatLon.length / 2;
         geomStart.add(geomLat.size());
-        geomCount.add(inner);
         double len = 0;
         double pLat = lat.get(from);
         double pLon = lon.get(from);
@@ -240,12 +239,12 @@ public final class GraphBuilder {
 
     /** @return number of points of the edge's polyline, end nodes included */
     public int pointCount(int edge) {
-        return geomCount.get(edge) + 2;
+        return geomCount(edge) + 2;
     }
 
     /** @return latitude of point {@code i} of the edge's polyline, degrees */
     public double pointLat(int edge, int i) {
-        int inner = geomCount.get(edge);
+        int inner = geomCount(edge);
         if (i == 0) {
             return lat.get(source.get(edge));
         }
@@ -254,11 +253,16 @@ public final class GraphBuilder {
 
     /** @return longitude of point {@code i} of the edge's polyline, degrees */
     public double pointLon(int edge, int i) {
-        int inner = geomCount.get(edge);
+        int inner = geomCount(edge);
         if (i == 0) {
             return lon.get(source.get(edge));
         }
         return i > inner ? lon.get(target.get(edge)) : geomLon.get(geomStart.get(edge) + i - 1);
+    }
+
+    private int geomCount(int edge) {
+        int end = edge + 1 < geomStart.size() ? geomStart.get(edge + 1) : geomLat.size();
+        return end - geomStart.get(edge);
     }
 
     /** Sets the rule table the edges' {@link EdgeAttributes#ruleId} index. */
@@ -303,8 +307,23 @@ public final class GraphBuilder {
         return metadata;
     }
 
-    /** @return the immutable graph with edges sorted by source node */
+    /** @return the immutable graph with edges sorted by source node; the builder keeps its contents */
     public Graph build() {
+        return build(false);
+    }
+
+    /**
+     * As {@link #build()}, but hands each array over as soon as it is made and drops the builder's copy of it, so
+     * that the largest graphs need their size once plus one array rather than twice. The builder is empty
+     * afterwards (no nodes, edges or metadata) and may be filled anew.
+     *
+     * @return the immutable graph with edges sorted by source node
+     */
+    public Graph buildOnce() {
+        return build(true);
+    }
+
+    private Graph build(boolean release) {
         int n = lat.size();
         int m = source.size();
         int[] firstEdge = new int[n + 1];
@@ -314,56 +333,62 @@ public final class GraphBuilder {
         for (int i = 0; i < n; i++) {
             firstEdge[i + 1] += firstEdge[i];
         }
+        // counting sort by source, stable: new id -> builder id
+        int[] order = new int[m];
         int[] fill = java.util.Arrays.copyOf(firstEdge, n);
-        int[] order = new int[m];           // new id -> builder id
         for (int e = 0; e < m; e++) {
             order[fill[source.get(e)]++] = e;
         }
-        int[] src = new int[m];
-        int[] tgt = new int[m];
-        double[] len = new double[m];
-        byte[] kind = new byte[m];
-        byte[] rc = new byte[m];
-        byte[] surf = new byte[m];
-        float[] spd = new float[m];
-        float[] grd = new float[m];
-        float[] cross = new float[m];
-        byte[] land = new byte[m];
-        int[] flg = new int[m];
-        long[] way = new long[m];
-        int[] nid = new int[m];
-        int[] rid = new int[m];
+        fill = null;
+        // the smallest arrays first: each list dropped frees at least what its array took, so the peak is the
+        // builder's lists plus one byte per edge
+        byte[] kind = gather(edgeKind, order);
+        byte[] rc = gather(roadClass, order);
+        byte[] surf = gather(surface, order);
+        byte[] land = gather(landClass, order);
+        if (release) {
+            edgeKind = roadClass = surface = landClass = null;
+        }
+        int[] src = gather(source, order);
+        int[] tgt = gather(target, order);
+        if (release) {
+            source = target = null;
+        }
+        float[] spd = gather(speed, order);
+        float[] grd = gather(grade, order);
+        float[] cross = gather(crossSlope, order);
+        if (release) {
+            speed = grade = crossSlope = null;
+        }
+        int[] flg = gather(flags, order);
+        int[] nid = gather(nameId, order);
+        int[] rid = gather(ruleId, order);
+        if (release) {
+            flags = nameId = ruleId = null;
+        }
+        double[] len = gather(length, order);
+        if (release) {
+            length = null;
+        }
+        long[] way = gather(wayId, order);
+        if (release) {
+            wayId = null;
+        }
         int[] gStart = new int[m + 1];
         int totalGeom = geomLat.size();
-        double[] gLat = new double[totalGeom];
-        double[] gLon = new double[totalGeom];
-        int gPos = 0;
         for (int ne = 0; ne < m; ne++) {
-            int e = order[ne];
-            src[ne] = source.get(e);
-            tgt[ne] = target.get(e);
-            len[ne] = length.get(e);
-            kind[ne] = edgeKind.get(e);
-            rc[ne] = roadClass.get(e);
-            surf[ne] = surface.get(e);
-            spd[ne] = speed.get(e);
-            grd[ne] = grade.get(e);
-            cross[ne] = crossSlope.get(e);
-            land[ne] = landClass.get(e);
-            flg[ne] = flags.get(e);
-            way[ne] = wayId.get(e);
-            nid[ne] = nameId.get(e);
-            rid[ne] = ruleId.get(e);
-            gStart[ne] = gPos;
-            int s = geomStart.get(e);
-            int c = geomCount.get(e);
-            for (int i = 0; i < c; i++) {
-                gLat[gPos] = geomLat.get(s + i);
-                gLon[gPos] = geomLon.get(s + i);
-                gPos++;
-            }
+            gStart[ne + 1] = gStart[ne] + geomCount(order[ne]);
         }
-        gStart[m] = gPos;
+        double[] gLat = gatherGeometry(geomLat, order, gStart);
+        if (release) {
+            geomLat = null;
+        }
+        double[] gLon = gatherGeometry(geomLon, order, gStart);
+        if (release) {
+            geomLon = null;
+            geomStart = null;
+        }
+        order = null;
         int[] firstIn = new int[n + 1];
         for (int e = 0; e < m; e++) {
             firstIn[tgt[e] + 1]++;
@@ -376,9 +401,106 @@ public final class GraphBuilder {
         for (int e = 0; e < m; e++) {
             in[inFill[tgt[e]]++] = e;
         }
-        return new Graph(lat.toArray(), lon.toArray(), elevation.toArray(), nodeKind.toArray(), firstEdge, src, tgt,
-                len, kind, rc, surf, spd, grd, cross, land, flg, way, nid, names.toArray(new String[0]), gStart, gLat,
-                gLon, firstIn, in, metadata, rid, rules, sortedTurnNodes(), sortedTurnBase());
+        inFill = null;
+        double[] nodeLat = lat.toArray();
+        double[] nodeLon = lon.toArray();
+        float[] nodeElevation = elevation.toArray();
+        byte[] kinds = nodeKind.toArray();
+        int[] turnCopies = sortedTurnNodes();
+        int[] turnBases = sortedTurnBase();
+        String[] nameArray = names.toArray(new String[0]);
+        Map<String, String> meta = new LinkedHashMap<>(metadata);
+        RoadRules table = rules;
+        if (release) {
+            clear();
+        }
+        assert totalGeom == gLat.length;
+        return new Graph(nodeLat, nodeLon, nodeElevation, kinds, firstEdge, src, tgt, len, kind, rc, surf, spd, grd,
+                cross, land, flg, way, nid, nameArray, gStart, gLat, gLon, firstIn, in, meta, rid, table, turnCopies,
+                turnBases);
+    }
+
+    /** Empties the builder after {@link #buildOnce()}: new lists, no names, metadata, rules or turn copies. */
+    private void clear() {
+        lat = new DoubleList();
+        lon = new DoubleList();
+        elevation = new FloatList();
+        nodeKind = new ByteList();
+        source = new IntList();
+        target = new IntList();
+        length = new DoubleList();
+        edgeKind = new ByteList();
+        roadClass = new ByteList();
+        surface = new ByteList();
+        speed = new FloatList();
+        grade = new FloatList();
+        crossSlope = new FloatList();
+        landClass = new ByteList();
+        flags = new IntList();
+        wayId = new LongList();
+        nameId = new IntList();
+        geomStart = new IntList();
+        geomLat = new DoubleList();
+        geomLon = new DoubleList();
+        ruleId = new IntList();
+        rules = RoadRules.EMPTY;
+        turnNodes.clear();
+        turnBase.clear();
+        nameIndex.clear();
+        names.clear();
+        metadata.clear();
+    }
+
+    private static byte[] gather(ByteList l, int[] order) {
+        byte[] out = new byte[order.length];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = l.get(order[i]);
+        }
+        return out;
+    }
+
+    private static int[] gather(IntList l, int[] order) {
+        int[] out = new int[order.length];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = l.get(order[i]);
+        }
+        return out;
+    }
+
+    private static float[] gather(FloatList l, int[] order) {
+        float[] out = new float[order.length];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = l.get(order[i]);
+        }
+        return out;
+    }
+
+    private static double[] gather(DoubleList l, int[] order) {
+        double[] out = new double[order.length];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = l.get(order[i]);
+        }
+        return out;
+    }
+
+    private static long[] gather(LongList l, int[] order) {
+        long[] out = new long[order.length];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = l.get(order[i]);
+        }
+        return out;
+    }
+
+    /** @return the inner points of every edge in the new order, {@code gStart} giving where each edge's start */
+    private double[] gatherGeometry(DoubleList points, int[] order, int[] gStart) {
+        double[] out = new double[gStart[order.length]];
+        for (int ne = 0; ne < order.length; ne++) {
+            int s = geomStart.get(order[ne]);
+            for (int i = gStart[ne]; i < gStart[ne + 1]; i++) {
+                out[i] = points.get(s + i - gStart[ne]);
+            }
+        }
+        return out;
     }
 
     private int[] turnOrder() {
