@@ -117,12 +117,15 @@ public final class TerrainMerger {
                     total, TerrainParams.FILE, codes));
         }
         metadata(grid);
-        Graph g = builder.build();
+        int nx = grid.nx;
+        int ny = grid.ny;
+        grid = null;            // its per-position arrays are not needed while the graph's arrays are made
+        Graph g = builder.buildOnce();
         double seconds = (System.nanoTime() - t0) / 1e9;
         long pixels = classes.pixelsDecoded() + (dem == null ? 0 : dem.pixelsDecoded()) - pixels0;
         TerrainReport report = new TerrainReport(roads.nodeCount(), terrain.nodes(), terrain.edges(),
                 links.linkEdges(), Map.copyOf(terrain.rejected()), Map.copyOf(links.rejected()),
-                List.copyOf(warnings), grid.nx, grid.ny, pixels, seconds);
+                List.copyOf(warnings), nx, ny, pixels, seconds);
         return new MergeResult(g, report);
     }
 
