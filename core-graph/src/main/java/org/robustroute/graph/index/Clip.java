@@ -18,6 +18,71 @@ final class Clip {
                 && clip(dy, maxY - y0, t);
     }
 
+    /** Receives a grid cell by column and row. */
+    interface CellVisitor {
+        void accept(int ix, int iy);
+    }
+
+    /**
+     * Calls back, row by row from {@code cy0} and column by column from {@code cx0}, the cells of the range whose
+     * box {@code [ix - 1e-9, ix + 1 + 1e-9] x [iy - 1e-9, iy + 1 + 1e-9]} the segment (x0,y0)-(x1,y1) hits: the
+     * cells {@link #segmentHitsBox} accepts on each box, as the same comparisons of the same quotients decide,
+     * but each column's and row's boundary quotients are computed once rather than once per cell.
+     */
+    static void forEachHitCell(double x0, double y0, double x1, double y1, int cx0, int cx1, int cy0, int cy1,
+                               CellVisitor cell) {
+        double dx = x1 - x0;
+        double dy = y1 - y0;
+        int cols = cx1 - cx0 + 1;
+        boolean[] colOk = new boolean[cols];
+        double[] colT0 = new double[cols];
+        double[] colT1 = new double[cols];
+        double[] t = new double[2];
+        for (int k = 0; k < cols; k++) {
+            int ix = cx0 + k;
+            t[0] = 0;
+            t[1] = 1;
+            colOk[k] = clip(-dx, x0 - (ix - 1e-9), t) && clip(dx, ix + 1 + 1e-9 - x0, t);
+            colT0[k] = t[0];
+            colT1[k] = t[1];
+        }
+        for (int iy = cy0; iy <= cy1; iy++) {
+            double qLow = y0 - (iy - 1e-9);
+            double qHigh = iy + 1 + 1e-9 - y0;
+            double rLow = qLow / -dy;
+            double rHigh = qHigh / dy;
+            for (int k = 0; k < cols; k++) {
+                if (!colOk[k]) {
+                    continue;
+                }
+                t[0] = colT0[k];
+                t[1] = colT1[k];
+                if (clip(-dy, qLow, rLow, t) && clip(dy, qHigh, rHigh, t)) {
+                    cell.accept(cx0 + k, iy);
+                }
+            }
+        }
+    }
+
+    /** {@link #clip(double, double, double[])} with the quotient {@code r = q / p} given. */
+    private static boolean clip(double p, double q, double r, double[] t) {
+        if (p == 0) {
+            return q >= 0;
+        }
+        if (p < 0) {
+            if (r > t[1]) {
+                return false;
+            }
+            t[0] = Math.max(t[0], r);
+        } else {
+            if (r < t[0]) {
+                return false;
+            }
+            t[1] = Math.min(t[1], r);
+        }
+        return true;
+    }
+
     /** One Liang-Barsky boundary: keeps the part of the parameter range where p * t <= q. */
     private static boolean clip(double p, double q, double[] t) {
         if (p == 0) {

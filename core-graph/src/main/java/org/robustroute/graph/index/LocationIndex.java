@@ -174,15 +174,15 @@ public final class LocationIndex {
             int x1 = clampX((int) Math.floor(Math.max(u0, u1)));
             int y0 = clampY((int) Math.floor(Math.min(v0, v1)));
             int y1 = clampY((int) Math.floor(Math.max(v0, v1)));
-            boolean small = (x1 - x0) <= 1 && (y1 - y0) <= 1;
-            for (int iy = y0; iy <= y1; iy++) {
-                for (int ix = x0; ix <= x1; ix++) {
-                    // a long diagonal segment crosses few of the cells of its box: list only those
-                    if (small || Clip.segmentHitsBox(u0, v0, u1, v1, ix - 1e-9, iy - 1e-9, ix + 1 + 1e-9,
-                            iy + 1 + 1e-9)) {
+            if ((x1 - x0) <= 1 && (y1 - y0) <= 1) {
+                for (int iy = y0; iy <= y1; iy++) {
+                    for (int ix = x0; ix <= x1; ix++) {
                         cell.accept(iy * nx + ix);
                     }
                 }
+            } else {
+                // a long diagonal segment crosses few of the cells of its box: list only those
+                Clip.forEachHitCell(u0, v0, u1, v1, x0, x1, y0, y1, (ix, iy) -> cell.accept(iy * nx + ix));
             }
             u0 = u1;
             v0 = v1;
