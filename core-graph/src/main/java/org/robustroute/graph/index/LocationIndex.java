@@ -39,6 +39,9 @@ public final class LocationIndex {
     private final int[] edgeCellIds;
     private final int[] nodeCellStart;
     private final int[] nodeCellIds;
+    /** For an index made by {@link #forSnaps}: the points (lat, lon interleaved) and radius it answers; else null. */
+    private final double[] snapPoints;
+    private final double snapRadiusM;
 
     /** Builds the index with a cell size chosen from the graph's extent and segment count. */
     public LocationIndex(Graph graph) {
@@ -51,7 +54,30 @@ public final class LocationIndex {
      * @param cellSizeM side of a grid cell, metres; NaN to choose it from the graph's extent and segment count
      */
     public LocationIndex(Graph graph, double cellSizeM) {
+        this(graph, cellSizeM, null, 0);
+    }
+
+    /**
+     * An index that answers only {@link #snap(double, double, double, IntPredicate)} at the given points within
+     * the given radius (any edge filter), for a command that places a few points on a large graph: it has the
+     * grid of {@link #LocationIndex(Graph)} but lists edges and nodes only in the cells such a snap scans, so its
+     * snaps are those of the full index (the same cells in the same order, each with all its edges) at a fraction
+     * of the building time. Any other query throws {@link IllegalArgumentException}.
+     *
+     * @param radiusM the largest snap radius that will be asked, metres
+     * @param latLon  the points, interleaved latitude and longitude, degrees
+     */
+    public static LocationIndex forSnaps(Graph graph, double radiusM, double... latLon) {
+        if (!(radiusM >= 0) || Double.isInfinite(radiusM) || latLon.length % 2 != 0) {
+            throw new IllegalArgumentException("snap radius " + radiusM + " m or " + latLon.length + " coordinates");
+        }
+        return new LocationIndex(graph, Double.NaN, latLon.clone(), radiusM);
+    }
+
+    private LocationIndex(Graph graph, double cellSizeM, double[] snapPoints, double snapRadiusM) {
         this.graph = graph;
+        this.snapPoints = snapPoints;
+        this.snapRadiusM = snapRadiusM;
         BBox box = BBox.empty();
         long segments = 0;
         for (int n = 0; n < graph.nodeCount(); n++) {
@@ -89,13 +115,18 @@ public final class LocationIndex {
         this.ny = Math.max(1, (int) Math.floor((box.maxLat() - box.minLat()) / cellLat) + 1);
 
         int cells = nx * ny;
+        int[] windows = snapPoints == null ? null : snapWindows();
+        boolean[] covered = windows == null ? null : covered(windows);
         int[] last = new int[cells];
         int[] counts = new int[cells + 1];
         Arrays.fill(last, -1);
         for (int e = 0; e < graph.edgeCount(); e++) {
             final int edge = e;
+            if (windows != null && !nearWindows(e, windows)) {
+                continue;
+            }
             forEachCellOf(e, c -> {
-                if (last[c] != edge) {
+                if (last[c] != edge && (covered == null || covered[c])) {
                     last[c] = edge;
                     counts[c + 1]++;
                 }
@@ -110,8 +141,11 @@ public final class LocationIndex {
         Arrays.fill(last, -1);
         for (int e = 0; e < graph.edgeCount(); e++) {
             final int edge = e;
+            if (windows != null && !nearWindows(e, windows)) {
+                continue;
+            }
             forEachCellOf(e, c -> {
-                if (last[c] != edge) {
+                if (last[c] != edge && (covered == null || covered[c])) {
                     last[c] = edge;
                     edgeCellIds[fill[c]++] = edge;
                 }
@@ -120,16 +154,102 @@ public final class LocationIndex {
 
         this.nodeCellStart = new int[cells + 1];
         for (int n = 0; n < graph.nodeCount(); n++) {
-            nodeCellStart[cellOf(graph.lat(n), graph.lon(n)) + 1]++;
+            int c = cellOf(graph.lat(n), graph.lon(n));
+            if (covered == null || covered[c]) {
+                nodeCellStart[c + 1]++;
+            }
         }
         for (int c = 0; c < cells; c++) {
             nodeCellStart[c + 1] += nodeCellStart[c];
         }
-        this.nodeCellIds = new int[graph.nodeCount()];
+        this.nodeCellIds = new int[nodeCellStart[cells]];
         int[] nodeFill = Arrays.copyOf(nodeCellStart, cells);
         for (int n = 0; n < graph.nodeCount(); n++) {
-            nodeCellIds[nodeFill[cellOf(graph.lat(n), graph.lon(n))]++] = n;
+            int c = cellOf(graph.lat(n), graph.lon(n));
+            if (covered == null || covered[c]) {
+                nodeCellIds[nodeFill[c]++] = n;
+            }
         }
+    }
+
+    /**
+     * @return per snap point the cell range {x0, x1, y0, y1} a snap there within the radius scans: its rings stop
+     * once (r - 1) cells exceed the radius, so r stays below radius / cell + 2
+     */
+    private int[] snapWindows() {
+        int[] w = new int[2 * snapPoints.length];
+        for (int i = 0; i < snapPoints.length / 2; i++) {
+            double lat = snapPoints[2 * i];
+            double lon = snapPoints[2 * i + 1];
+            double cellM = Math.min(cellLon * GeoMath.metresPerDegreeLon(lat), cellLat * METRES_PER_DEG_LAT);
+            double reach = Math.min(Math.ceil(snapRadiusM / cellM) + 2, nx + ny);
+            double qx = Math.floor(u(lon));
+            double qy = Math.floor(v(lat));
+            w[4 * i] = (int) Math.max(0, Math.min(nx - 1, qx - reach));
+            w[4 * i + 1] = (int) Math.max(-1, Math.min(nx - 1, qx + reach));
+            w[4 * i + 2] = (int) Math.max(0, Math.min(ny - 1, qy - reach));
+            w[4 * i + 3] = (int) Math.max(-1, Math.min(ny - 1, qy + reach));
+        }
+        return w;
+    }
+
+    private boolean[] covered(int[] windows) {
+        boolean[] covered = new boolean[nx * ny];
+        for (int i = 0; i < windows.length; i += 4) {
+            for (int iy = windows[i + 2]; iy <= windows[i + 3]; iy++) {
+                for (int ix = windows[i]; ix <= windows[i + 1]; ix++) {
+                    covered[iy * nx + ix] = true;
+                }
+            }
+        }
+        return covered;
+    }
+
+    /** @return whether the box of the edge's points, in clamped cells, meets one of the windows */
+    private boolean nearWindows(int e, int[] windows) {
+        int pc = graph.pointCount(e);
+        double u0 = Double.POSITIVE_INFINITY;
+        double u1 = Double.NEGATIVE_INFINITY;
+        double v0 = Double.POSITIVE_INFINITY;
+        double v1 = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < pc; i++) {
+            double u = u(graph.pointLon(e, i));
+            double v = v(graph.pointLat(e, i));
+            u0 = Math.min(u0, u);
+            u1 = Math.max(u1, u);
+            v0 = Math.min(v0, v);
+            v1 = Math.max(v1, v);
+        }
+        int x0 = clampX((int) Math.floor(u0));
+        int x1 = clampX((int) Math.floor(u1));
+        int y0 = clampY((int) Math.floor(v0));
+        int y1 = clampY((int) Math.floor(v1));
+        for (int i = 0; i < windows.length; i += 4) {
+            if (x1 >= windows[i] && x0 <= windows[i + 1] && y1 >= windows[i + 2] && y0 <= windows[i + 3]) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** Refuses a query a {@link #forSnaps} index cannot answer as the full index would. */
+    private void requireFull(String query) {
+        if (snapPoints != null) {
+            throw new IllegalArgumentException(query + " on an index made for snaps at given points only");
+        }
+    }
+
+    private void requireSnapPoint(double lat, double lon, double radiusM) {
+        if (snapPoints == null) {
+            return;
+        }
+        for (int i = 0; i < snapPoints.length; i += 2) {
+            if (snapPoints[i] == lat && snapPoints[i + 1] == lon && radiusM <= snapRadiusM) {
+                return;
+            }
+        }
+        throw new IllegalArgumentException("snap at " + lat + "," + lon + " within " + radiusM
+                + " m on an index made for snaps at other points or within " + snapRadiusM + " m");
     }
 
     /** @return the indexed graph */
@@ -209,6 +329,7 @@ public final class LocationIndex {
      * edges at the same distance (an edge and its reverse) the first found wins.
      */
     public Snap snap(double lat, double lon, double maxRadiusM, IntPredicate edgeFilter) {
+        requireSnapPoint(lat, lon, maxRadiusM);
         Projection p = new Projection(lat, lon);
         double cellM = Math.min(cellLon * p.kx, cellLat * p.ky);
         int qx = (int) Math.floor(u(lon));
@@ -305,6 +426,7 @@ public final class LocationIndex {
      * @return the nearest node within the radius (the lowest id of equally near ones), or -1 when none is
      */
     public int nearestNode(double lat, double lon, double maxRadiusM) {
+        requireFull("nearest node");
         Projection p = new Projection(lat, lon);
         double cellM = Math.min(cellLon * p.kx, cellLat * p.ky);
         int qx = (int) Math.floor(u(lon));
@@ -373,6 +495,7 @@ public final class LocationIndex {
 
     /** @return distinct ids, sorted, of the edges listed in the cells overlapping the box */
     private int[] candidates(double lat0, double lon0, double lat1, double lon1) {
+        requireFull("edges near a point or in a box");
         double ua = u(lon0);
         double ub = u(lon1);
         double va = v(lat0);
@@ -424,55 +547,5 @@ public final class LocationIndex {
      */
     public static double distanceToEdgeM(Graph g, int edge, double lat, double lon) {
         return new Projection(lat, lon).nearestOnEdge(g, edge, new double[2]);
-    }
-
-    /** Equirectangular projection centred on a query point: x east, y north, metres. */
-    private static final class Projection {
-        final double lat0;
-        final double lon0;
-        final double kx;
-        final double ky = METRES_PER_DEG_LAT;
-
-        Projection(double lat, double lon) {
-            this.lat0 = lat;
-            this.lon0 = lon;
-            this.kx = GeoMath.metresPerDegreeLon(lat);
-        }
-
-        double x(double lon) {
-            return (lon - lon0) * kx;
-        }
-
-        double y(double lat) {
-            return (lat - lat0) * ky;
-        }
-
-        /**
-         * @param out receives the index of the nearest segment and the position on it (0..1)
-         * @return the distance from the centre to the polyline, metres
-         */
-        double nearestOnEdge(Graph g, int e, double[] out) {
-            int pc = g.pointCount(e);
-            double ax = x(g.pointLon(e, 0));
-            double ay = y(g.pointLat(e, 0));
-            double best = Double.POSITIVE_INFINITY;
-            for (int i = 1; i < pc; i++) {
-                double bx = x(g.pointLon(e, i));
-                double by = y(g.pointLat(e, i));
-                double dx = bx - ax;
-                double dy = by - ay;
-                double len2 = dx * dx + dy * dy;
-                double t = len2 > 0 ? Math.max(0, Math.min(1, -(ax * dx + ay * dy) / len2)) : 0;
-                double d = Math.hypot(ax + t * dx, ay + t * dy);
-                if (d < best) {
-                    best = d;
-                    out[0] = i - 1;
-                    out[1] = t;
-                }
-                ax = bx;
-                ay = by;
-            }
-            return best;
-        }
     }
 }

@@ -139,6 +139,44 @@ class LocationIndexTest {
         assertThat(new LocationIndex(g).snap(49.97, 11.6, 1e9, e -> false)).isNull();
     }
 
+    @Test
+    void snapsOfAnIndexForGivenPointsAreThoseOfTheFullIndex() {
+        Random rnd = new Random(45);
+        for (long seed = 1; seed <= 3; seed++) {
+            Graph g = RandomGraphs.random(seed + 40, 2000, 1.5);
+            LocationIndex full = new LocationIndex(g);
+            // one edge in 25: the nearest accepted edge lies many cells away, so the snaps scan wide rings
+            IntPredicate few = e -> e % 25 == 0;
+            double[] pts = new double[2 * 4];
+            for (int i = 0; i < pts.length; i += 2) {
+                double[] p = randomPoint(rnd);
+                pts[i] = p[0];
+                pts[i + 1] = p[1];
+            }
+            double radius = 300 + 600 * rnd.nextDouble();
+            LocationIndex part = LocationIndex.forSnaps(g, radius, pts);
+            int found = 0;
+            for (int i = 0; i < pts.length; i += 2) {
+                for (double r : new double[]{radius, radius / 3}) {
+                    Snap want = full.snap(pts[i], pts[i + 1], r);
+                    assertThat(part.snap(pts[i], pts[i + 1], r)).isEqualTo(want);
+                    Snap far = full.snap(pts[i], pts[i + 1], r, few);
+                    assertThat(part.snap(pts[i], pts[i + 1], r, few)).isEqualTo(far);
+                    found += far == null ? 0 : 1;
+                }
+            }
+            assertThat(found).as("points with one of the few edges within the radius").isGreaterThan(1);
+            double lat = pts[0];
+            double lon = pts[1];
+            org.assertj.core.api.Assertions.assertThatThrownBy(() -> part.snap(lat + 1e-3, lon, radius))
+                    .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("other points");
+            org.assertj.core.api.Assertions.assertThatThrownBy(() -> part.snap(lat, lon, 2 * radius))
+                    .isInstanceOf(IllegalArgumentException.class);
+            org.assertj.core.api.Assertions.assertThatThrownBy(() -> part.nearestNode(lat, lon))
+                    .isInstanceOf(IllegalArgumentException.class);
+        }
+    }
+
     /*
      *   b ---- c
      *   |      |
