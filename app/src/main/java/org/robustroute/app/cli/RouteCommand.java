@@ -111,7 +111,19 @@ public final class RouteCommand implements Callable<Integer> {
         RoutingConfig rc = RoutingConfig.load(cs);
         RulesWeighting rules = new RulesWeighting(weighting(g, cs, rc), roadRules(g, cs));
         AlgorithmKind kind = algorithm != null ? AlgorithmKind.parse(algorithm) : rc.algorithm();
-        LocationIndex index = new LocationIndex(g);
+        // only the given points are snapped: an index of their neighbourhood, not of every edge of a large graph
+        List<String> texts = new ArrayList<>();
+        texts.add(endpoints.from());
+        texts.addAll(via);
+        texts.add(endpoints.to());
+        double[] latLon = new double[2 * texts.size()];
+        for (int i = 0; i < texts.size(); i++) {
+            double[] ll = CliSupport.parseLatLon(i == 0 ? "--from" : i == texts.size() - 1 ? "--to" : "--via",
+                    texts.get(i));
+            latLon[2 * i] = ll[0];
+            latLon[2 * i + 1] = ll[1];
+        }
+        LocationIndex index = LocationIndex.forSnaps(g, rc.snapMaxDistanceM(), latLon);
         List<Snap> points = new ArrayList<>();
         // a route may start or end on a destination-only street: the ends are placed with those open
         Weighting placing = rules.withAllDestinationsOpen();
