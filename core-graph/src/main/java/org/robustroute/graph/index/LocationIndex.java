@@ -117,15 +117,14 @@ public final class LocationIndex {
         int cells = nx * ny;
         int[] windows = snapPoints == null ? null : snapWindows();
         boolean[] covered = windows == null ? null : covered(windows);
+        int[] near = windows == null ? null : nearWindows(windows);
+        int indexed = near == null ? graph.edgeCount() : near.length;
         int[] last = new int[cells];
         int[] counts = new int[cells + 1];
         Arrays.fill(last, -1);
-        for (int e = 0; e < graph.edgeCount(); e++) {
-            final int edge = e;
-            if (windows != null && !nearWindows(e, windows)) {
-                continue;
-            }
-            forEachCellOf(e, c -> {
+        for (int k = 0; k < indexed; k++) {
+            final int edge = near == null ? k : near[k];
+            forEachCellOf(edge, c -> {
                 if (last[c] != edge && (covered == null || covered[c])) {
                     last[c] = edge;
                     counts[c + 1]++;
@@ -139,12 +138,9 @@ public final class LocationIndex {
         this.edgeCellIds = new int[counts[cells]];
         int[] fill = Arrays.copyOf(counts, cells);
         Arrays.fill(last, -1);
-        for (int e = 0; e < graph.edgeCount(); e++) {
-            final int edge = e;
-            if (windows != null && !nearWindows(e, windows)) {
-                continue;
-            }
-            forEachCellOf(e, c -> {
+        for (int k = 0; k < indexed; k++) {
+            final int edge = near == null ? k : near[k];
+            forEachCellOf(edge, c -> {
                 if (last[c] != edge && (covered == null || covered[c])) {
                     last[c] = edge;
                     edgeCellIds[fill[c]++] = edge;
@@ -205,7 +201,17 @@ public final class LocationIndex {
         return covered;
     }
 
-    /** @return whether the box of the edge's points, in clamped cells, meets one of the windows */
+    /** @return the ids, increasing, of the edges whose points' box in clamped cells meets one of the windows */
+    private int[] nearWindows(int[] windows) {
+        IntList near = new IntList();
+        for (int e = 0; e < graph.edgeCount(); e++) {
+            if (nearWindows(e, windows)) {
+                near.add(e);
+            }
+        }
+        return near.toArray();
+    }
+
     private boolean nearWindows(int e, int[] windows) {
         int pc = graph.pointCount(e);
         double u0 = Double.POSITIVE_INFINITY;
