@@ -31,6 +31,8 @@
         <assertj.version>3.27.3</assertj.version>
         <jqwik.version>1.9.3</jqwik.version>
         <osmosis.version>0.49.2</osmosis.version>
+        <!-- the PBF format classes osmosis-pbf ${osmosis.version} is built on (it declares them runtime only) -->
+        <osmpbf.version>1.5.0</osmpbf.version>
         <geographiclib.version>2.0</geographiclib.version>
         <picocli.version>4.7.7</picocli.version>
         <jackson.version>2.20.1</jackson.version>
@@ -100,6 +102,11 @@
                 <groupId>org.openstreetmap.osmosis</groupId>
                 <artifactId>osmosis-pbf</artifactId>
                 <version>${osmosis.version}</version>
+            </dependency>
+            <dependency>
+                <groupId>org.openstreetmap.pbf</groupId>
+                <artifactId>osmpbf</artifactId>
+                <version>${osmpbf.version}</version>
             </dependency>
             <dependency>
                 <groupId>net.sf.geographiclib</groupId>

@@ -15,6 +15,8 @@
         <dependency><groupId>org.openstreetmap.osmosis</groupId><artifactId>osmosis-core</artifactId></dependency>
         <dependency><groupId>org.openstreetmap.osmosis</groupId><artifactId>osmosis-xml</artifactId></dependency>
         <dependency><groupId>org.openstreetmap.osmosis</groupId><artifactId>osmosis-pbf</artifactId></dependency>
+        <!-- osmosis-pbf's block and message classes, which PbfBlockStream decodes with on several threads -->
+        <dependency><groupId>org.openstreetmap.pbf</groupId><artifactId>osmpbf</artifactId></dependency>
         <dependency><groupId>net.sf.geographiclib</groupId><artifactId>GeographicLib-Java</artifactId></dependency>
         <dependency><groupId>com.fasterxml.jackson.dataformat</groupId><artifactId>jackson-dataformat-yaml</artifactId></dependency>
     </dependencies>

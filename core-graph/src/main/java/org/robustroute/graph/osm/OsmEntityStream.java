@@ -1,6 +1,5 @@
 package org.robustroute.graph.osm;
 
-import crosby.binary.osmosis.OsmosisReader;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -9,11 +8,12 @@ import java.nio.file.Path;
 import java.util.Collections;
 import java.util.Map;
 import java.util.function.Consumer;
+import java.util.function.LongPredicate;
 import java.util.zip.GZIPInputStream;
 import javax.xml.parsers.SAXParser;
 import org.openstreetmap.osmosis.core.container.v0_6.EntityContainer;
 import org.openstreetmap.osmosis.core.domain.v0_6.Entity;
-import org.openstreetmap.osmosis.core.task.v0_6.RunnableSource;
+import org.openstreetmap.osmosis.core.domain.v0_6.Node;
 import org.openstreetmap.osmosis.core.task.v0_6.Sink;
 import org.openstreetmap.osmosis.xml.common.CompressionActivator;
 import org.openstreetmap.osmosis.xml.common.CompressionMethod;
@@ -25,8 +25,9 @@ import org.xml.sax.Locator;
 import org.xml.sax.SAXException;
 
 /**
- * One pass over the entities of an OSM file with osmosis (its PBF reader, or its XML handler on a parser of ours
- * that keeps the line and column for error messages), with progress and cancellation.
+ * One pass over the entities of an OSM file with osmosis (its PBF decoder on a small thread pool,
+ * {@link PbfBlockStream}, or its XML handler on a parser of ours that keeps the line and column for error
+ * messages), with progress and cancellation.
  */
 final class OsmEntityStream {
     /** Check for cancellation and report progress every this many OSM entities. */
@@ -36,25 +37,44 @@ final class OsmEntityStream {
     private final OsmFormat format;
     private final Progress progress;
 
-    OsmEntityStream(Path file, OsmFormat format, Progress progress) {
+    /** The PBF reader, kept from pass to pass: the node pass reads only the blocks the ways pass found nodes in. */
+    private final PbfBlockStream pbf;
+
+    /**
+     * @param blockStarts of a PBF file, the byte offset of each block ({@link PbfStructure#check}); else null
+     */
+    OsmEntityStream(Path file, OsmFormat format, long[] blockStarts, Progress progress) {
         this.file = file;
         this.format = format;
         this.progress = progress;
+        this.pbf = format == OsmFormat.PBF ? new PbfBlockStream(file, blockStarts) : null;
     }
 
-    /** @return the number of entities (nodes, ways, relations, bounds) in the file */
-    long run(String stage, Consumer<Entity> consumer, long expected) {
+    /** OSM nodes in the file, counted by the last pass (whether handed over or not). */
+    private long nodes;
+
+    /**
+     * One pass over the file. The consumer gets at least the entities of {@code part} (of a PBF file exactly those:
+     * the others are not even built), and of the nodes at least those {@code wantedNode} accepts.
+     *
+     * @param part       what the pass needs
+     * @param wantedNode in the node pass, the ids of the nodes needed (null: all)
+     * @return the number of entities (nodes, ways, relations, bounds) in the file
+     */
+    long run(String stage, Consumer<Entity> consumer, long expected, PbfBlockStream.Part part,
+             LongPredicate wantedNode) {
         progress.update(stage, 0, expected);
         EntitySink sink = new EntitySink(stage, consumer, expected);
         if (format == OsmFormat.PBF) {
-            RunnableSource source = new OsmosisReader(file.toFile());
-            source.setSink(sink);
             try {
-                source.run();
+                PbfBlockStream.Counts c = pbf.run(part, wantedNode, sink, progress);
+                nodes = c.nodes;
+                return c.entities;
+            } catch (PbfBlockStream.BlockFailure e) {
+                throw OsmErrors.translate(e.getCause(), file, format, "PBF block " + e.block + " at byte " + e.start);
             } catch (RuntimeException | Error e) {
-                throw OsmErrors.translate(e, file, format, null);
+                throw OsmErrors.translate(e, file, format, (String) null);
             }
-            return sink.seen;
         }
         // osmosis' XmlReader answers any XML syntax error by retrying the file as gzip, which hides the line and
         // column of the error; so the XML is parsed here with osmosis' own handler.
@@ -72,6 +92,7 @@ final class OsmEntityStream {
             xml.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
             parser.parse(new BufferedInputStream(recorder, 1 << 16), handler);
             sink.complete();
+            nodes = sink.nodes;
         } catch (IOException | SAXException | RuntimeException | Error e) {
             // the XML parser reports a read failure of the stream (gzip cut short) as "premature end of file"
             Throwable cause = recorder != null && recorder.failure != null ? recorder.failure : e;
@@ -80,6 +101,11 @@ final class OsmEntityStream {
             sink.close();
         }
         return sink.seen;
+    }
+
+    /** @return the OSM nodes in the file, as the last pass counted them */
+    long nodes() {
+        return nodes;
     }
 
     /**
@@ -127,11 +153,12 @@ final class OsmEntityStream {
         }
     }
 
-    private final class EntitySink implements Sink {
+    private final class EntitySink implements PbfBlockStream.CountingSink {
         private final String stage;
         private final Consumer<Entity> consumer;
         private final long expected;
         private long seen;
+        private long nodes;
 
         EntitySink(String stage, Consumer<Entity> consumer, long expected) {
             this.stage = stage;
@@ -145,7 +172,21 @@ final class OsmEntityStream {
                 progress.checkCancelled();
                 progress.update(stage, seen, expected);
             }
-            consumer.accept(container.getEntity());
+            Entity e = container.getEntity();
+            if (e instanceof Node) {
+                nodes++;
+            }
+            consumer.accept(e);
+        }
+
+        @Override
+        public void skipped(long entities) {
+            long before = seen;
+            seen += entities;
+            if (before / PROGRESS_EVERY != seen / PROGRESS_EVERY) {
+                progress.checkCancelled();
+                progress.update(stage, seen, expected);
+            }
         }
 
         @Override

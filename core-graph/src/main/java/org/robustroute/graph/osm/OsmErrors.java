@@ -23,6 +23,14 @@ final class OsmErrors {
      * @param locator where the XML parser was when it failed, or null
      */
     static RuntimeException translate(Throwable e, Path file, OsmFormat format, Locator locator) {
+        return translate(e, file, format, locator == null ? null : "near line " + locator.getLineNumber()
+                + ", column " + locator.getColumnNumber());
+    }
+
+    /**
+     * @param where where in the file the reader was when it failed ("PBF block 3 at byte 123456"), or null
+     */
+    static RuntimeException translate(Throwable e, Path file, OsmFormat format, String where) {
         for (Throwable t = e; t != null; t = t.getCause()) {
             if (t instanceof Progress.CancelledException) {
                 return (Progress.CancelledException) t;
@@ -36,7 +44,8 @@ final class OsmErrors {
                     && !(t instanceof OsmosisRuntimeException) && thrownIn(t, "crosby.binary.")) {
                 // the PBF decoder indexes its tables with what the file says; damage shows as an index or size
                 // error there, which is the file's fault, not a bug here: no cause, so the message is the refusal
-                return new DataException("OSM file " + file + " is a damaged PBF file: a data block does not decode ("
+                return new DataException("OSM file " + file + " is a damaged PBF file: "
+                        + (where == null ? "a data block" : where) + " does not decode ("
                         + t.getClass().getSimpleName() + ": " + message(t) + "); " + AGAIN + ".");
             }
         }
@@ -52,12 +61,12 @@ final class OsmErrors {
             if (t instanceof EOFException || t instanceof ZipException
                     || (t.getMessage() != null && t.getMessage().contains("end of ZLIB input"))) {
                 return new DataException("OSM file " + file + " ends too early or is corrupt (" + format.description()
-                        + ": " + message(t) + "); " + AGAIN + ".", e);
+                        + (where != null && format == OsmFormat.PBF ? ", " + where : "") + ": " + message(t) + "); "
+                        + AGAIN + ".", e);
             }
         }
         String chain = describeChain(e);
-        String at = locator == null ? "" : " (near line " + locator.getLineNumber() + ", column "
-                + locator.getColumnNumber() + ")";
+        String at = where == null ? "" : " (" + where + ")";
         if (chain.contains("does not appear to be an OSM XML file")) {
             return new DataException("OSM file " + file + " is XML but not OSM XML (its root element is not <osm>);"
                     + " give an OpenStreetMap extract as .osm, .osm.gz, .osm.bz2 or .pbf.", e);

@@ -146,17 +146,20 @@ public final class OsmRoadReader {
      */
     public GraphBuilder read(Path file) {
         format = OsmFormat.detect(file);
-        if (format == OsmFormat.PBF) {
-            PbfStructure.check(file);
-        }
-        OsmEntityStream stream = new OsmEntityStream(file, format, progress);
-        long entities = stream.run("reading OSM ways", this::acceptWay, -1);
+        long[] blockStarts = format == OsmFormat.PBF ? PbfStructure.check(file) : null;
+        OsmEntityStream stream = new OsmEntityStream(file, format, blockStarts, progress);
+        long entities = stream.run("reading OSM ways", this::acceptWay, -1, PbfBlockStream.Part.WAYS_AND_RELATIONS,
+                null);
         nodeLat = new double[nodeUse.size()];
         nodeLon = new double[nodeUse.size()];
         Arrays.fill(nodeLat, Double.NaN);
         Arrays.fill(nodeLon, Double.NaN);
         // the first pass counted the entities, so the second can report how far it is
-        stream.run("reading OSM nodes", this::acceptNode, entities);
+        // only the nodes of the kept ways are built (the node index is not written to in this pass, so the
+        // decoding threads may read it)
+        stream.run("reading OSM nodes", this::acceptNode, entities, PbfBlockStream.Part.NODES,
+                id -> nodeIndex.get(id) >= 0);
+        nodesRead = stream.nodes();
         if (nodesRead == 0 && waysRead == 0) {
             throw new DataException("OSM file " + file + " holds no OSM nodes or ways (is it"
                     + " an OSM extract at all?); give an OpenStreetMap extract of the area.");
@@ -243,7 +246,6 @@ public final class OsmRoadReader {
         if (!(e instanceof Node)) {
             return;
         }
-        nodesRead++;
         int i = nodeIndex.get(e.getId());
         if (i < 0) {
             return;

@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.InputLimits;
+import org.robustroute.graph.util.LongList;
 
 /**
  * Walks the block frame of a PBF file (4-byte length, BlobHeader, blob) without decoding the blocks, so that a
@@ -28,9 +29,11 @@ final class PbfStructure {
 
     /**
      * @param file a file whose first bytes look like PBF
+     * @return the byte offset of each block's frame, in file order
      * @throws DataException when a block is cut short or its frame is damaged
      */
-    static void check(Path file) {
+    static long[] check(Path file) {
+        LongList starts = new LongList();
         try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
             long size = ch.size();
             long pos = 0;
@@ -59,9 +62,11 @@ final class PbfStructure {
                     throw truncated(file, block, pos, size);
                 }
                 checkRawSize(file, block, pos, rawSize(ch, pos + 4 + headerLen, dataSize));
+                starts.add(pos);
                 pos += 4 + headerLen + dataSize;
                 block++;
             }
+            return starts.toArray();
         } catch (IOException e) {
             throw new DataException("cannot read OSM file " + file + ": " + e.getMessage(), e);
         }
