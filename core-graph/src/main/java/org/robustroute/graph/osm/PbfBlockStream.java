@@ -2,16 +2,15 @@ package org.robustroute.graph.osm;
 
 import crosby.binary.Osmformat;
 import crosby.binary.file.BlockInputStream;
-import crosby.binary.file.BlockReaderAdapter;
 import crosby.binary.file.FileBlock;
-import crosby.binary.file.FileBlockPosition;
 import crosby.binary.osmosis.OsmosisBinaryParser;
-import java.io.BufferedInputStream;
-import java.io.FilterInputStream;
+import java.io.ByteArrayInputStream;
+import java.io.EOFException;
 import java.io.IOException;
-import java.io.InputStream;
-import java.nio.file.Files;
+import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.BitSet;
@@ -36,8 +35,9 @@ import org.robustroute.graph.Progress;
 import org.robustroute.graph.util.LongList;
 
 /**
- * One pass over a PBF file that decodes its blocks with osmosis' decoder ({@link OsmosisBinaryParser}) on a small
- * thread pool and hands the entities to a consumer on the calling thread in file order.
+ * One pass over a PBF file that decodes its blocks with osmosis' decoder (its frame reader, which inflates the
+ * blob, and {@link OsmosisBinaryParser}) on a small thread pool and hands the entities to a consumer on the calling
+ * thread in file order. The calling thread only reads the blocks' bytes and hands the entities over.
  * <p>
  * A pass asks for a {@link Part} of the file: the entities of the other part are counted but not built (osmosis
  * builds a full entity, with its tags, user and timestamp, for every node). The ways pass counts the blocks that
@@ -70,7 +70,8 @@ final class PbfBlockStream {
 
     /**
      * @param file        a PBF file
-     * @param blockStarts the byte offset of each block ({@link PbfStructure#check}), for messages
+     * @param blockStarts the byte offset of each block's frame ({@link PbfStructure#check}, which has checked that
+     *                    the frames are whole)
      */
     PbfBlockStream(Path file, long[] blockStarts) {
         this.file = file;
@@ -107,148 +108,104 @@ final class PbfBlockStream {
             return t;
         });
         Counts counts = new Counts();
-        Reader reader = new Reader(part, wantedNode, sink, counts, progress, pool, 2 * threads);
+        ArrayDeque<Pending> pending = new ArrayDeque<>();
         boolean learn = part == Part.WAYS_AND_RELATIONS && !blocksKnown;
-        try (CountingStream in = new CountingStream(new BufferedInputStream(Files.newInputStream(file), 1 << 16))) {
-            reader.in = in;
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
             sink.initialize(Map.of());
-            try {
-                new BlockInputStream(in, reader).process();
-            } catch (IOException | RuntimeException | Error e) {
-                if (e == reader.delivering) {
-                    throw (RuntimeException) e;
+            long size = ch.size();
+            for (int i = 0; i < blockStarts.length; i++) {
+                if (part == Part.NODES && blocksKnown && withoutNodes.get(i)) {
+                    // the ways pass decoded it and found no nodes: not even read
+                    counts.entities += blockEntities.get(i);
+                    sink.skipped(blockEntities.get(i));
+                    continue;
                 }
-                // the next block could not be read or inflated (osmosis inflates as it reads, and asserts the
-                // size): the blocks before it are handed over first
-                reader.drain();
-                int block = reader.inData ? reader.index - 1 : reader.index;
-                throw new BlockFailure(block, reader.start(block), e instanceof IOException
-                        ? new OsmosisRuntimeException("Unable to process PBF stream", e) : e);
+                long start = blockStarts[i];
+                long end = i + 1 < blockStarts.length ? blockStarts[i + 1] : size;
+                byte[] frame;
+                try {
+                    frame = read(ch, start, end - start);
+                } catch (IOException e) {
+                    drain(pending, part, learn, sink, counts, progress);
+                    throw new BlockFailure(i, start, new OsmosisRuntimeException("Unable to process PBF stream", e));
+                }
+                pending.add(new Pending(i, start, pool.submit(() -> decode(frame, part, wantedNode))));
+                while (pending.size() > 2 * threads) {
+                    deliver(pending.poll(), part, learn, sink, counts, progress);
+                }
             }
-            reader.drain();
+            drain(pending, part, learn, sink, counts, progress);
             sink.complete();
             blocksKnown |= learn;
             return counts;
         } catch (IOException e) {
-            throw new BlockFailure(-1, 0, new OsmosisRuntimeException("Unable to process PBF stream", e));
+            throw new BlockFailure(0, 0, new OsmosisRuntimeException("Unable to process PBF stream", e));
         } finally {
-            for (Pending p : reader.pending) {
+            for (Pending p : pending) {
                 p.result.cancel(true);
             }
             pool.shutdownNow();
         }
     }
 
-    /**
-     * Takes the blocks osmosis' frame reader hands over, submits their decoding and delivers the decoded blocks in
-     * order, keeping at most {@code inFlight} of them pending.
-     */
-    private final class Reader implements BlockReaderAdapter {
-        private final OsmosisBinaryParser types = new OsmosisBinaryParser();
-        private final ArrayDeque<Pending> pending = new ArrayDeque<>();
-        private final Part part;
-        private final LongPredicate wantedNode;
-        private final CountingSink sink;
-        private final Counts counts;
-        private final Progress progress;
-        private final ExecutorService pool;
-        private final int inFlight;
-        CountingStream in;
-        /** index of the next block */
-        int index;
-        /** true from the header of a block to its hand-over: a failure then is the block's own */
-        boolean inData;
-        /** what the delivery of a block (the consumer, or the block's own failure) threw */
-        RuntimeException delivering;
-
-        Reader(Part part, LongPredicate wantedNode, CountingSink sink, Counts counts, Progress progress,
-               ExecutorService pool, int inFlight) {
-            this.part = part;
-            this.wantedNode = wantedNode;
-            this.sink = sink;
-            this.counts = counts;
-            this.progress = progress;
-            this.pool = pool;
-            this.inFlight = inFlight;
+    /** @return the {@code length} bytes at {@code start} */
+    private static byte[] read(FileChannel ch, long start, long length) throws IOException {
+        if (length > Integer.MAX_VALUE - 8) {
+            throw new IOException("a block of " + length + " bytes");
         }
-
-        /** The byte offset of a block, or of the reader when the block is not known. */
-        long start(int block) {
-            return block < blockStarts.length ? blockStarts[block] : in.count;
-        }
-
-        @Override
-        public boolean skipBlock(FileBlockPosition block) {
-            int i = index++;
-            inData = true;
-            if (part == Part.NODES && blocksKnown && withoutNodes.get(i)) {
-                // the ways pass decoded it and found no nodes: not even read
-                counts.entities += blockEntities.get(i);
-                sink.skipped(blockEntities.get(i));
-                return true;
-            }
-            return types.skipBlock(block);
-        }
-
-        @Override
-        public void handleBlock(FileBlock block) {
-            int i = index - 1;
-            inData = false;
-            pending.add(new Pending(i, start(i), pool.submit(() -> decode(block, part, wantedNode))));
-            try {
-                while (pending.size() > inFlight) {
-                    deliver(pending.poll());
-                }
-            } catch (RuntimeException e) {
-                delivering = e;
-                throw e;
+        ByteBuffer b = ByteBuffer.allocate((int) length);
+        while (b.hasRemaining()) {
+            if (ch.read(b, start + b.position()) < 0) {
+                throw new EOFException("the file ends inside the block (it changed while it was read?)");
             }
         }
+        return b.array();
+    }
 
-        @Override
-        public void complete() {
-        }
-
-        void drain() {
-            while (!pending.isEmpty()) {
-                deliver(pending.poll());
-            }
-        }
-
-        private void deliver(Pending p) {
-            progress.checkCancelled();
-            Decoded d;
-            try {
-                d = p.result.get();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                throw new Progress.CancelledException();
-            } catch (CancellationException e) {
-                throw new Progress.CancelledException();
-            } catch (ExecutionException e) {
-                throw new BlockFailure(p.index, p.start, e.getCause());
-            }
-            counts.entities += d.skipped;
-            counts.nodes += d.nodes;
-            sink.skipped(d.skipped);
-            if (part == Part.WAYS_AND_RELATIONS && !blocksKnown) {
-                withoutNodes.set(p.index, d.nodes == 0);
-                while (blockEntities.size() <= p.index) {
-                    blockEntities.add(0);
-                }
-                blockEntities.set(p.index, d.skipped + d.entities.size());
-            }
-            for (EntityContainer c : d.entities) {
-                counts.entities++;
-                sink.process(c);
-            }
+    private void drain(ArrayDeque<Pending> pending, Part part, boolean learn, CountingSink sink, Counts counts,
+                       Progress progress) {
+        while (!pending.isEmpty()) {
+            deliver(pending.poll(), part, learn, sink, counts, progress);
         }
     }
 
-    /** Runs on a pool thread. */
-    private static Decoded decode(FileBlock block, Part part, LongPredicate wantedNode) {
+    /** Hands one decoded block to the sink, on the calling thread. */
+    private void deliver(Pending p, Part part, boolean learn, CountingSink sink, Counts counts, Progress progress) {
+        progress.checkCancelled();
+        Decoded d;
+        try {
+            d = p.result.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new Progress.CancelledException();
+        } catch (CancellationException e) {
+            throw new Progress.CancelledException();
+        } catch (ExecutionException e) {
+            throw new BlockFailure(p.index, p.start, e.getCause());
+        }
+        counts.entities += d.skipped;
+        counts.nodes += d.nodes;
+        sink.skipped(d.skipped);
+        if (learn) {
+            withoutNodes.set(p.index, d.nodes == 0);
+            while (blockEntities.size() <= p.index) {
+                blockEntities.add(0);
+            }
+            blockEntities.set(p.index, d.skipped + d.entities.size());
+        }
+        for (EntityContainer c : d.entities) {
+            counts.entities++;
+            sink.process(c);
+        }
+    }
+
+    /**
+     * Runs on a pool thread: osmosis' frame reader reads the block's header, inflates its blob and hands it to the
+     * parser, as it does in a sequential read.
+     */
+    private static Decoded decode(byte[] frame, Part part, LongPredicate wantedNode) throws IOException {
         PartParser parser = new PartParser(part, wantedNode);
-        parser.handleBlock(block);
+        new BlockInputStream(new ByteArrayInputStream(frame), parser).process();
         return parser.out;
     }
 
@@ -421,7 +378,7 @@ final class PbfBlockStream {
     /** A block that could not be read or decoded. */
     static final class BlockFailure extends RuntimeException {
         private static final long serialVersionUID = 1L;
-        /** index of the block in the file, -1 when its frame could not be read */
+        /** index of the block in the file */
         final int block;
         /** byte offset of the block (or of the failed read) in the file */
         final long start;
@@ -430,54 +387,6 @@ final class PbfBlockStream {
             super(cause);
             this.block = block;
             this.start = start;
-        }
-    }
-
-    /** Counts the bytes read, so that a block's offset is known. */
-    private static final class CountingStream extends FilterInputStream {
-        long count;
-
-        CountingStream(InputStream in) {
-            super(in);
-        }
-
-        @Override
-        public int read() throws IOException {
-            int b = super.read();
-            if (b >= 0) {
-                count++;
-            }
-            return b;
-        }
-
-        @Override
-        public int read(byte[] b, int off, int len) throws IOException {
-            int n = super.read(b, off, len);
-            if (n > 0) {
-                count += n;
-            }
-            return n;
-        }
-
-        /**
-         * Skips all {@code n} bytes but at the end of the file: osmosis' frame reader skips a block with one call and
-         * does not look at how much was skipped, and a buffered stream skips no further than its buffer.
-         */
-        @Override
-        public long skip(long n) throws IOException {
-            long done = 0;
-            while (done < n) {
-                long s = super.skip(n - done);
-                if (s <= 0) {
-                    if (super.read() < 0) {
-                        break;
-                    }
-                    s = 1;
-                }
-                done += s;
-            }
-            count += done;
-            return done;
         }
     }
 }
