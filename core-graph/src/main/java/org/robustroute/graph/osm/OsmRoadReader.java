@@ -7,6 +7,7 @@ import java.util.BitSet;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.stream.IntStream;
 import org.openstreetmap.osmosis.core.domain.v0_6.Entity;
 import org.openstreetmap.osmosis.core.domain.v0_6.Node;
 import org.openstreetmap.osmosis.core.domain.v0_6.Relation;
@@ -400,9 +401,12 @@ public final class OsmRoadReader {
         graphNode = new int[nodeUse.size()];
         Arrays.fill(graphNode, -1);
         EdgeAttributes a = new EdgeAttributes();
+        double[][] steps = stepLengths();
+        // way positions (not node indexes) of the stretch being collected, so that emit finds the step lengths
         IntList seg = new IntList();
         long done = 0;
-        for (KeptWay w : ways) {
+        for (int wi = 0; wi < ways.size(); wi++) {
+            KeptWay w = ways.get(wi);
             if (++done % 1024 == 0) {
                 progress.checkCancelled();
                 progress.update("building edges", done, ways.size());
@@ -410,31 +414,32 @@ public final class OsmRoadReader {
             seg.clear();
             int known = 0;
             int edgesBefore = b.edgeCount();
-            for (int idx : w.nodes) {
+            for (int pos = 0; pos < w.nodes.length; pos++) {
+                int idx = w.nodes[pos];
                 if (Double.isNaN(nodeLat[idx])) {
                     missingNodeRefs++;
                     warnings.warn("way " + w.id + " refers to node " + osmNodeId(idx) + (badCoordinates.get(idx)
                             ? ", whose coordinates are unusable" : ", which is not in the file")
                             + "; the way is split there and kept where its nodes are known");
                     if (seg.size() >= 2) {
-                        emit(b, graphNode, w, seg, a);
+                        emit(b, graphNode, w, steps[wi], seg, a);
                     }
                     seg.clear();
                     continue;
                 }
                 known++;
-                if (seg.size() > 0 && seg.get(seg.size() - 1) == idx) {
+                if (seg.size() > 0 && w.nodes[seg.get(seg.size() - 1)] == idx) {
                     continue; // the same node twice in a row
                 }
-                seg.add(idx);
+                seg.add(pos);
                 if (seg.size() >= 2 && nodeUse.get(idx) >= 2) {
-                    emit(b, graphNode, w, seg, a);
+                    emit(b, graphNode, w, steps[wi], seg, a);
                     seg.clear();
-                    seg.add(idx);
+                    seg.add(pos);
                 }
             }
             if (seg.size() >= 2) {
-                emit(b, graphNode, w, seg, a);
+                emit(b, graphNode, w, steps[wi], seg, a);
             }
             if (b.edgeCount() > edgesBefore) {
                 waysWithEdges++;
@@ -447,6 +452,30 @@ public final class OsmRoadReader {
         return b;
     }
 
+    /**
+     * The geodesic lengths of the steps of every kept way, computed on all cores (they are most of the edge
+     * building): {@code [w][i]} is the length from node {@code i - 1} to node {@code i} of way {@code w}, metres,
+     * NaN when either is unknown. Within a stretch, consecutive points that are not the same node are consecutive
+     * way nodes (a repeated node is passed over, and its step from itself has length 0), so a stretch's length
+     * is the sum of the steps of its points but the first, in order, as when it was computed point by point.
+     */
+    private double[][] stepLengths() {
+        double[][] steps = new double[ways.size()][];
+        IntStream.range(0, ways.size()).parallel().forEach(w -> {
+            int[] nodes = ways.get(w).nodes;
+            double[] d = new double[nodes.length];
+            d[0] = Double.NaN;
+            for (int i = 1; i < nodes.length; i++) {
+                int q = nodes[i - 1];
+                int p = nodes[i];
+                d[i] = Double.isNaN(nodeLat[q]) || Double.isNaN(nodeLat[p]) ? Double.NaN
+                        : GeoMath.distance(nodeLat[q], nodeLon[q], nodeLat[p], nodeLon[p]);
+            }
+            steps[w] = d;
+        });
+        return steps;
+    }
+
     private int graphNode(GraphBuilder b, int[] graphNode, int idx) {
         if (graphNode[idx] < 0) {
             graphNode[idx] = b.addNode(nodeLat[idx], nodeLon[idx], Float.NaN, NodeKind.ROAD);
@@ -454,11 +483,14 @@ public final class OsmRoadReader {
         return graphNode[idx];
     }
 
-    /** Adds the edge(s) of one stretch between graph nodes; {@code seg} holds its node indexes in way order. */
-    private void emit(GraphBuilder b, int[] graphNode, KeptWay w, IntList seg, EdgeAttributes a) {
+    /**
+     * Adds the edge(s) of one stretch between graph nodes; {@code seg} holds the way positions of its points in way
+     * order, {@code steps} the way's step lengths ({@link #stepLengths}).
+     */
+    private void emit(GraphBuilder b, int[] graphNode, KeptWay w, double[] steps, IntList seg, EdgeAttributes a) {
         int n = seg.size();
-        int first = seg.get(0);
-        int last = seg.get(n - 1);
+        int first = w.nodes[seg.get(0)];
+        int last = w.nodes[seg.get(n - 1)];
         if (first == last) {
             if (n <= 2) {
                 degenerateDropped++;
@@ -474,18 +506,16 @@ public final class OsmRoadReader {
             for (int i = mid; i < n; i++) {
                 tail.add(seg.get(i));
             }
-            emit(b, graphNode, w, head, a);
-            emit(b, graphNode, w, tail, a);
+            emit(b, graphNode, w, steps, head, a);
+            emit(b, graphNode, w, steps, tail, a);
             return;
         }
         double length = 0;
         boolean ford = false;
         for (int i = 0; i < n; i++) {
-            int p = seg.get(i);
-            ford |= fordNodes.get(p);
+            ford |= fordNodes.get(w.nodes[seg.get(i)]);
             if (i > 0) {
-                int q = seg.get(i - 1);
-                length += GeoMath.distance(nodeLat[q], nodeLon[q], nodeLat[p], nodeLon[p]);
+                length += steps[seg.get(i)];
             }
         }
         if (!(length > 0)) {
@@ -499,8 +529,9 @@ public final class OsmRoadReader {
         if (w.direction != WayTags.Direction.BACKWARD) {
             double[] geom = new double[2 * (n - 2)];
             for (int i = 1; i < n - 1; i++) {
-                geom[2 * (i - 1)] = nodeLat[seg.get(i)];
-                geom[2 * (i - 1) + 1] = nodeLon[seg.get(i)];
+                int p = w.nodes[seg.get(i)];
+                geom[2 * (i - 1)] = nodeLat[p];
+                geom[2 * (i - 1) + 1] = nodeLon[p];
             }
             fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedForward, w.incline);
             b.addEdge(from, to, a, geom);
@@ -508,9 +539,9 @@ public final class OsmRoadReader {
         if (w.direction != WayTags.Direction.FORWARD) {
             double[] geom = new double[2 * (n - 2)];
             for (int i = 1; i < n - 1; i++) {
-                int j = n - 1 - i;
-                geom[2 * (i - 1)] = nodeLat[seg.get(j)];
-                geom[2 * (i - 1) + 1] = nodeLon[seg.get(j)];
+                int p = w.nodes[seg.get(n - 1 - i)];
+                geom[2 * (i - 1)] = nodeLat[p];
+                geom[2 * (i - 1) + 1] = nodeLon[p];
             }
             fill(a, w, length, flags | (oneway ? EdgeFlags.ONEWAY : 0), w.speedBackward, -w.incline);
             b.addEdge(to, from, a, geom);
