@@ -21,6 +21,8 @@ import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.EdgePath;
+import org.robustroute.graph.routing.LandmarkConfig;
+import org.robustroute.graph.routing.Landmarks;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
@@ -81,6 +83,15 @@ public final class BenchScaleCommand implements Callable<Integer> {
     @Option(names = "--tmp", description = "folder for the graph files (default: a temporary folder; files deleted)")
     Path tmp;
 
+    @Option(names = "--reuse", description = "load the graph file of an area already in --tmp instead of building it"
+            + " again (no preprocessing figures then)")
+    boolean reuse;
+
+    @Range(min = 0, max = 64)
+    @Option(names = "--landmarks", description = "compute the landmarks again after loading, this many (0 .. 64; 0:"
+            + " none), on the metric of routing.yaml, and time it (default: the graph file's)")
+    Integer landmarks;
+
     @Mixin
     ConfigOption config;
 
@@ -99,6 +110,9 @@ public final class BenchScaleCommand implements Callable<Integer> {
             if (!(km2 > 0)) {
                 throw new DataException("--areas: " + km2 + " is not a positive area in km2");
             }
+        }
+        if (reuse && tmp == null) {
+            throw new DataException("--reuse needs --tmp DIR, the folder that keeps the graph files");
         }
         Path dir = DataLocator.locate(data);
         List<Path> dem = new ArrayList<>();
@@ -119,7 +133,14 @@ public final class BenchScaleCommand implements Callable<Integer> {
         for (double km2 : areas) {
             Path file = out.resolve(String.format(Locale.ROOT, "scale-%.0f.rrg", km2));
             try {
-                measure(km2, roads, osm, dem, params.withBbox(square(km2)), dir, cs, file, kinds);
+                if (reuse && Files.isRegularFile(file)) {
+                    BenchJson line = BenchJson.of("scale", "area").with("area_km2", km2)
+                            .with("spacing_m", params.spacingM()).with("representation", "explicit")
+                            .with("reused", true);
+                    loadAndQuery(file, cs, kinds, line, Double.NaN);
+                } else {
+                    measure(km2, roads, osm, dem, params.withBbox(square(km2)), dir, cs, file, kinds);
+                }
             } finally {
                 if (tmp == null) {
                     Files.deleteIfExists(file);
@@ -175,6 +196,19 @@ public final class BenchScaleCommand implements Callable<Integer> {
         int nodes = built.nodeCount();
         int edges = built.edgeCount();
         built = null;
+        line.with("cells", cells).with("terrain_nodes", terrainNodes).with("nodes", nodes).with("edges", edges)
+                .with("default_class", defaultClass).with("default_class_share", share)
+                .with("preprocess_s", preprocessS).with("peak_heap_mb", heap[0] / 1048576.0);
+        loadAndQuery(file, cs, kinds, line, cells);
+    }
+
+    /**
+     * Loads the graph file three times (median time and heap it takes), recomputes the landmarks when
+     * {@code --landmarks} says so, times the queries and prints the line.
+     *
+     * @param cells grid cells of the area, NaN: read from the graph's metadata
+     */
+    private void loadAndQuery(Path file, ConfigSource cs, List<AlgorithmKind> kinds, BenchJson line, double cells) {
         long fileBytes;
         try {
             fileBytes = Files.size(file);
@@ -195,16 +229,24 @@ public final class BenchScaleCommand implements Callable<Integer> {
         }
         System.gc();
         long graphBytes = usedHeap() - before;
-        org.robustroute.graph.routing.Landmarks lm = g.landmarks();
-        line.with("landmarks", lm == null ? 0 : lm.count())
-                .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distances().length / cells);
-        line.with("cells", cells).with("terrain_nodes", terrainNodes).with("nodes", nodes).with("edges", edges)
-                .with("default_class", defaultClass).with("default_class_share", share)
-                .with("preprocess_s", preprocessS).with("peak_heap_mb", heap[0] / 1048576.0)
-                .with("max_heap_mb", Runtime.getRuntime().maxMemory() / 1048576.0)
-                .with("file_bytes", fileBytes).with("file_bytes_per_cell", (double) fileBytes / cells)
-                .with("memory_bytes_per_cell", (double) graphBytes / cells)
+        double c = Double.isNaN(cells) ? cells(g.metadata().get("terrain.grid")) : cells;
+        if (Double.isNaN(cells)) {
+            line.with("cells", (long) c).with("terrain_nodes", g.countNodes(org.robustroute.graph.NodeKind.TERRAIN))
+                    .with("nodes", g.nodeCount()).with("edges", g.edgeCount());
+        }
+        line.with("max_heap_mb", Runtime.getRuntime().maxMemory() / 1048576.0)
+                .with("file_bytes", fileBytes).with("file_bytes_per_cell", fileBytes / c)
+                .with("memory_bytes_per_cell", graphBytes / c)
                 .with("load_ms_median", BenchJson.quantile(loadMs, 0.5));
+        if (landmarks != null) {
+            LandmarkConfig lc = LandmarkConfig.load(cs);
+            long t0 = System.nanoTime();
+            g.attachLandmarks(landmarks == 0 ? null : Landmarks.compute(g, lc.speeds(), landmarks, Progress.NONE));
+            line.with("landmarks_recomputed_s", (System.nanoTime() - t0) / 1e9);
+        }
+        Landmarks lm = g.landmarks();
+        line.with("landmarks", lm == null ? 0 : lm.count())
+                .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distances().length / c);
         queries(g, file, cs, kinds, line);
         line.print();
     }
@@ -213,7 +255,10 @@ public final class BenchScaleCommand implements Callable<Integer> {
         RoutingConfig rc = RoutingConfig.load(cs);
         FastestWeighting w = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
         List<Snap[]> q = BenchPairs.random(w, pairs, seed, file);
-        for (AlgorithmKind kind : kinds) {
+        double[] medians = new double[kinds.size()];
+        double[] settledMeans = new double[kinds.size()];
+        for (int a = 0; a < kinds.size(); a++) {
+            AlgorithmKind kind = kinds.get(a);
             org.robustroute.graph.routing.RoutingAlgorithm alg = kind.create(w);
             Router router = new Router(w, alg);
             for (int i = 0; i < Math.min(20, q.size()); i++) {      // JIT warm-up
@@ -237,9 +282,20 @@ public final class BenchScaleCommand implements Callable<Integer> {
             } else if (alg instanceof org.robustroute.graph.routing.BidirectionalLandmarkAStar bialt) {
                 line.with(k + "_uses_landmarks", bialt.usesLandmarks());
             }
-            line.with(k + "_query_ms_median", BenchJson.quantile(ms, 0.5))
-                    .with(k + "_settled_mean", found == 0 ? 0.0 : (double) settled / found)
+            medians[a] = BenchJson.quantile(ms, 0.5);
+            settledMeans[a] = found == 0 ? 0.0 : (double) settled / found;
+            line.with(k + "_query_ms_median", medians[a]).with(k + "_settled_mean", settledMeans[a])
                     .with(k + "_found", found);
+        }
+        // the yardstick: speed-up and settled share against bidirectional Dijkstra when it ran too
+        int ref = kinds.indexOf(AlgorithmKind.BIDIJKSTRA);
+        for (int a = 0; ref >= 0 && a < kinds.size(); a++) {
+            if (a != ref) {
+                String k = kinds.get(a).cliName();
+                line.with(k + "_speedup_vs_bidijkstra", medians[ref] / medians[a])
+                        .with(k + "_settled_share_of_bidijkstra", settledMeans[ref] == 0 ? Double.NaN
+                                : settledMeans[a] / settledMeans[ref]);
+            }
         }
     }
 

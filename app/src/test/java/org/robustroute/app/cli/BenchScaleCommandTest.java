@@ -33,6 +33,42 @@ class BenchScaleCommandTest {
     }
 
     @Test
+    void reuseLoadsTheKeptGraphFileAndLandmarksAreComputedAgainOnRequest() throws Exception {
+        CliRun.Run first = CommandLineTest.run("bench", "scale", "--areas", "1.5", "--pairs", "3",
+                "--algorithms", "bidijkstra", "--tmp", dir.toString());
+        assertThat(first.exit()).as(first.err()).isZero();
+        Path file = dir.resolve("scale-2.rrg");
+        long written = Files.getLastModifiedTime(file).toMillis();
+        CliRun.Run r = CommandLineTest.run("bench", "scale", "--areas", "1.5", "--pairs", "5", "--reuse",
+                "--landmarks", "3", "--algorithms", "bidijkstra,alt", "--tmp", dir.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        String line = r.out().strip();
+        assertThat(line).contains("\"reused\":true").doesNotContain("preprocess_s").contains("\"landmarks\":3,")
+                .contains("\"landmarks_recomputed_s\":").containsPattern("\"cells\":3[6-9][0-9]{2},")
+                .contains("\"alt_found\":5").containsPattern("\"alt_speedup_vs_bidijkstra\":[0-9.]+,")
+                .doesNotContain("bidijkstra_speedup");
+        // the settled share is alt's mean over bidijkstra's, both printed on the same line
+        double alt = number(line, "alt_settled_mean");
+        double bidi = number(line, "bidijkstra_settled_mean");
+        assertThat(number(line, "alt_settled_share_of_bidijkstra")).isCloseTo(alt / bidi,
+                org.assertj.core.api.Assertions.within(1e-3));
+        assertThat(Files.getLastModifiedTime(file).toMillis()).isEqualTo(written);
+    }
+
+    @Test
+    void reuseWithoutAFolderIsRefused() {
+        CliRun.Run r = CommandLineTest.run("bench", "scale", "--areas", "1.5", "--reuse");
+        assertThat(r.exit()).isNotZero();
+        assertThat(r.err().strip()).isEqualTo("error: --reuse needs --tmp DIR, the folder that keeps the graph files");
+    }
+
+    private static double number(String line, String key) {
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("\"" + key + "\":([0-9.]+)").matcher(line);
+        assertThat(m.find()).as(key).isTrue();
+        return Double.parseDouble(m.group(1));
+    }
+
+    @Test
     void areasAreSquaresAboutTheStudyBoxCentre() {
         BBox b = BenchScaleCommand.square(2500);
         double w = (b.maxLon() - b.minLon()) * GeoMath.metresPerDegreeLon((b.minLat() + b.maxLat()) / 2);
