@@ -16,6 +16,11 @@ public class AStar implements RoutingAlgorithm {
     private final Weighting weighting;
     private final SearchSpace space;
     private final Heuristic fixedHeuristic;
+    // the heuristic of each node once per query: a grid node is relabelled from several neighbours, and a landmark
+    // bound costs two reads per landmark
+    private double[] estimateCache;
+    private int[] estimateStamp;
+    private int stamp;
 
     /** A* with the geodesic heuristic. */
     public AStar(Weighting weighting) {
@@ -32,11 +37,35 @@ public class AStar implements RoutingAlgorithm {
         this.fixedHeuristic = heuristic;
     }
 
+    /** @return true when the heuristic costs more than a cache lookup, so each node's estimate is kept per query */
+    protected boolean cachesEstimates() {
+        return false;
+    }
+
+    private double estimate(Heuristic h, int node) {
+        if (estimateStamp == null) {
+            return h.estimate(node);
+        }
+        if (estimateStamp[node] != stamp) {
+            estimateStamp[node] = stamp;
+            estimateCache[node] = h.estimate(node);
+        }
+        return estimateCache[node];
+    }
+
     @Override
     public SearchResult search(SearchEnds ends) {
         Heuristic h = heuristicFor(ends);
         SearchSpace s = space;
         s.reset();
+        if (estimateStamp == null && cachesEstimates()) {
+            estimateCache = new double[graph.nodeCount()];
+            estimateStamp = new int[graph.nodeCount()];
+        }
+        if (estimateStamp != null && ++stamp == Integer.MAX_VALUE) {
+            java.util.Arrays.fill(estimateStamp, 0);
+            stamp = 1;
+        }
         int[] targetIndexOf = null;
         double best = Double.POSITIVE_INFINITY;
         int bestTarget = -1;
@@ -45,7 +74,7 @@ public class AStar implements RoutingAlgorithm {
             double w = ends.sourceWeights()[i];
             if (w < s.weightOf(n)) {
                 s.label(n, w, -1 - i);
-                s.heap.push(w + h.estimate(n), n);
+                s.heap.push(w + estimate(h, n), n);
             }
         }
         int[] targets = ends.targetNodes();
@@ -79,7 +108,7 @@ public class AStar implements RoutingAlgorithm {
                 }
                 double dv = du + w;
                 if (dv < s.weightOf(v)) {
-                    double est = h.estimate(v);
+                    double est = estimate(h, v);
                     if (est == Double.POSITIVE_INFINITY) {
                         continue;
                     }

@@ -22,6 +22,11 @@ public final class LandmarkAStar extends AStar {
     }
 
     @Override
+    protected boolean cachesEstimates() {
+        return landmarks != null;
+    }
+
+    @Override
     protected Heuristic heuristicFor(SearchEnds ends) {
         return landmarks != null ? landmarks.toTargets(ends.targetNodes()) : super.heuristicFor(ends);
     }
