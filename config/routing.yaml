@@ -10,7 +10,10 @@ snap_max_distance_m: 1000      # a start, via point or destination farther than 
 # class. No vehicle of config/vehicles and no plain weighting may be faster (top_speed_kmh, offroad_speed_kmh
 # times land-class factor); a weighting that is faster on some edge is refused the landmarks at query time and
 # searched without them (geodesic A* bound, bidirectional Dijkstra) instead.
-landmarks: 8                   # landmarks per graph, 0 .. 64 (0: none); memory 8 bytes per node and landmark
+# 32 landmarks: on the 540 km2 bench scale graph alt settles 12 % of bidirectional Dijkstra's nodes (8: 24 %, 16:
+# 15 %, 48: 11 %); the rest of the gap to the exact cost is the metric's, where a vehicle may be faster off-road
+# than the weighting asked for (tracked carrier 35 km/h on ground against the plain weighting's 30 km/h).
+landmarks: 32                  # landmarks per graph, 0 .. 64 (0: none); memory 8 bytes per node and landmark
 landmark_road_speed_kmh: 90    # km/h, 1 .. 300
 landmark_offroad_speed_kmh: 35 # km/h, 0.1 .. 300, terrain and link edges of classes not listed below
 # Off-road bound per LAS class, km/h: the fastest of offroad_speed_kmh above and every vehicle's off-road speed

@@ -25,7 +25,7 @@ class BenchScaleCommandTest {
                 .contains("\"cells\":").contains("\"file_bytes_per_cell\":").contains("\"memory_bytes_per_cell\":")
                 .contains("\"preprocess_s\":").contains("\"peak_heap_mb\":").contains("\"load_ms_median\":")
                 .contains("\"bidijkstra_query_ms_median\":").contains("\"bidijkstra_found\":5")
-                .contains("\"default_class_share\":0.0000").contains("\"landmarks\":8,")
+                .contains("\"default_class_share\":0.0000").contains("\"landmarks\":32,")
                 .contains("\"bialt_uses_landmarks\":true").contains("\"bialt_found\":5");
         // 1.5 km2 at 20 m: about 62 x 62 cells
         assertThat(lines[0]).containsPattern("\"cells\":3[6-9][0-9]{2},");

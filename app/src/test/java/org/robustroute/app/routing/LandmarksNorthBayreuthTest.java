@@ -31,7 +31,7 @@ class LandmarksNorthBayreuthTest {
     static void build() {
         graph = NeudrossenfeldGraph.get().graph;
         assertThat(graph.landmarks()).as("preprocessing attaches the landmarks of routing.yaml").isNotNull();
-        assertThat(graph.landmarks().count()).isEqualTo(8);
+        assertThat(graph.landmarks().count()).isEqualTo(32);
     }
 
     private static Weighting weighting(String vehicle, String weather) {
