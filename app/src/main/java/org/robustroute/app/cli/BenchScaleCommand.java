@@ -134,6 +134,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
             Path file = out.resolve(String.format(Locale.ROOT, "scale-%.0f.rrg", km2));
             try {
                 if (reuse && Files.isRegularFile(file)) {
+                    checkSpacing(file, params.spacingM());
                     BenchJson line = BenchJson.of("scale", "area").with("area_km2", km2)
                             .with("spacing_m", params.spacingM()).with("representation", "explicit")
                             .with("reused", true);
@@ -151,6 +152,21 @@ public final class BenchScaleCommand implements Callable<Integer> {
             Files.deleteIfExists(out);
         }
         return 0;
+    }
+
+    /** Refuses to reuse a graph file built at another grid spacing than this run's. */
+    private static void checkSpacing(Path file, double spacingM) {
+        String kept = GraphFile.readHeader(file).metadata().get("terrain.spacing_m");
+        double keptM;
+        try {
+            keptM = kept == null ? Double.NaN : Double.parseDouble(kept);
+        } catch (NumberFormatException e) {
+            keptM = Double.NaN;
+        }
+        if (keptM != spacingM) {
+            throw new DataException("--reuse: " + file + " was built at a grid spacing of " + kept + " m, this run asks"
+                    + " for " + spacingM + " m; delete the file or run without --reuse");
+        }
     }
 
     /** @return a square of the area about the study box's centre, degrees */

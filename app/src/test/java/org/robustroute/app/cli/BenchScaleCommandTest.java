@@ -53,6 +53,11 @@ class BenchScaleCommandTest {
         assertThat(number(line, "alt_settled_share_of_bidijkstra")).isCloseTo(alt / bidi,
                 org.assertj.core.api.Assertions.within(1e-3));
         assertThat(Files.getLastModifiedTime(file).toMillis()).isEqualTo(written);
+        CliRun.Run other = CommandLineTest.run("bench", "scale", "--areas", "1.5", "--spacing", "25", "--reuse",
+                "--tmp", dir.toString());
+        assertThat(other.exit()).isNotZero();
+        assertThat(other.err().strip()).isEqualTo("error: --reuse: " + file + " was built at a grid spacing of 20 m,"
+                + " this run asks for 25.0 m; delete the file or run without --reuse");
     }
 
     @Test
