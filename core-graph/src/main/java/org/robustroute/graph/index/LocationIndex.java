@@ -203,13 +203,38 @@ public final class LocationIndex {
 
     /** @return the ids, increasing, of the edges whose points' box in clamped cells meets one of the windows */
     private int[] nearWindows(int[] windows) {
+        // a straight edge's box is its end nodes' cells' box (floor and clamp keep the order): cells per node once
+        int[] cx = new int[graph.nodeCount()];
+        int[] cy = new int[graph.nodeCount()];
+        for (int n = 0; n < cx.length; n++) {
+            cx[n] = clampX((int) Math.floor(u(graph.lon(n))));
+            cy[n] = clampY((int) Math.floor(v(graph.lat(n))));
+        }
         IntList near = new IntList();
         for (int e = 0; e < graph.edgeCount(); e++) {
-            if (nearWindows(e, windows)) {
+            boolean hit;
+            if (graph.pointCount(e) == 2) {
+                int s = graph.source(e);
+                int t = graph.target(e);
+                hit = meets(windows, Math.min(cx[s], cx[t]), Math.max(cx[s], cx[t]), Math.min(cy[s], cy[t]),
+                        Math.max(cy[s], cy[t]));
+            } else {
+                hit = nearWindows(e, windows);
+            }
+            if (hit) {
                 near.add(e);
             }
         }
         return near.toArray();
+    }
+
+    private static boolean meets(int[] windows, int x0, int x1, int y0, int y1) {
+        for (int i = 0; i < windows.length; i += 4) {
+            if (x1 >= windows[i] && x0 <= windows[i + 1] && y1 >= windows[i + 2] && y0 <= windows[i + 3]) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private boolean nearWindows(int e, int[] windows) {
@@ -230,12 +255,7 @@ public final class LocationIndex {
         int x1 = clampX((int) Math.floor(u1));
         int y0 = clampY((int) Math.floor(v0));
         int y1 = clampY((int) Math.floor(v1));
-        for (int i = 0; i < windows.length; i += 4) {
-            if (x1 >= windows[i] && x0 <= windows[i + 1] && y1 >= windows[i + 2] && y0 <= windows[i + 3]) {
-                return true;
-            }
-        }
-        return false;
+        return meets(windows, x0, x1, y0, y1);
     }
 
     /** Refuses a query a {@link #forSnaps} index cannot answer as the full index would. */
