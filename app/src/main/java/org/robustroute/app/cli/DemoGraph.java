@@ -11,6 +11,8 @@ import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
+import org.robustroute.graph.routing.LandmarkConfig;
+import org.robustroute.graph.routing.Landmarks;
 import org.robustroute.graph.util.Checksums;
 import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
@@ -53,6 +55,7 @@ final class DemoGraph {
                         && reader.startsWith("robustroute-osm " + OsmImporter.READER_VERSION + ",")) {
                     System.err.println("reusing " + graphFile
                             + " (built from the same data, spacing and grade window)");
+                    refreshLandmarks(g, graphFile, cs, progress);
                     return g;
                 }
                 System.err.println(graphFile
@@ -71,6 +74,36 @@ final class DemoGraph {
         GraphFile.write(merged.graph(), graphFile, progress);
         progress.finishLine();
         return merged.graph();
+    }
+
+    /**
+     * Landmarks are the one part of the graph that routing.yaml, not the data, decides: a reused graph whose
+     * landmarks differ from it gets them computed again (seconds, not the minutes of a rebuild) and is written back.
+     */
+    private static void refreshLandmarks(Graph g, Path graphFile, ConfigSource cs, ConsoleProgress progress) {
+        LandmarkConfig want = LandmarkConfig.load(cs);
+        String why = landmarkMismatch(g.landmarks(), want);
+        if (why == null) {
+            return;
+        }
+        System.err.println(graphFile + ": " + why + "; computing them again");
+        g.attachLandmarks(want.count() == 0 || g.nodeCount() == 0 ? null
+                : Landmarks.compute(g, want.speeds(), want.count(), progress));
+        progress.finishLine();
+        GraphFile.write(g, graphFile, progress);
+        progress.finishLine();
+    }
+
+    /** @return why the graph's landmarks are not those routing.yaml asks for, or null when they are */
+    static String landmarkMismatch(Landmarks have, LandmarkConfig want) {
+        int count = have == null ? 0 : have.count();
+        if (count != want.count()) {
+            return "its graph has " + count + " landmarks, routing.yaml asks for " + want.count();
+        }
+        if (have != null && !have.speeds().equals(want.speeds())) {
+            return "its landmarks were computed on another lower-bound metric than routing.yaml's";
+        }
+        return null;
     }
 
     private static String spacing(double v) {
