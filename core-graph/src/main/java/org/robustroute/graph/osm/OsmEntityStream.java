@@ -9,11 +9,13 @@ import java.util.Collections;
 import java.util.Map;
 import java.util.function.Consumer;
 import java.util.function.LongPredicate;
+import java.util.function.Predicate;
 import java.util.zip.GZIPInputStream;
 import javax.xml.parsers.SAXParser;
 import org.openstreetmap.osmosis.core.container.v0_6.EntityContainer;
 import org.openstreetmap.osmosis.core.domain.v0_6.Entity;
 import org.openstreetmap.osmosis.core.domain.v0_6.Node;
+import org.openstreetmap.osmosis.core.domain.v0_6.Way;
 import org.openstreetmap.osmosis.core.task.v0_6.Sink;
 import org.openstreetmap.osmosis.xml.common.CompressionActivator;
 import org.openstreetmap.osmosis.xml.common.CompressionMethod;
@@ -50,8 +52,9 @@ final class OsmEntityStream {
         this.pbf = format == OsmFormat.PBF ? new PbfBlockStream(file, blockStarts) : null;
     }
 
-    /** OSM nodes in the file, counted by the last pass (whether handed over or not). */
+    /** OSM nodes and ways in the file, counted by the last pass (whether handed over or not). */
     private long nodes;
+    private long ways;
 
     /**
      * One pass over the file. The consumer gets at least the entities of {@code part} (of a PBF file exactly those:
@@ -59,16 +62,19 @@ final class OsmEntityStream {
      *
      * @param part       what the pass needs
      * @param wantedNode in the node pass, the ids of the nodes needed (null: all)
+     * @param wantedWay  in the ways pass, the values of the first {@code highway} tag (null: none) of the ways
+     *                   needed (null: all)
      * @return the number of entities (nodes, ways, relations, bounds) in the file
      */
     long run(String stage, Consumer<Entity> consumer, long expected, PbfBlockStream.Part part,
-             LongPredicate wantedNode) {
+             LongPredicate wantedNode, Predicate<String> wantedWay) {
         progress.update(stage, 0, expected);
         EntitySink sink = new EntitySink(stage, consumer, expected);
         if (format == OsmFormat.PBF) {
             try {
-                PbfBlockStream.Counts c = pbf.run(part, wantedNode, sink, progress);
+                PbfBlockStream.Counts c = pbf.run(part, wantedNode, wantedWay, sink, progress);
                 nodes = c.nodes;
+                ways = c.ways;
                 return c.entities;
             } catch (PbfBlockStream.BlockFailure e) {
                 throw OsmErrors.translate(e.getCause(), file, format, "PBF block " + e.block + " at byte " + e.start);
@@ -93,6 +99,7 @@ final class OsmEntityStream {
             parser.parse(new BufferedInputStream(recorder, 1 << 16), handler);
             sink.complete();
             nodes = sink.nodes;
+            ways = sink.ways;
         } catch (IOException | SAXException | RuntimeException | Error e) {
             // the XML parser reports a read failure of the stream (gzip cut short) as "premature end of file"
             Throwable cause = recorder != null && recorder.failure != null ? recorder.failure : e;
@@ -106,6 +113,11 @@ final class OsmEntityStream {
     /** @return the OSM nodes in the file, as the last pass counted them */
     long nodes() {
         return nodes;
+    }
+
+    /** @return the OSM ways in the file, as the last pass counted them */
+    long ways() {
+        return ways;
     }
 
     /**
@@ -159,6 +171,7 @@ final class OsmEntityStream {
         private final long expected;
         private long seen;
         private long nodes;
+        private long ways;
 
         EntitySink(String stage, Consumer<Entity> consumer, long expected) {
             this.stage = stage;
@@ -175,6 +188,8 @@ final class OsmEntityStream {
             Entity e = container.getEntity();
             if (e instanceof Node) {
                 nodes++;
+            } else if (e instanceof Way) {
+                ways++;
             }
             consumer.accept(e);
         }

@@ -149,8 +149,10 @@ public final class OsmRoadReader {
         format = OsmFormat.detect(file);
         long[] blockStarts = format == OsmFormat.PBF ? PbfStructure.check(file) : null;
         OsmEntityStream stream = new OsmEntityStream(file, format, blockStarts, progress);
+        // of a PBF file only the ways of drivable classes are built (acceptWay leaves the others out first thing)
         long entities = stream.run("reading OSM ways", this::acceptWay, -1, PbfBlockStream.Part.WAYS_AND_RELATIONS,
-                null);
+                null, this::drivable);
+        waysRead = stream.ways();
         nodeLat = new double[nodeUse.size()];
         nodeLon = new double[nodeUse.size()];
         Arrays.fill(nodeLat, Double.NaN);
@@ -159,7 +161,7 @@ public final class OsmRoadReader {
         // only the nodes of the kept ways are built (the node index is not written to in this pass, so the
         // decoding threads may read it)
         stream.run("reading OSM nodes", this::acceptNode, entities, PbfBlockStream.Part.NODES,
-                id -> nodeIndex.get(id) >= 0);
+                id -> nodeIndex.get(id) >= 0, null);
         nodesRead = stream.nodes();
         if (nodesRead == 0 && waysRead == 0) {
             throw new DataException("OSM file " + file + " holds no OSM nodes or ways (is it"
@@ -300,7 +302,6 @@ public final class OsmRoadReader {
         if (!(e instanceof Way)) {
             return;
         }
-        waysRead++;
         Way w = (Way) e;
         String highway = null;
         for (Tag t : w.getTags()) {
@@ -309,10 +310,10 @@ public final class OsmRoadReader {
                 break;
             }
         }
-        RoadClass c = RoadClass.fromOsm(highway);
-        if (c == null || !speeds.isDrivable(c)) {
+        if (!drivable(highway)) {
             return;
         }
+        RoadClass c = RoadClass.fromOsm(highway);
         Map<String, String> tags = new HashMap<>();
         for (Tag t : w.getTags()) {
             if (t.getKey() == null || t.getValue() == null) {
@@ -377,6 +378,12 @@ public final class OsmRoadReader {
             nodeUse.set(idx, Math.min(2, nodeUse.get(idx) + add));
         }
         ways.add(k);
+    }
+
+    /** @return whether a way whose first {@code highway} tag has this value (null: none) may be a road */
+    private boolean drivable(String highway) {
+        RoadClass c = RoadClass.fromOsm(highway);
+        return c != null && speeds.isDrivable(c);
     }
 
     /** Relations follow the ways in an OSM file, so the via node of a restriction on a kept road is known here. */

@@ -22,6 +22,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.function.LongPredicate;
+import java.util.function.Predicate;
 import org.openstreetmap.osmosis.core.OsmosisRuntimeException;
 import org.openstreetmap.osmosis.core.container.v0_6.EntityContainer;
 import org.openstreetmap.osmosis.core.container.v0_6.NodeContainer;
@@ -40,7 +41,8 @@ import org.robustroute.graph.util.LongList;
  * thread in file order. The calling thread only reads the blocks' bytes and hands the entities over.
  * <p>
  * A pass asks for a {@link Part} of the file: the entities of the other part are counted but not built (osmosis
- * builds a full entity, with its tags, user and timestamp, for every node). The ways pass counts the blocks that
+ * builds a full entity, with its tags, user and timestamp, for every node). The ways pass may name the ways it
+ * wants by their {@code highway} tag (the others are counted, not built), and counts the blocks that
  * hold dense nodes alone without decoding them ({@link DenseOnly}); the node pass does not read the blocks the
  * ways pass found without nodes, and of the nodes of the others builds only those it names; the rest are decoded
  * far enough to check them (string indexes, array lengths, as osmosis would) and counted. Blocks the ways pass
@@ -90,17 +92,22 @@ final class PbfBlockStream {
         long entities;
         /** OSM nodes in the file, built or not */
         long nodes;
+        /** OSM ways in the file, built or not */
+        long ways;
     }
 
     /**
      * @param part       which entities to build and hand over
      * @param wantedNode in the node pass, the ids of the nodes to build (null: all)
+     * @param wantedWay  in the ways pass, the values of the first {@code highway} tag (null when untagged) of the
+     *                   ways to build (null: all)
      * @param sink       receives the entities on the calling thread, in file order
      * @param progress   checked for cancellation after each block
      * @return what the pass saw
      * @throws BlockFailure when a block cannot be read or decoded, with its index and byte offset
      */
-    Counts run(Part part, LongPredicate wantedNode, CountingSink sink, Progress progress) {
+    Counts run(Part part, LongPredicate wantedNode, Predicate<String> wantedWay, CountingSink sink,
+               Progress progress) {
         int threads = Math.max(1, Math.min(MAX_THREADS, Runtime.getRuntime().availableProcessors()));
         ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
             Thread t = new Thread(r, "osm-pbf-decode");
@@ -129,7 +136,7 @@ final class PbfBlockStream {
                     drain(pending, part, learn, sink, counts, progress);
                     throw new BlockFailure(i, start, new OsmosisRuntimeException("Unable to process PBF stream", e));
                 }
-                pending.add(new Pending(i, start, pool.submit(() -> decode(frame, part, wantedNode))));
+                pending.add(new Pending(i, start, pool.submit(() -> decode(frame, part, wantedNode, wantedWay))));
                 while (pending.size() > 2 * threads) {
                     deliver(pending.poll(), part, learn, sink, counts, progress);
                 }
@@ -185,6 +192,7 @@ final class PbfBlockStream {
         }
         counts.entities += d.skipped;
         counts.nodes += d.nodes;
+        counts.ways += d.ways;
         sink.skipped(d.skipped);
         if (learn) {
             withoutNodes.set(p.index, d.nodes == 0);
@@ -203,8 +211,9 @@ final class PbfBlockStream {
      * Runs on a pool thread: osmosis' frame reader reads the block's header, inflates its blob and hands it to the
      * parser, as it does in a sequential read.
      */
-    private static Decoded decode(byte[] frame, Part part, LongPredicate wantedNode) throws IOException {
-        PartParser parser = new PartParser(part, wantedNode);
+    private static Decoded decode(byte[] frame, Part part, LongPredicate wantedNode, Predicate<String> wantedWay)
+            throws IOException {
+        PartParser parser = new PartParser(part, wantedNode, wantedWay);
         new BlockInputStream(new ByteArrayInputStream(frame), parser).process();
         return parser.out;
     }
@@ -218,6 +227,7 @@ final class PbfBlockStream {
         final List<EntityContainer> entities = new ArrayList<>();
         long skipped;
         long nodes;
+        long ways;
 
         @Override
         public void process(EntityContainer c) {
@@ -245,10 +255,12 @@ final class PbfBlockStream {
         final Decoded out = new Decoded();
         private final Part part;
         private final LongPredicate wantedNode;
+        private final Predicate<String> wantedWay;
 
-        PartParser(Part part, LongPredicate wantedNode) {
+        PartParser(Part part, LongPredicate wantedNode, Predicate<String> wantedWay) {
             this.part = part;
             this.wantedNode = wantedNode;
+            this.wantedWay = wantedWay;
             setSink(out);
         }
 
@@ -290,11 +302,41 @@ final class PbfBlockStream {
 
         @Override
         protected void parseWays(List<Osmformat.Way> ways) {
-            if (part == Part.WAYS_AND_RELATIONS) {
+            out.ways += ways.size();
+            if (part != Part.WAYS_AND_RELATIONS) {
+                out.skipped += ways.size();
+            } else if (wantedWay == null) {
                 super.parseWays(ways);
             } else {
-                out.skipped += ways.size();
+                List<Osmformat.Way> wanted = new ArrayList<>();
+                for (Osmformat.Way w : ways) {
+                    if (wantedWay.test(highway(w))) {
+                        wanted.add(w);
+                    } else {
+                        out.skipped++;
+                    }
+                }
+                super.parseWays(wanted);
             }
+        }
+
+        /**
+         * @return the value of the way's first {@code highway} tag, or null; looks up every string of the way that
+         *     osmosis would (its tags and user), so that a damaged index is refused as osmosis refuses it
+         */
+        private String highway(Osmformat.Way w) {
+            String highway = null;
+            for (int i = 0; i < w.getKeysCount(); i++) {
+                String key = getStringById(w.getKeys(i));
+                String value = getStringById(w.getVals(i));
+                if (highway == null && "highway".equals(key)) {
+                    highway = value;
+                }
+            }
+            if (w.hasInfo() && w.getInfo().getUid() >= 0) {
+                getStringById(w.getInfo().getUserSid());
+            }
+            return highway;
         }
 
         @Override
