@@ -101,11 +101,18 @@ public final class Graph {
         this.firstInEdge = firstInEdge;
         this.inEdges = inEdges;
         this.metadata = Collections.unmodifiableMap(new LinkedHashMap<>(metadata));
-        BBox b = BBox.empty();
+        // plain minima and maxima: a BBox per node cost over a second of a large graph's load
+        double minLat = Double.POSITIVE_INFINITY;
+        double minLon = Double.POSITIVE_INFINITY;
+        double maxLat = Double.NEGATIVE_INFINITY;
+        double maxLon = Double.NEGATIVE_INFINITY;
         for (int i = 0; i < lat.length; i++) {
-            b = b.extend(lat[i], lon[i]);
+            minLat = Math.min(minLat, lat[i]);
+            maxLat = Math.max(maxLat, lat[i]);
+            minLon = Math.min(minLon, lon[i]);
+            maxLon = Math.max(maxLon, lon[i]);
         }
-        this.bounds = b;
+        this.bounds = lat.length == 0 ? BBox.empty() : new BBox(minLon, minLat, maxLon, maxLat);
     }
 
     /** @return number of nodes */
