@@ -15,7 +15,6 @@ import org.robustroute.graph.ConfigSource;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.osm.OsmImporter;
-import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.terrain.SyntheticTerrain;
 import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
@@ -85,7 +84,7 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
             Path osm = dir.resolve(DataLocator.OSM);
             for (int run = 1; run <= runs; run++) {
                 long t0 = System.nanoTime();
-                Graph roads = OsmImporter.importFile(osm, RoadConfig.load(cs), Progress.NONE).graph();
+                Graph roads = OsmImporter.importFile(osm, cs, Progress.NONE).graph();
                 double importS = (System.nanoTime() - t0) / 1e9;
                 TerrainParams p = params.withBbox(BBox.parse(NB_BOX));
                 Measured m = measure(() -> TerrainPreprocessor.run(roads, osm, List.of(dir.resolve(DataLocator.DEM)),

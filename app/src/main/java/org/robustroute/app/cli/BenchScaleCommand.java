@@ -128,7 +128,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
             params = params.withSpacing(spacing);
         }
         Path osm = dir.resolve(DataLocator.OSM);
-        Graph roads = OsmImporter.importFile(osm, RoadConfig.load(cs), Progress.NONE).graph();
+        Graph roads = OsmImporter.importFile(osm, cs, Progress.NONE).graph();
         Path out = tmp != null ? Files.createDirectories(tmp) : Files.createTempDirectory("robustroute-scale");
         for (double km2 : areas) {
             Path file = out.resolve(String.format(Locale.ROOT, "scale-%.0f.rrg", km2));

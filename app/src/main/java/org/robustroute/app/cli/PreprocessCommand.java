@@ -11,7 +11,6 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
-import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.terrain.Rasters;
 import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
@@ -99,7 +98,7 @@ public final class PreprocessCommand implements Callable<Integer> {
         }
         long t0 = System.nanoTime();
         ConsoleProgress progress = new ConsoleProgress(System.err);
-        ImportResult imported = OsmImporter.importFile(osm, RoadConfig.load(cs), progress);
+        ImportResult imported = OsmImporter.importFile(osm, cs, progress);
         progress.finishLine();
         TerrainPreprocessor.Outcome outcome = TerrainPreprocessor.run(imported.graph(), osm, dem, classes, params,
                 classPixel == null ? Double.NaN : classPixel, writeClasses,

@@ -29,7 +29,6 @@ import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.osm.OsmImporter;
-import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
@@ -226,7 +225,7 @@ public final class PreprocessWizard extends JDialog {
         summary.setText("");
         BackgroundTask.start("Preprocessing", p -> {
             p.update("importing roads from " + r.osm().getFileName(), -1, -1);
-            Graph roads = OsmImporter.importFile(r.osm(), RoadConfig.load(config), p).graph();
+            Graph roads = OsmImporter.importFile(r.osm(), config, p).graph();
             p.checkCancelled();
             TerrainParams params = TerrainParams.load(config).withSpacing(r.spacingM()).withBbox(r.bbox());
             TerrainMerger.MergeResult m = TerrainPreprocessor.run(roads, r.osm(), r.dem(), r.classes(), params,

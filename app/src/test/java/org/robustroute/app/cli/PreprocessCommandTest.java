@@ -10,6 +10,7 @@ import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphFile;
 import org.robustroute.graph.NodeKind;
+import org.robustroute.graph.Surface;
 import org.robustroute.terrain.GeoTiffWriter;
 
 /** {@code robustroute preprocess} end to end on a tiny OSM file and generated rasters. */
@@ -63,6 +64,33 @@ class PreprocessCommandTest {
 
     static CliRun.Run run(String... args) {
         return CliRun.run(args);
+    }
+
+    @Test
+    void theImportReadsTheSurfaceMappingOfTheConfigFolder() throws Exception {
+        // way 10 paved with cobblestone: asphalt in the packaged roads.yaml, gravel in the user's
+        Path osm = dir.resolve("cobbled.osm");
+        Files.writeString(osm, Files.readString(osm()).replace("<tag k='highway' v='residential'/>",
+                "<tag k='highway' v='residential'/><tag k='surface' v='cobblestone'/>"));
+        Path config = dir.resolve("my-config");
+        Files.createDirectories(config);
+        String roads = Files.readString(Path.of(System.getProperty("robustroute.root", ".."), "config", "roads.yaml"));
+        Files.writeString(config.resolve("roads.yaml"), roads.replace(" sett, cobblestone,", " sett,")
+                .replace("gravel:   [gravel,", "gravel:   [cobblestone, gravel,"));
+        Path out = dir.resolve("cobbled.rrg");
+        CliRun.Run r = run("preprocess", "--osm", osm.toString(), "--dem", dem().toString(), "--classes",
+                classes().toString(), "--spacing", "25", "--bbox", "11.5000,50.0000,11.5060,50.0035", "--out",
+                out.toString(), "--config", config.toString());
+        assertThat(r.exit()).as(r.err()).isZero();
+        Graph g = GraphFile.read(out);
+        int roadEdges = 0;
+        for (int e = 0; e < g.edgeCount(); e++) {
+            if (g.edgeKind(e) == EdgeKind.ROAD) {
+                assertThat(g.surface(e)).as("road edge %d", e).isEqualTo(Surface.GRAVEL);
+                roadEdges++;
+            }
+        }
+        assertThat(roadEdges).isPositive();
     }
 
     @Test
