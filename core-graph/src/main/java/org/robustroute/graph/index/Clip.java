@@ -85,22 +85,7 @@ final class Clip {
 
     /** One Liang-Barsky boundary: keeps the part of the parameter range where p * t <= q. */
     private static boolean clip(double p, double q, double[] t) {
-        if (p == 0) {
-            return q >= 0;
-        }
-        double r = q / p;
-        if (p < 0) {
-            if (r > t[1]) {
-                return false;
-            }
-            t[0] = Math.max(t[0], r);
-        } else {
-            if (r < t[0]) {
-                return false;
-            }
-            t[1] = Math.min(t[1], r);
-        }
-        return true;
+        return p == 0 ? q >= 0 : clip(p, q, q / p, t);
     }
 
     /** @return true when a point or segment of the edge's polyline lies in the box (lon as x, lat as y) */
