@@ -78,18 +78,27 @@ public final class LocationIndex {
         this.graph = graph;
         this.snapPoints = snapPoints;
         this.snapRadiusM = snapRadiusM;
-        BBox box = BBox.empty();
+        // the graph's node box, widened by the edges' inner points (plain minima and maxima: a BBox per point cost
+        // seconds on a large merged graph)
+        BBox nodes = graph.bounds();
+        double loLat = nodes.minLat();
+        double loLon = nodes.minLon();
+        double hiLat = nodes.maxLat();
+        double hiLon = nodes.maxLon();
         long segments = 0;
-        for (int n = 0; n < graph.nodeCount(); n++) {
-            box = box.extend(graph.lat(n), graph.lon(n));
-        }
         for (int e = 0; e < graph.edgeCount(); e++) {
             int pc = graph.pointCount(e);
             segments += pc - 1;
             for (int i = 1; i < pc - 1; i++) {
-                box = box.extend(graph.pointLat(e, i), graph.pointLon(e, i));
+                double lat = graph.pointLat(e, i);
+                double lon = graph.pointLon(e, i);
+                loLat = Math.min(loLat, lat);
+                hiLat = Math.max(hiLat, lat);
+                loLon = Math.min(loLon, lon);
+                hiLon = Math.max(hiLon, lon);
             }
         }
+        BBox box = new BBox(loLon, loLat, hiLon, hiLat);
         if (box.isEmpty()) {
             box = new BBox(0, 0, 0, 0);
         }
