@@ -51,6 +51,8 @@ public final class Graph {
     final int[] turnNodes;
     final int[] turnBase;
     private final BBox bounds;
+    /** Most edges leaving or entering one node. */
+    private final int maxDegree;
     /** Landmark distances for ALT, attached once after loading or building (before the graph is shared). */
     private volatile org.robustroute.graph.routing.Landmarks landmarks;
 
@@ -113,15 +115,36 @@ public final class Graph {
             maxLon = Math.max(maxLon, lon[i]);
         }
         this.bounds = lat.length == 0 ? BBox.empty() : new BBox(minLon, minLat, maxLon, maxLat);
+        int most = 0;
+        for (int n = 0; n < lat.length; n++) {
+            most = Math.max(most, Math.max(firstEdge[n + 1] - firstEdge[n], firstInEdge[n + 1] - firstInEdge[n]));
+        }
+        this.maxDegree = most;
     }
 
-    /** @return number of nodes */
+    /**
+     * @return number of node ids: arrays indexed by node are this long. Not every id need be a node
+     * ({@link #isNode}); {@link #liveNodeCount()} counts those that are.
+     */
     public int nodeCount() {
         return lat.length;
     }
 
-    /** @return number of directed edges */
+    /**
+     * @return number of edge ids: arrays indexed by edge are this long. Not every id need be an edge
+     * ({@link #isEdge}); {@link #liveEdgeCount()} counts those that are.
+     */
     public int edgeCount() {
+        return edgeTarget.length;
+    }
+
+    /** @return number of ids that are nodes */
+    public int liveNodeCount() {
+        return lat.length;
+    }
+
+    /** @return number of ids that are directed edges */
+    public int liveEdgeCount() {
         return edgeTarget.length;
     }
 
@@ -143,6 +166,58 @@ public final class Graph {
     /** @return what the node stands for */
     public NodeKind nodeKind(int node) {
         return NodeKind.of(nodeKind[node]);
+    }
+
+    /**
+     * @return the most edges that leave or enter any one node: the length a buffer for {@link #outEdges} and
+     * {@link #inEdges} needs
+     */
+    public int maxDegree() {
+        return maxDegree;
+    }
+
+    /**
+     * Lists the edges leaving a node, always in the same order.
+     *
+     * @param buf receives the edge ids; at least {@link #maxDegree()} long
+     * @return how many were written
+     */
+    public int outEdges(int node, int[] buf) {
+        int from = firstEdge[node];
+        int n = firstEdge[node + 1] - from;
+        for (int i = 0; i < n; i++) {
+            buf[i] = from + i;
+        }
+        return n;
+    }
+
+    /**
+     * Lists the edges entering a node, always in the same order.
+     *
+     * @param buf receives the edge ids; at least {@link #maxDegree()} long
+     * @return how many were written
+     */
+    public int inEdges(int node, int[] buf) {
+        int from = firstInEdge[node];
+        int n = firstInEdge[node + 1] - from;
+        System.arraycopy(inEdges, from, buf, 0, n);
+        return n;
+    }
+
+    /**
+     * @return true when the id is a node. Ids run from 0 to {@link #nodeCount()}; in a graph with an implicit
+     * terrain grid the ids of grid positions that hold no node (impassable or outside the DEM) are not nodes.
+     */
+    public boolean isNode(int node) {
+        return node >= 0 && node < lat.length;
+    }
+
+    /**
+     * @return true when the id is an edge. Ids run from 0 to {@link #edgeCount()}; in a graph with an implicit
+     * terrain grid the ids of neighbour directions that hold no edge are not edges.
+     */
+    public boolean isEdge(int edge) {
+        return edge >= 0 && edge < edgeTarget.length;
     }
 
     /** @return the first outgoing edge id of the node */
