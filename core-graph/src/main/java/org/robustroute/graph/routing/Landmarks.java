@@ -72,7 +72,9 @@ public final class Landmarks {
         int m = g.edgeCount();
         int[] bound = new int[m];
         for (int e = 0; e < m; e++) {
-            bound[e] = speeds.boundMs(g, e);
+            if (g.isEdge(e)) {
+                bound[e] = speeds.boundMs(g, e);
+            }
         }
         int[] chosen = choose(g, bound, count);
         int k = chosen.length;
@@ -131,8 +133,9 @@ public final class Landmarks {
         double cos = Math.cos(Math.toRadians(cLat));
         int centre = 0;
         double best = Double.POSITIVE_INFINITY;
+        int[] buf = new int[g.maxDegree()];
         for (int v = 0; v < n; v++) {
-            if (g.edgesFrom(v) == g.edgesFromEnd(v)) {
+            if (!g.isNode(v) || g.outEdges(v, buf) == 0) {
                 continue;
             }
             double dy = g.lat(v) - cLat;
@@ -149,7 +152,7 @@ public final class Landmarks {
         long[] far = new long[count];
         Arrays.fill(pick, -1);
         for (int v = 0; v < n; v++) {
-            if (from[v] == UNREACHABLE || to[v] == UNREACHABLE) {
+            if (!g.isNode(v) || from[v] == UNREACHABLE || to[v] == UNREACHABLE) {
                 continue;
             }
             double a = Math.atan2(g.lat(v) - cLat, (g.lon(v) - cLon) * cos);
@@ -171,6 +174,7 @@ public final class Landmarks {
         Arrays.fill(d, UNREACHABLE);
         boolean[] done = new boolean[n];
         MinHeap heap = new MinHeap();
+        int[] buf = new int[g.maxDegree()];
         d[origin] = 0;
         heap.push(0, origin);
         while (!heap.isEmpty()) {
@@ -181,12 +185,13 @@ public final class Landmarks {
             done[u] = true;
             int du = d[u];
             if (forward) {
-                for (int e = g.edgesFrom(u), end = g.edgesFromEnd(u); e < end; e++) {
+                for (int i = 0, deg = g.outEdges(u, buf); i < deg; i++) {
+                    int e = buf[i];
                     relax(d, done, heap, du, g.target(e), bound[e]);
                 }
             } else {
-                for (int i = g.inEdgesFrom(u), end = g.inEdgesFromEnd(u); i < end; i++) {
-                    int e = g.inEdge(i);
+                for (int i = 0, deg = g.inEdges(u, buf); i < deg; i++) {
+                    int e = buf[i];
                     relax(d, done, heap, du, g.source(e), bound[e]);
                 }
             }
@@ -242,6 +247,9 @@ public final class Landmarks {
         Graph g = w.graph();
         boolean ok = g.nodeCount() == nodeCount;
         for (int e = 0, m = g.edgeCount(); ok && e < m; e++) {
+            if (!g.isEdge(e)) {
+                continue;
+            }
             int b = speeds.boundMs(g, e);
             ok = b == 0 || w.weight(e) * 1000 >= b + 1;
         }
