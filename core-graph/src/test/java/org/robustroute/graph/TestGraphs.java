@@ -14,6 +14,18 @@ public final class TestGraphs {
     private TestGraphs() {
     }
 
+    /** @return the edges leaving the node, in the graph's order (a fresh array: for tests, not for searches) */
+    public static int[] outEdges(Graph g, int node) {
+        int[] buf = new int[g.maxDegree()];
+        return java.util.Arrays.copyOf(buf, g.outEdges(node, buf));
+    }
+
+    /** @return the edges entering the node, in the graph's order (a fresh array: for tests, not for searches) */
+    public static int[] inEdges(Graph g, int node) {
+        int[] buf = new int[g.maxDegree()];
+        return java.util.Arrays.copyOf(buf, g.inEdges(node, buf));
+    }
+
     /** A builder helper that places nodes at grid positions and adds road edges of a given speed. */
     public static final class Grid {
         public final GraphBuilder builder = new GraphBuilder();

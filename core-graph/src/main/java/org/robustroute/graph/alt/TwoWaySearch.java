@@ -24,6 +24,8 @@ final class TwoWaySearch {
     private final Graph graph;
     /** Edge costs read once from the (immutable) weighting: one memory access per relaxed edge instead of several. */
     private final double[] edgeWeight;
+    /** Receives the out- or in-edges of the node being settled. */
+    private final int[] edgeBuf;
     final Side fwd;
     final Side bwd;
     private double best;
@@ -99,10 +101,13 @@ final class TwoWaySearch {
         this.graph = weighting.graph();
         this.edgeWeight = new double[graph.edgeCount()];
         for (int e = 0; e < edgeWeight.length; e++) {
-            edgeWeight[e] = weighting.weight(e);
+            if (graph.isEdge(e)) {
+                edgeWeight[e] = weighting.weight(e);
+            }
         }
         fwd = new Side(graph.nodeCount(), false);
         bwd = new Side(graph.nodeCount(), true);
+        edgeBuf = new int[graph.maxDegree()];
     }
 
     /**
@@ -195,10 +200,10 @@ final class TwoWaySearch {
         s.settle(u);
         s.order.add(u);
         boolean backward = s.isBackward();
-        int from = backward ? graph.inEdgesFrom(u) : graph.edgesFrom(u);
-        int to = backward ? graph.inEdgesFromEnd(u) : graph.edgesFromEnd(u);
-        for (int i = from; i < to; i++) {
-            int e = backward ? graph.inEdge(i) : i;
+        int[] buf = edgeBuf;
+        int deg = backward ? graph.inEdges(u, buf) : graph.outEdges(u, buf);
+        for (int i = 0; i < deg; i++) {
+            int e = buf[i];
             int v = backward ? graph.source(e) : graph.target(e);
             if (s.isSettled(v)) {
                 continue;

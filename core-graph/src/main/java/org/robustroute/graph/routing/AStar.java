@@ -16,6 +16,8 @@ public class AStar implements RoutingAlgorithm {
     private final Weighting weighting;
     private final SearchSpace space;
     private final Heuristic fixedHeuristic;
+    /** Receives the out-edges of the node being settled. */
+    private final int[] edgeBuf;
     // the heuristic of each node once per query: a grid node is relabelled from several neighbours, and a landmark
     // bound costs two reads per landmark
     private double[] estimateCache;
@@ -35,6 +37,7 @@ public class AStar implements RoutingAlgorithm {
         this.graph = weighting.graph();
         this.space = new SearchSpace(graph.nodeCount());
         this.fixedHeuristic = heuristic;
+        this.edgeBuf = new int[graph.maxDegree()];
     }
 
     /** @return true when the heuristic costs more than a cache lookup, so each node's estimate is kept per query */
@@ -78,6 +81,7 @@ public class AStar implements RoutingAlgorithm {
             }
         }
         int[] targets = ends.targetNodes();
+        int[] buf = edgeBuf;
         while (!s.heap.isEmpty()) {
             if (s.heap.peekKey() >= best) {
                 break;
@@ -97,7 +101,8 @@ public class AStar implements RoutingAlgorithm {
                     }
                 }
             }
-            for (int e = graph.edgesFrom(u), end = graph.edgesFromEnd(u); e < end; e++) {
+            for (int k = 0, deg = graph.outEdges(u, buf); k < deg; k++) {
+                int e = buf[k];
                 int v = graph.target(e);
                 if (s.isSettled(v)) {
                     continue;

@@ -29,6 +29,8 @@ public class BidirectionalAStar implements RoutingAlgorithm {
     private double[] potentialCache;
     private int[] potentialStamp;
     private int stamp;
+    /** Receives the out- or in-edges of the node being settled. */
+    private final int[] edgeBuf;
 
     public BidirectionalAStar(Weighting weighting) {
         this(weighting, true);
@@ -49,6 +51,9 @@ public class BidirectionalAStar implements RoutingAlgorithm {
         uy = new double[n];
         uz = new double[n];
         for (int i = 0; i < n; i++) {
+            if (!graph.isNode(i)) {
+                continue;
+            }
             double la = Math.toRadians(graph.lat(i));
             double lo = Math.toRadians(graph.lon(i));
             ux[i] = Math.cos(la) * Math.cos(lo);
@@ -60,6 +65,7 @@ public class BidirectionalAStar implements RoutingAlgorithm {
                 * GeoMath.MEAN_RADIUS_M * weighting.minWeightPerMetre();
         this.potentialCache = new double[n];
         this.potentialStamp = new int[n];
+        this.edgeBuf = new int[graph.maxDegree()];
     }
 
     /** @return a consistent lower bound of the cost between the node and the nearest of the others */
@@ -148,8 +154,10 @@ public class BidirectionalAStar implements RoutingAlgorithm {
             }
             s.settle(u);
             double du = s.weight[u];
+            int[] buf = edgeBuf;
             if (forward) {
-                for (int e = graph.edgesFrom(u), end = graph.edgesFromEnd(u); e < end; e++) {
+                for (int k = 0, deg = graph.outEdges(u, buf); k < deg; k++) {
+                    int e = buf[k];
                     int v = graph.target(e);
                     double total = relax(s, other, u, du, v, e, forward);
                     if (total < best) {
@@ -158,8 +166,8 @@ public class BidirectionalAStar implements RoutingAlgorithm {
                     }
                 }
             } else {
-                for (int i = graph.inEdgesFrom(u), end = graph.inEdgesFromEnd(u); i < end; i++) {
-                    int e = graph.inEdge(i);
+                for (int k = 0, deg = graph.inEdges(u, buf); k < deg; k++) {
+                    int e = buf[k];
                     int v = graph.source(e);
                     double total = relax(s, other, u, du, v, e, forward);
                     if (total < best) {

@@ -36,6 +36,7 @@ public final class ShortestPathTree {
         java.util.Arrays.fill(parentEdge, -1);
         settled = new boolean[n];
         MinHeap heap = new MinHeap();
+        int[] buf = new int[graph.maxDegree()];
         for (int i = 0; i < roots.length; i++) {
             if (rootCosts[i] < weight[roots[i]]) {
                 weight[roots[i]] = rootCosts[i];
@@ -53,10 +54,9 @@ public final class ShortestPathTree {
             settled[u] = true;
             settledCount++;
             double du = weight[u];
-            int from = backward ? graph.inEdgesFrom(u) : graph.edgesFrom(u);
-            int to = backward ? graph.inEdgesFromEnd(u) : graph.edgesFromEnd(u);
-            for (int i = from; i < to; i++) {
-                int e = backward ? graph.inEdge(i) : i;
+            int deg = backward ? graph.inEdges(u, buf) : graph.outEdges(u, buf);
+            for (int i = 0; i < deg; i++) {
+                int e = buf[i];
                 int v = backward ? graph.source(e) : graph.target(e);
                 if (settled[v]) {
                     continue;

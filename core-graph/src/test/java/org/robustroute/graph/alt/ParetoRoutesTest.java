@@ -272,13 +272,13 @@ class ParetoRoutesTest {
             for (int q = 0; q < 5; q++) {
                 int s = r.nextInt(g.nodeCount());
                 int t = r.nextInt(g.nodeCount());
-                if (s == t || g.edgesFrom(s) == g.edgesFromEnd(s) || g.edgesFrom(t) == g.edgesFromEnd(t)) {
+                if (s == t || TestGraphs.outEdges(g, s).length == 0 || TestGraphs.outEdges(g, t).length == 0) {
                     continue;
                 }
                 List<double[]> all = new ArrayList<>();
                 paths(g, w, s, t, new boolean[g.nodeCount()], 0, 0, all);
-                List<ParetoRoute> front = pareto.front(Snap.atSource(g, g.edgesFrom(s)),
-                        Snap.atSource(g, g.edgesFrom(t)));
+                List<ParetoRoute> front = pareto.front(Snap.atSource(g, TestGraphs.outEdges(g, s)[0]),
+                        Snap.atSource(g, TestGraphs.outEdges(g, t)[0]));
                 if (all.isEmpty()) {
                     assertThat(front).isEmpty();
                     continue;
@@ -312,7 +312,7 @@ class ParetoRoutesTest {
             return;
         }
         onPath[u] = true;
-        for (int e = g.edgesFrom(u); e < g.edgesFromEnd(u); e++) {
+        for (int e : TestGraphs.outEdges(g, u)) {
             int v = g.target(e);
             if (!onPath[v]) {
                 paths(g, w, v, t, onPath, time + w.weight(e), risk + w.risk(e), out);

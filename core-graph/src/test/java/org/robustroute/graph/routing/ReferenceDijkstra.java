@@ -19,6 +19,7 @@ public final class ReferenceDijkstra {
         boolean[] done = new boolean[g.nodeCount()];
         Arrays.fill(d, Double.POSITIVE_INFINITY);
         d[s] = 0;
+        int[] out = new int[g.maxDegree()];
         while (true) {
             int u = -1;
             for (int i = 0; i < d.length; i++) {
@@ -33,7 +34,8 @@ public final class ReferenceDijkstra {
                 return d[u];
             }
             done[u] = true;
-            for (int e = g.edgesFrom(u); e < g.edgesFromEnd(u); e++) {
+            for (int k = 0, deg = g.outEdges(u, out); k < deg; k++) {
+                int e = out[k];
                 d[g.target(e)] = Math.min(d[g.target(e)], d[u] + w.weight(e));
             }
         }
