@@ -3,9 +3,15 @@ package org.robustroute.graph;
 /**
  * Strongly connected components of a graph's directed edges (Tarjan's algorithm, iterative: road graphs of a
  * country have millions of nodes, far too deep for recursion). Components are numbered in the order Tarjan
- * completes them.
+ * completes them. Ids that are no node of the graph ({@link Graph#isNode}) belong to no component.
  */
 public final class StronglyConnectedComponents {
+    /**
+     * The component of an id that is no node (an empty position of an implicit terrain grid): not a component id,
+     * so never counted, never the largest and never in {@link #largestMask()}.
+     */
+    public static final int NOT_A_NODE = -1;
+
     private final int[] component;
     private final int[] size;
 
@@ -25,28 +31,38 @@ public final class StronglyConnectedComponents {
         int[] index = new int[n];
         int[] low = new int[n];
         int[] comp = new int[n];
-        int[] nextEdge = new int[n];
         boolean[] onStack = new boolean[n];
         int[] stack = new int[n];
+        // the depth-first call stack: per frame its node and the position in the node's out-edge list to go on from;
+        // the list of the frame on top is kept in list (listed again on returning to a frame: twice per tree edge)
         int[] call = new int[n];
+        int[] nextPos = new int[n];
+        int[] list = new int[g.maxDegree()];
         java.util.Arrays.fill(index, -1);
+        java.util.Arrays.fill(comp, NOT_A_NODE);
         int sp = 0;
         int counter = 0;
         org.robustroute.graph.util.IntList sizes = new org.robustroute.graph.util.IntList();
+        int listed = -1;
+        int listLength = 0;
         for (int root = 0; root < n; root++) {
-            if (index[root] >= 0) {
+            if (index[root] >= 0 || !g.isNode(root)) {
                 continue;
             }
             int cp = 0;
             index[root] = low[root] = counter++;
             stack[sp++] = root;
             onStack[root] = true;
-            nextEdge[root] = g.edgesFrom(root);
-            call[cp++] = root;
+            call[cp] = root;
+            nextPos[cp++] = 0;
             while (cp > 0) {
                 int v = call[cp - 1];
-                if (nextEdge[v] < g.edgesFromEnd(v)) {
-                    int edge = nextEdge[v]++;
+                if (listed != v) {
+                    listLength = g.outEdges(v, list);
+                    listed = v;
+                }
+                if (nextPos[cp - 1] < listLength) {
+                    int edge = list[nextPos[cp - 1]++];
                     if (!edgeUsable.test(edge)) {
                         continue;
                     }
@@ -55,8 +71,8 @@ public final class StronglyConnectedComponents {
                         index[w] = low[w] = counter++;
                         stack[sp++] = w;
                         onStack[w] = true;
-                        nextEdge[w] = g.edgesFrom(w);
-                        call[cp++] = w;
+                        call[cp] = w;
+                        nextPos[cp++] = 0;
                     } else if (onStack[w] && index[w] < low[v]) {
                         low[v] = index[w];
                     }
@@ -86,12 +102,12 @@ public final class StronglyConnectedComponents {
         return new StronglyConnectedComponents(comp, sizes.toArray());
     }
 
-    /** @return number of components */
+    /** @return number of components (ids that are no node form none) */
     public int count() {
         return size.length;
     }
 
-    /** @return the component id of the node */
+    /** @return the component id of the node; {@link #NOT_A_NODE} for an id that is no node of the graph */
     public int component(int node) {
         return component[node];
     }
@@ -120,7 +136,7 @@ public final class StronglyConnectedComponents {
         int best = largest();
         boolean[] keep = new boolean[component.length];
         for (int i = 0; i < keep.length; i++) {
-            keep[i] = component[i] == best;
+            keep[i] = best >= 0 && component[i] == best;
         }
         return keep;
     }

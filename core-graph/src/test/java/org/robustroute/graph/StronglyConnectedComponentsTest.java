@@ -92,7 +92,7 @@ class StronglyConnectedComponentsTest {
         q.add(s);
         while (!q.isEmpty()) {
             int v = q.poll();
-            for (int e = g.edgesFrom(v); e < g.edgesFromEnd(v); e++) {
+            for (int e : TestGraphs.outEdges(g, v)) {
                 int w = g.target(e);
                 if (!seen[w]) {
                     seen[w] = true;
