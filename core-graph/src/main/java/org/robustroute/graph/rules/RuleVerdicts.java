@@ -58,6 +58,9 @@ public final class RuleVerdicts {
                 .of(graph, e -> withoutTurns[graph.ruleId(e)] != CLOSED).largestMask();
         boolean[] main = junctionsIn(largest);
         for (int e = 0; e < graph.edgeCount(); e++) {
+            if (!graph.isEdge(e)) {
+                continue;
+            }
             if (!main[graph.baseNode(graph.source(e))] || !main[graph.baseNode(graph.target(e))]) {
                 out.set(e);
             }
@@ -76,7 +79,9 @@ public final class RuleVerdicts {
     private boolean[] junctionsIn(boolean[] mask) {
         boolean[] main = new boolean[mask.length];
         for (int n = 0; n < mask.length; n++) {
-            main[graph.baseNode(n)] |= mask[n];
+            if (graph.isNode(n)) {
+                main[graph.baseNode(n)] |= mask[n];
+            }
         }
         return main;
     }
@@ -84,7 +89,7 @@ public final class RuleVerdicts {
     private boolean allJunctionsIn(boolean[] mask) {
         boolean[] main = junctionsIn(mask);
         for (int n = 0; n < main.length; n++) {
-            if (graph.baseNode(n) == n && !main[n]) {
+            if (graph.isNode(n) && graph.baseNode(n) == n && !main[n]) {
                 return false;
             }
         }

@@ -47,7 +47,7 @@ public final class RulesWeighting implements Weighting {
         Graph g = graph();
         BitSet open = new BitSet();
         for (int e = 0; e < g.edgeCount(); e++) {
-            if (verdicts.verdict(e) == RuleVerdicts.DESTINATION) {
+            if (g.isEdge(e) && verdicts.verdict(e) == RuleVerdicts.DESTINATION) {
                 open.set(e);
             }
         }
@@ -79,12 +79,13 @@ public final class RulesWeighting implements Weighting {
             }
         }
         // spread over destination-only edges meeting at a node, in either direction
+        int[] buf = new int[g.maxDegree()];
         while (!queue.isEmpty()) {
             int e = queue.poll();
             for (int node : new int[]{g.baseNode(g.source(e)), g.baseNode(g.target(e))}) {
-                spread(verdicts, node, open, queue);
+                spread(verdicts, node, open, queue, buf);
                 for (int c : g.turnCopies(node)) {
-                    spread(verdicts, c, open, queue);
+                    spread(verdicts, c, open, queue, buf);
                 }
             }
         }
@@ -100,16 +101,18 @@ public final class RulesWeighting implements Weighting {
         }
     }
 
-    private static void spread(RuleVerdicts verdicts, int node, BitSet open, ArrayDeque<Integer> queue) {
+    /** Opens the node's destination-only out- and in-edges; buf is at least the graph's maxDegree long. */
+    private static void spread(RuleVerdicts verdicts, int node, BitSet open, ArrayDeque<Integer> queue, int[] buf) {
         Graph g = verdicts.graph();
-        for (int f = g.edgesFrom(node); f < g.edgesFromEnd(node); f++) {
+        for (int k = 0, deg = g.outEdges(node, buf); k < deg; k++) {
+            int f = buf[k];
             if (verdicts.verdict(f) == RuleVerdicts.DESTINATION && !open.get(f)) {
                 open.set(f);
                 queue.add(f);
             }
         }
-        for (int i = g.inEdgesFrom(node); i < g.inEdgesFromEnd(node); i++) {
-            int f = g.inEdge(i);
+        for (int k = 0, deg = g.inEdges(node, buf); k < deg; k++) {
+            int f = buf[k];
             if (verdicts.verdict(f) == RuleVerdicts.DESTINATION && !open.get(f)) {
                 open.set(f);
                 queue.add(f);

@@ -71,13 +71,18 @@ public final class TurnExpansion {
         if (g.turnCopyCount() > 0) {
             throw new IllegalArgumentException("the graph is already turn-expanded");
         }
+        // the expansion rebuilds the graph id for id in a GraphBuilder, which keeps ids only where every id is used
+        if (g.liveNodeCount() != g.nodeCount() || g.liveEdgeCount() != g.edgeCount()) {
+            throw new IllegalArgumentException("turn bans are applied to the road graph, before terrain is merged in;"
+                    + " this graph has ids that are no node or edge");
+        }
         return new TurnExpansion(g, bans, rules).build();
     }
 
     private void check(TurnBan b) {
         int[] e = b.edges();
         for (int i = 0; i < e.length; i++) {
-            if (e[i] < 0 || e[i] >= g.edgeCount()) {
+            if (!g.isEdge(e[i])) {
                 throw new IllegalArgumentException("turn ban refers to edge " + e[i] + ", which does not exist");
             }
             if (i > 0 && g.source(e[i]) != g.target(e[i - 1])) {
@@ -100,16 +105,17 @@ public final class TurnExpansion {
             b.markTurnCopy(copy[s], v);
         }
         EdgeAttributes a = new EdgeAttributes();
+        int[] out = new int[g.maxDegree()];
         for (int v = 0; v < n; v++) {
-            for (int e = g.edgesFrom(v); e < g.edgesFromEnd(v); e++) {
-                emit(b, a, v, new int[0], e, copy);
+            for (int k = 0, deg = g.outEdges(v, out); k < deg; k++) {
+                emit(b, a, v, new int[0], out[k], copy);
             }
         }
         for (int s = 0; s < copy.length; s++) {
             int[] seq = stateSeq.get(s);
             int v = g.target(seq[seq.length - 1]);
-            for (int e = g.edgesFrom(v); e < g.edgesFromEnd(v); e++) {
-                emit(b, a, copy[s], seq, e, copy);
+            for (int k = 0, deg = g.outEdges(v, out); k < deg; k++) {
+                emit(b, a, copy[s], seq, out[k], copy);
             }
         }
         b.metadata().putAll(g.metadata());

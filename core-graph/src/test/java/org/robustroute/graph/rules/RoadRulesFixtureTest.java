@@ -11,6 +11,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.ShortestWeighting;
 import org.robustroute.graph.StronglyConnectedComponents;
+import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.osm.ImportResult;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
@@ -260,7 +261,7 @@ class RoadRulesFixtureTest {
     }
 
     static int edgeOf(Graph g, long way, int from) {
-        for (int e = g.edgesFrom(from); e < g.edgesFromEnd(from); e++) {
+        for (int e : TestGraphs.outEdges(g, from)) {
             if (g.osmWayId(e) == way) {
                 return e;
             }

@@ -144,11 +144,10 @@ class TurnRestrictionPropertyTest {
             seq[0] = r.nextInt(g.edgeCount());
             boolean ok = true;
             for (int j = 1; j < len && ok; j++) {
-                int v = g.target(seq[j - 1]);
-                int deg = g.edgesFromEnd(v) - g.edgesFrom(v);
-                ok = deg > 0;
+                int[] out = TestGraphs.outEdges(g, g.target(seq[j - 1]));
+                ok = out.length > 0;
                 if (ok) {
-                    seq[j] = g.edgesFrom(v) + r.nextInt(deg);
+                    seq[j] = out[r.nextInt(out.length)];
                 }
             }
             if (ok) {
@@ -199,7 +198,7 @@ class TurnRestrictionPropertyTest {
             if (v == t) {
                 return d;
             }
-            for (int f = g.edgesFrom(v); f < g.edgesFromEnd(v); f++) {
+            for (int f : TestGraphs.outEdges(g, v)) {
                 List<Integer> seq = new ArrayList<>(state.subList(1, state.size()));
                 seq.add(f);
                 if (endsWithBan(seq, banned)) {
@@ -307,10 +306,10 @@ class TurnRestrictionPropertyTest {
                         assertThat(drivesNoBan(x, p, binding)).as(what).isTrue();
                         checked++;
                     }
-                    if (s != t && g.edgesFrom(s) < g.edgesFromEnd(s) && g.edgesFrom(t) < g.edgesFromEnd(t)) {
+                    if (s != t && TestGraphs.outEdges(g, s).length > 0 && TestGraphs.outEdges(g, t).length > 0) {
                         // the Pareto front and via points run through the router: every route keeps the bans
-                        Snap a = Snap.atSource(x, x.edgesFrom(s));
-                        Snap b = Snap.atSource(x, x.edgesFrom(t));
+                        Snap a = Snap.atSource(x, TestGraphs.outEdges(x, s)[0]);
+                        Snap b = Snap.atSource(x, TestGraphs.outEdges(x, t)[0]);
                         for (ParetoRoute pr : new ParetoRoutes(new Risky(w)).front(a, b)) {
                             assertThat(drivesNoBan(x, pr.path(), binding)).as("Pareto route, round %d", round).isTrue();
                         }
