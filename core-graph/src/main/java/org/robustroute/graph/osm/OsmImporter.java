@@ -110,8 +110,8 @@ public final class OsmImporter {
         kept.putMetadata(RuleCounts.PREFIX + "turn_bans", Integer.toString(resolver.bans().size()));
         Graph graph = TurnExpansion.apply(kept.build(), resolver.bans(), table);
         ImportReport report = new ImportReport(osm.getFileName().toString(), reader.format(), reader.waysRead(),
-                reader.roadWaysKept(), graph.nodeCount(), graph.edgeCount(), full.nodeCount() - connected.nodeCount(),
-                full.edgeCount() - connected.edgeCount(), warnings.count(), warnings.first(),
+                reader.roadWaysKept(), graph.liveNodeCount(), graph.liveEdgeCount(),
+                full.liveNodeCount() - connected.liveNodeCount(), full.liveEdgeCount() - connected.liveEdgeCount(), warnings.count(), warnings.first(),
                 (System.nanoTime() - t0) / 1e9, RuleCounts.lines(graph.metadata()));
         return new ImportResult(graph, report);
     }

@@ -38,6 +38,9 @@ final class RestrictionResolver {
     private final ImportWarnings warnings;
     private final Map<Long, IntList> wayEdges = new HashMap<>();
     private final List<TurnBan> bans = new ArrayList<>();
+    /** Receive a node's out- and in-edges (two: the barrier bans pair every in-edge with every out-edge). */
+    private final int[] outBuf;
+    private final int[] inBuf;
 
     RestrictionResolver(Graph g, RoadRules.Builder table, AccessConfig config, RuleCounts counts,
                         ImportWarnings warnings) {
@@ -46,7 +49,12 @@ final class RestrictionResolver {
         this.config = config;
         this.counts = counts;
         this.warnings = warnings;
+        this.outBuf = new int[g.maxDegree()];
+        this.inBuf = new int[g.maxDegree()];
         for (int e = 0; e < g.edgeCount(); e++) {
+            if (!g.isEdge(e)) {
+                continue;
+            }
             wayEdges.computeIfAbsent(g.osmWayId(e), k -> new IntList()).add(e);
         }
     }
@@ -95,7 +103,8 @@ final class RestrictionResolver {
                     continue;
                 }
                 if (r.only()) {
-                    for (int f = g.edgesFrom(via); f < g.edgesFromEnd(via); f++) {
+                    for (int k = 0, deg = g.outEdges(via, outBuf); k < deg; k++) {
+                        int f = outBuf[k];
                         if (!r.to().contains(g.osmWayId(f))) {
                             bans.add(new TurnBan(new int[]{e, f}, items));
                         }
@@ -132,8 +141,12 @@ final class RestrictionResolver {
     private void follow(RestrictionRelation r, Set<Long> via, List<Integer> path, Set<Integer> seen,
                         List<RoadRules.Item> items) {
         int at = g.target(path.get(path.size() - 1));
+        // one list per level of the recursion: the loop below goes deeper while it runs over this one
+        int[] out = new int[g.maxDegree()];
+        int deg = g.outEdges(at, out);
         if (path.size() > 1 && usesAll(path, via)) {
-            for (int f = g.edgesFrom(at); f < g.edgesFromEnd(at); f++) {
+            for (int k = 0; k < deg; k++) {
+                int f = out[k];
                 boolean isTo = r.to().contains(g.osmWayId(f));
                 if (isTo != r.only() && !via.contains(g.osmWayId(f))) {
                     int[] seq = new int[path.size() + 1];
@@ -148,7 +161,8 @@ final class RestrictionResolver {
         if (path.size() > MAX_VIA_EDGES) {
             return;
         }
-        for (int f = g.edgesFrom(at); f < g.edgesFromEnd(at); f++) {
+        for (int k = 0; k < deg; k++) {
+            int f = out[k];
             if (via.contains(g.osmWayId(f)) && !seen.contains(g.target(f))) {
                 seen.add(g.target(f));
                 path.add(f);
@@ -170,9 +184,11 @@ final class RestrictionResolver {
     /** Bans driving through a barrier node for the vehicles its items bind; turning round stays allowed. */
     void barrier(int node, List<RoadRules.Item> items) {
         int before = bans.size();
-        for (int i = g.inEdgesFrom(node); i < g.inEdgesFromEnd(node); i++) {
-            int e = g.inEdge(i);
-            for (int f = g.edgesFrom(node); f < g.edgesFromEnd(node); f++) {
+        int outDeg = g.outEdges(node, outBuf);
+        for (int i = 0, inDeg = g.inEdges(node, inBuf); i < inDeg; i++) {
+            int e = inBuf[i];
+            for (int k = 0; k < outDeg; k++) {
+                int f = outBuf[k];
                 boolean back = g.target(f) == g.source(e) && g.osmWayId(f) == g.osmWayId(e);
                 if (!back) {
                     bans.add(new TurnBan(new int[]{e, f}, items));

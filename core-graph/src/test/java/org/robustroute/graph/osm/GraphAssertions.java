@@ -3,6 +3,7 @@ package org.robustroute.graph.osm;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import org.robustroute.graph.Graph;
+import org.robustroute.graph.TestGraphs;
 
 /** Compares two graphs array by array through the public accessors, floating point values bit for bit. */
 final class GraphAssertions {
@@ -24,13 +25,10 @@ final class GraphAssertions {
             assertThat(Float.floatToIntBits(a.elevation(n))).as("elevation of node %d", n)
                     .isEqualTo(Float.floatToIntBits(b.elevation(n)));
             assertThat(a.nodeKind(n)).as("kind of node %d", n).isEqualTo(b.nodeKind(n));
-            assertThat(a.edgesFrom(n)).as("first edge of node %d", n).isEqualTo(b.edgesFrom(n));
-            assertThat(a.edgesFromEnd(n)).as("edge end of node %d", n).isEqualTo(b.edgesFromEnd(n));
-            assertThat(a.inEdgesFrom(n)).as("first in-edge of node %d", n).isEqualTo(b.inEdgesFrom(n));
-            assertThat(a.inEdgesFromEnd(n)).as("in-edge end of node %d", n).isEqualTo(b.inEdgesFromEnd(n));
+            assertThat(TestGraphs.outEdges(a, n)).as("out-edges of node %d", n).isEqualTo(TestGraphs.outEdges(b, n));
+            assertThat(TestGraphs.inEdges(a, n)).as("in-edges of node %d", n).isEqualTo(TestGraphs.inEdges(b, n));
         }
         for (int e = 0; e < a.edgeCount(); e++) {
-            assertThat(a.inEdge(e)).as("in-edge index %d", e).isEqualTo(b.inEdge(e));
             assertThat(a.source(e)).as("source of edge %d", e).isEqualTo(b.source(e));
             assertThat(a.target(e)).as("target of edge %d", e).isEqualTo(b.target(e));
             assertThat(Double.doubleToLongBits(a.length(e))).as("length of edge %d", e)

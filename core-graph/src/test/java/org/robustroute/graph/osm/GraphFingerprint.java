@@ -40,12 +40,23 @@ final class GraphFingerprint {
         rep.rules().forEach(f::s);
         Graph g = result.graph();
         f.i(g.nodeCount()).i(g.edgeCount());
+        // an import's graph lists a node's edges as consecutive ids: hashed as the ranges (first, end) and the
+        // reverse index (the in-lists one after the other) they form, so the fingerprints stay those pinned
+        int[] list = new int[g.maxDegree()];
+        int[] reverseIndex = new int[g.edgeCount()];
+        int out = 0;
+        int in = 0;
         for (int n = 0; n < g.nodeCount(); n++) {
-            f.d(g.lat(n)).d(g.lon(n)).fl(g.elevation(n)).i(g.nodeKind(n).ordinal()).i(g.edgesFrom(n))
-                    .i(g.edgesFromEnd(n)).i(g.inEdgesFrom(n)).i(g.inEdgesFromEnd(n));
+            int outDeg = g.outEdges(n, list);
+            int inDeg = g.inEdges(n, list);
+            System.arraycopy(list, 0, reverseIndex, in, inDeg);
+            f.d(g.lat(n)).d(g.lon(n)).fl(g.elevation(n)).i(g.nodeKind(n).ordinal()).i(out).i(out + outDeg).i(in)
+                    .i(in + inDeg);
+            out += outDeg;
+            in += inDeg;
         }
         for (int e = 0; e < g.edgeCount(); e++) {
-            f.i(g.inEdge(e)).i(g.source(e)).i(g.target(e)).d(g.length(e)).i(g.edgeKind(e).ordinal())
+            f.i(reverseIndex[e]).i(g.source(e)).i(g.target(e)).d(g.length(e)).i(g.edgeKind(e).ordinal())
                     .i(g.roadClass(e).ordinal()).i(g.surface(e).ordinal()).fl(g.speedKmh(e)).fl(g.grade(e))
                     .fl(g.crossSlope(e)).i(g.landClass(e)).i(g.flags(e)).l(g.osmWayId(e)).s(g.name(e))
                     .i(g.ruleId(e)).i(g.pointCount(e));

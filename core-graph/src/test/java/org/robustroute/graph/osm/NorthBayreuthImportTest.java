@@ -13,6 +13,7 @@ import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.StronglyConnectedComponents;
+import org.robustroute.graph.TestGraphs;
 
 /** Imports the real North Bayreuth extract (../shared/data) and pins what comes out. */
 class NorthBayreuthImportTest {
@@ -100,7 +101,7 @@ class NorthBayreuthImportTest {
         for (int n = 0; n < g.nodeCount(); n++) {
             if (!largest[n]) {
                 // every edge into it starts a turn ban, so it is entered only as one of its turn-state copies
-                assertThat(g.inEdgesFromEnd(n) - g.inEdgesFrom(n)).as("in-degree of node %d", n).isZero();
+                assertThat(TestGraphs.inEdges(g, n).length).as("in-degree of node %d", n).isZero();
                 assertThat(g.turnCopies(n)).as("copies of node %d", n).isNotEmpty();
                 startOnly++;
             }
