@@ -87,6 +87,9 @@ public final class LocationIndex {
         double hiLon = nodes.maxLon();
         long segments = 0;
         for (int e = 0; e < graph.edgeCount(); e++) {
+            if (!graph.isEdge(e)) {
+                continue;
+            }
             int pc = graph.pointCount(e);
             segments += pc - 1;
             for (int i = 1; i < pc - 1; i++) {
@@ -127,54 +130,59 @@ public final class LocationIndex {
         int[] windows = snapPoints == null ? null : snapWindows();
         boolean[] covered = windows == null ? null : covered(windows);
         int[] near = windows == null ? null : nearWindows(windows);
-        int indexed = near == null ? graph.edgeCount() : near.length;
         int[] last = new int[cells];
         int[] counts = new int[cells + 1];
-        Arrays.fill(last, -1);
-        for (int k = 0; k < indexed; k++) {
-            final int edge = near == null ? k : near[k];
-            forEachCellOf(edge, c -> {
-                if (last[c] != edge && (covered == null || covered[c])) {
-                    last[c] = edge;
-                    counts[c + 1]++;
-                }
-            });
-        }
+        forEachEdgeCell(near, covered, last, (c, edge) -> counts[c + 1]++);
         for (int c = 0; c < cells; c++) {
             counts[c + 1] += counts[c];
         }
         this.edgeCellStart = counts;
-        this.edgeCellIds = new int[counts[cells]];
+        int[] ids = new int[counts[cells]];
+        this.edgeCellIds = ids;
         int[] fill = Arrays.copyOf(counts, cells);
+        forEachEdgeCell(near, covered, last, (c, edge) -> ids[fill[c]++] = edge);
+
+        int[] nodeStart = new int[cells + 1];
+        this.nodeCellStart = nodeStart;
+        forEachNodeCell(covered, (c, n) -> nodeStart[c + 1]++);
+        for (int c = 0; c < cells; c++) {
+            nodeStart[c + 1] += nodeStart[c];
+        }
+        int[] nodeIds = new int[nodeStart[cells]];
+        this.nodeCellIds = nodeIds;
+        int[] nodeFill = Arrays.copyOf(nodeStart, cells);
+        forEachNodeCell(covered, (c, n) -> nodeIds[nodeFill[c]++] = n);
+    }
+
+    /** Calls the action with each node and its cell, where that cell is covered. */
+    private void forEachNodeCell(boolean[] covered, CellAction action) {
+        for (int n = 0; n < graph.nodeCount(); n++) {
+            int c = graph.isNode(n) ? cellOf(graph.lat(n), graph.lon(n)) : -1;
+            if (c >= 0 && (covered == null || covered[c])) {
+                action.accept(c, n);
+            }
+        }
+    }
+
+    /** Calls the action once per indexed edge and covered cell its polyline crosses; last is scratch, cells long. */
+    private void forEachEdgeCell(int[] near, boolean[] covered, int[] last, CellAction action) {
         Arrays.fill(last, -1);
+        int indexed = near == null ? graph.edgeCount() : near.length;
         for (int k = 0; k < indexed; k++) {
             final int edge = near == null ? k : near[k];
-            forEachCellOf(edge, c -> {
-                if (last[c] != edge && (covered == null || covered[c])) {
-                    last[c] = edge;
-                    edgeCellIds[fill[c]++] = edge;
-                }
-            });
+            if (graph.isEdge(edge)) {
+                forEachCellOf(edge, c -> {
+                    if (last[c] != edge && (covered == null || covered[c])) {
+                        last[c] = edge;
+                        action.accept(c, edge);
+                    }
+                });
+            }
         }
+    }
 
-        this.nodeCellStart = new int[cells + 1];
-        for (int n = 0; n < graph.nodeCount(); n++) {
-            int c = cellOf(graph.lat(n), graph.lon(n));
-            if (covered == null || covered[c]) {
-                nodeCellStart[c + 1]++;
-            }
-        }
-        for (int c = 0; c < cells; c++) {
-            nodeCellStart[c + 1] += nodeCellStart[c];
-        }
-        this.nodeCellIds = new int[nodeCellStart[cells]];
-        int[] nodeFill = Arrays.copyOf(nodeCellStart, cells);
-        for (int n = 0; n < graph.nodeCount(); n++) {
-            int c = cellOf(graph.lat(n), graph.lon(n));
-            if (covered == null || covered[c]) {
-                nodeCellIds[nodeFill[c]++] = n;
-            }
-        }
+    private interface CellAction {
+        void accept(int cell, int id);
     }
 
     /**
@@ -216,11 +224,16 @@ public final class LocationIndex {
         int[] cx = new int[graph.nodeCount()];
         int[] cy = new int[graph.nodeCount()];
         for (int n = 0; n < cx.length; n++) {
-            cx[n] = clampX((int) Math.floor(u(graph.lon(n))));
-            cy[n] = clampY((int) Math.floor(v(graph.lat(n))));
+            if (graph.isNode(n)) {
+                cx[n] = clampX((int) Math.floor(u(graph.lon(n))));
+                cy[n] = clampY((int) Math.floor(v(graph.lat(n))));
+            }
         }
         IntList near = new IntList();
         for (int e = 0; e < graph.edgeCount(); e++) {
+            if (!graph.isEdge(e)) {
+                continue;
+            }
             boolean hit;
             if (graph.pointCount(e) == 2) {
                 int s = graph.source(e);
