@@ -92,10 +92,15 @@ public final class FuzzChecks {
      */
     public static void assertSaneGraph(Graph g) {
         for (int v = 0; v < g.nodeCount(); v++) {
-            assertOnEarth(g.lat(v), g.lon(v), "node " + v);
+            if (g.isNode(v)) {
+                assertOnEarth(g.lat(v), g.lon(v), "node " + v);
+            }
         }
         for (int e = 0; e < g.edgeCount(); e++) {
-            if (g.source(e) < 0 || g.source(e) >= g.nodeCount() || g.target(e) < 0 || g.target(e) >= g.nodeCount()) {
+            if (!g.isEdge(e)) {
+                continue;
+            }
+            if (!g.isNode(g.source(e)) || !g.isNode(g.target(e))) {
                 throw new AssertionError("edge " + e + " joins " + g.source(e) + " and " + g.target(e) + " of "
                         + g.nodeCount() + " nodes");
             }
@@ -107,17 +112,22 @@ public final class FuzzChecks {
             }
         }
         // the adjacency the routers walk: out-edges of v start at v, in-edges of v end at v
+        int[] buf = new int[g.maxDegree()];
         for (int v = 0; v < g.nodeCount(); v++) {
-            for (int e = g.edgesFrom(v); e < g.edgesFromEnd(v); e++) {
+            if (!g.isNode(v)) {
+                continue;
+            }
+            for (int k = 0, deg = g.outEdges(v, buf); k < deg; k++) {
+                int e = buf[k];
                 if (g.source(e) != v) {
                     throw new AssertionError("edge " + e + " is listed from node " + v + " but starts at "
                             + g.source(e));
                 }
             }
-            for (int i = g.inEdgesFrom(v); i < g.inEdgesFromEnd(v); i++) {
-                if (g.target(g.inEdge(i)) != v) {
-                    throw new AssertionError("edge " + g.inEdge(i) + " is listed into node " + v + " but ends at "
-                            + g.target(g.inEdge(i)));
+            for (int k = 0, deg = g.inEdges(v, buf); k < deg; k++) {
+                if (g.target(buf[k]) != v) {
+                    throw new AssertionError("edge " + buf[k] + " is listed into node " + v + " but ends at "
+                            + g.target(buf[k]));
                 }
             }
         }
