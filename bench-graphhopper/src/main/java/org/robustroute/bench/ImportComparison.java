@@ -120,7 +120,7 @@ public final class ImportComparison {
     /** @return node and directed edge count of RobustRoute's road graph */
     private static long[] robustRoute(Path osm) {
         Graph g = OsmImporter.importFile(osm, ConfigSource.defaults(), Progress.NONE).graph();
-        return new long[] {g.nodeCount(), g.edgeCount()};
+        return new long[] {g.liveNodeCount(), g.liveEdgeCount()};
     }
 
     /** @return node and edge count of GraphHopper's base graph (its edges are two-way where the road is) */
