@@ -53,6 +53,13 @@ public final class Graph {
     private final BBox bounds;
     /** Most edges leaving or entering one node. */
     private final int maxDegree;
+    // the implicit terrain grid (null: none). Its cells are nodes R.. and its edge slots edges E.., R and E being
+    // the explicit nodes and edges; explicit edges from cells (links) sort last, from cellEdges on
+    final TerrainCells cells;
+    private final int explicitNodes;
+    private final int explicitEdges;
+    private final int cellEdges;
+    private final int cellInEdges;
     /** Landmark distances for ALT, attached once after loading or building (before the graph is shared). */
     private volatile org.robustroute.graph.routing.Landmarks landmarks;
 
@@ -71,6 +78,22 @@ public final class Graph {
           float[] grade, float[] crossSlope, byte[] landClass, int[] flags, long[] wayId, int[] nameId,
           String[] names, int[] geomStart, double[] geomLat, double[] geomLon, int[] firstInEdge, int[] inEdges,
           Map<String, String> metadata, int[] ruleId, RoadRules rules, int[] turnNodes, int[] turnBase) {
+        this(lat, lon, elevation, nodeKind, firstEdge, edgeSource, edgeTarget, edgeLength, edgeKind, roadClass,
+                surface, speed, grade, crossSlope, landClass, flags, wayId, nameId, names, geomStart, geomLat, geomLon,
+                firstInEdge, inEdges, metadata, ruleId, rules, turnNodes, turnBase, null);
+    }
+
+    /**
+     * @param cells the implicit terrain grid, or null; node and edge arrays then hold the explicit nodes and
+     *              edges only (firstEdge and firstInEdge one longer than the explicit nodes), the explicit edges
+     *              from and to cells sorted last by cell
+     */
+    Graph(double[] lat, double[] lon, float[] elevation, byte[] nodeKind, int[] firstEdge, int[] edgeSource,
+          int[] edgeTarget, double[] edgeLength, byte[] edgeKind, byte[] roadClass, byte[] surface, float[] speed,
+          float[] grade, float[] crossSlope, byte[] landClass, int[] flags, long[] wayId, int[] nameId,
+          String[] names, int[] geomStart, double[] geomLat, double[] geomLon, int[] firstInEdge, int[] inEdges,
+          Map<String, String> metadata, int[] ruleId, RoadRules rules, int[] turnNodes, int[] turnBase,
+          TerrainCells cells) {
         if (ruleId.length != edgeTarget.length || turnNodes.length != turnBase.length) {
             throw new IllegalArgumentException("rule ids or turn copies disagree with the graph in length");
         }
@@ -103,6 +126,11 @@ public final class Graph {
         this.firstInEdge = firstInEdge;
         this.inEdges = inEdges;
         this.metadata = Collections.unmodifiableMap(new LinkedHashMap<>(metadata));
+        this.cells = cells;
+        this.explicitNodes = lat.length;
+        this.explicitEdges = edgeTarget.length;
+        this.cellEdges = firstEdge[lat.length];
+        this.cellInEdges = firstInEdge[lat.length];
         // plain minima and maxima: a BBox per node cost over a second of a large graph's load
         double minLat = Double.POSITIVE_INFINITY;
         double minLon = Double.POSITIVE_INFINITY;
@@ -114,11 +142,22 @@ public final class Graph {
             minLon = Math.min(minLon, lon[i]);
             maxLon = Math.max(maxLon, lon[i]);
         }
-        this.bounds = lat.length == 0 ? BBox.empty() : new BBox(minLon, minLat, maxLon, maxLat);
         int most = 0;
         for (int n = 0; n < lat.length; n++) {
             most = Math.max(most, Math.max(firstEdge[n + 1] - firstEdge[n], firstInEdge[n + 1] - firstInEdge[n]));
         }
+        if (cells != null) {
+            double[] box = cells.presentBox();
+            if (box != null) {
+                minLon = Math.min(minLon, box[0]);
+                minLat = Math.min(minLat, box[1]);
+                maxLon = Math.max(maxLon, box[2]);
+                maxLat = Math.max(maxLat, box[3]);
+            }
+            most = Math.max(most, cells.slots + Math.max(CellLinks.longestRun(edgeSource, cellEdges, edgeTarget.length, null),
+                    CellLinks.longestRun(inEdges, cellInEdges, inEdges.length, edgeTarget)));
+        }
+        this.bounds = minLat > maxLat ? BBox.empty() : new BBox(minLon, minLat, maxLon, maxLat);
         this.maxDegree = most;
     }
 
@@ -127,7 +166,7 @@ public final class Graph {
      * ({@link #isNode}); {@link #liveNodeCount()} counts those that are.
      */
     public int nodeCount() {
-        return lat.length;
+        return cells == null ? explicitNodes : explicitNodes + cells.cellCount();
     }
 
     /**
@@ -135,37 +174,52 @@ public final class Graph {
      * ({@link #isEdge}); {@link #liveEdgeCount()} counts those that are.
      */
     public int edgeCount() {
-        return edgeTarget.length;
+        return cells == null ? explicitEdges : explicitEdges + cells.cellCount() * cells.slots;
     }
 
     /** @return number of ids that are nodes */
     public int liveNodeCount() {
-        return lat.length;
+        return cells == null ? explicitNodes : explicitNodes + cells.presentCount();
     }
 
     /** @return number of ids that are directed edges */
     public int liveEdgeCount() {
-        return edgeTarget.length;
+        return cells == null ? explicitEdges : (int) (explicitEdges + 2 * cells.acceptedCount());
+    }
+
+    /** @return the implicit terrain grid, or null when the graph stores its terrain (if any) as edge records */
+    public TerrainCells terrainCells() {
+        return cells;
+    }
+
+    /** @return the number of nodes stored as records (road nodes and turn copies; terrain too without a grid) */
+    public int explicitNodeCount() {
+        return explicitNodes;
+    }
+
+    /** @return the number of edges stored as records; the implicit grid's edge ids follow them */
+    public int explicitEdgeCount() {
+        return explicitEdges;
     }
 
     /** @return latitude of the node, degrees WGS84 */
     public double lat(int node) {
-        return lat[node];
+        return node < explicitNodes ? lat[node] : cells.cellLat(node - explicitNodes);
     }
 
     /** @return longitude of the node, degrees WGS84 */
     public double lon(int node) {
-        return lon[node];
+        return node < explicitNodes ? lon[node] : cells.cellLon(node - explicitNodes);
     }
 
     /** @return elevation of the node, metres above the geoid; NaN when no DEM was given */
     public float elevation(int node) {
-        return elevation[node];
+        return node < explicitNodes ? elevation[node] : cells.height[node - explicitNodes];
     }
 
     /** @return what the node stands for */
     public NodeKind nodeKind(int node) {
-        return NodeKind.of(nodeKind[node]);
+        return node < explicitNodes ? NodeKind.of(nodeKind[node]) : NodeKind.TERRAIN;
     }
 
     /**
@@ -183,12 +237,22 @@ public final class Graph {
      * @return how many were written
      */
     public int outEdges(int node, int[] buf) {
-        int from = firstEdge[node];
-        int n = firstEdge[node + 1] - from;
-        for (int i = 0; i < n; i++) {
-            buf[i] = from + i;
+        if (node < explicitNodes) {
+            int from = firstEdge[node];
+            int n = firstEdge[node + 1] - from;
+            for (int i = 0; i < n; i++) {
+                buf[i] = from + i;
+            }
+            return n;
         }
-        return n;
+        int c = node - explicitNodes;
+        int k = cells.outSlots(c, explicitEdges + c * cells.slots, buf);
+        // links leaving the cell, sorted last by cell
+        for (int e = CellLinks.firstFrom(edgeSource, cellEdges, explicitEdges, node); e < explicitEdges
+                && edgeSource[e] == node; e++) {
+            buf[k++] = e;
+        }
+        return k;
     }
 
     /**
@@ -198,10 +262,18 @@ public final class Graph {
      * @return how many were written
      */
     public int inEdges(int node, int[] buf) {
-        int from = firstInEdge[node];
-        int n = firstInEdge[node + 1] - from;
-        System.arraycopy(inEdges, from, buf, 0, n);
-        return n;
+        if (node < explicitNodes) {
+            int from = firstInEdge[node];
+            int n = firstInEdge[node + 1] - from;
+            System.arraycopy(inEdges, from, buf, 0, n);
+            return n;
+        }
+        // links into the cell come from road nodes, whose ids are below every cell's: they are listed first
+        int k = 0;
+        for (int i = CellLinks.firstInto(inEdges, edgeTarget, cellInEdges, node); i < inEdges.length && edgeTarget[inEdges[i]] == node; i++) {
+            buf[k++] = inEdges[i];
+        }
+        return cells.inSlots(node - explicitNodes, explicitEdges, buf, k);
     }
 
     /**
@@ -209,7 +281,10 @@ public final class Graph {
      * terrain grid the ids of grid positions that hold no node (impassable or outside the DEM) are not nodes.
      */
     public boolean isNode(int node) {
-        return node >= 0 && node < lat.length;
+        if (node < explicitNodes) {
+            return node >= 0;
+        }
+        return cells != null && node - explicitNodes < cells.cellCount() && cells.isPresent(node - explicitNodes);
     }
 
     /**
@@ -217,7 +292,14 @@ public final class Graph {
      * terrain grid the ids of neighbour directions that hold no edge are not edges.
      */
     public boolean isEdge(int edge) {
-        return edge >= 0 && edge < edgeTarget.length;
+        if (edge < explicitEdges) {
+            return edge >= 0;
+        }
+        if (cells == null || edge >= edgeCount()) {
+            return false;
+        }
+        int x = edge - explicitEdges;
+        return cells.hasSlot(x / cells.slots, x % cells.slots);
     }
 
     /** @return the first outgoing edge id of the node */
@@ -247,105 +329,114 @@ public final class Graph {
 
     /** @return the source node of the edge */
     public int source(int edge) {
-        return edgeSource[edge];
+        return edge < explicitEdges ? edgeSource[edge] : explicitNodes + (edge - explicitEdges) / cells.slots;
     }
 
     /** @return the target node of the edge */
     public int target(int edge) {
-        return edgeTarget[edge];
+        if (edge < explicitEdges) {
+            return edgeTarget[edge];
+        }
+        int x = edge - explicitEdges;
+        return explicitNodes + x / cells.slots + cells.delta[x % cells.slots];
     }
 
     /** @return the length of the edge along its geometry, metres (geodesic) */
     public double length(int edge) {
-        return edgeLength[edge];
+        return edge < explicitEdges ? edgeLength[edge] : cells.slotLength(edge - explicitEdges);
     }
 
     /** @return what the edge stands for */
     public EdgeKind edgeKind(int edge) {
-        return EdgeKind.of(edgeKind[edge]);
+        return edge < explicitEdges ? EdgeKind.of(edgeKind[edge]) : EdgeKind.TERRAIN;
     }
 
     /** @return the OSM highway class, {@link RoadClass#NONE} off-road */
     public RoadClass roadClass(int edge) {
-        return RoadClass.of(roadClass[edge]);
+        return edge < explicitEdges ? RoadClass.of(roadClass[edge]) : RoadClass.NONE;
     }
 
     /** @return the friction surface category */
     public Surface surface(int edge) {
-        return Surface.of(surface[edge]);
+        return edge < explicitEdges ? Surface.of(surface[edge]) : Surface.OFFROAD;
     }
 
     /** @return legal speed from OSM maxspeed, km/h; NaN when the way has none */
     public float speedKmh(int edge) {
-        return speed[edge];
+        return edge < explicitEdges ? speed[edge] : Float.NaN;
     }
 
     /** @return signed grade along the edge, rise over run; NaN when no DEM was given */
     public float grade(int edge) {
-        return grade[edge];
+        return edge < explicitEdges ? grade[edge] : cells.slotGrade(edge - explicitEdges);
     }
 
     /** @return largest cross-slope along the edge, rise over run; NaN when unknown */
     public float crossSlope(int edge) {
-        return crossSlope[edge];
+        return edge < explicitEdges ? crossSlope[edge] : cells.slotCrossSlope(edge - explicitEdges);
     }
 
     /** @return LAS class of the ground the edge crosses ({@link LasClass}); {@link LasClass#NONE} on roads */
     public int landClass(int edge) {
-        return landClass[edge] & 0xFF;
+        return (edge < explicitEdges ? landClass[edge] : cells.slotClass(edge - explicitEdges)) & 0xFF;
     }
 
     /** @return {@link EdgeFlags} bits of the edge */
     public int flags(int edge) {
-        return flags[edge];
+        return edge < explicitEdges ? flags[edge] : cells.slotWater(edge - explicitEdges) ? EdgeFlags.WATER : 0;
     }
 
     /** @return true when the edge has all bits of {@code flag} */
     public boolean hasFlag(int edge, int flag) {
-        return (flags[edge] & flag) == flag;
+        return (flags(edge) & flag) == flag;
     }
 
     /** @return the OSM way id, 0 off-road */
     public long osmWayId(int edge) {
-        return wayId[edge];
+        return edge < explicitEdges ? wayId[edge] : 0;
     }
 
     /** @return the road name and ref, or null */
     public String name(int edge) {
+        if (edge >= explicitEdges) {
+            return null;
+        }
         int id = nameId[edge];
         return id < 0 ? null : names[id];
     }
 
     /** @return the number of points of the edge's polyline, its two end nodes included */
     public int pointCount(int edge) {
-        return geomStart[edge + 1] - geomStart[edge] + 2;
+        return edge < explicitEdges ? geomStart[edge + 1] - geomStart[edge] + 2 : 2;
     }
 
     /** @return latitude of point {@code i} of the edge's polyline (0 = source node), degrees */
     public double pointLat(int edge, int i) {
         if (i == 0) {
-            return lat[edgeSource[edge]];
+            return lat(source(edge));
         }
-        int inner = geomStart[edge + 1] - geomStart[edge];
-        return i > inner ? lat[edgeTarget[edge]] : geomLat[geomStart[edge] + i - 1];
+        int inner = pointCount(edge) - 2;
+        return i > inner ? lat(target(edge)) : geomLat[geomStart[edge] + i - 1];
     }
 
     /** @return longitude of point {@code i} of the edge's polyline (0 = source node), degrees */
     public double pointLon(int edge, int i) {
         if (i == 0) {
-            return lon[edgeSource[edge]];
+            return lon(source(edge));
         }
-        int inner = geomStart[edge + 1] - geomStart[edge];
-        return i > inner ? lon[edgeTarget[edge]] : geomLon[geomStart[edge] + i - 1];
+        int inner = pointCount(edge) - 2;
+        return i > inner ? lon(target(edge)) : geomLon[geomStart[edge] + i - 1];
     }
 
     /**
      * @return the edge from {@code from} to {@code to} with the smallest length, or -1 when there is none
      */
     public int findEdge(int from, int to) {
+        int[] buf = new int[maxDegree];
         int best = -1;
-        for (int e = firstEdge[from]; e < firstEdge[from + 1]; e++) {
-            if (edgeTarget[e] == to && (best < 0 || edgeLength[e] < edgeLength[best])) {
+        for (int i = 0, k = outEdges(from, buf); i < k; i++) {
+            int e = buf[i];
+            if (target(e) == to && (best < 0 || length(e) < length(best))) {
                 best = e;
             }
         }
@@ -356,11 +447,19 @@ public final class Graph {
      * @return the edge running the opposite way over the same geometry (same way, same length), or -1
      */
     public int reverseEdge(int edge) {
+        if (edge >= explicitEdges) {
+            int x = edge - explicitEdges;
+            int s = x % cells.slots;
+            int t = x / cells.slots + cells.delta[s];
+            return explicitEdges + t * cells.slots + (s < cells.forward ? s + cells.forward : s - cells.forward);
+        }
         // at turn-state copies the reverse starts at the junction itself and may end at a copy of the source
         int s = baseNode(edgeSource[edge]);
         int t = baseNode(edgeTarget[edge]);
-        for (int e = firstEdge[t]; e < firstEdge[t + 1]; e++) {
-            if (baseNode(edgeTarget[e]) == s && wayId[e] == wayId[edge]
+        int[] buf = new int[maxDegree];
+        for (int i = 0, k = outEdges(t, buf); i < k; i++) {
+            int e = buf[i];
+            if (e < explicitEdges && baseNode(edgeTarget[e]) == s && wayId[e] == wayId[edge]
                     && Math.abs(edgeLength[e] - edgeLength[edge]) < 1e-6 && pointCount(e) == pointCount(edge)) {
                 return e;
             }
@@ -370,7 +469,7 @@ public final class Graph {
 
     /** @return the id of the edge's road rules in {@link #rules()}; 0 when it has none */
     public int ruleId(int edge) {
-        return ruleId[edge];
+        return edge < explicitEdges ? ruleId[edge] : 0;
     }
 
     /** @return the table of road rules (limits, access, barriers, turn bans) the edges' rule ids index */
@@ -389,7 +488,7 @@ public final class Graph {
      * copies of the junction's.
      */
     public int baseNode(int node) {
-        if (turnNodes.length == 0 || nodeKind[node] != NodeKind.TURN.ordinal()) {
+        if (turnNodes.length == 0 || node >= explicitNodes || nodeKind[node] != NodeKind.TURN.ordinal()) {
             return node;
         }
         return turnBase[Arrays.binarySearch(turnNodes, node)];
@@ -397,18 +496,7 @@ public final class Graph {
 
     /** @return the turn-state copies of a junction, empty for most nodes (a linear scan: few copies exist) */
     public int[] turnCopies(int node) {
-        int c = 0;
-        for (int b : turnBase) {
-            c += b == node ? 1 : 0;
-        }
-        int[] out = new int[c];
-        c = 0;
-        for (int i = 0; i < turnBase.length; i++) {
-            if (turnBase[i] == node) {
-                out[c++] = turnNodes[i];
-            }
-        }
-        return out;
+        return TurnCopies.copiesOf(this, node);
     }
 
     /**
@@ -444,17 +532,7 @@ public final class Graph {
      * junction), or the edge itself when it leaves a node that is no copy
      */
     public int baseEdge(int edge) {
-        int s = edgeSource[edge];
-        if (baseNode(s) == s) {
-            return edge;
-        }
-        int b = baseNode(s);
-        for (int e = firstEdge[b]; e < firstEdge[b + 1]; e++) {
-            if (isTwin(e, edge)) {
-                return e;
-            }
-        }
-        return edge;
+        return edge >= explicitEdges ? edge : TurnCopies.baseEdge(this, edge);
     }
 
     /**
@@ -462,30 +540,7 @@ public final class Graph {
      * in another turn state); just the edge where its source has no copies
      */
     public int[] edgeTwins(int edge) {
-        int base = baseEdge(edge);
-        int[] copies = turnCopies(baseNode(edgeSource[base]));
-        if (copies.length == 0) {
-            return new int[]{base};
-        }
-        int[] out = new int[copies.length + 1];
-        int c = 0;
-        out[c++] = base;
-        for (int n : copies) {
-            for (int e = firstEdge[n]; e < firstEdge[n + 1]; e++) {
-                if (isTwin(e, base)) {
-                    out[c++] = e;
-                    break;
-                }
-            }
-        }
-        return Arrays.copyOf(out, c);
-    }
-
-    private boolean isTwin(int a, int b) {
-        return baseNode(edgeTarget[a]) == baseNode(edgeTarget[b]) && wayId[a] == wayId[b]
-                && Math.abs(edgeLength[a] - edgeLength[b]) < 1e-6 && pointCount(a) == pointCount(b)
-                && geomStart[a + 1] - geomStart[a] == geomStart[b + 1] - geomStart[b]
-                && (pointCount(a) == 2 || geomLat[geomStart[a]] == geomLat[geomStart[b]]);
+        return edge >= explicitEdges ? new int[]{edge} : TurnCopies.twins(this, edge);
     }
 
     /** @return the landmark distances for goal-directed search, or null when the graph has none */
@@ -519,7 +574,7 @@ public final class Graph {
 
     /** @return number of nodes of the kind */
     public int countNodes(NodeKind kind) {
-        int c = 0;
+        int c = kind == NodeKind.TERRAIN && cells != null ? cells.presentCount() : 0;
         for (byte k : nodeKind) {
             if (k == kind.ordinal()) {
                 c++;
@@ -530,7 +585,7 @@ public final class Graph {
 
     /** @return number of edges of the kind */
     public int countEdges(EdgeKind kind) {
-        int c = 0;
+        int c = kind == EdgeKind.TERRAIN && cells != null ? (int) (2 * cells.acceptedCount()) : 0;
         for (byte k : edgeKind) {
             if (k == kind.ordinal()) {
                 c++;

@@ -48,6 +48,9 @@ public final class GraphBuilder {
     private final Map<String, Integer> nameIndex = new HashMap<>();
     private final java.util.List<String> names = new java.util.ArrayList<>();
     private final Map<String, String> metadata = new LinkedHashMap<>();
+    /** The implicit terrain grid, whose cells are nodes {@code cellBase..}; null when none is attached. */
+    private TerrainCells cells;
+    private int cellBase;
 
     /** @return a builder holding a copy of every node, edge and metadata entry of the graph, ids unchanged */
     public static GraphBuilder from(Graph g) {
@@ -64,23 +67,21 @@ public final class GraphBuilder {
         GraphBuilder b = new GraphBuilder();
         int[] newId = new int[g.nodeCount()];
         for (int n = 0; n < g.nodeCount(); n++) {
-            newId[n] = keep[n] ? b.addNode(g.lat(n), g.lon(n), g.elevation(n), g.nodeKind(n)) : -1;
+            newId[n] = keep[n] && g.isNode(n) ? b.addNode(g.lat(n), g.lon(n), g.elevation(n), g.nodeKind(n)) : -1;
         }
         EdgeAttributes a = new EdgeAttributes();
-        for (int e = 0; e < g.edgeCount(); e++) {
-            int s = newId[g.source(e)];
-            int t = newId[g.target(e)];
-            if (s < 0 || t < 0) {
-                continue;
+        // node by node in list order: on a graph of edge records that is edge id order; an implicit terrain grid
+        // comes out as the edge records a merge without it makes
+        int[] out = new int[g.maxDegree()];
+        for (int v = 0; v < g.nodeCount(); v++) {
+            int s = newId[v];
+            for (int i = 0, k = s < 0 ? 0 : g.outEdges(v, out); i < k; i++) {
+                int e = out[i];
+                int t = newId[g.target(e)];
+                if (t >= 0) {
+                    b.addEdge(s, t, a.copyOf(g, e), innerPoints(g, e));
+                }
             }
-            a.copyOf(g, e);
-            int inner = g.pointCount(e) - 2;
-            double[] geom = new double[2 * inner];
-            for (int i = 0; i < inner; i++) {
-                geom[2 * i] = g.pointLat(e, i + 1);
-                geom[2 * i + 1] = g.pointLon(e, i + 1);
-            }
-            b.addEdge(s, t, a, geom);
         }
         b.metadata.putAll(g.metadata());
         b.rules = g.rules();
@@ -93,6 +94,16 @@ public final class GraphBuilder {
         return b;
     }
 
+    private static double[] innerPoints(Graph g, int e) {
+        int inner = g.pointCount(e) - 2;
+        double[] geom = new double[2 * inner];
+        for (int i = 0; i < inner; i++) {
+            geom[2 * i] = g.pointLat(e, i + 1);
+            geom[2 * i + 1] = g.pointLon(e, i + 1);
+        }
+        return geom;
+    }
+
     /**
      * Adds a node.
      *
@@ -102,6 +113,9 @@ public final class GraphBuilder {
      * @return the new node's id
      */
     public int addNode(double latDeg, double lonDeg, float elevation, NodeKind kind) {
+        if (cells != null) {
+            throw new IllegalStateException("nodes cannot be added after the terrain grid");
+        }
         lat.add(latDeg);
         lon.add(lonDeg);
         this.elevation.add(elevation);
@@ -120,14 +134,14 @@ public final class GraphBuilder {
      * @return the builder's id of the edge
      */
     public int addEdge(int from, int to, EdgeAttributes a, double[] innerLatLon) {
-        if (from < 0 || from >= lat.size() || to < 0 || to >= lat.size()) {
+        if (!exists(from) || !exists(to)) {
             throw new IllegalArgumentException("edge " + from + "->" + to + " refers to a node that does not exist");
         }
         int inner = innerLatLon == null ? 0 : innerLatLon.length / 2;
         geomStart.add(geomLat.size());
         double len = 0;
-        double pLat = lat.get(from);
-        double pLon = lon.get(from);
+        double pLat = lat(from);
+        double pLon = lon(from);
         for (int i = 0; i < inner; i++) {
             double la = innerLatLon[2 * i];
             double lo = innerLatLon[2 * i + 1];
@@ -140,7 +154,7 @@ public final class GraphBuilder {
             pLon = lo;
         }
         if (Double.isNaN(a.lengthM)) {
-            len += GeoMath.distance(pLat, pLon, lat.get(to), lon.get(to));
+            len += GeoMath.distance(pLat, pLon, lat(to), lon(to));
         } else {
             len = a.lengthM;
         }
@@ -171,9 +185,35 @@ public final class GraphBuilder {
         });
     }
 
-    /** @return number of nodes so far */
+    /**
+     * Makes the grid's cells nodes of the graph, with ids from {@link #nodeCount()} on (cell c is node
+     * {@code nodeCount() + c} where it is present); its terrain edges are generated from it, and edges may be added
+     * from and to its cells. No node may be added afterwards.
+     */
+    public void attachCells(TerrainCells grid) {
+        if (cells != null) {
+            throw new IllegalStateException("a terrain grid is attached already");
+        }
+        cellBase = lat.size();
+        cells = grid;
+    }
+
+    /** @return the node id of the cell, or -1 when the cell is no node or no grid is attached */
+    public int cellNode(int cell) {
+        return cells == null || !cells.isPresent(cell) ? -1 : cellBase + cell;
+    }
+
+    private boolean exists(int node) {
+        if (node >= 0 && node < lat.size()) {
+            return true;
+        }
+        return cells != null && node >= cellBase && node - cellBase < cells.cellCount()
+                && cells.isPresent(node - cellBase);
+    }
+
+    /** @return number of node ids so far (the attached grid's cells included) */
     public int nodeCount() {
-        return lat.size();
+        return cells == null ? lat.size() : cellBase + cells.cellCount();
     }
 
     /** @return number of edges so far */
@@ -182,19 +222,19 @@ public final class GraphBuilder {
     }
 
     public double lat(int node) {
-        return lat.get(node);
+        return node < lat.size() ? lat.get(node) : cells.cellLat(node - cellBase);
     }
 
     public double lon(int node) {
-        return lon.get(node);
+        return node < lat.size() ? lon.get(node) : cells.cellLon(node - cellBase);
     }
 
     public float elevation(int node) {
-        return elevation.get(node);
+        return node < lat.size() ? elevation.get(node) : cells.height[node - cellBase];
     }
 
     public NodeKind nodeKind(int node) {
-        return NodeKind.of(nodeKind.get(node));
+        return node < lat.size() ? NodeKind.of(nodeKind.get(node)) : NodeKind.TERRAIN;
     }
 
     /** Sets the elevation of a node, metres above the geoid. */
@@ -246,18 +286,18 @@ public final class GraphBuilder {
     public double pointLat(int edge, int i) {
         int inner = geomCount(edge);
         if (i == 0) {
-            return lat.get(source.get(edge));
+            return lat(source.get(edge));
         }
-        return i > inner ? lat.get(target.get(edge)) : geomLat.get(geomStart.get(edge) + i - 1);
+        return i > inner ? lat(target.get(edge)) : geomLat.get(geomStart.get(edge) + i - 1);
     }
 
     /** @return longitude of point {@code i} of the edge's polyline, degrees */
     public double pointLon(int edge, int i) {
         int inner = geomCount(edge);
         if (i == 0) {
-            return lon.get(source.get(edge));
+            return lon(source.get(edge));
         }
-        return i > inner ? lon.get(target.get(edge)) : geomLon.get(geomStart.get(edge) + i - 1);
+        return i > inner ? lon(target.get(edge)) : geomLon.get(geomStart.get(edge) + i - 1);
     }
 
     private int geomCount(int edge) {
@@ -324,7 +364,8 @@ public final class GraphBuilder {
     }
 
     private Graph build(boolean release) {
-        int n = lat.size();
+        // with a grid, the cells take part in the sort (edges from and to them sort last) but keep no row
+        int n = nodeCount();
         int m = source.size();
         int[] firstEdge = new int[n + 1];
         for (int e = 0; e < m; e++) {
@@ -402,6 +443,11 @@ public final class GraphBuilder {
             in[inFill[tgt[e]]++] = e;
         }
         inFill = null;
+        if (cells != null) {
+            firstEdge = java.util.Arrays.copyOf(firstEdge, cellBase + 1);
+            firstIn = java.util.Arrays.copyOf(firstIn, cellBase + 1);
+        }
+        TerrainCells grid = cells;
         double[] nodeLat = lat.toArray();
         double[] nodeLon = lon.toArray();
         float[] nodeElevation = elevation.toArray();
@@ -417,7 +463,7 @@ public final class GraphBuilder {
         assert totalGeom == gLat.length;
         return new Graph(nodeLat, nodeLon, nodeElevation, kinds, firstEdge, src, tgt, len, kind, rc, surf, spd, grd,
                 cross, land, flg, way, nid, nameArray, gStart, gLat, gLon, firstIn, in, meta, rid, table, turnCopies,
-                turnBases);
+                turnBases, grid);
     }
 
     /** Empties the builder after {@link #buildOnce()}: new lists, no names, metadata, rules or turn copies. */
@@ -449,6 +495,8 @@ public final class GraphBuilder {
         nameIndex.clear();
         names.clear();
         metadata.clear();
+        cells = null;
+        cellBase = 0;
     }
 
     private static byte[] gather(ByteList l, int[] order) {

@@ -34,7 +34,7 @@ import org.robustroute.graph.util.AtomicFiles;
  */
 public final class GraphFile {
     /** Format version written by this code; files of other versions are refused. */
-    public static final int FORMAT_VERSION = 3;
+    public static final int FORMAT_VERSION = 4;
 
     private GraphFile() {
     }

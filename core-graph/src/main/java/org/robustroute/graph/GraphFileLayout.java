@@ -55,6 +55,37 @@ final class GraphFileLayout {
         }
     }
 
+    /**
+     * The implicit terrain grid's shape, written in the header after the rule sizes (since format version 4); all
+     * zero for a graph without one.
+     *
+     * @param nx         columns
+     * @param ny         rows
+     * @param neighbours 8 or 16 (0 without a grid)
+     * @param minLon     longitude of column 0, degrees
+     * @param minLat     latitude of row 0, degrees
+     * @param spacingM   grid spacing, metres
+     * @param kx         metres per degree of longitude of the grid's frame
+     * @param ky         metres per degree of latitude
+     */
+    record GridShape(int nx, int ny, int neighbours, double minLon, double minLat, double spacingM, double kx,
+                     double ky) {
+        static final GridShape NONE = new GridShape(0, 0, 0, 0, 0, 0, 0, 0);
+
+        static GridShape of(TerrainCells c) {
+            return c == null ? NONE : new GridShape(c.nx, c.ny, c.neighbours, c.minLon, c.minLat, c.spacingM, c.kx,
+                    c.ky);
+        }
+
+        long cells() {
+            return (long) nx * ny;
+        }
+
+        int forward() {
+            return neighbours / 2;
+        }
+    }
+
     /** Metadata key of the number of landmarks (absent: none); their sections are empty then. */
     static final String LANDMARK_COUNT = "landmarks.count";
     /** Metadata keys of the lower-bound speeds the landmark distances were computed on, km/h. */
@@ -67,9 +98,13 @@ final class GraphFileLayout {
      * The arrays of the graph in file order, with the element count each must have.
      *
      * @param r         sizes of the road-rule sections
+     * @param n         explicit nodes (the grid's cells are nodes after them)
+     * @param m         explicit edges
+     * @param grid      the implicit terrain grid's shape
      * @param landmarks number of ALT landmarks (0 for none): node ids, then node-major distances to and from each
+     *                  node id, the grid's cells included
      */
-    static List<Section> sections(int n, int m, int geom, int names, int nameBytes, RuleSizes r,
+    static List<Section> sections(int n, int m, int geom, int names, int nameBytes, RuleSizes r, GridShape grid,
                                   int landmarks) {
         List<Section> s = new ArrayList<>();
         s.add(new Section("nodeLat", 'D', n));
@@ -110,8 +145,16 @@ final class GraphFileLayout {
         s.add(new Section("ruleStringBytes", 'B', r.stringBytes()));
         s.add(new Section("turnNode", 'I', r.turnCopies()));
         s.add(new Section("turnBase", 'I', r.turnCopies()));
+        // the implicit terrain grid (since version 4): per cell, then per cell and forward direction
+        long cells = grid.cells();
+        s.add(new Section("cellHeight", 'F', cells));
+        s.add(new Section("cellPresent", 'J', (cells + 63) / 64));
+        s.add(new Section("cellAccepted", 'B', cells));
+        s.add(new Section("cellWater", 'B', cells));
+        s.add(new Section("cellClass", 'B', cells * grid.forward()));
+        s.add(new Section("cellCross", 'F', cells * grid.forward()));
         s.add(new Section("landmarkNodes", 'I', landmarks));
-        s.add(new Section("landmarkDistances", 'I', 2L * landmarks * n));
+        s.add(new Section("landmarkDistances", 'I', 2L * landmarks * (n + cells)));
         return s;
     }
 

@@ -22,6 +22,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.zip.CRC32;
+import org.robustroute.graph.GraphFileLayout.GridShape;
 import org.robustroute.graph.GraphFileLayout.RuleSizes;
 import org.robustroute.graph.GraphFileLayout.Section;
 import org.robustroute.graph.rules.RoadRules;
@@ -39,6 +40,9 @@ final class GraphFileReader {
     private GraphFile.Header header;
     private int nameByteCount;
     private RuleSizes ruleSizes;
+    private GridShape grid;
+    private int explicitNodes;
+    private int explicitEdges;
     private int landmarkCount;
     private ByteBuffer buf;
     private final CRC32 crc = new CRC32();
@@ -143,6 +147,8 @@ final class GraphFileReader {
         if (n < 0 || m < 0 || geom < 0 || names < 0 || nameBytes < 0 || rs.anyNegative()) {
             throw damaged("header has a negative count");
         }
+        grid = GridCheck.shape(new GridShape(h.getInt(), h.getInt(), h.getInt(), h.getDouble(), h.getDouble(),
+                h.getDouble(), h.getDouble(), h.getDouble()), n, m, this::damaged);
         BBox box = new BBox(h.getDouble(), h.getDouble(), h.getDouble(), h.getDouble());
         int entries = h.getInt();
         Map<String, String> meta = new LinkedHashMap<>();
@@ -152,7 +158,7 @@ final class GraphFileReader {
         }
         int sectionCount = h.getInt();
         landmarkCount = landmarkCount(meta);
-        List<Section> layout = sections(n, m, geom, names, nameBytes, rs, landmarkCount);
+        List<Section> layout = sections(n, m, geom, names, nameBytes, rs, grid, landmarkCount);
         if (sectionCount != layout.size()) {
             throw damaged("header lists " + sectionCount + " sections, expected " + layout.size());
         }
@@ -165,7 +171,10 @@ final class GraphFileReader {
         }
         nameByteCount = nameBytes;
         ruleSizes = rs;
-        header = new GraphFile.Header(version, fileLength, n, m, geom, names, box, Collections.unmodifiableMap(meta));
+        header = new GraphFile.Header(version, fileLength, (int) (n + grid.cells()),
+                (int) (m + grid.cells() * grid.neighbours()), geom, names, box, Collections.unmodifiableMap(meta));
+        explicitNodes = n;
+        explicitEdges = m;
     }
 
     private int landmarkCount(Map<String, String> meta) {
@@ -239,8 +248,8 @@ final class GraphFileReader {
 
     Graph readSections() throws IOException {
         GraphFile.Header hd = header;
-        List<Section> layout = sections(hd.nodeCount(), hd.edgeCount(), hd.geometryPointCount(),
-                hd.nameCount(), nameByteCount, ruleSizes, landmarkCount);
+        List<Section> layout = sections(explicitNodes, explicitEdges, hd.geometryPointCount(),
+                hd.nameCount(), nameByteCount, ruleSizes, grid, landmarkCount);
         long largest = 0;
         for (Section s : layout) {
             largest = Math.max(largest, s.dataBytes());
@@ -257,8 +266,10 @@ final class GraphFileReader {
     /** Checks ids, offsets and enum codes of the sections, then builds the graph from them. */
     private Graph checkedGraph(Map<String, Object> a) {
         GraphFile.Header hd = header;
-        int n = hd.nodeCount();
-        int m = hd.edgeCount();
+        int n = explicitNodes;
+        int m = explicitEdges;
+        TerrainCells cells = GridCheck.cells(grid, a, this::damaged);
+        int ids = hd.nodeCount();
         int[] nameOffsets = (int[]) a.get("nameOffsets");
         byte[] nameBytes = (byte[]) a.get("nameBytes");
         checkOffsets("nameOffsets", nameOffsets, nameBytes.length);
@@ -273,9 +284,12 @@ final class GraphFileReader {
         checkDegrees("geomLat", (double[]) a.get("geomLat"), 90);
         checkDegrees("geomLon", (double[]) a.get("geomLon"), 180);
         checkLengths("edgeLength", (double[]) a.get("edgeLength"));
-        checkOffsets("firstEdge", (int[]) a.get("firstEdge"), m);
-        checkIds("edgeSource", (int[]) a.get("edgeSource"), n, "node");
-        checkIds("edgeTarget", (int[]) a.get("edgeTarget"), n, "node");
+        checkOffsets("firstEdge", (int[]) a.get("firstEdge"), cells == null ? m : ends((int[]) a.get("firstEdge"), m));
+        checkIds("edgeSource", (int[]) a.get("edgeSource"), ids, "node");
+        checkIds("edgeTarget", (int[]) a.get("edgeTarget"), ids, "node");
+        if (cells != null) {
+            GridCheck.links((int[]) a.get("edgeSource"), (int[]) a.get("edgeTarget"), n, cells, this::damaged);
+        }
         checkCodes("edgeKind", (byte[]) a.get("edgeKind"), EdgeKind.values().length);
         checkCodes("roadClass", (byte[]) a.get("roadClass"), RoadClass.values().length);
         checkCodes("surface", (byte[]) a.get("surface"), Surface.values().length);
@@ -286,7 +300,8 @@ final class GraphFileReader {
             }
         }
         checkOffsets("geomStart", (int[]) a.get("geomStart"), hd.geometryPointCount());
-        checkOffsets("firstInEdge", (int[]) a.get("firstInEdge"), m);
+        checkOffsets("firstInEdge", (int[]) a.get("firstInEdge"),
+                cells == null ? m : ends((int[]) a.get("firstInEdge"), m));
         checkIds("inEdges", (int[]) a.get("inEdges"), m, "edge");
         checkAdjacency((int[]) a.get("firstEdge"), (int[]) a.get("edgeSource"), (int[]) a.get("firstInEdge"),
                 (int[]) a.get("inEdges"), (int[]) a.get("edgeTarget"));
@@ -304,7 +319,7 @@ final class GraphFileReader {
                         + ", not the next turn-state copy in id order");
             }
         }
-        org.robustroute.graph.routing.Landmarks landmarks = landmarks(a, n);
+        org.robustroute.graph.routing.Landmarks landmarks = landmarks(a, ids);
         Map<String, String> meta = new LinkedHashMap<>(hd.metadata());
         meta.keySet().removeIf(key -> key.startsWith("landmarks."));
         Graph g = new Graph((double[]) a.get("nodeLat"), (double[]) a.get("nodeLon"), (float[]) a.get("nodeElevation"),
@@ -314,7 +329,7 @@ final class GraphFileReader {
                 (float[]) a.get("grade"), (float[]) a.get("crossSlope"), (byte[]) a.get("landClass"),
                 (int[]) a.get("flags"), (long[]) a.get("wayId"), nameId, names, (int[]) a.get("geomStart"),
                 (double[]) a.get("geomLat"), (double[]) a.get("geomLon"), (int[]) a.get("firstInEdge"),
-                (int[]) a.get("inEdges"), meta, edgeRule, rules, turnNode, turnBase);
+                (int[]) a.get("inEdges"), meta, edgeRule, rules, turnNode, turnBase, cells);
         g.attachLandmarks(landmarks);
         return g;
     }
@@ -423,10 +438,12 @@ final class GraphFileReader {
     /**
      * The routers walk the out-edges of a node from firstEdge and its in-edges from firstInEdge: each edge must
      * start at the node it is listed from, and be listed exactly once into the node it ends at, or a backward
-     * search would miss it or follow it from the wrong node.
+     * search would miss it or follow it from the wrong node. With a terrain grid the edges from and into cells
+     * follow the explicit nodes' rows, in cell order (they are found by binary search).
      */
     private void checkAdjacency(int[] firstEdge, int[] source, int[] firstInEdge, int[] inEdges, int[] target) {
-        for (int v = 0; v + 1 < firstEdge.length; v++) {
+        int last = firstEdge.length - 1;
+        for (int v = 0; v < last; v++) {
             for (int e = firstEdge[v]; e < firstEdge[v + 1]; e++) {
                 if (source[e] != v) {
                     throw damaged("section 'edgeSource' holds " + source[e] + " at index " + e + ", but section"
@@ -434,17 +451,32 @@ final class GraphFileReader {
                 }
             }
         }
-        java.util.BitSet listed = new java.util.BitSet(inEdges.length);
-        for (int v = 0; v + 1 < firstInEdge.length; v++) {
-            for (int i = firstInEdge[v]; i < firstInEdge[v + 1]; i++) {
-                int e = inEdges[i];
-                if (target[e] != v || listed.get(e)) {
-                    throw damaged("section 'inEdges' lists edge " + e + " among the edges into node " + v + ", but"
-                            + (listed.get(e) ? " it is listed there already" : " it ends at node " + target[e]));
-                }
-                listed.set(e);
+        for (int e = firstEdge[last]; e < source.length; e++) {
+            if (source[e] < last || e > firstEdge[last] && source[e] < source[e - 1]) {
+                throw damaged("section 'edgeSource' holds " + source[e] + " at index " + e + ", but the edges"
+                        + " after the explicit nodes' must leave grid cells in id order");
             }
         }
+        java.util.BitSet listed = new java.util.BitSet(inEdges.length);
+        for (int v = 0; v < last; v++) {
+            for (int i = firstInEdge[v]; i < firstInEdge[v + 1]; i++) {
+                checkListed(inEdges[i], v, target, listed, true);
+            }
+        }
+        for (int i = firstInEdge[last]; i < inEdges.length; i++) {
+            int v = target[inEdges[i]];
+            checkListed(inEdges[i], v, target, listed, v >= last && (i == firstInEdge[last]
+                    || v >= target[inEdges[i - 1]]));
+        }
+    }
+
+    private void checkListed(int e, int v, int[] target, java.util.BitSet listed, boolean ordered) {
+        if (target[e] != v || listed.get(e) || !ordered) {
+            throw damaged("section 'inEdges' lists edge " + e + " among the edges into node " + v + ", but"
+                    + (listed.get(e) ? " it is listed there already" : !ordered ? " not in node order"
+                    : " it ends at node " + target[e]));
+        }
+        listed.set(e);
     }
 
     /** Lengths must be finite and not negative: a NaN length makes every route through the edge NaN seconds. */
@@ -473,6 +505,12 @@ final class GraphFileReader {
                         + " id (0.." + (limit - 1) + ")");
             }
         }
+    }
+
+    /** @return where offsets over the explicit nodes may end: their last value when within 0..m, else m */
+    private static int ends(int[] offsets, int m) {
+        int v = offsets[offsets.length - 1];
+        return v >= 0 && v <= m ? v : m;
     }
 
     /** Offsets must start at 0, never decrease and end at the length of what they index. */

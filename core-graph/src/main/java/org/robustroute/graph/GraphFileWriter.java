@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.zip.CRC32;
+import org.robustroute.graph.GraphFileLayout.GridShape;
 import org.robustroute.graph.GraphFileLayout.RuleSizes;
 import org.robustroute.graph.GraphFileLayout.Section;
 
@@ -60,8 +61,9 @@ final class GraphFileWriter {
                 ruleStringBytes.length, g.turnNodes.length);
         org.robustroute.graph.routing.Landmarks lm = g.landmarks();
         int k = lm == null ? 0 : lm.count();
-        List<Section> layout = sections(g.nodeCount(), g.edgeCount(), geom, g.names.length, nameBytes.length, rs,
-                k);
+        GridShape grid = GridShape.of(g.cells);
+        List<Section> layout = sections(g.explicitNodeCount(), g.explicitEdgeCount(), geom, g.names.length,
+                nameBytes.length, rs, grid, k);
         Map<String, String> meta = new java.util.LinkedHashMap<>(g.metadata);
         if (lm != null) {
             meta.put(GraphFileLayout.LANDMARK_COUNT, String.valueOf(k));
@@ -70,7 +72,11 @@ final class GraphFileWriter {
             meta.put(GraphFileLayout.LANDMARK_CLASS_KMH, lm.speeds().classKmhText());
             meta.put(GraphFileLayout.LANDMARK_LAND_KMH, lm.speeds().landKmhText());
         }
+        TerrainCells c = g.cells != null ? g.cells : TerrainCells.NONE;
         Map<String, Object> arrays = Map.ofEntries(
+                Map.entry("cellHeight", c.height), Map.entry("cellPresent", c.present),
+                Map.entry("cellAccepted", c.accepted), Map.entry("cellWater", c.water),
+                Map.entry("cellClass", c.edgeClass), Map.entry("cellCross", c.edgeCross),
                 Map.entry("nodeLat", g.lat), Map.entry("nodeLon", g.lon), Map.entry("nodeElevation", g.elevation),
                 Map.entry("nodeKind", g.nodeKind), Map.entry("firstEdge", g.firstEdge),
                 Map.entry("edgeSource", g.edgeSource), Map.entry("edgeTarget", g.edgeTarget),
@@ -91,7 +97,7 @@ final class GraphFileWriter {
                 Map.entry("landmarkNodes", lm == null ? new int[0] : lm.nodes()),
                 Map.entry("landmarkDistances", lm == null ? new int[0] : lm.distances()));
 
-        byte[] header = header(g, meta, geom, g.names.length, nameBytes.length, rs, layout);
+        byte[] header = header(g, meta, geom, g.names.length, nameBytes.length, rs, grid, layout);
         total = header.length + 4L;
         for (Section s : layout) {
             total += s.totalBytes();
@@ -109,11 +115,13 @@ final class GraphFileWriter {
 
     /** @return the header without its CRC; the file length field is filled in by the caller */
     private static byte[] header(Graph g, Map<String, String> meta, int geom, int names, int nameBytes,
-                                 RuleSizes rs, List<Section> layout) {
+                                 RuleSizes rs, GridShape grid, List<Section> layout) {
         ByteBuffer b = ByteBuffer.allocate(4096).order(ByteOrder.LITTLE_ENDIAN);
         b.put(MAGIC).putInt(GraphFile.FORMAT_VERSION).putLong(0).putInt(0);
-        b.putInt(g.nodeCount()).putInt(g.edgeCount()).putInt(geom).putInt(names).putInt(nameBytes);
+        b.putInt(g.explicitNodeCount()).putInt(g.explicitEdgeCount()).putInt(geom).putInt(names).putInt(nameBytes);
         b.putInt(rs.rules()).putInt(rs.items()).putInt(rs.strings()).putInt(rs.stringBytes()).putInt(rs.turnCopies());
+        b.putInt(grid.nx()).putInt(grid.ny()).putInt(grid.neighbours()).putDouble(grid.minLon())
+                .putDouble(grid.minLat()).putDouble(grid.spacingM()).putDouble(grid.kx()).putDouble(grid.ky());
         BBox box = g.bounds();
         b.putDouble(box.minLon()).putDouble(box.minLat()).putDouble(box.maxLon()).putDouble(box.maxLat());
         b.putInt(meta.size());

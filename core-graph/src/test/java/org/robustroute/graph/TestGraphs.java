@@ -107,4 +107,55 @@ public final class TestGraphs {
         }
         return b.build();
     }
+
+    /**
+     * A random graph with an implicit terrain grid: a random road graph over the same few kilometres, an
+     * {@code nx x ny} grid at 60 m whose cells are nodes with probability 0.9 (random heights, classes and
+     * cross-slopes, edges accepted with probability 0.85), and each road node linked both ways to the nearest
+     * present cell.
+     */
+    public static Graph randomGrid(long seed, int roads, int nx, int ny, int neighbours) {
+        Random r = new Random(seed);
+        Graph road = random(seed, roads, 2);
+        GraphBuilder b = GraphBuilder.from(road);
+        double kx = GeoMath.metresPerDegreeLon(LAT0);
+        double ky = GeoMath.metresPerDegreeLat();
+        TerrainCells c = TerrainCells.create(nx, ny, neighbours, LON0, LAT0, 60, kx, ky);
+        for (int cell = 0; cell < nx * ny; cell++) {
+            if (r.nextDouble() < 0.9) {
+                c.setNode(cell, 300 + r.nextFloat() * 40);
+            }
+        }
+        int[][] fwd = neighbours == 16 ? TerrainCells.FORWARD_16 : TerrainCells.FORWARD_8;
+        for (int j = 0; j < ny; j++) {
+            for (int i = 0; i < nx; i++) {
+                for (int f = 0; f < fwd.length; f++) {
+                    int ti = i + fwd[f][0];
+                    int tj = j + fwd[f][1];
+                    if (ti >= 0 && ti < nx && tj < ny && c.isPresent(j * nx + i) && c.isPresent(tj * nx + ti)
+                            && r.nextDouble() < 0.85) {
+                        c.acceptEdge(j * nx + i, f, 1 + r.nextInt(5), r.nextInt(10) == 0, r.nextFloat() * 0.3f);
+                    }
+                }
+            }
+        }
+        b.attachCells(c);
+        EdgeAttributes a = new EdgeAttributes();
+        for (int n = 0; n < road.nodeCount(); n++) {
+            int i = (int) Math.round((road.lon(n) - LON0) * kx / 60);
+            int j = (int) Math.round((road.lat(n) - LAT0) * ky / 60);
+            if (i < 0 || j < 0 || i >= nx || j >= ny || b.cellNode(j * nx + i) < 0) {
+                continue;
+            }
+            int cellNode = b.cellNode(j * nx + i);
+            a.reset();
+            a.kind = EdgeKind.LINK;
+            a.surface = Surface.OFFROAD;
+            a.landClass = 2;
+            a.grade = 0;
+            b.addEdge(n, cellNode, a, null);
+            b.addEdge(cellNode, n, a, null);
+        }
+        return b.build();
+    }
 }
