@@ -12,6 +12,7 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.TerrainCells;
 import org.robustroute.graph.util.Checksums;
 
 /**
@@ -41,12 +42,20 @@ public final class TerrainMerger {
     public record MergeResult(Graph graph, TerrainReport report) {
     }
 
+    /** How the merged graph stores its terrain. */
+    public enum Representation {
+        /** Per cell, terrain edges generated on the fly ({@link TerrainCells}): a few bytes per cell. */
+        GRID,
+        /** One record per directed terrain edge, as the first rounds stored them: about 480 bytes per cell. */
+        EDGE_RECORDS
+    }
+
     /** What building the grid did: terrain nodes and edges made, refused edges by reason. */
     private record GridEdges(int nodes, long edges, Map<String, Long> rejected) {
     }
 
-    private static final int[][] OFFSETS_8 = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-    private static final int[][] OFFSETS_16 = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}, {2, 1}, {1, 2}, {-1, 2}, {-2, 1}};
+    private static final int[][] OFFSETS_8 = TerrainCells.FORWARD_8;
+    private static final int[][] OFFSETS_16 = TerrainCells.FORWARD_16;
 
     private final Graph roads;
     private final ElevationSource dem;
@@ -56,8 +65,12 @@ public final class TerrainMerger {
     private final GraphBuilder builder;
     private final OffroadEdges edges;
     private final Map<Integer, Long> unknownCodes = new TreeMap<>();
+    private final Representation representation;
+    private TerrainCells cells;
 
-    private TerrainMerger(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams p, Progress progress) {
+    private TerrainMerger(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams p, Progress progress,
+                          Representation representation) {
+        this.representation = representation;
         this.roads = roads;
         this.dem = dem;
         this.classes = classes;
@@ -80,10 +93,20 @@ public final class TerrainMerger {
      */
     public static MergeResult merge(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams params,
                                     Progress progress) {
+        return merge(roads, dem, classes, params, progress, Representation.EDGE_RECORDS);
+    }
+
+    /**
+     * As {@link #merge(Graph, ElevationSource, ClassSource, TerrainParams, Progress)}, storing the terrain as
+     * asked; both give the same nodes, edges and attributes in the same order ({@link GraphBuilder#from(Graph)}
+     * turns the grid into the edge records).
+     */
+    public static MergeResult merge(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams params,
+                                    Progress progress, Representation representation) {
         if (classes == null) {
             throw new IllegalArgumentException("a class source is required; derive one with OsmLandcover");
         }
-        return new TerrainMerger(roads, dem, classes, params, progress).run();
+        return new TerrainMerger(roads, dem, classes, params, progress, representation).run();
     }
 
     private MergeResult run() {
@@ -97,6 +120,11 @@ public final class TerrainMerger {
         RoadTerrainLinker.Links links;
         try {
             grid = TerrainGrid.over(roads, dem, classes, p);
+            if (representation == Representation.GRID) {
+                cells = TerrainCells.create(grid.nx, grid.ny, p.neighbours(), grid.area.minLon(), grid.area.minLat(),
+                        grid.spacingM, grid.kx, grid.ky);
+                builder.attachCells(cells);
+            }
             SegmentValidator validator = new SegmentValidator(grid, dem, classes, p);
             roadHeights();
             terrain = buildGrid(grid, validator);
@@ -234,7 +262,12 @@ public final class TerrainMerger {
                 }
             }
             grid.elev[g] = z;
-            grid.nodeId[g] = builder.addNode(lat, row[2 * i], z, NodeKind.TERRAIN);
+            if (cells != null) {
+                cells.setNode(g, z);
+                grid.nodeId[g] = builder.cellNode(g);
+            } else {
+                grid.nodeId[g] = builder.addNode(lat, row[2 * i], z, NodeKind.TERRAIN);
+            }
             made++;
         }
         return made;
@@ -251,7 +284,8 @@ public final class TerrainMerger {
             if (grid.nodeId[a] < 0) {
                 continue;
             }
-            for (int[] o : offsets) {
+            for (int f = 0; f < offsets.length; f++) {
+                int[] o = offsets[f];
                 int ni = i + o[0];
                 int nj = j + o[1];
                 if (ni < 0 || ni >= nx || nj >= grid.ny) {
@@ -272,9 +306,14 @@ public final class TerrainMerger {
                     rejected.merge(seg.refusal(), 1L, Long::sum);
                     continue;
                 }
-                double metres = OffroadEdges.shortDistance(grid.lat(j), grid.lon(i), grid.lat(nj), grid.lon(ni));
-                edges.addPair(grid.nodeId[a], grid.nodeId[b], grid.elev[a], grid.elev[b], metres, EdgeKind.TERRAIN,
-                        seg);
+                if (cells != null) {
+                    cells.acceptEdge(a, f, seg.landClass(), seg.water(), seg.crossSlope());
+                } else {
+                    // the length of the row's edge in this direction, as the grid has it
+                    double metres = OffroadEdges.shortDistance(grid.lat(j), grid.lon(0), grid.lat(nj), grid.lon(o[0]));
+                    edges.addPair(grid.nodeId[a], grid.nodeId[b], grid.elev[a], grid.elev[b], metres,
+                            EdgeKind.TERRAIN, seg);
+                }
                 made += 2;
             }
         }
@@ -288,6 +327,7 @@ public final class TerrainMerger {
         builder.putMetadata("terrain.neighbours", String.valueOf(p.neighbours()));
         builder.putMetadata("terrain.area", grid.area.toString());
         builder.putMetadata("terrain.grid", grid.nx + "x" + grid.ny);
+        builder.putMetadata("terrain.representation", representation == Representation.GRID ? "grid" : "edges");
         // the road grade rule is part of what the graph was built with: a cache built under another is stale
         builder.putMetadata("terrain.road_grade_window_m", fmt(p.roadGradeWindowM()));
         builder.putMetadata("terrain.road_grade_window_min_dem_pixels", fmt(p.roadGradeWindowMinPixels()));

@@ -72,6 +72,17 @@ public final class TerrainPreprocessor {
     public static Outcome run(Graph roads, Path osm, List<Path> demFiles, List<Path> classFiles,
                               TerrainParams params, double classPixelM, Path writeClasses, int defaultClass,
                               ConfigSource config, Progress progress) {
+        return run(roads, osm, demFiles, classFiles, params, classPixelM, writeClasses, defaultClass, config,
+                progress, TerrainMerger.Representation.EDGE_RECORDS);
+    }
+
+    /**
+     * As {@link #run(Graph, Path, List, List, TerrainParams, double, Path, int, ConfigSource, Progress)}, storing
+     * the terrain as asked (the implicit grid, or the edge records of the first rounds for comparison).
+     */
+    public static Outcome run(Graph roads, Path osm, List<Path> demFiles, List<Path> classFiles,
+                              TerrainParams params, double classPixelM, Path writeClasses, int defaultClass,
+                              ConfigSource config, Progress progress, TerrainMerger.Representation representation) {
         long cache = params.cacheBytes();
         ElevationSource dem = demFiles.isEmpty() ? null : Rasters.openElevation(cache, demFiles.toArray(Path[]::new));
         ClassSource classes = null;
@@ -106,7 +117,8 @@ public final class TerrainPreprocessor {
                 classes = d.classes();
                 share = d.defaultShare();
             }
-            TerrainMerger.MergeResult merged = TerrainMerger.merge(roads, dem, classes, params, progress);
+            TerrainMerger.MergeResult merged = TerrainMerger.merge(roads, dem, classes, params, progress,
+                    representation);
             prepareLandmarks(merged.graph(), config, progress);
             return new Outcome(merged, share);
         } finally {
