@@ -60,7 +60,7 @@ class DestinationZonesTest {
 
     private static int node(double lat, double lon) {
         for (int n = 0; n < G.nodeCount(); n++) {
-            if (Math.abs(G.lat(n) - lat) < 1e-7 && Math.abs(G.lon(n) - lon) < 1e-7 && G.baseNode(n) == n) {
+            if (G.isNode(n) && Math.abs(G.lat(n) - lat) < 1e-7 && Math.abs(G.lon(n) - lon) < 1e-7 && G.baseNode(n) == n) {
                 return n;
             }
         }
@@ -68,7 +68,9 @@ class DestinationZonesTest {
     }
 
     private static int edgeOf(long way, int from) {
-        for (int e = G.edgesFrom(from); e < G.edgesFromEnd(from); e++) {
+        int[] out = new int[G.maxDegree()];
+        for (int i = 0, k = G.outEdges(from, out); i < k; i++) {
+            int e = out[i];
             if (G.osmWayId(e) == way) {
                 return e;
             }
@@ -78,7 +80,7 @@ class DestinationZonesTest {
 
     private static int edgeInto(long way, int to) {
         for (int e = 0; e < G.edgeCount(); e++) {
-            if (G.osmWayId(e) == way && G.baseNode(G.target(e)) == to) {
+            if (G.isEdge(e) && G.osmWayId(e) == way && G.baseNode(G.target(e)) == to) {
                 return e;
             }
         }

@@ -51,6 +51,9 @@ final class FastDetourSolver implements DetourSolver {
     private final boolean[] clean;
     private final int[] backSeen;
     private final int[] backQueue;
+    /** edge ids of the node being expanded; one buffer per direction, since the two searches interleave */
+    private final int[] outBuf;
+    private final int[] inBuf;
     private final MinHeap heap = new MinHeap();
     private final IntList chain = new IntList();
     private int version;
@@ -68,6 +71,8 @@ final class FastDetourSolver implements DetourSolver {
         clean = new boolean[n];
         backSeen = new int[n];
         backQueue = new int[n];
+        outBuf = new int[graph.maxDegree()];
+        inBuf = new int[graph.maxDegree()];
     }
 
     @Override
@@ -112,8 +117,8 @@ final class FastDetourSolver implements DetourSolver {
                     return Detour.unreachable(settledCount);
                 }
                 int y = backQueue[backHead++];
-                for (int i = graph.inEdgesFrom(y), end = graph.inEdgesFromEnd(y); i < end && !backDone; i++) {
-                    int e = graph.inEdge(i);
+                for (int i = 0, end = graph.inEdges(y, inBuf); i < end && !backDone; i++) {
+                    int e = inBuf[i];
                     int v = graph.source(e);
                     if (backSeen[v] != version && blocked.weight(e) < Double.POSITIVE_INFINITY) {
                         backSeen[v] = version;
@@ -141,7 +146,8 @@ final class FastDetourSolver implements DetourSolver {
             if (isClean(x, tree, targets, blocked)) {
                 return detourThrough(x, gx + tree.weight(x), tree, targets, settledCount);
             }
-            for (int e = graph.edgesFrom(x), end = graph.edgesFromEnd(x); e < end; e++) {
+            for (int i = 0, end = graph.outEdges(x, outBuf); i < end; i++) {
+                int e = outBuf[i];
                 int y = graph.target(e);
                 if (settled[y] == version) {
                     continue;

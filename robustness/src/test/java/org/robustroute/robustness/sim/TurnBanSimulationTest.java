@@ -135,6 +135,7 @@ class TurnBanSimulationTest {
         List<Integer> start = List.of(s);
         dist.put(start, 0.0);
         q.add(new Object[]{0.0, start});
+        int[] out = new int[g.maxDegree()];
         while (!q.isEmpty()) {
             Object[] top = q.poll();
             double dd = (double) top[0];
@@ -147,7 +148,8 @@ class TurnBanSimulationTest {
                 return dd;
             }
             int v = state.get(0);
-            for (int f = g.edgesFrom(v); f < g.edgesFromEnd(v); f++) {
+            for (int fi = 0, fn = g.outEdges(v, out); fi < fn; fi++) {
+                int f = out[fi];
                 double c = w.weight(f);
                 if (closed.contains(f) || !(c < Double.POSITIVE_INFINITY)) {
                     continue;
