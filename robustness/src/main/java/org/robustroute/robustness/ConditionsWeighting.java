@@ -138,6 +138,14 @@ public final class ConditionsWeighting implements RiskWeighting {
         ground = new int[m];
         double minPerMetre = Double.POSITIVE_INFINITY;
         for (int e = 0; e < m; e++) {
+            if (!graph.isEdge(e)) {
+                // an id without an edge (implicit terrain grid): closed, success probability 0, no ground unit
+                weight[e] = Double.POSITIVE_INFINITY;
+                time[e] = Double.POSITIVE_INFINITY;
+                risk[e] = Double.POSITIVE_INFINITY;
+                ground[e] = -1;
+                continue;
+            }
             EdgeState st = compute(e, false);
             weight[e] = st.weight();
             time[e] = st.timeS();
@@ -389,7 +397,8 @@ public final class ConditionsWeighting implements RiskWeighting {
         if (d == null) {
             org.robustroute.graph.util.IntList list = new org.robustroute.graph.util.IntList();
             for (int e = 0, m = graph.edgeCount(); e < m; e++) {
-                if (rules.verdict(e) == RuleVerdicts.DESTINATION && weight[e] < Double.POSITIVE_INFINITY) {
+                if (graph.isEdge(e) && rules.verdict(e) == RuleVerdicts.DESTINATION
+                        && weight[e] < Double.POSITIVE_INFINITY) {
                     list.add(e);
                 }
             }

@@ -42,6 +42,10 @@ public final class EdgeExposure {
         boolean[] done = new boolean[m];
         double[] perThreat = new double[threats.points().size()];
         for (int e = 0; e < m; e++) {
+            if (!g.isEdge(e)) {
+                // an id without an edge keeps the defaults; the weighting closes such ids itself
+                continue;
+            }
             int rev = g.reverseEdge(e);
             if (rev >= 0 && done[rev]) {
                 // f depends on position and on cos^2 of the heading only: the same for both directions

@@ -39,7 +39,7 @@ public final class GridElevationModel implements ElevationModel {
         double maxLon = -Double.MAX_VALUE;
         int known = 0;
         for (int n = 0; n < g.nodeCount(); n++) {
-            if (Float.isNaN(g.elevation(n))) {
+            if (!g.isNode(n) || Float.isNaN(g.elevation(n))) {
                 continue;
             }
             known++;
@@ -58,6 +58,9 @@ public final class GridElevationModel implements ElevationModel {
         double[] sum = new double[rows * cols];
         int[] count = new int[rows * cols];
         for (int n = 0; n < g.nodeCount(); n++) {
+            if (!g.isNode(n)) {
+                continue;
+            }
             float e = g.elevation(n);
             if (Float.isNaN(e)) {
                 continue;
