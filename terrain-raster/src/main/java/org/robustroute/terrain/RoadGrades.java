@@ -30,12 +30,15 @@ import org.robustroute.graph.Graph;
  *   <li><b>OSM {@code incline}</b> wins where tagged: the import stores it as the road edge's grade, and an edge
  *   that has a grade already keeps it.</li>
  * </ul>
+ * Not thread-safe (one edge-list buffer per instance): one instance per thread.
  */
 final class RoadGrades {
     private final Graph roads;
     private final ElevationSource dem;
     private final double stepM;
     private final double windowM;
+    /** a node's edge ids; each use finishes its loop before the next one fills it */
+    private final int[] buf;
 
     /**
      * @param windowM        the sustained-grade window ({@code road_grade_window_m}), metres
@@ -46,6 +49,7 @@ final class RoadGrades {
         this.dem = dem;
         this.windowM = Math.max(windowM, minWindowPixels * SegmentValidator.maxPixelM(dem));
         this.stepM = Math.max(1, Math.min(SegmentValidator.minPixelM(dem), this.windowM) / 2);
+        this.buf = new int[roads.maxDegree()];
     }
 
     /** @return the window the grades are read over, metres: the configured one, widened to the DEM's pixel */
@@ -61,10 +65,13 @@ final class RoadGrades {
         int n = roads.nodeCount();
         float[] z = new float[n];
         for (int i = 0; i < n; i++) {
-            z[i] = (float) dem.elevation(roads.lon(i), roads.lat(i));
+            z[i] = roads.isNode(i) ? (float) dem.elevation(roads.lon(i), roads.lat(i)) : Float.NaN;
         }
         boolean[] done = new boolean[n];
         for (int i = 0; i < n; i++) {
+            if (!roads.isNode(i)) {
+                continue;
+            }
             int mask = innerMask(i);
             if (mask != 0 && !done[i]) {
                 levelStructure(i, mask, z, done);
@@ -97,11 +104,11 @@ final class RoadGrades {
     /** @return BRIDGE or TUNNEL when every edge at the node has that flag and the node has two neighbours, else 0 */
     private int innerMask(int node) {
         int common = EdgeFlags.BRIDGE | EdgeFlags.TUNNEL;
-        for (int e = roads.edgesFrom(node); e < roads.edgesFromEnd(node); e++) {
-            common &= roads.flags(e);
+        for (int i = 0, k = roads.outEdges(node, buf); i < k; i++) {
+            common &= roads.flags(buf[i]);
         }
-        for (int i = roads.inEdgesFrom(node); i < roads.inEdgesFromEnd(node); i++) {
-            common &= roads.flags(roads.inEdge(i));
+        for (int i = 0, k = roads.inEdges(node, buf); i < k; i++) {
+            common &= roads.flags(buf[i]);
         }
         if (common == 0) {
             return 0;
@@ -114,14 +121,14 @@ final class RoadGrades {
     private int[] neighbours(int node) {
         int[] out = new int[4];
         int k = 0;
-        for (int e = roads.edgesFrom(node); e < roads.edgesFromEnd(node); e++) {
-            k = addDistinct(out, k, roads.target(e));
+        for (int i = 0, m = roads.outEdges(node, buf); i < m; i++) {
+            k = addDistinct(out, k, roads.target(buf[i]));
             if (k > 3) {
                 return Arrays.copyOf(out, k);
             }
         }
-        for (int i = roads.inEdgesFrom(node); i < roads.inEdgesFromEnd(node); i++) {
-            k = addDistinct(out, k, roads.source(roads.inEdge(i)));
+        for (int i = 0, m = roads.inEdges(node, buf); i < m; i++) {
+            k = addDistinct(out, k, roads.source(buf[i]));
             if (k > 3) {
                 return Arrays.copyOf(out, k);
             }
@@ -209,13 +216,13 @@ final class RoadGrades {
     /** @return true when a bridge or tunnel edge starts or ends at the node */
     private boolean touchesStructure(int node) {
         int mask = EdgeFlags.BRIDGE | EdgeFlags.TUNNEL;
-        for (int e = roads.edgesFrom(node); e < roads.edgesFromEnd(node); e++) {
-            if ((roads.flags(e) & mask) != 0) {
+        for (int i = 0, k = roads.outEdges(node, buf); i < k; i++) {
+            if ((roads.flags(buf[i]) & mask) != 0) {
                 return true;
             }
         }
-        for (int i = roads.inEdgesFrom(node); i < roads.inEdgesFromEnd(node); i++) {
-            if ((roads.flags(roads.inEdge(i)) & mask) != 0) {
+        for (int i = 0, k = roads.inEdges(node, buf); i < k; i++) {
+            if ((roads.flags(buf[i]) & mask) != 0) {
                 return true;
             }
         }
