@@ -91,7 +91,7 @@ public final class BenchAlternativesCommand implements Callable<Integer> {
         Graph g = graph.load();
         FastestWeighting w = new FastestWeighting(g, speeds, rc.topSpeedKmh(), rc.offRoadSpeedKmh());
         List<Snap[]> queries = pairLines != null ? BenchPairs.snap(pairLines, w, rc) : BenchPairs.random(w, pairs, seed, graph.file());
-        BenchJson.of("alternatives", "graph").with("nodes", g.nodeCount()).with("edges", g.edgeCount())
+        BenchJson.of("alternatives", "graph").with("nodes", g.liveNodeCount()).with("edges", g.liveEdgeCount())
                 .with("pairs", queries.size()).with("seed", seed).print();
 
         String oursName = maxStretch == null && maxShare == null ? "defaults" : "custom";

@@ -33,13 +33,14 @@ final class BenchPairs {
         Random r = new Random(seed);
         List<Snap[]> out = new ArrayList<>();
         int tries = 0;
+        int[] buf = new int[g.maxDegree()];
         while (out.size() < count) {
             if (++tries > 100 * count + 1000) {
                 throw new DataException("graph " + graphFile + " has too few nodes with open outgoing edges for"
                         + " random pairs");
             }
-            int a = openEdge(w, r.nextInt(g.nodeCount()));
-            int b = openEdge(w, r.nextInt(g.nodeCount()));
+            int a = openEdge(w, r.nextInt(g.nodeCount()), buf);
+            int b = openEdge(w, r.nextInt(g.nodeCount()), buf);
             if (a >= 0 && b >= 0) {
                 out.add(new Snap[]{Snap.atSource(g, a), Snap.atSource(g, b)});
             }
@@ -47,13 +48,18 @@ final class BenchPairs {
         return out;
     }
 
-    /** @return the first outgoing edge of the node the weighting leaves open, or -1 (also for a turn-state copy) */
-    private static int openEdge(Weighting w, int node) {
+    /**
+     * @param buf scratch for the node's edge ids, {@link Graph#maxDegree()} long
+     * @return the first outgoing edge of the node the weighting leaves open, or -1 (also for a turn-state copy and
+     * for an id that is no node, an empty position of an implicit terrain grid)
+     */
+    private static int openEdge(Weighting w, int node, int[] buf) {
         Graph g = w.graph();
-        if (g.baseNode(node) != node) {
+        if (!g.isNode(node) || g.baseNode(node) != node) {
             return -1; // a turn-state copy of a junction is no place of its own
         }
-        for (int e = g.edgesFrom(node); e < g.edgesFromEnd(node); e++) {
+        for (int i = 0, n = g.outEdges(node, buf); i < n; i++) {
+            int e = buf[i];
             if (Double.isFinite(w.weight(e))) {
                 return e;
             }

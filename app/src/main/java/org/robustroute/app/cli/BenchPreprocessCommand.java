@@ -180,9 +180,9 @@ public final class BenchPreprocessCommand implements Callable<Integer> {
                 .with("value", m.peakSampled() / 1048576.0).with("pool_peaks_sum_mb", m.poolPeaks() / 1048576.0)
                 .with("max_heap_mb", maxHeap / 1048576.0).with("retained_after_gc_mb", m.retained() / 1048576.0)
                 .print();
-        BenchJson.of("preprocess", "nodes").with("case", name).with("run", run).with("value", g.nodeCount())
+        BenchJson.of("preprocess", "nodes").with("case", name).with("run", run).with("value", g.liveNodeCount())
                 .with("terrain_nodes", rep.terrainNodes()).with("road_nodes", rep.roadNodes()).print();
-        BenchJson.of("preprocess", "edges").with("case", name).with("run", run).with("value", g.edgeCount())
+        BenchJson.of("preprocess", "edges").with("case", name).with("run", run).with("value", g.liveEdgeCount())
                 .with("terrain_edges", rep.terrainEdges()).with("link_edges", rep.linkEdges()).print();
     }
 }

@@ -89,16 +89,16 @@ public final class BenchRoutingCommand implements Callable<Integer> {
             loadMs[i] = (System.nanoTime() - t0) / 1e6;
         }
         long bytes = Files.size(file);
-        BenchJson.of("routing", "nodes").with("value", g.nodeCount()).print();
-        BenchJson.of("routing", "edges").with("value", g.edgeCount()).print();
-        BenchJson.of("routing", "file_bytes_per_edge").with("value", (double) bytes / Math.max(1, g.edgeCount()))
+        BenchJson.of("routing", "nodes").with("value", g.liveNodeCount()).print();
+        BenchJson.of("routing", "edges").with("value", g.liveEdgeCount()).print();
+        BenchJson.of("routing", "file_bytes_per_edge").with("value", (double) bytes / Math.max(1, g.liveEdgeCount()))
                 .print();
         BenchJson.of("routing", "load_ms_median").with("runs", loadMs.length).with("value",
                 BenchJson.quantile(loadMs, 0.5)).print();
 
         BenchJson.of("routing", "turn_copies").with("value", g.turnCopyCount()).print();
         BenchJson.of("routing", "rules").with("value", g.rules().ruleCount()).print();
-        BenchJson.of("routing", "rule_bytes_per_edge").with("value", ruleBytes(g) / Math.max(1, g.edgeCount()))
+        BenchJson.of("routing", "rule_bytes_per_edge").with("value", ruleBytes(g) / Math.max(1, g.liveEdgeCount()))
                 .print();
         // the default vehicle's road rules bind every query, as they bind every route
         RuleVerdicts verdicts = new RuleVerdicts(g, VehicleLoader.load(cs, VehicleLoader.DEFAULT).roadRules());
@@ -139,7 +139,8 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         for (String x : r.stringArray()) {
             strings += 4 + x.getBytes(java.nio.charset.StandardCharsets.UTF_8).length;
         }
-        // per item: type 1, key 4, value 4, condition 1, condition value 4, ref 8 bytes
+        // the rule id array has one slot per edge id; per item: type 1, key 4, value 4, condition 1, condition
+        // value 4, ref 8 bytes
         return 4.0 * g.edgeCount() + 4.0 * (r.ruleCount() + 1) + 22.0 * r.itemCount() + strings
                 + 8.0 * g.turnCopyCount();
     }

@@ -209,8 +209,8 @@ public final class BenchScaleCommand implements Callable<Integer> {
         progress.finishLine();
         long cells = cells(grid);
         int terrainNodes = built.countNodes(org.robustroute.graph.NodeKind.TERRAIN);
-        int nodes = built.nodeCount();
-        int edges = built.edgeCount();
+        int nodes = built.liveNodeCount();
+        int edges = built.liveEdgeCount();
         built = null;
         line.with("cells", cells).with("terrain_nodes", terrainNodes).with("nodes", nodes).with("edges", edges)
                 .with("default_class", defaultClass).with("default_class_share", share)
@@ -248,7 +248,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
         double c = Double.isNaN(cells) ? cells(g.metadata().get("terrain.grid")) : cells;
         if (Double.isNaN(cells)) {
             line.with("cells", (long) c).with("terrain_nodes", g.countNodes(org.robustroute.graph.NodeKind.TERRAIN))
-                    .with("nodes", g.nodeCount()).with("edges", g.edgeCount());
+                    .with("nodes", g.liveNodeCount()).with("edges", g.liveEdgeCount());
         }
         line.with("max_heap_mb", Runtime.getRuntime().maxMemory() / 1048576.0)
                 .with("file_bytes", fileBytes).with("file_bytes_per_cell", fileBytes / c)

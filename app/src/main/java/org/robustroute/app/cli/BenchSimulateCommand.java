@@ -68,8 +68,8 @@ public final class BenchSimulateCommand implements Callable<Integer> {
         ConfigSource cs = config.source();
         long t0 = System.nanoTime();
         Graph g = graph.load();
-        BenchJson.of(BENCH, "graph").with("file", graph.file().getFileName().toString()).with("nodes", g.nodeCount())
-                .with("edges", g.edgeCount()).with("load_s", (System.nanoTime() - t0) / 1e9).print();
+        BenchJson.of(BENCH, "graph").with("file", graph.file().getFileName().toString()).with("nodes", g.liveNodeCount())
+                .with("edges", g.liveEdgeCount()).with("load_s", (System.nanoTime() - t0) / 1e9).print();
         SimulateCommand.Setup setup = SimulateCommand.Setup.of(g, cs, conditions);
         double spacingM = roadblocks.spacingM() != null ? roadblocks.spacingM() : DEFAULT_SPACING_M;
         LocationIndex index = new LocationIndex(g);

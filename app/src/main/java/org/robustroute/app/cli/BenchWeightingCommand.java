@@ -63,12 +63,12 @@ public final class BenchWeightingCommand implements Callable<Integer> {
             }
             int open = 0;
             for (int e = 0; e < g.edgeCount(); e++) {
-                if (last.weight(e) < Double.POSITIVE_INFINITY) {
+                if (g.isEdge(e) && last.weight(e) < Double.POSITIVE_INFINITY) {
                     open++;
                 }
             }
             BenchJson.of("weighting", "build_ms").with("value", best).with("weather", c.weather().name())
-                    .with("edges", g.edgeCount()).with("open_edges", open).print();
+                    .with("edges", g.liveEdgeCount()).with("open_edges", open).print();
         }
         if (threats != null) {
             Conditions c = Conditions.load(cs, vehicle, weathers.get(0), threats);
@@ -80,7 +80,7 @@ public final class BenchWeightingCommand implements Callable<Integer> {
             }
             int exposed = 0;
             for (int e = 0; e < g.edgeCount(); e++) {
-                if (last.exposureProbability(e) < 1) {
+                if (g.isEdge(e) && last.exposureProbability(e) < 1) {
                     exposed++;
                 }
             }
@@ -88,7 +88,8 @@ public final class BenchWeightingCommand implements Callable<Integer> {
                     .with("threats", c.threats().points().size() + c.threats().zones().size())
                     .with("exposed_edges", exposed).print();
         }
-        // weight() reads over every edge, ten passes after one warm-up pass
+        // weight() reads over every edge id (an id without an edge is a read like any other), ten passes after one
+        // warm-up pass
         double sum = 0;
         for (int e = 0; e < g.edgeCount(); e++) {
             sum += Math.min(last.weight(e), 1e9);

@@ -14,14 +14,14 @@ final class GraphInfo {
 
     static String describe(Graph g) {
         StringBuilder sb = new StringBuilder();
-        sb.append(String.format(Locale.ROOT, "nodes: %d (road %d, terrain %d, turn-state copies %d)%n", g.nodeCount(),
+        sb.append(String.format(Locale.ROOT, "nodes: %d (road %d, terrain %d, turn-state copies %d)%n", g.liveNodeCount(),
                 g.countNodes(NodeKind.ROAD), g.countNodes(NodeKind.TERRAIN), g.countNodes(NodeKind.TURN)));
-        sb.append(String.format(Locale.ROOT, "edges: %d (road %d, terrain %d, link %d)%n", g.edgeCount(),
+        sb.append(String.format(Locale.ROOT, "edges: %d (road %d, terrain %d, link %d)%n", g.liveEdgeCount(),
                 g.countEdges(EdgeKind.ROAD), g.countEdges(EdgeKind.TERRAIN), g.countEdges(EdgeKind.LINK)));
         sb.append("bounding box (minlon,minlat,maxlon,maxlat): ").append(g.bounds()).append('\n');
         int withRules = 0;
         for (int e = 0; e < g.edgeCount(); e++) {
-            withRules += g.ruleId(e) != 0 ? 1 : 0;
+            withRules += g.isEdge(e) && g.ruleId(e) != 0 ? 1 : 0;
         }
         sb.append(String.format(Locale.ROOT, "road rules: %d distinct rules on %d edges%n",
                 g.rules().ruleCount() - 1, withRules));

@@ -113,8 +113,8 @@ public final class PreprocessCommand implements Callable<Integer> {
             System.out.printf(java.util.Locale.ROOT, "default class %d: %.1f %% of the area (no class data there)%n",
                     defaultClass, 100 * outcome.defaultClassShare());
         }
-        System.out.printf(java.util.Locale.ROOT, "graph: %,d nodes, %,d edges; total %.1f s%n", g.nodeCount(),
-                g.edgeCount(), (System.nanoTime() - t0) / 1e9);
+        System.out.printf(java.util.Locale.ROOT, "graph: %,d nodes, %,d edges; total %.1f s%n", g.liveNodeCount(),
+                g.liveEdgeCount(), (System.nanoTime() - t0) / 1e9);
         if (writeClasses != null) {
             System.out.println("wrote " + writeClasses);
         }

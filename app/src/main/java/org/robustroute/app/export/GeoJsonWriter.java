@@ -58,12 +58,12 @@ public final class GeoJsonWriter {
         int[] nodes;
         int[] edges;
         if (box == null) {
-            nodes = range(g.nodeCount());
-            edges = range(g.edgeCount());
+            nodes = liveNodes(g);
+            edges = liveEdges(g);
         } else {
             IntList n = new IntList();
             for (int i = 0; i < g.nodeCount(); i++) {
-                if (box.contains(g.lat(i), g.lon(i))) {
+                if (g.isNode(i) && box.contains(g.lat(i), g.lon(i))) {
                     n.add(i);
                 }
             }
@@ -105,10 +105,26 @@ public final class GeoJsonWriter {
         return done;
     }
 
-    private static int[] range(int n) {
-        int[] a = new int[n];
-        for (int i = 0; i < n; i++) {
-            a[i] = i;
+    /** @return the ids that are nodes, ascending (an implicit terrain grid leaves some ids empty) */
+    private static int[] liveNodes(Graph g) {
+        int[] a = new int[g.liveNodeCount()];
+        int k = 0;
+        for (int i = 0; i < g.nodeCount(); i++) {
+            if (g.isNode(i)) {
+                a[k++] = i;
+            }
+        }
+        return a;
+    }
+
+    /** @return the ids that are edges, ascending */
+    private static int[] liveEdges(Graph g) {
+        int[] a = new int[g.liveEdgeCount()];
+        int k = 0;
+        for (int e = 0; e < g.edgeCount(); e++) {
+            if (g.isEdge(e)) {
+                a[k++] = e;
+            }
         }
         return a;
     }

@@ -256,7 +256,7 @@ public final class MainFrame extends JFrame {
         setTitle("RobustRoute - " + name);
         map.setHome(g.bounds());
         SwingUtilities.invokeLater(map::zoomHome);
-        LOG.info("showing graph " + name + ": " + g.nodeCount() + " nodes, " + g.edgeCount() + " edges");
+        LOG.info("showing graph " + name + ": " + g.liveNodeCount() + " nodes, " + g.liveEdgeCount() + " edges");
     }
 
     /**
