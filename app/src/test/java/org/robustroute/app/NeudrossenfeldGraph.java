@@ -64,7 +64,7 @@ public final class NeudrossenfeldGraph {
         int best = -1;
         double bestD = Double.MAX_VALUE;
         for (int n = 0; n < graph.nodeCount(); n++) {
-            if (graph.nodeKind(n) != NodeKind.ROAD) {
+            if (!graph.isNode(n) || graph.nodeKind(n) != NodeKind.ROAD) {
                 continue;
             }
             double d = GeoMath.haversine(ll[0], ll[1], graph.lat(n), graph.lon(n));

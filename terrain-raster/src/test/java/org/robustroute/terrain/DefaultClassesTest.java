@@ -50,6 +50,9 @@ class DefaultClassesTest {
     private static int terrainNodesEastOf(Graph g, double lon) {
         int n = 0;
         for (int v = 0; v < g.nodeCount(); v++) {
+            if (!g.isNode(v)) {
+                continue;
+            }
             if (g.nodeKind(v) == NodeKind.TERRAIN && g.lon(v) > lon) {
                 n++;
             }
@@ -66,6 +69,9 @@ class DefaultClassesTest {
         int eastEdges = 0;
         int northEdges = 0;
         for (int e = 0; e < g.edgeCount(); e++) {
+            if (!g.isEdge(e)) {
+                continue;
+            }
             if (g.edgeKind(e) != EdgeKind.TERRAIN) {
                 continue;
             }

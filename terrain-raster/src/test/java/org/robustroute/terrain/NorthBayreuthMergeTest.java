@@ -62,6 +62,9 @@ class NorthBayreuthMergeTest {
         double over25After = 0;
         try (ElevationSource dem = Rasters.openElevation(TestData.shared("north-bayreuth_srtm3_dem.tif"))) {
             for (int e = 0; e < merged.edgeCount(); e++) {
+                if (!merged.isEdge(e)) {
+                    continue;
+                }
                 if (merged.edgeKind(e) != EdgeKind.ROAD || Float.isNaN(merged.grade(e))) {
                     continue;
                 }
@@ -143,6 +146,9 @@ class NorthBayreuthMergeTest {
         long unflaggedWater = 0;
         long otherBlocked = 0;
         for (int e = 0; e < merged.edgeCount(); e++) {
+            if (!merged.isEdge(e)) {
+                continue;
+            }
             if (!merged.edgeKind(e).isOffRoad()) {
                 continue;
             }
@@ -186,6 +192,9 @@ class NorthBayreuthMergeTest {
         Raster classes = RastersTest.readWithImageIo(TestData.shared("north-bayreuth_landclass_las.tif"));
         int terrain = 0;
         for (int n = 0; n < merged.nodeCount(); n++) {
+            if (!merged.isNode(n)) {
+                continue;
+            }
             if (merged.nodeKind(n) != NodeKind.TERRAIN) {
                 continue;
             }
@@ -261,6 +270,9 @@ class NorthBayreuthMergeTest {
             int south = 0;
             int north = 0;
             for (int n = 0; n < g.nodeCount(); n++) {
+                if (!g.isNode(n)) {
+                    continue;
+                }
                 assertThat(g.lat(n)).isEqualTo(merged.lat(n));
                 assertThat(g.elevation(n)).as("node %d at %f, %f", n, g.lat(n), g.lon(n))
                         .isCloseTo(merged.elevation(n), org.assertj.core.api.Assertions.within(0.01f));
@@ -273,6 +285,9 @@ class NorthBayreuthMergeTest {
             assertThat(north).isGreaterThan(10_000);
             double roadGradeDiff = 0;
             for (int e = 0; e < g.edgeCount(); e++) {
+                if (!g.isEdge(e)) {
+                    continue;
+                }
                 assertThat(g.target(e)).isEqualTo(merged.target(e));
                 if (g.edgeKind(e) == EdgeKind.ROAD) {
                     // a road is sampled every half DEM pixel, measured in each raster's middle (60.2 m wide in

@@ -298,9 +298,15 @@ class RastersTest {
                     TerrainParams.load(ConfigSource.defaults()).withBbox(box), Progress.NONE);
             Graph g = r.graph();
             for (int n = 0; n < g.nodeCount(); n++) {
+                if (!g.isNode(n)) {
+                    continue;
+                }
                 assertThat(Math.abs(g.lon(n) - mid) * kx).isGreaterThan(5);
             }
             for (int e = 0; e < g.edgeCount(); e++) {
+                if (!g.isEdge(e)) {
+                    continue;
+                }
                 assertThat((g.lon(g.source(e)) - mid) * (g.lon(g.target(e)) - mid)).as("edge across the strip")
                         .isPositive();
             }

@@ -63,6 +63,9 @@ class RoadCrossSlopesTest {
         Graph g = merge(5);
         int checked = 0;
         for (int e = 0; e < g.edgeCount(); e++) {
+            if (!g.isEdge(e)) {
+                continue;
+            }
             if (g.edgeKind(e) != EdgeKind.ROAD) {
                 continue;
             }
@@ -80,6 +83,9 @@ class RoadCrossSlopesTest {
     void aDemCoarserThanTheLimitLeavesRoadCrossSlopesUnknown() {
         Graph g = merge(1);
         for (int e = 0; e < g.edgeCount(); e++) {
+            if (!g.isEdge(e)) {
+                continue;
+            }
             if (g.edgeKind(e) == EdgeKind.ROAD) {
                 assertThat(g.crossSlope(e)).as("road edge %d", e).isNaN();
             }

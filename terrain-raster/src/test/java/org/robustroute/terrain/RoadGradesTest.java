@@ -70,6 +70,9 @@ class RoadGradesTest {
 
     private static int roadEdge(double lonFrom, double lonTo, double lat) {
         for (int e = 0; e < merged.edgeCount(); e++) {
+            if (!merged.isEdge(e)) {
+                continue;
+            }
             if (merged.edgeKind(e) == EdgeKind.ROAD
                     && Math.abs(merged.lon(merged.source(e)) - lonFrom) < 1e-7
                     && Math.abs(merged.lon(merged.target(e)) - lonTo) < 1e-7
@@ -157,6 +160,9 @@ class RoadGradesTest {
         double steepest = 0;
         int pieces = 0;
         for (int e = 0; e < merged.edgeCount(); e++) {
+            if (!merged.isEdge(e)) {
+                continue;
+            }
             if (onSplitRoad(e)) {
                 assertThat(merged.length(e)).isLessThan(20);
                 steepest = Math.max(steepest, Math.abs(merged.grade(e)));
@@ -169,6 +175,9 @@ class RoadGradesTest {
         assertThat(steepest).isCloseTo(whole, within(0.03));
         double netRiseSteepest = 0;
         for (int e = 0; e < merged.edgeCount(); e++) {
+            if (!merged.isEdge(e)) {
+                continue;
+            }
             if (onSplitRoad(e)) {
                 netRiseSteepest = Math.max(netRiseSteepest, Math.abs(merged.elevation(merged.target(e))
                         - merged.elevation(merged.source(e))) / merged.length(e));

@@ -85,7 +85,7 @@ class PreprocessCommandTest {
         Graph g = GraphFile.read(out);
         int roadEdges = 0;
         for (int e = 0; e < g.edgeCount(); e++) {
-            if (g.edgeKind(e) == EdgeKind.ROAD) {
+            if (g.isEdge(e) && g.edgeKind(e) == EdgeKind.ROAD) {
                 assertThat(g.surface(e)).as("road edge %d", e).isEqualTo(Surface.GRAVEL);
                 roadEdges++;
             }
@@ -119,6 +119,9 @@ class PreprocessCommandTest {
         assertThat(r.out()).contains("impassable class 6");
         Graph g = GraphFile.read(out);
         for (int n = 0; n < g.nodeCount(); n++) {
+            if (!g.isNode(n)) {
+                continue;
+            }
             boolean inBuilding = g.lat(n) > 50.00203 && g.lat(n) < 50.00237 && g.lon(n) > 11.50203
                     && g.lon(n) < 11.50237;
             assertThat(inBuilding && g.nodeKind(n) == NodeKind.TERRAIN).as("terrain node in the building").isFalse();

@@ -50,7 +50,7 @@ class GridInvarianceNorthBayreuthTest {
         int best = -1;
         double bestD = Double.MAX_VALUE;
         for (int n = 0; n < g.nodeCount(); n++) {
-            if (g.nodeKind(n) == NodeKind.ROAD) {
+            if (g.isNode(n) && g.nodeKind(n) == NodeKind.ROAD) {
                 double d = GeoMath.haversine(ll[0], ll[1], g.lat(n), g.lon(n));
                 if (d < bestD) {
                     bestD = d;

@@ -59,8 +59,8 @@ class LandmarksNorthBayreuthTest {
         int roads = graph.countNodes(org.robustroute.graph.NodeKind.ROAD);
         for (int q = 0; q < 20; q++) {
             // road nodes come first; every other pair joins two of them, where most vehicles can go
-            int s = r.nextInt(q % 2 == 0 ? roads : graph.nodeCount());
-            int t = r.nextInt(q % 2 == 0 ? roads : graph.nodeCount());
+            int s = node(r, q % 2 == 0 ? roads : graph.nodeCount());
+            int t = node(r, q % 2 == 0 ? roads : graph.nodeCount());
             SearchResult ref = reference.search(s, t);
             SearchResult a = alt.search(s, t);
             SearchResult b = bialt.search(s, t);
@@ -73,5 +73,14 @@ class LandmarksNorthBayreuthTest {
             }
         }
         assertThat(found).isGreaterThanOrEqualTo(3);
+    }
+
+    /** @return a random id below the bound that is a node (an implicit terrain grid leaves some ids empty) */
+    private static int node(Random r, int bound) {
+        int n;
+        do {
+            n = r.nextInt(bound);
+        } while (!graph.isNode(n));
+        return n;
     }
 }
