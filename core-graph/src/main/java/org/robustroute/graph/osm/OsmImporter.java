@@ -111,8 +111,8 @@ public final class OsmImporter {
         Graph graph = TurnExpansion.apply(kept.build(), resolver.bans(), table);
         ImportReport report = new ImportReport(osm.getFileName().toString(), reader.format(), reader.waysRead(),
                 reader.roadWaysKept(), graph.liveNodeCount(), graph.liveEdgeCount(),
-                full.liveNodeCount() - connected.liveNodeCount(), full.liveEdgeCount() - connected.liveEdgeCount(), warnings.count(), warnings.first(),
-                (System.nanoTime() - t0) / 1e9, RuleCounts.lines(graph.metadata()));
+                full.liveNodeCount() - connected.liveNodeCount(), full.liveEdgeCount() - connected.liveEdgeCount(),
+                warnings.count(), warnings.first(), (System.nanoTime() - t0) / 1e9, RuleCounts.lines(graph.metadata()));
         return new ImportResult(graph, report);
     }
 

@@ -63,6 +63,8 @@ public final class TurnExpansion {
      * @param rules the rule table to extend: started from {@code g.rules()}, holding the strings the bans' items
      *              refer to
      * @return the graph with the junctions the bans pass split, or {@code g} itself when there are no bans
+     * @throws IllegalArgumentException when some ids of g are no node or edge (a graph with an implicit terrain
+     *                                  grid): bans are applied to the road graph, before terrain is merged in
      */
     public static Graph apply(Graph g, List<TurnBan> bans, RoadRules.Builder rules) {
         if (bans.isEmpty()) {
