@@ -74,6 +74,40 @@ class StronglyConnectedComponentsTest {
     }
 
     @Test
+    void idsThatAreNoNodeOfAnImplicitGridBelongToNoComponent() {
+        for (int neighbours : new int[]{8, 16}) {
+            Graph g = TestGraphs.randomGrid(11, 30, 12, 10, neighbours);
+            int n = g.nodeCount();
+            assertThat(g.liveNodeCount()).isLessThan(n);
+            StronglyConnectedComponents scc = StronglyConnectedComponents.of(g);
+            boolean[] largest = scc.largestMask();
+            boolean[][] reach = new boolean[n][];
+            for (int s = 0; s < n; s++) {
+                reach[s] = g.isNode(s) ? reachable(g, s) : null;
+            }
+            int total = 0;
+            for (int c = 0; c < scc.count(); c++) {
+                total += scc.size(c);
+            }
+            assertThat(total).isEqualTo(g.liveNodeCount());
+            for (int u = 0; u < n; u++) {
+                if (!g.isNode(u)) {
+                    assertThat(scc.component(u)).isEqualTo(StronglyConnectedComponents.NOT_A_NODE);
+                    assertThat(largest[u]).as("id %d is no node", u).isFalse();
+                    continue;
+                }
+                assertThat(largest[u]).isEqualTo(scc.component(u) == scc.largest());
+                for (int v = 0; v < n; v++) {
+                    if (g.isNode(v)) {
+                        assertThat(scc.component(u) == scc.component(v)).as("nodes %d and %d", u, v)
+                                .isEqualTo(reach[u][v] && reach[v][u]);
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
     void longRingNeedsNoRecursion() {
         int n = 300_000;
         int[][] edges = new int[n][];

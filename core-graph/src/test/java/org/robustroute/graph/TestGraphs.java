@@ -20,6 +20,16 @@ public final class TestGraphs {
         return java.util.Arrays.copyOf(buf, g.outEdges(node, buf));
     }
 
+    /** @return a node id drawn uniformly from the ids that are nodes (the graph has at least one) */
+    public static int randomNode(Graph g, Random r) {
+        while (true) {
+            int n = r.nextInt(g.nodeCount());
+            if (g.isNode(n)) {
+                return n;
+            }
+        }
+    }
+
     /** @return the edges entering the node, in the graph's order (a fresh array: for tests, not for searches) */
     public static int[] inEdges(Graph g, int node) {
         int[] buf = new int[g.maxDegree()];

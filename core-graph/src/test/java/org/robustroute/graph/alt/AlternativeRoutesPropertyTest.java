@@ -29,35 +29,82 @@ class AlternativeRoutesPropertyTest {
     @Test
     void prunedSearchFindsExactlyTheCandidatesOfFullTrees() {
         for (long seed = 1; seed <= 25; seed++) {
-            Graph g = TestGraphs.random(seed, 120, 3);
-            FastestWeighting w = TestGraphs.fastest(g);
-            TwoWaySearch search = new TwoWaySearch(w);
-            Random r = new Random(seed);
-            for (int q = 0; q < 15; q++) {
-                int s = r.nextInt(g.nodeCount());
-                int t = r.nextInt(g.nodeCount());
-                ShortestPathTree f = ShortestPathTree.forward(w, s);
-                ShortestPathTree b = ShortestPathTree.backward(w, t);
-                double d = f.weight(t);
-                double c = 1 + r.nextDouble();
-                search.run(RouteEnds.of(g, s, t), c, s == t ? 0 : Double.POSITIVE_INFINITY);
-                if (Double.isInfinite(d)) {
-                    assertThat(search.best()).isInfinite();
+            assertPrunedSearchMatchesFullTrees(TestGraphs.random(seed, 120, 3), seed, 15);
+        }
+    }
+
+    /** The same on implicit terrain grids, whose empty cells' ids are no node: they are never candidates. */
+    @Test
+    void prunedSearchOnImplicitGridsFindsExactlyTheCandidatesOfFullTrees() {
+        for (long seed = 1; seed <= 6; seed++) {
+            Graph g = TestGraphs.randomGrid(seed, 40, 14, 12, seed % 2 == 0 ? 16 : 8);
+            assertThat(g.liveNodeCount()).isLessThan(g.nodeCount());
+            assertPrunedSearchMatchesFullTrees(g, seed, 10);
+        }
+    }
+
+    private static void assertPrunedSearchMatchesFullTrees(Graph g, long seed, int queries) {
+        FastestWeighting w = TestGraphs.fastest(g);
+        TwoWaySearch search = new TwoWaySearch(w);
+        Random r = new Random(seed);
+        for (int q = 0; q < queries; q++) {
+            int s = TestGraphs.randomNode(g, r);
+            int t = TestGraphs.randomNode(g, r);
+            ShortestPathTree f = ShortestPathTree.forward(w, s);
+            ShortestPathTree b = ShortestPathTree.backward(w, t);
+            double d = f.weight(t);
+            double c = 1 + r.nextDouble();
+            search.run(RouteEnds.of(g, s, t), c, s == t ? 0 : Double.POSITIVE_INFINITY);
+            if (Double.isInfinite(d)) {
+                assertThat(search.best()).isInfinite();
+                continue;
+            }
+            assertThat(search.best()).as("seed %d q %d", seed, q).isCloseTo(d, within(1e-9));
+            for (int v = 0; v < g.nodeCount(); v++) {
+                if (!g.isNode(v)) {
+                    assertThat(search.isCandidate(v)).as("seed %d q %d: id %d is no node", seed, q, v).isFalse();
                     continue;
                 }
-                assertThat(search.best()).as("seed %d q %d", seed, q).isCloseTo(d, within(1e-9));
-                for (int v = 0; v < g.nodeCount(); v++) {
-                    boolean inside = f.weight(v) + b.weight(v) <= c * d * (1 - 1e-12);
-                    if (inside) {
-                        assertThat(search.isCandidate(v)).as("seed %d q %d node %d", seed, q, v).isTrue();
-                        assertThat(search.fwd.weight[v]).isCloseTo(f.weight(v), within(1e-9));
-                        assertThat(search.bwd.weight[v]).isCloseTo(b.weight(v), within(1e-9));
-                    } else if (search.isCandidate(v)) {
-                        assertThat(f.weight(v) + b.weight(v)).isLessThanOrEqualTo(c * d * (1 + 1e-9));
-                    }
+                boolean inside = f.weight(v) + b.weight(v) <= c * d * (1 - 1e-12);
+                if (inside) {
+                    assertThat(search.isCandidate(v)).as("seed %d q %d node %d", seed, q, v).isTrue();
+                    assertThat(search.fwd.weight[v]).isCloseTo(f.weight(v), within(1e-9));
+                    assertThat(search.bwd.weight[v]).isCloseTo(b.weight(v), within(1e-9));
+                } else if (search.isCandidate(v)) {
+                    assertThat(f.weight(v) + b.weight(v)).isLessThanOrEqualTo(c * d * (1 + 1e-9));
                 }
             }
         }
+    }
+
+    /** Alternatives on implicit terrain grids: the best is the reference route, every route runs over edges. */
+    @Test
+    void alternativesOnImplicitGridsStartWithTheReferenceRoute() {
+        int withAlternatives = 0;
+        for (long seed = 1; seed <= 4; seed++) {
+            Graph g = TestGraphs.randomGrid(seed, 40, 14, 12, seed % 2 == 0 ? 16 : 8);
+            FastestWeighting w = TestGraphs.fastest(g);
+            AlternativeRoutes alt = new AlternativeRoutes(w, AlternativeParams.defaults());
+            Random r = new Random(seed * 7);
+            for (int q = 0; q < 10; q++) {
+                int s = TestGraphs.randomNode(g, r);
+                int t = TestGraphs.randomNode(g, r);
+                AlternativeSet set = alt.find(s, t);
+                double ref = ReferenceDijkstra.cost(w, s, t);
+                String ctx = "seed " + seed + " q " + q;
+                if (Double.isInfinite(ref)) {
+                    assertThat(set.found()).as(ctx).isFalse();
+                    continue;
+                }
+                assertThat(set.best().weight()).as(ctx).isCloseTo(ref, within(1e-9));
+                for (Alternative a : set.routes()) {
+                    assertThat(Arrays.stream(a.path().edges()).allMatch(g::isEdge)).as(ctx).isTrue();
+                    assertStartsAndEnds(g, a.path(), s, t, ctx);
+                }
+                withAlternatives += set.routes().size() > 1 ? 1 : 0;
+            }
+        }
+        assertThat(withAlternatives).as("queries with an alternative").isGreaterThan(5);
     }
 
     /** The same with snapped ends: several roots per side, each with the cost of its partial edge. */
