@@ -69,16 +69,6 @@ public final class Landmarks {
         }
         Progress p = progress == null ? Progress.NONE : progress;
         int n = g.nodeCount();
-        int m = g.edgeCount();
-        int[] bound = new int[m];
-        for (int e = 0; e < m; e++) {
-            if (g.isEdge(e)) {
-                bound[e] = speeds.boundMs(g, e);
-            }
-        }
-        int[] chosen = choose(g, bound, count);
-        int k = chosen.length;
-        int[] dist = new int[n * 2 * k];
         int threads = Math.max(1, Math.min(2, Runtime.getRuntime().availableProcessors()));
         ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
             Thread t = new Thread(r, "landmarks");
@@ -86,16 +76,27 @@ public final class Landmarks {
             return t;
         });
         try {
+            BoundGraph forward = BoundGraph.forward(g, speeds);
+            BoundGraph backward = forward.transpose();
+            int[] chosen = new int[0];
+            if (n > 0) {
+                int centre = centre(g, forward);
+                Future<int[]> from = pool.submit(() -> forward.distancesFrom(centre));
+                Future<int[]> to = pool.submit(() -> backward.distancesFrom(centre));
+                chosen = choose(g, centre, from.get(), to.get(), count);
+            }
+            int k = chosen.length;
+            int[] landmarks = chosen;
+            int[] dist = new int[n * 2 * k];
             List<Future<?>> jobs = new ArrayList<>();
             for (int l = 0; l < k; l++) {
-                for (int dir = 0; dir < 2; dir++) {
+                for (int off = 0; off < 2; off++) {
                     int li = l;
-                    boolean forward = dir == 0;
+                    int o = off;
                     jobs.add(pool.submit(() -> {
-                        int[] d = dijkstra(g, bound, chosen[li], forward);
-                        int off = forward ? 0 : 1;
-                        for (int v = 0; v < n; v++) {
-                            dist[(v * k + li) * 2 + off] = d[v];
+                        int[] d = (o == 0 ? forward : backward).distancesFrom(landmarks[li]);
+                        for (int v = 0, i = li * 2 + o; v < n; v++, i += 2 * k) {
+                            dist[i] = d[v];
                         }
                     }));
                 }
@@ -105,6 +106,7 @@ public final class Landmarks {
                 jobs.get(i).get();
                 p.update("landmarks", i + 1, jobs.size());
             }
+            return new Landmarks(chosen, dist, speeds);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new Progress.CancelledException();
@@ -116,26 +118,17 @@ public final class Landmarks {
         } finally {
             pool.shutdownNow();
         }
-        return new Landmarks(chosen, dist, speeds);
     }
 
-    /**
-     * One landmark per angular sector around the node nearest the box centre: the reachable node farthest from it
-     * in the metric. Sectors without reachable nodes are skipped.
-     */
-    private static int[] choose(Graph g, int[] bound, int count) {
-        int n = g.nodeCount();
-        if (n == 0) {
-            return new int[0];
-        }
+    /** @return the node nearest the box centre among those with an edge leaving them */
+    private static int centre(Graph g, BoundGraph forward) {
         double cLat = (g.bounds().minLat() + g.bounds().maxLat()) / 2;
         double cLon = (g.bounds().minLon() + g.bounds().maxLon()) / 2;
         double cos = Math.cos(Math.toRadians(cLat));
         int centre = 0;
         double best = Double.POSITIVE_INFINITY;
-        int[] buf = new int[g.maxDegree()];
-        for (int v = 0; v < n; v++) {
-            if (!g.isNode(v) || g.outEdges(v, buf) == 0) {
+        for (int v = 0, n = g.nodeCount(); v < n; v++) {
+            if (!g.isNode(v) || forward.degree(v) == 0) {
                 continue;
             }
             double dy = g.lat(v) - cLat;
@@ -146,12 +139,22 @@ public final class Landmarks {
                 centre = v;
             }
         }
-        int[] from = dijkstra(g, bound, centre, true);
-        int[] to = dijkstra(g, bound, centre, false);
+        return centre;
+    }
+
+    /**
+     * One landmark per angular sector around the centre: the node farthest from it there and back in the metric
+     * ({@code from} and {@code to} its distances, milliseconds), among those it reaches both ways. Sectors without
+     * such nodes are skipped.
+     */
+    private static int[] choose(Graph g, int centre, int[] from, int[] to, int count) {
+        double cLat = (g.bounds().minLat() + g.bounds().maxLat()) / 2;
+        double cLon = (g.bounds().minLon() + g.bounds().maxLon()) / 2;
+        double cos = Math.cos(Math.toRadians(cLat));
         int[] pick = new int[count];
         long[] far = new long[count];
         Arrays.fill(pick, -1);
-        for (int v = 0; v < n; v++) {
+        for (int v = 0, n = g.nodeCount(); v < n; v++) {
             if (!g.isNode(v) || from[v] == UNREACHABLE || to[v] == UNREACHABLE) {
                 continue;
             }
@@ -165,49 +168,6 @@ public final class Landmarks {
             }
         }
         return Arrays.stream(pick).filter(v -> v >= 0).toArray();
-    }
-
-    /** @return integer distances from (forward) or to (backward) the node over the bounds, milliseconds */
-    private static int[] dijkstra(Graph g, int[] bound, int origin, boolean forward) {
-        int n = g.nodeCount();
-        int[] d = new int[n];
-        Arrays.fill(d, UNREACHABLE);
-        boolean[] done = new boolean[n];
-        MinHeap heap = new MinHeap();
-        int[] buf = new int[g.maxDegree()];
-        d[origin] = 0;
-        heap.push(0, origin);
-        while (!heap.isEmpty()) {
-            int u = heap.pop();
-            if (done[u]) {
-                continue;
-            }
-            done[u] = true;
-            int du = d[u];
-            if (forward) {
-                for (int i = 0, deg = g.outEdges(u, buf); i < deg; i++) {
-                    int e = buf[i];
-                    relax(d, done, heap, du, g.target(e), bound[e]);
-                }
-            } else {
-                for (int i = 0, deg = g.inEdges(u, buf); i < deg; i++) {
-                    int e = buf[i];
-                    relax(d, done, heap, du, g.source(e), bound[e]);
-                }
-            }
-        }
-        return d;
-    }
-
-    private static void relax(int[] d, boolean[] done, MinHeap heap, int du, int v, int w) {
-        if (done[v]) {
-            return;
-        }
-        long dv = (long) du + w;
-        if (dv < d[v] && dv < UNREACHABLE) {
-            d[v] = (int) dv;
-            heap.push(dv, v);
-        }
     }
 
     /** @return number of landmarks */

@@ -1,0 +1,153 @@
+package org.robustroute.graph.routing;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.Arrays;
+import java.util.PriorityQueue;
+import org.junit.jupiter.api.Test;
+import org.robustroute.graph.Graph;
+import org.robustroute.graph.TestGraphs;
+import org.robustroute.graph.index.NorthBayreuth;
+
+/**
+ * The landmark preparation against the plainest version of it: the chosen landmarks and every distance to and from
+ * them equal those of a java.util.PriorityQueue Dijkstra over the same millisecond bounds and the same choice rule.
+ */
+class LandmarkDistancesTest {
+    private static final LowerBoundSpeeds SPEEDS = LowerBoundSpeeds.of(90, 30, TestGraphs.speeds());
+
+    @Test
+    void distancesAndLandmarksEqualThePlainDijkstrasOnRandomGraphs() {
+        for (long seed = 1; seed <= 12; seed++) {
+            // degree 1 and 2 leave many nodes unreachable one way or both; 4 is well connected
+            Graph g = TestGraphs.random(seed, 100 + (int) seed * 37, 1 + (int) (seed % 4));
+            assertSameAsReference(g, 3 + (int) (seed % 6), "seed " + seed);
+        }
+    }
+
+    @Test
+    void distancesAndLandmarksEqualThePlainDijkstrasOnImplicitTerrainGrids() {
+        for (long seed = 1; seed <= 4; seed++) {
+            // a tenth of the cells hold no node and some directions no edge: ids that are neither are skipped
+            Graph g = TestGraphs.randomGrid(seed, 60, 30 + (int) seed, 25, seed % 2 == 0 ? 16 : 8);
+            assertThat(g.liveNodeCount()).isLessThan(g.nodeCount());
+            assertSameAsReference(g, 6, "grid seed " + seed);
+        }
+    }
+
+    @Test
+    void distancesAndLandmarksEqualThePlainDijkstrasOnTheRealRoadGraph() {
+        assertThat(assertSameAsReference(NorthBayreuth.graph(), 8, "North Bayreuth").count()).isEqualTo(8);
+    }
+
+    @Test
+    void theSearchIsExactInAnyBucketWidthEvenWhenNodesAreScannedTwice() {
+        for (long seed = 1; seed <= 6; seed++) {
+            Graph g = TestGraphs.random(seed, 300, 3);
+            int[] bound = bounds(g);
+            BoundGraph forward = BoundGraph.forward(g, SPEEDS);
+            BoundGraph backward = forward.transpose();
+            for (int origin = 0; origin < g.nodeCount(); origin += 37) {
+                int[] from = reference(g, bound, origin, true);
+                int[] to = reference(g, bound, origin, false);
+                // 0 orders exactly; 31 puts every distance in one bucket, scanned last-found first
+                for (int shift : new int[]{0, 5, 12, 31}) {
+                    assertThat(forward.distancesFrom(origin, shift)).as("seed %d from %d, shift %d", seed, origin,
+                            shift).containsExactly(from);
+                    assertThat(backward.distancesFrom(origin, shift)).as("seed %d to %d, shift %d", seed, origin,
+                            shift).containsExactly(to);
+                }
+            }
+        }
+    }
+
+    private static int[] bounds(Graph g) {
+        int[] bound = new int[g.edgeCount()];
+        for (int e = 0; e < bound.length; e++) {
+            bound[e] = g.isEdge(e) ? SPEEDS.boundMs(g, e) : 0;
+        }
+        return bound;
+    }
+
+    private static Landmarks assertSameAsReference(Graph g, int count, String what) {
+        Landmarks l = Landmarks.compute(g, SPEEDS, count, null);
+        int[] bound = bounds(g);
+        int[] nodes = l.nodes();
+        assertThat(nodes).as(what).containsExactly(referenceChoice(g, bound, count));
+        int k = nodes.length;
+        int[] dist = l.distances();
+        assertThat(dist).as(what).hasSize(g.nodeCount() * 2 * k);
+        for (int i = 0; i < k; i++) {
+            int[] from = reference(g, bound, nodes[i], true);
+            int[] to = reference(g, bound, nodes[i], false);
+            for (int v = 0; v < g.nodeCount(); v++) {
+                assertThat(dist[(v * k + i) * 2]).as("%s: d(L%d, %d)", what, i, v).isEqualTo(from[v]);
+                assertThat(dist[(v * k + i) * 2 + 1]).as("%s: d(%d, L%d)", what, v, i).isEqualTo(to[v]);
+            }
+        }
+        return l;
+    }
+
+    /** One landmark per sector around the node nearest the box centre: the farthest there and back. */
+    private static int[] referenceChoice(Graph g, int[] bound, int count) {
+        double cLat = (g.bounds().minLat() + g.bounds().maxLat()) / 2;
+        double cLon = (g.bounds().minLon() + g.bounds().maxLon()) / 2;
+        double cos = Math.cos(Math.toRadians(cLat));
+        int centre = 0;
+        double best = Double.POSITIVE_INFINITY;
+        int[] buf = new int[g.maxDegree()];
+        for (int v = 0; v < g.nodeCount(); v++) {
+            double dy = g.lat(v) - cLat;
+            double dx = (g.lon(v) - cLon) * cos;
+            if (g.isNode(v) && g.outEdges(v, buf) > 0 && dx * dx + dy * dy < best) {
+                best = dx * dx + dy * dy;
+                centre = v;
+            }
+        }
+        int[] from = reference(g, bound, centre, true);
+        int[] to = reference(g, bound, centre, false);
+        int[] pick = new int[count];
+        long[] far = new long[count];
+        Arrays.fill(pick, -1);
+        for (int v = 0; v < g.nodeCount(); v++) {
+            if (g.isNode(v) && from[v] != Landmarks.UNREACHABLE && to[v] != Landmarks.UNREACHABLE) {
+                double a = Math.atan2(g.lat(v) - cLat, (g.lon(v) - cLon) * cos);
+                int s = Math.min(count - 1, Math.max(0, (int) Math.floor((a + Math.PI) / (2 * Math.PI) * count)));
+                long d = (long) from[v] + to[v];
+                if (pick[s] < 0 || d > far[s]) {
+                    pick[s] = v;
+                    far[s] = d;
+                }
+            }
+        }
+        return Arrays.stream(pick).filter(v -> v >= 0).toArray();
+    }
+
+    /** Textbook Dijkstra: a PriorityQueue of (distance, node) with stale entries and a settled set. */
+    static int[] reference(Graph g, int[] bound, int origin, boolean forward) {
+        int[] d = new int[g.nodeCount()];
+        Arrays.fill(d, Landmarks.UNREACHABLE);
+        boolean[] settled = new boolean[g.nodeCount()];
+        PriorityQueue<long[]> queue = new PriorityQueue<>((a, b) -> Long.compare(a[0], b[0]));
+        int[] buf = new int[g.maxDegree()];
+        d[origin] = 0;
+        queue.add(new long[]{0, origin});
+        while (!queue.isEmpty()) {
+            int u = (int) queue.poll()[1];
+            if (settled[u]) {
+                continue;
+            }
+            settled[u] = true;
+            int deg = forward ? g.outEdges(u, buf) : g.inEdges(u, buf);
+            for (int i = 0; i < deg; i++) {
+                int v = forward ? g.target(buf[i]) : g.source(buf[i]);
+                long dv = (long) d[u] + bound[buf[i]];
+                if (dv < d[v]) {
+                    d[v] = (int) dv;
+                    queue.add(new long[]{dv, v});
+                }
+            }
+        }
+        return d;
+    }
+}
