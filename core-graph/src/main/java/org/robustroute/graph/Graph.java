@@ -7,9 +7,12 @@ import java.util.Map;
 import org.robustroute.graph.rules.RoadRules;
 
 /**
- * The immutable road + off-road graph. Nodes and directed edges are ids into parallel primitive arrays; the
- * outgoing edges of node {@code n} are the ids {@code edgesFrom(n) .. edgesFromEnd(n) - 1} (compressed sparse
- * rows, edges sorted by source), and a reverse index lists the incoming edges for backward searches.
+ * The immutable road + off-road graph. Nodes and directed edges are ids; {@link #outEdges} and {@link #inEdges}
+ * list a node's outgoing and incoming edges. Road nodes and edges (and terrain ones, in a graph merged into edge
+ * records) are parallel primitive arrays: compressed sparse rows with edges sorted by source and a reverse index.
+ * An implicit terrain grid ({@link TerrainCells}) adds its cells as nodes and their neighbour directions as
+ * edges, generated on the fly; ids of empty cells and of directions without an edge are not nodes or edges
+ * ({@link #isNode}, {@link #isEdge}).
  * <p>
  * Only static attributes live here; anything that depends on the vehicle or the weather is computed by a
  * {@link Weighting} at query time. Instances are safe to share between threads.
@@ -300,31 +303,6 @@ public final class Graph {
         }
         int x = edge - explicitEdges;
         return cells.hasSlot(x / cells.slots, x % cells.slots);
-    }
-
-    /** @return the first outgoing edge id of the node */
-    public int edgesFrom(int node) {
-        return firstEdge[node];
-    }
-
-    /** @return one past the last outgoing edge id of the node */
-    public int edgesFromEnd(int node) {
-        return firstEdge[node + 1];
-    }
-
-    /** @return the first index into {@link #inEdge(int)} for the node's incoming edges */
-    public int inEdgesFrom(int node) {
-        return firstInEdge[node];
-    }
-
-    /** @return one past the last index into {@link #inEdge(int)} for the node's incoming edges */
-    public int inEdgesFromEnd(int node) {
-        return firstInEdge[node + 1];
-    }
-
-    /** @return the edge id stored at position {@code index} of the reverse index */
-    public int inEdge(int index) {
-        return inEdges[index];
     }
 
     /** @return the source node of the edge */

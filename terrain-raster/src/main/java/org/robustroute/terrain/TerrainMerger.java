@@ -93,7 +93,7 @@ public final class TerrainMerger {
      */
     public static MergeResult merge(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams params,
                                     Progress progress) {
-        return merge(roads, dem, classes, params, progress, Representation.EDGE_RECORDS);
+        return merge(roads, dem, classes, params, progress, Representation.GRID);
     }
 
     /**

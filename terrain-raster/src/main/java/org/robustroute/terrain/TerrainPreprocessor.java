@@ -73,7 +73,7 @@ public final class TerrainPreprocessor {
                               TerrainParams params, double classPixelM, Path writeClasses, int defaultClass,
                               ConfigSource config, Progress progress) {
         return run(roads, osm, demFiles, classFiles, params, classPixelM, writeClasses, defaultClass, config,
-                progress, TerrainMerger.Representation.EDGE_RECORDS);
+                progress, TerrainMerger.Representation.GRID);
     }
 
     /**

@@ -98,7 +98,7 @@ class TerrainMergerTest {
 
     static int node(Graph g, double i, double j) {
         for (int n = 0; n < g.nodeCount(); n++) {
-            if (g.nodeKind(n) == NodeKind.TERRAIN && Math.abs(g.lat(n) - lat(j)) < 1e-8
+            if (g.isNode(n) && g.nodeKind(n) == NodeKind.TERRAIN && Math.abs(g.lat(n) - lat(j)) < 1e-8
                     && Math.abs(g.lon(n) - lon(i)) < 1e-8) {
                 return n;
             }
@@ -158,7 +158,7 @@ class TerrainMergerTest {
         double holeS = lat(15.5);
         double holeN = lat(18.5);
         for (int e = 0; e < g.edgeCount(); e++) {
-            for (int k = 0; k <= 20; k++) {
+            for (int k = 0; k <= 20 && g.isEdge(e); k++) {
                 double t = k / 20.0;
                 double lo = g.lon(g.source(e)) + (g.lon(g.target(e)) - g.lon(g.source(e))) * t;
                 double la = g.lat(g.source(e)) + (g.lat(g.target(e)) - g.lat(g.source(e))) * t;
@@ -210,8 +210,9 @@ class TerrainMergerTest {
             assertThat(g.findEdge(a, node(g, 3, 4))).isNotNegative();
             assertThat(g.findEdge(a, node(g, 0, 3))).isNotNegative();
             int terrain = 0;
-            for (int x = g.edgesFrom(a); x < g.edgesFromEnd(a); x++) {
-                terrain += g.edgeKind(x) == EdgeKind.TERRAIN ? 1 : 0;
+            int[] out = new int[g.maxDegree()];
+            for (int i = 0, k = g.outEdges(a, out); i < k; i++) {
+                terrain += g.edgeKind(out[i]) == EdgeKind.TERRAIN ? 1 : 0;
             }
             assertThat(terrain).isEqualTo(16);
         }
@@ -264,7 +265,7 @@ class TerrainMergerTest {
     static Set<String> nodeSet(Graph g) {
         Set<String> out = new TreeSet<>();
         for (int n = 0; n < g.nodeCount(); n++) {
-            if (g.nodeKind(n) == NodeKind.TERRAIN) {
+            if (g.isNode(n) && g.nodeKind(n) == NodeKind.TERRAIN) {
                 out.add(String.format(java.util.Locale.ROOT, "%.7f %.7f", g.lat(n), g.lon(n)));
             }
         }
