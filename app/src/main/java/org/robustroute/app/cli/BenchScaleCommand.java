@@ -26,6 +26,7 @@ import org.robustroute.graph.routing.Landmarks;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.graph.routing.Snap;
+import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
 import picocli.CommandLine.Command;
@@ -92,6 +93,10 @@ public final class BenchScaleCommand implements Callable<Integer> {
             + " none), on the metric of routing.yaml, and time it (default: the graph file's)")
     Integer landmarks;
 
+    @Option(names = "--representation", defaultValue = "grid", description = "how the terrain is stored: grid (the"
+            + " implicit grid) or edges (one record per terrain edge, as before; default ${DEFAULT-VALUE})")
+    String representation;
+
     @Mixin
     ConfigOption config;
 
@@ -111,6 +116,11 @@ public final class BenchScaleCommand implements Callable<Integer> {
                 throw new DataException("--areas: " + km2 + " is not a positive area in km2");
             }
         }
+        TerrainMerger.Representation stored = switch (representation) {
+            case "grid" -> TerrainMerger.Representation.GRID;
+            case "edges" -> TerrainMerger.Representation.EDGE_RECORDS;
+            default -> throw new DataException("--representation: '" + representation + "' is neither grid nor edges");
+        };
         if (reuse && tmp == null) {
             throw new DataException("--reuse needs --tmp DIR, the folder that keeps the graph files");
         }
@@ -131,16 +141,17 @@ public final class BenchScaleCommand implements Callable<Integer> {
         Graph roads = OsmImporter.importFile(osm, cs, Progress.NONE).graph();
         Path out = tmp != null ? Files.createDirectories(tmp) : Files.createTempDirectory("robustroute-scale");
         for (double km2 : areas) {
-            Path file = out.resolve(String.format(Locale.ROOT, "scale-%.0f.rrg", km2));
+            Path file = out.resolve(String.format(Locale.ROOT, "scale-%.0f%s.rrg", km2,
+                    stored == TerrainMerger.Representation.GRID ? "" : "-edges"));
             try {
                 if (reuse && Files.isRegularFile(file)) {
                     checkSpacing(file, params.spacingM());
                     BenchJson line = BenchJson.of("scale", "area").with("area_km2", km2)
-                            .with("spacing_m", params.spacingM()).with("representation", "explicit")
+                            .with("spacing_m", params.spacingM()).with("representation", representation)
                             .with("reused", true);
                     loadAndQuery(file, cs, kinds, line, Double.NaN);
                 } else {
-                    measure(km2, roads, osm, dem, params.withBbox(square(km2)), dir, cs, file, kinds);
+                    measure(km2, roads, osm, dem, params.withBbox(square(km2)), dir, cs, file, kinds, stored);
                 }
             } finally {
                 if (tmp == null) {
@@ -178,9 +189,10 @@ public final class BenchScaleCommand implements Callable<Integer> {
     }
 
     private void measure(double km2, Graph roads, Path osm, List<Path> dem, TerrainParams p, Path dir,
-                         ConfigSource cs, Path file, List<AlgorithmKind> kinds) {
+                         ConfigSource cs, Path file, List<AlgorithmKind> kinds,
+                         TerrainMerger.Representation stored) {
         BenchJson line = BenchJson.of("scale", "area").with("area_km2", km2).with("spacing_m", p.spacingM())
-                .with("representation", "explicit");
+                .with("representation", representation);
         ConsoleProgress progress = new ConsoleProgress(System.err);
         long[] heap = new long[1];
         double preprocessS;
@@ -193,7 +205,8 @@ public final class BenchScaleCommand implements Callable<Integer> {
             pools.forEach(MemoryPoolMXBean::resetPeakUsage);
             long t0 = System.nanoTime();
             TerrainPreprocessor.Outcome o = TerrainPreprocessor.run(roads, osm, dem,
-                    List.of(dir.resolve(DataLocator.CLASSES)), p, Double.NaN, null, defaultClass, cs, progress);
+                    List.of(dir.resolve(DataLocator.CLASSES)), p, Double.NaN, null, defaultClass, cs, progress,
+                    stored);
             built = o.merge().graph();
             GraphFile.write(built, file, progress);
             preprocessS = (System.nanoTime() - t0) / 1e9;
@@ -260,6 +273,9 @@ public final class BenchScaleCommand implements Callable<Integer> {
             g.attachLandmarks(landmarks == 0 ? null : Landmarks.compute(g, lc.speeds(), landmarks, Progress.NONE));
             line.with("landmarks_recomputed_s", (System.nanoTime() - t0) / 1e9);
         }
+        org.robustroute.graph.TerrainCells grid = g.terrainCells();
+        line.with("grid_bytes_per_cell", grid == null ? 0.0 : (double) grid.bytes() / grid.cellCount())
+                .with("explicit_edges", g.explicitEdgeCount());
         Landmarks lm = g.landmarks();
         line.with("landmarks", lm == null ? 0 : lm.count())
                 .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distances().length / c);

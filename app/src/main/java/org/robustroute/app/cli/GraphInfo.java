@@ -5,6 +5,7 @@ import java.util.Map;
 import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.NodeKind;
+import org.robustroute.graph.TerrainCells;
 import org.robustroute.graph.osm.RuleCounts;
 
 /** A human-readable summary of a graph: counts per kind, bounding box, build parameters. */
@@ -19,9 +20,16 @@ final class GraphInfo {
         sb.append(String.format(Locale.ROOT, "edges: %d (road %d, terrain %d, link %d)%n", g.liveEdgeCount(),
                 g.countEdges(EdgeKind.ROAD), g.countEdges(EdgeKind.TERRAIN), g.countEdges(EdgeKind.LINK)));
         sb.append("bounding box (minlon,minlat,maxlon,maxlat): ").append(g.bounds()).append('\n');
+        TerrainCells cells = g.terrainCells();
+        if (cells != null) {
+            sb.append(String.format(Locale.ROOT, "terrain grid: %d x %d cells, %d neighbours, %d of them nodes, %.1f"
+                            + " bytes per cell%n", cells.nx(), cells.ny(), cells.neighbours(), cells.presentCount(),
+                    (double) cells.bytes() / cells.cellCount()));
+        }
         int withRules = 0;
-        for (int e = 0; e < g.edgeCount(); e++) {
-            withRules += g.isEdge(e) && g.ruleId(e) != 0 ? 1 : 0;
+        // grid edges carry no rules: only the explicit ones need looking at
+        for (int e = 0; e < g.explicitEdgeCount(); e++) {
+            withRules += g.ruleId(e) != 0 ? 1 : 0;
         }
         sb.append(String.format(Locale.ROOT, "road rules: %d distinct rules on %d edges%n",
                 g.rules().ruleCount() - 1, withRules));

@@ -30,6 +30,23 @@ class BenchScaleCommandTest {
         // 1.5 km2 at 20 m: about 62 x 62 cells
         assertThat(lines[0]).containsPattern("\"cells\":3[6-9][0-9]{2},");
         assertThat(Files.exists(dir.resolve("scale-2.rrg"))).isTrue();
+        // the implicit grid: 26.1 bytes per cell with 8 neighbours (4 height, 1 node bit, 2 flag bytes, 4 x 1 class,
+        // 4 x 4 cross-slope), and every terrain edge is generated, not stored
+        assertThat(lines[0]).contains("\"representation\":\"grid\"").contains("\"grid_bytes_per_cell\":26.1")
+                .containsPattern("\"file_bytes_per_cell\":[0-9]{1,3}\\.");
+    }
+
+    @Test
+    void edgeRecordsAreTheFirstRoundsRepresentationForComparison() {
+        CliRun.Run r = CommandLineTest.run("bench", "scale", "--areas", "1.5", "--pairs", "3",
+                "--algorithms", "bidijkstra", "--tmp", dir.toString(), "--representation", "edges");
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(r.out()).contains("\"representation\":\"edges\"").contains("\"grid_bytes_per_cell\":0.0000")
+                .containsPattern("\"file_bytes_per_cell\":[0-9]{3,4}\\.");
+        assertThat(Files.exists(dir.resolve("scale-2-edges.rrg"))).isTrue();
+        CliRun.Run bad = CommandLineTest.run("bench", "scale", "--areas", "1.5", "--representation", "rows");
+        assertThat(bad.exit()).isNotZero();
+        assertThat(bad.err()).contains("--representation: 'rows' is neither grid nor edges");
     }
 
     @Test
