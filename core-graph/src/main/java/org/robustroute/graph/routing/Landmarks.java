@@ -128,7 +128,7 @@ public final class Landmarks {
         int centre = 0;
         double best = Double.POSITIVE_INFINITY;
         for (int v = 0, n = g.nodeCount(); v < n; v++) {
-            if (!g.isNode(v) || forward.degree(v) == 0) {
+            if (!g.isNode(v) || !forward.hasEdges(v)) {
                 continue;
             }
             double dy = g.lat(v) - cLat;

@@ -5,7 +5,11 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.util.Arrays;
 import java.util.PriorityQueue;
 import org.junit.jupiter.api.Test;
+import org.robustroute.graph.EdgeAttributes;
 import org.robustroute.graph.Graph;
+import org.robustroute.graph.GraphBuilder;
+import org.robustroute.graph.NodeKind;
+import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.index.NorthBayreuth;
 
@@ -33,6 +37,38 @@ class LandmarkDistancesTest {
             assertThat(g.liveNodeCount()).isLessThan(g.nodeCount());
             assertSameAsReference(g, 6, "grid seed " + seed);
         }
+    }
+
+    @Test
+    void boundsTooLargeForOneIntAndOffsetsOutsideTheCommonOnesStayExact() {
+        // a ring of roads, one of them 60 km at 1 km/h (216,000,000 ms, past the 27 bits an entry holds), and
+        // chords between far ids
+        GraphBuilder b = new GraphBuilder();
+        int n = 40;
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * i / n;
+            b.addNode(TestGraphs.LAT0 + 0.01 * Math.sin(a), TestGraphs.LON0 + 0.015 * Math.cos(a), Float.NaN,
+                    NodeKind.ROAD);
+        }
+        EdgeAttributes attr = new EdgeAttributes();
+        for (int i = 0; i < n; i++) {
+            attr.reset();
+            attr.roadClass = RoadClass.values()[1];
+            attr.speedKmh = i == 7 ? 1 : 50;
+            attr.lengthM = i == 7 ? 60_000 : Double.NaN;
+            b.addEdge(i, (i + 1) % n, attr, null);
+            if (i % 3 == 0) {
+                attr.reset();
+                attr.roadClass = RoadClass.values()[1];
+                attr.speedKmh = 30;
+                b.addEdge((i + 1) % n, i, attr, null);
+                b.addEdge(i, (i * 7 + 11) % n, attr, null);
+            }
+        }
+        Graph g = b.build();
+        int[] bound = bounds(g);
+        assertThat(Arrays.stream(bound).max().getAsInt()).isGreaterThan(1 << 27);
+        assertSameAsReference(g, 4, "ring");
     }
 
     @Test
