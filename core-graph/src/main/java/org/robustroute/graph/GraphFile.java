@@ -71,8 +71,20 @@ public final class GraphFile {
      *                       format version, truncated or damaged
      */
     public static Graph read(Path file) {
+        return read(file, MAP_MIN_BYTES);
+    }
+
+    /**
+     * Sections of at least this many bytes that may be mapped into memory (the landmark distances) are mapped
+     * rather than read: loading does not touch them, searches read the pages they need, and their checksum is
+     * checked in the background before a search first uses them.
+     */
+    static final long MAP_MIN_BYTES = 64L << 20;
+
+    /** As {@link #read(Path)}, mapping sections from {@code mapMinBytes} bytes on (0: always; tests). */
+    static Graph read(Path file, long mapMinBytes) {
         try (FileChannel ch = open(file)) {
-            GraphFileReader r = new GraphFileReader(file, ch);
+            GraphFileReader r = new GraphFileReader(file, ch, mapMinBytes);
             r.readHeader();
             return r.readSections();
         } catch (IOException e) {
@@ -87,7 +99,7 @@ public final class GraphFile {
      */
     public static Header readHeader(Path file) {
         try (FileChannel ch = open(file)) {
-            return new GraphFileReader(file, ch).readHeader();
+            return new GraphFileReader(file, ch, MAP_MIN_BYTES).readHeader();
         } catch (IOException e) {
             throw new DataException(prefix(file) + "cannot read it: " + e, e);
         }

@@ -47,10 +47,14 @@ final class GraphFileReader {
     private ByteBuffer buf;
     private final CRC32 crc = new CRC32();
 
-    GraphFileReader(Path file, FileChannel ch) throws IOException {
+    /** Sections of at least this many bytes that may be mapped (the landmark distances) are mapped, not read. */
+    private final long mapMinBytes;
+
+    GraphFileReader(Path file, FileChannel ch, long mapMinBytes) throws IOException {
         this.file = file;
         this.ch = ch;
         this.size = ch.size();
+        this.mapMinBytes = mapMinBytes;
     }
 
     private DataException fail(String what) {
@@ -222,6 +226,12 @@ final class GraphFileReader {
         }
         int[] nodes = (int[]) a.get("landmarkNodes");
         checkIds("landmarkNodes", nodes, n, "node");
+        org.robustroute.graph.routing.LowerBoundSpeeds metric = new org.robustroute.graph.routing.LowerBoundSpeeds(
+                road, off, byClass, byLand);
+        if (a.get("landmarkDistances") instanceof MappedInts m) {
+            return new org.robustroute.graph.routing.Landmarks(nodes, m.ints(), metric,
+                    m.verify("landmarkDistances", this::damaged));
+        }
         int[] d = (int[]) a.get("landmarkDistances");
         for (int i = 0; i < d.length; i++) {
             if (d[i] < 0) {
@@ -229,8 +239,7 @@ final class GraphFileReader {
                         + ", not a distance");
             }
         }
-        return new org.robustroute.graph.routing.Landmarks(nodes, d,
-                new org.robustroute.graph.routing.LowerBoundSpeeds(road, off, byClass, byLand));
+        return new org.robustroute.graph.routing.Landmarks(nodes, d, metric);
     }
 
     private String getString(ByteBuffer h) {
@@ -384,6 +393,15 @@ final class GraphFileReader {
         if (count != s.count()) {
             throw damaged("section '" + s.name() + "' holds " + count + " values, expected " + s.count()
                     + " from the header counts");
+        }
+        if (type == 'I' && s.name().equals("landmarkDistances") && s.dataBytes() >= mapMinBytes
+                && s.dataBytes() <= Integer.MAX_VALUE) {
+            // the largest section by far (256 bytes per node with 32 landmarks): map it, check it in the background
+            java.nio.MappedByteBuffer mapped = ch.map(FileChannel.MapMode.READ_ONLY, pos, s.dataBytes());
+            pos += s.dataBytes();
+            ByteBuffer tail = ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN);
+            readFully(tail);
+            return new MappedInts(mapped, tail.getInt(0));
         }
         int len = (int) count;
         int size = elementSize(type);

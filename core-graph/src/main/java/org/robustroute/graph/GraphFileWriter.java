@@ -168,12 +168,21 @@ final class GraphFileWriter {
         int size = elementSize(s.type());
         int perChunk = CHUNK / size;
         int len = (int) s.count();
+        if (array instanceof java.nio.IntBuffer ints && ints.capacity() != len) {
+            throw new IllegalStateException("section " + s.name() + " has " + ints.capacity() + " values");
+        }
         for (int off = 0; off < len; off += perChunk) {
             int k = Math.min(perChunk, len - off);
             buf.clear();
             switch (s.type()) {
                 case 'B' -> buf.put((byte[]) array, off, k);
-                case 'I' -> buf.asIntBuffer().put((int[]) array, off, k);
+                case 'I' -> {
+                    if (array instanceof java.nio.IntBuffer ints) {
+                        buf.asIntBuffer().put(ints.duplicate().position(off).limit(off + k));
+                    } else {
+                        buf.asIntBuffer().put((int[]) array, off, k);
+                    }
+                }
                 case 'F' -> buf.asFloatBuffer().put((float[]) array, off, k);
                 case 'J' -> buf.asLongBuffer().put((long[]) array, off, k);
                 case 'D' -> buf.asDoubleBuffer().put((double[]) array, off, k);

@@ -44,6 +44,57 @@ class GraphFileLandmarksTest {
     }
 
     @Test
+    void mappedLandmarksGiveTheSameDistancesAndRoutes() {
+        Graph g = withLandmarks();
+        Path f = dir.resolve("g.rrg");
+        GraphFile.write(g, f);
+        Graph mapped = GraphFile.read(f, 0);
+        assertThat(mapped.landmarks().distances().isDirect()).as("mapped, not read").isTrue();
+        assertThat(mapped.landmarks().distances()).isEqualTo(g.landmarks().distances());
+        FastestWeighting w = TestGraphs.fastest(mapped);
+        assertThat(mapped.landmarks().admits(w)).isTrue();
+        for (int s = 0; s < 20; s++) {
+            int t = (s * 37 + 11) % mapped.nodeCount();
+            org.robustroute.graph.routing.EdgePath p = new org.robustroute.graph.routing.Router(w,
+                    org.robustroute.graph.routing.AlgorithmKind.BIALT).route(s, t);
+            double ref = org.robustroute.graph.routing.ReferenceDijkstra.cost(w, s, t);
+            assertThat(p == null ? Double.POSITIVE_INFINITY : p.weight()).isCloseTo(ref,
+                    org.assertj.core.api.Assertions.within(1e-9));
+        }
+        // written again from the mapping, the file is the same
+        Path f2 = dir.resolve("g2.rrg");
+        GraphFile.write(mapped, f2);
+        assertThat(f2).hasSameBinaryContentAs(f);
+    }
+
+    @Test
+    void damagedMappedLandmarksLoadButNoSearchUsesThem() throws IOException {
+        Path f = dir.resolve("g.rrg");
+        GraphFile.write(withLandmarks(), f);
+        byte[] bytes = Files.readAllBytes(f);
+        bytes[landmarkData(bytes) + 17] ^= 0x04;
+        Files.write(f, bytes);
+        Graph g = GraphFile.read(f, 0);
+        FastestWeighting w = TestGraphs.fastest(g);
+        assertThatThrownBy(() -> g.landmarks().admits(w)).isInstanceOf(DataException.class)
+                .hasMessage("graph file " + f + ": section 'landmarkDistances' fails its checksum (file damaged);"
+                        + " rebuild it with robustroute import");
+        assertThatThrownBy(() -> new org.robustroute.graph.routing.Router(w,
+                org.robustroute.graph.routing.AlgorithmKind.ALT).route(0, 1)).isInstanceOf(DataException.class);
+    }
+
+    private static int landmarkData(byte[] bytes) {
+        byte[] name = "landmarkDistances".getBytes(StandardCharsets.US_ASCII);
+        for (int i = 0; i + name.length < bytes.length; i++) {
+            if ((bytes[i] & 0xFF) == name.length && Arrays.equals(bytes, i + 1, i + 1 + name.length, name, 0,
+                    name.length)) {
+                return i + 1 + name.length + 1 + 8;
+            }
+        }
+        throw new AssertionError("no landmark section");
+    }
+
+    @Test
     void aGraphWithoutLandmarksLoadsWithout() {
         Path f = dir.resolve("plain.rrg");
         GraphFile.write(TestGraphs.random(4, 50, 2), f);

@@ -278,7 +278,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
                 .with("explicit_edges", g.explicitEdgeCount());
         Landmarks lm = g.landmarks();
         line.with("landmarks", lm == null ? 0 : lm.count())
-                .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distances().length / c);
+                .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distanceCount() / c);
         queries(g, file, cs, kinds, line);
         line.print();
     }

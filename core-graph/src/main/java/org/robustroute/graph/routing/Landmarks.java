@@ -1,5 +1,6 @@
 package org.robustroute.graph.routing;
 
+import java.nio.IntBuffer;
 import java.util.Arrays;
 import java.util.Collections;
 import java.util.Map;
@@ -10,6 +11,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.ArrayList;
 import java.util.List;
+import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
@@ -35,7 +37,9 @@ public final class Landmarks {
     private final int count;
     private final int[] nodes;
     /** Node-major: {@code [(v * count + l) * 2]} = d(L_l, v), {@code + 1} = d(v, L_l), milliseconds. */
-    private final int[] dist;
+    private final IntBuffer dist;
+    /** The background check of distances mapped from a graph file; null when they are known intact. */
+    private final Future<?> check;
     private final LowerBoundSpeeds speeds;
     private final int nodeCount;
     private final Map<Weighting, Boolean> admitted = Collections.synchronizedMap(new WeakHashMap<>());
@@ -46,15 +50,28 @@ public final class Landmarks {
      * @param speeds the metric they were computed on
      */
     public Landmarks(int[] nodes, int[] dist, LowerBoundSpeeds speeds) {
+        this(nodes, IntBuffer.wrap(dist), speeds, null);
+    }
+
+    /**
+     * Landmarks over distances that need not be on the heap: a graph file's section mapped into memory, whose pages
+     * are read only where a search looks.
+     *
+     * @param dist  node-major distances as described in the class comment, milliseconds, from position 0
+     * @param check verifies the distances (checksum, ranges) in the background and fails with a
+     *              {@link DataException} when they are damaged; null when they are known intact
+     */
+    public Landmarks(int[] nodes, IntBuffer dist, LowerBoundSpeeds speeds, Future<?> check) {
         this.count = nodes.length;
         this.nodes = nodes.clone();
         this.dist = dist;
         this.speeds = speeds;
-        if (count == 0 || dist.length % (2 * count) != 0) {
-            throw new IllegalArgumentException("landmark distances: " + dist.length + " values for " + count
+        this.check = check;
+        if (count == 0 || dist.capacity() % (2 * count) != 0) {
+            throw new IllegalArgumentException("landmark distances: " + dist.capacity() + " values for " + count
                     + " landmarks");
         }
-        this.nodeCount = dist.length / (2 * count);
+        this.nodeCount = dist.capacity() / (2 * count);
     }
 
     /**
@@ -180,9 +197,36 @@ public final class Landmarks {
         return nodes.clone();
     }
 
-    /** @return the node-major distance array (see the class comment); do not modify */
-    public int[] distances() {
-        return dist;
+    /** @return the node-major distances (see the class comment), a read-only view from position 0 */
+    public IntBuffer distances() {
+        return dist.asReadOnlyBuffer();
+    }
+
+    /** @return number of distance values, 2 per node and landmark */
+    public int distanceCount() {
+        return dist.capacity();
+    }
+
+    /**
+     * Waits for the background check of distances mapped from a graph file (at once when there is none).
+     *
+     * @throws DataException when the check found them damaged, naming the file and what is wrong
+     */
+    public void awaitIntact() {
+        if (check == null) {
+            return;
+        }
+        try {
+            check.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new Progress.CancelledException();
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof DataException d) {
+                throw new DataException(d.getMessage(), d);
+            }
+            throw new IllegalStateException(e.getCause());
+        }
     }
 
     /** @return the metric the distances were computed on */
@@ -200,6 +244,8 @@ public final class Landmarks {
      * the millisecond of slack), so the landmark heuristic is consistent for it; worked out once per weighting
      */
     public boolean admits(Weighting w) {
+        // a search may use the distances only once they are known intact
+        awaitIntact();
         Boolean cached = admitted.get(w);
         if (cached != null) {
             return cached;
@@ -227,8 +273,8 @@ public final class Landmarks {
         int[][] toT = new int[targets.length][k];
         for (int i = 0; i < targets.length; i++) {
             for (int l = 0; l < k; l++) {
-                fromT[i][l] = dist[(targets[i] * k + l) * 2];
-                toT[i][l] = dist[(targets[i] * k + l) * 2 + 1];
+                fromT[i][l] = dist.get((targets[i] * k + l) * 2);
+                toT[i][l] = dist.get((targets[i] * k + l) * 2 + 1);
             }
         }
         return v -> {
@@ -252,8 +298,8 @@ public final class Landmarks {
         int[][] toS = new int[sources.length][k];
         for (int i = 0; i < sources.length; i++) {
             for (int l = 0; l < k; l++) {
-                fromS[i][l] = dist[(sources[i] * k + l) * 2];
-                toS[i][l] = dist[(sources[i] * k + l) * 2 + 1];
+                fromS[i][l] = dist.get((sources[i] * k + l) * 2);
+                toS[i][l] = dist.get((sources[i] * k + l) * 2 + 1);
             }
         }
         return v -> {
@@ -263,8 +309,8 @@ public final class Landmarks {
                 long h = 0;
                 for (int l = 0; l < k && h != Long.MAX_VALUE; l++) {
                     // d(s, v) >= d(L, v) - d(L, s) and >= d(s, L) - d(v, L)
-                    int fv = dist[base + 2 * l];
-                    int tv = dist[base + 2 * l + 1];
+                    int fv = dist.get(base + 2 * l);
+                    int tv = dist.get(base + 2 * l + 1);
                     int fs = fromS[i][l];
                     int ts = toS[i][l];
                     if (fs != UNREACHABLE) {
@@ -301,8 +347,8 @@ public final class Landmarks {
             for (int i = 0; i < sources.length; i++) {
                 long h = 0;
                 for (int l = 0; l < k; l++) {
-                    int fv = dist[base + 2 * l];
-                    int tv = dist[base + 2 * l + 1];
+                    int fv = dist.get(base + 2 * l);
+                    int tv = dist.get(base + 2 * l + 1);
                     if (fromS[i][l] != UNREACHABLE && fv != UNREACHABLE) {
                         h = Math.max(h, (long) fv - fromS[i][l]);
                     }
@@ -320,7 +366,7 @@ public final class Landmarks {
         int[][] out = new int[nodes.length][count];
         for (int i = 0; i < nodes.length; i++) {
             for (int l = 0; l < count; l++) {
-                out[i][l] = dist[(nodes[i] * count + l) * 2 + offset];
+                out[i][l] = dist.get((nodes[i] * count + l) * 2 + offset);
             }
         }
         return out;
@@ -330,8 +376,8 @@ public final class Landmarks {
     private long finiteBound(int base, int[] fromT, int[] toT) {
         long h = 0;
         for (int l = 0; l < count; l++) {
-            int fv = dist[base + 2 * l];
-            int tv = dist[base + 2 * l + 1];
+            int fv = dist.get(base + 2 * l);
+            int tv = dist.get(base + 2 * l + 1);
             if (fv != UNREACHABLE && fromT[l] != UNREACHABLE) {
                 h = Math.max(h, (long) fromT[l] - fv);
             }
@@ -347,8 +393,8 @@ public final class Landmarks {
         long h = 0;
         for (int l = 0; l < count; l++) {
             // d(v, t) >= d(L, t) - d(L, v) and >= d(v, L) - d(t, L)
-            int fv = dist[base + 2 * l];
-            int tv = dist[base + 2 * l + 1];
+            int fv = dist.get(base + 2 * l);
+            int tv = dist.get(base + 2 * l + 1);
             if (fv != UNREACHABLE) {
                 if (fromT[l] == UNREACHABLE) {
                     return Long.MAX_VALUE;      // L reaches v but not t: v cannot reach t

@@ -111,7 +111,8 @@ class LandmarkDistancesTest {
         int[] nodes = l.nodes();
         assertThat(nodes).as(what).containsExactly(referenceChoice(g, bound, count));
         int k = nodes.length;
-        int[] dist = l.distances();
+        int[] dist = new int[l.distanceCount()];
+        l.distances().get(dist);
         assertThat(dist).as(what).hasSize(g.nodeCount() * 2 * k);
         for (int i = 0; i < k; i++) {
             int[] from = reference(g, bound, nodes[i], true);
