@@ -63,6 +63,8 @@ public final class Graph {
     private final int explicitEdges;
     private final int cellEdges;
     private final int cellInEdges;
+    /** One bit per cell: it has explicit edges (links) from or to it; the others need no binary search. */
+    private final long[] linkedCells;
     /** Landmark distances for ALT, attached once after loading or building (before the graph is shared). */
     private volatile org.robustroute.graph.routing.Landmarks landmarks;
 
@@ -134,6 +136,15 @@ public final class Graph {
         this.explicitEdges = edgeTarget.length;
         this.cellEdges = firstEdge[lat.length];
         this.cellInEdges = firstInEdge[lat.length];
+        this.linkedCells = cells == null ? null : new long[(cells.cellCount() + 63) >>> 6];
+        for (int e = cellEdges; cells != null && e < edgeTarget.length; e++) {
+            int c = edgeSource[e] - lat.length;
+            linkedCells[c >>> 6] |= 1L << c;
+        }
+        for (int i = cellInEdges; cells != null && i < inEdges.length; i++) {
+            int c = edgeTarget[inEdges[i]] - lat.length;
+            linkedCells[c >>> 6] |= 1L << c;
+        }
         // plain minima and maxima: a BBox per node cost over a second of a large graph's load
         double minLat = Double.POSITIVE_INFINITY;
         double minLon = Double.POSITIVE_INFINITY;
@@ -250,6 +261,9 @@ public final class Graph {
         }
         int c = node - explicitNodes;
         int k = cells.outSlots(c, explicitEdges + c * cells.slots, buf);
+        if ((linkedCells[c >>> 6] & 1L << c) == 0) {
+            return k;
+        }
         // links leaving the cell, sorted last by cell
         for (int e = CellLinks.firstFrom(edgeSource, cellEdges, explicitEdges, node); e < explicitEdges
                 && edgeSource[e] == node; e++) {
@@ -273,10 +287,14 @@ public final class Graph {
         }
         // links into the cell come from road nodes, whose ids are below every cell's: they are listed first
         int k = 0;
-        for (int i = CellLinks.firstInto(inEdges, edgeTarget, cellInEdges, node); i < inEdges.length && edgeTarget[inEdges[i]] == node; i++) {
-            buf[k++] = inEdges[i];
+        int c = node - explicitNodes;
+        if ((linkedCells[c >>> 6] & 1L << c) != 0) {
+            for (int i = CellLinks.firstInto(inEdges, edgeTarget, cellInEdges, node); i < inEdges.length
+                    && edgeTarget[inEdges[i]] == node; i++) {
+                buf[k++] = inEdges[i];
+            }
         }
-        return cells.inSlots(node - explicitNodes, explicitEdges, buf, k);
+        return cells.inSlots(c, explicitEdges, buf, k);
     }
 
     /**
@@ -302,12 +320,12 @@ public final class Graph {
             return false;
         }
         int x = edge - explicitEdges;
-        return cells.hasSlot(x / cells.slots, x % cells.slots);
+        return cells.hasSlot((x >>> cells.shift), (x & cells.mask));
     }
 
     /** @return the source node of the edge */
     public int source(int edge) {
-        return edge < explicitEdges ? edgeSource[edge] : explicitNodes + (edge - explicitEdges) / cells.slots;
+        return edge < explicitEdges ? edgeSource[edge] : explicitNodes + ((edge - explicitEdges) >>> cells.shift);
     }
 
     /** @return the target node of the edge */
@@ -316,7 +334,7 @@ public final class Graph {
             return edgeTarget[edge];
         }
         int x = edge - explicitEdges;
-        return explicitNodes + x / cells.slots + cells.delta[x % cells.slots];
+        return explicitNodes + (x >>> cells.shift) + cells.delta[(x & cells.mask)];
     }
 
     /** @return the length of the edge along its geometry, metres (geodesic) */
@@ -427,8 +445,8 @@ public final class Graph {
     public int reverseEdge(int edge) {
         if (edge >= explicitEdges) {
             int x = edge - explicitEdges;
-            int s = x % cells.slots;
-            int t = x / cells.slots + cells.delta[s];
+            int s = (x & cells.mask);
+            int t = (x >>> cells.shift) + cells.delta[s];
             return explicitEdges + t * cells.slots + (s < cells.forward ? s + cells.forward : s - cells.forward);
         }
         // at turn-state copies the reverse starts at the junction itself and may end at a copy of the source

@@ -39,6 +39,9 @@ public final class TerrainCells {
     /** Forward directions F (neighbours / 2) and slots per cell S = 2F. */
     final int forward;
     final int slots;
+    /** log2 and mask of the slots (8 or 16): edge ids split into cell and slot by shifts, not divisions. */
+    final int shift;
+    final int mask;
     final double minLon;
     final double minLat;
     final double spacingM;
@@ -79,6 +82,8 @@ public final class TerrainCells {
         this.neighbours = neighbours;
         this.forward = neighbours / 2;
         this.slots = neighbours;
+        this.shift = Integer.numberOfTrailingZeros(neighbours);
+        this.mask = neighbours - 1;
         this.minLon = minLon;
         this.minLat = minLat;
         this.spacingM = spacingM;
@@ -340,15 +345,15 @@ public final class TerrainCells {
 
     /** @return the length of the edge in slot {@code x % S} of cell {@code x / S}, metres */
     double slotLength(int x) {
-        int s = x % slots;
-        int owner = owner(x / slots, s);
+        int s = (x & mask);
+        int owner = owner((x >>> shift), s);
         return rowLength[owner / nx * forward + direction(s)];
     }
 
     /** @return the signed grade of the edge, rise over run; NaN without heights */
     float slotGrade(int x) {
-        int cell = x / slots;
-        int s = x % slots;
+        int cell = (x >>> shift);
+        int s = (x & mask);
         int f = direction(s);
         int a = owner(cell, s);
         float za = height[a];
@@ -363,20 +368,20 @@ public final class TerrainCells {
 
     /** @return the largest cross-slope sampled along the edge, rise over run */
     float slotCrossSlope(int x) {
-        int s = x % slots;
-        return edgeCross[owner(x / slots, s) * forward + direction(s)];
+        int s = (x & mask);
+        return edgeCross[owner((x >>> shift), s) * forward + direction(s)];
     }
 
     /** @return the most restrictive land class the edge crosses */
     byte slotClass(int x) {
-        int s = x % slots;
-        return edgeClass[owner(x / slots, s) * forward + direction(s)];
+        int s = (x & mask);
+        return edgeClass[owner((x >>> shift), s) * forward + direction(s)];
     }
 
     /** @return true when the edge crosses water */
     boolean slotWater(int x) {
-        int s = x % slots;
-        return (water[owner(x / slots, s)] & 1 << direction(s)) != 0;
+        int s = (x & mask);
+        return (water[owner((x >>> shift), s)] & 1 << direction(s)) != 0;
     }
 
     /** @return true when slot s of the cell holds an edge (the cell must be in the grid) */
