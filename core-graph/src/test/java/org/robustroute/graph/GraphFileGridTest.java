@@ -106,17 +106,6 @@ class GraphFileGridTest {
         return f;
     }
 
-    private static int dataOffset(byte[] file, String section) {
-        byte[] name = section.getBytes(StandardCharsets.US_ASCII);
-        for (int i = 0; i + name.length < file.length; i++) {
-            if ((file[i] & 0xFF) == name.length && Arrays.equals(file, i + 1, i + 1 + name.length, name, 0,
-                    name.length)) {
-                return i + 1 + name.length + 1 + 8;
-            }
-        }
-        throw new AssertionError("section " + section + " not found");
-    }
-
     @Test
     void gridEdgeToACellThatIsNoNodeIsRefused() throws IOException {
         Graph g = TestGraphs.randomGrid(7, 60, 30, 30, 8);
@@ -128,7 +117,7 @@ class GraphFileGridTest {
         // the cell west of a hole claims an edge east into it
         int west = cell - 1;
         byte[] b = bytes(g);
-        int at = dataOffset(b, "cellAccepted") + west;
+        int at = GraphFileTest.dataOffset(b, "cellAccepted") + west;
         b[at] |= 1;
         Path f = damaged(b);
         assertThatThrownBy(() -> GraphFile.read(f)).isInstanceOf(DataException.class)
@@ -140,7 +129,7 @@ class GraphFileGridTest {
     @Test
     void negativeCrossSlopeIsRefused() throws IOException {
         byte[] b = bytes(TestGraphs.randomGrid(7, 60, 30, 30, 8));
-        ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN).putFloat(dataOffset(b, "cellCross") + 4 * 5, -0.25f);
+        ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN).putFloat(GraphFileTest.dataOffset(b, "cellCross") + 4 * 5, -0.25f);
         Path f = damaged(b);
         assertThatThrownBy(() -> GraphFile.read(f)).isInstanceOf(DataException.class)
                 .hasMessage("graph file " + f + ": section 'cellCross' holds -0.25 at index 5, not a cross-slope"
@@ -167,7 +156,7 @@ class GraphFileGridTest {
         }
         byte[] b = bytes(g);
         // the first edge (a road edge) now ends in the hole
-        ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN).putInt(dataOffset(b, "edgeTarget"), hole);
+        ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN).putInt(GraphFileTest.dataOffset(b, "edgeTarget"), hole);
         Path f = damaged(b);
         assertThatThrownBy(() -> GraphFile.read(f)).isInstanceOf(DataException.class)
                 .hasMessage("graph file " + f + ": edge 0 joins node " + hole + ", a grid cell that is no node"

@@ -72,7 +72,7 @@ class GraphFileLandmarksTest {
         Path f = dir.resolve("g.rrg");
         GraphFile.write(withLandmarks(), f);
         byte[] bytes = Files.readAllBytes(f);
-        bytes[landmarkData(bytes) + 17] ^= 0x04;
+        bytes[GraphFileTest.dataOffset(bytes, "landmarkDistances") + 17] ^= 0x04;
         Files.write(f, bytes);
         Graph g = GraphFile.read(f, 0);
         FastestWeighting w = TestGraphs.fastest(g);
@@ -81,17 +81,6 @@ class GraphFileLandmarksTest {
                         + " rebuild it with robustroute import");
         assertThatThrownBy(() -> new org.robustroute.graph.routing.Router(w,
                 org.robustroute.graph.routing.AlgorithmKind.ALT).route(0, 1)).isInstanceOf(DataException.class);
-    }
-
-    private static int landmarkData(byte[] bytes) {
-        byte[] name = "landmarkDistances".getBytes(StandardCharsets.US_ASCII);
-        for (int i = 0; i + name.length < bytes.length; i++) {
-            if ((bytes[i] & 0xFF) == name.length && Arrays.equals(bytes, i + 1, i + 1 + name.length, name, 0,
-                    name.length)) {
-                return i + 1 + name.length + 1 + 8;
-            }
-        }
-        throw new AssertionError("no landmark section");
     }
 
     @Test

@@ -94,7 +94,7 @@ class GraphFileTest {
     }
 
     /** @return the offset of the first data byte of the named section */
-    private static int dataOffset(byte[] file, String section) {
+    static int dataOffset(byte[] file, String section) {
         byte[] name = section.getBytes(StandardCharsets.US_ASCII);
         for (int i = 0; i + name.length < file.length; i++) {
             if ((file[i] & 0xFF) == name.length && Arrays.equals(file, i + 1, i + 1 + name.length, name, 0,
