@@ -14,6 +14,7 @@ import org.robustroute.graph.Progress;
 import org.robustroute.graph.RoadSpeeds;
 import org.robustroute.graph.osm.OsmImporter;
 import org.robustroute.graph.osm.RoadConfig;
+import org.robustroute.terrain.TerrainMerger;
 import org.robustroute.terrain.TerrainParams;
 import org.robustroute.terrain.TerrainPreprocessor;
 
@@ -35,6 +36,9 @@ public final class NeudrossenfeldGraph {
     public final ConfigSource config;
     public final RoadSpeeds speeds;
     public final Graph graph;
+    private final Graph roads;
+    private final TerrainParams params;
+    private Graph records;
 
     private NeudrossenfeldGraph() {
         Path osm = DATA.resolve("north-bayreuth.osm.pbf");
@@ -45,8 +49,8 @@ public final class NeudrossenfeldGraph {
         }
         config = new ConfigSource(ROOT.resolve("config"));
         speeds = RoadConfig.load(config);
-        Graph roads = OsmImporter.importFile(osm, speeds, Progress.NONE).graph();
-        TerrainParams params = TerrainParams.load(config).withBbox(AREA);
+        roads = OsmImporter.importFile(osm, speeds, Progress.NONE).graph();
+        params = TerrainParams.load(config).withBbox(AREA);
         graph = TerrainPreprocessor.run(roads, osm, List.of(dem), List.of(las), params, Double.NaN, config,
                 Progress.NONE).graph();
     }
@@ -57,6 +61,22 @@ public final class NeudrossenfeldGraph {
             instance = new NeudrossenfeldGraph();
         }
         return instance;
+    }
+
+    /**
+     * @return the same merge with the terrain stored as edge records
+     * ({@link TerrainMerger.Representation#EDGE_RECORDS}, as the first rounds stored it): its nodes are the live
+     * nodes of {@link #graph} in id order; built on first use
+     */
+    public synchronized Graph records() {
+        if (records == null) {
+            records = TerrainPreprocessor.run(roads, DATA.resolve("north-bayreuth.osm.pbf"),
+                    List.of(DATA.resolve("north-bayreuth_srtm3_dem.tif")),
+                    List.of(DATA.resolve("north-bayreuth_landclass_las.tif")), params, Double.NaN, null,
+                    TerrainPreprocessor.NO_DEFAULT_CLASS, config, Progress.NONE,
+                    TerrainMerger.Representation.EDGE_RECORDS).merge().graph();
+        }
+        return records;
     }
 
     /** @return the road node nearest to {lat, lon} */

@@ -87,7 +87,7 @@ final class DemoGraph {
             return;
         }
         System.err.println(graphFile + ": " + why + "; computing them again");
-        g.attachLandmarks(want.count() == 0 || g.nodeCount() == 0 ? null
+        g.attachLandmarks(want.count() == 0 || g.liveNodeCount() == 0 ? null
                 : Landmarks.compute(g, want.speeds(), want.count(), progress));
         progress.finishLine();
         GraphFile.write(g, graphFile, progress);
