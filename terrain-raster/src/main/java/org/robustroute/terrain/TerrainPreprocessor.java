@@ -52,7 +52,7 @@ public final class TerrainPreprocessor {
      */
     static void prepareLandmarks(Graph g, ConfigSource config, Progress progress) {
         LandmarkConfig lc = LandmarkConfig.load(config);
-        if (lc.count() > 0 && g.nodeCount() > 0) {
+        if (lc.count() > 0 && g.liveNodeCount() > 0) {
             g.attachLandmarks(Landmarks.compute(g, lc.speeds(), lc.count(), progress));
         }
     }

@@ -139,9 +139,9 @@ public final class BenchRoutingCommand implements Callable<Integer> {
         for (String x : r.stringArray()) {
             strings += 4 + x.getBytes(java.nio.charset.StandardCharsets.UTF_8).length;
         }
-        // the rule id array has one slot per edge id; per item: type 1, key 4, value 4, condition 1, condition
-        // value 4, ref 8 bytes
-        return 4.0 * g.edgeCount() + 4.0 * (r.ruleCount() + 1) + 22.0 * r.itemCount() + strings
+        // the rule id array has one slot per explicit edge (grid edges carry none); per item: type 1, key 4,
+        // value 4, condition 1, condition value 4, ref 8 bytes
+        return 4.0 * g.ruleIdArray().length + 4.0 * (r.ruleCount() + 1) + 22.0 * r.itemCount() + strings
                 + 8.0 * g.turnCopyCount();
     }
 }
