@@ -452,10 +452,11 @@ public final class Graph {
         // at turn-state copies the reverse starts at the junction itself and may end at a copy of the source
         int s = baseNode(edgeSource[edge]);
         int t = baseNode(edgeTarget[edge]);
-        int[] buf = new int[maxDegree];
-        for (int i = 0, k = outEdges(t, buf); i < k; i++) {
-            int e = buf[i];
-            if (e < explicitEdges && baseNode(edgeTarget[e]) == s && wayId[e] == wayId[edge]
+        // the reverse of an explicit edge is explicit: a road node's row, or a cell's links (sorted last by cell)
+        int from = t < explicitNodes ? firstEdge[t] : CellLinks.firstFrom(edgeSource, cellEdges, explicitEdges, t);
+        int to = t < explicitNodes ? firstEdge[t + 1] : explicitEdges;
+        for (int e = from; e < to && edgeSource[e] == t; e++) {
+            if (baseNode(edgeTarget[e]) == s && wayId[e] == wayId[edge]
                     && Math.abs(edgeLength[e] - edgeLength[edge]) < 1e-6 && pointCount(e) == pointCount(edge)) {
                 return e;
             }

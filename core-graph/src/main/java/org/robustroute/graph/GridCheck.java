@@ -88,10 +88,10 @@ final class GridCheck {
     /** Explicit edges from or to ids past the explicit nodes must join grid cells that are nodes. */
     static void links(int[] source, int[] target, int n, TerrainCells c, Function<String, DataException> damaged) {
         for (int e = 0; e < source.length; e++) {
-            for (int v : new int[]{source[e], target[e]}) {
-                if (v >= n && !c.isPresent(v - n)) {
-                    throw damaged.apply("edge " + e + " joins node " + v + ", a grid cell that is no node");
-                }
+            int bad = source[e] >= n && !c.isPresent(source[e] - n) ? source[e]
+                    : target[e] >= n && !c.isPresent(target[e] - n) ? target[e] : -1;
+            if (bad >= 0) {
+                throw damaged.apply("edge " + e + " joins node " + bad + ", a grid cell that is no node");
             }
         }
     }
