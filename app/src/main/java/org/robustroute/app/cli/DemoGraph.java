@@ -45,7 +45,9 @@ final class DemoGraph {
                 "terrain.spacing_m", spacing(params.spacingM()),
                 "terrain.road_grade_window_m", spacing(params.roadGradeWindowM()),
                 "terrain.road_grade_window_min_dem_pixels", spacing(params.roadGradeWindowMinPixels()),
-                "terrain.road_cross_slope_max_dem_pixel_m", spacing(params.roadCrossSlopeMaxDemPixelM()));
+                "terrain.road_cross_slope_max_dem_pixel_m", spacing(params.roadCrossSlopeMaxDemPixelM()),
+                // a graph whose terrain is edge records (kept from before the grid) takes twice the file and memory
+                "terrain.representation", "grid");
         if (Files.isRegularFile(graphFile)) {
             try {
                 Graph g = GraphFile.read(graphFile);
@@ -59,7 +61,7 @@ final class DemoGraph {
                     return g;
                 }
                 System.err.println(graphFile
-                        + " was built from other data, another spacing or grade window; rebuilding");
+                        + " was built from other data, spacing, grade window or terrain storage; rebuilding");
             } catch (DataException e) {
                 System.err.println("cannot reuse " + graphFile + " (" + e.getMessage() + "); rebuilding");
             }
