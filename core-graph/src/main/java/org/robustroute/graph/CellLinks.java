@@ -23,7 +23,7 @@ final class CellLinks {
         return lo;
     }
 
-    /** @return the first index of {@code inEdges[from..)} (sorted by target) whose edge ends at {@code node} or later */
+    /** @return the first index of {@code inEdges[from..)} (sorted by target) whose edge ends at or after node */
     static int firstInto(int[] inEdges, int[] target, int from, int node) {
         int lo = from;
         int hi = inEdges.length;

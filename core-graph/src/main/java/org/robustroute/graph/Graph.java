@@ -168,8 +168,9 @@ public final class Graph {
                 maxLon = Math.max(maxLon, box[2]);
                 maxLat = Math.max(maxLat, box[3]);
             }
-            most = Math.max(most, cells.slots + Math.max(CellLinks.longestRun(edgeSource, cellEdges, edgeTarget.length, null),
-                    CellLinks.longestRun(inEdges, cellInEdges, inEdges.length, edgeTarget)));
+            int links = Math.max(CellLinks.longestRun(edgeSource, cellEdges, edgeTarget.length, null),
+                    CellLinks.longestRun(inEdges, cellInEdges, inEdges.length, edgeTarget));
+            most = Math.max(most, cells.slots + links);
         }
         this.bounds = minLat > maxLat ? BBox.empty() : new BBox(minLon, minLat, maxLon, maxLat);
         this.maxDegree = most;

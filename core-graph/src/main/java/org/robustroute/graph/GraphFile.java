@@ -25,6 +25,12 @@ import org.robustroute.graph.util.AtomicFiles;
  *          (B byte, I int, J long, F float, D double), long element count, the elements, int CRC32 of the
  *          element bytes
  * </pre>
+ * Since version 4 the header also gives the implicit terrain grid's shape (5 ints of rule sizes are followed by
+ * int columns, int rows, int neighbours, 5 doubles origin longitude and latitude, spacing, metres per degree of
+ * longitude and latitude; all zero without a grid) and the grid's six sections (cell heights, node bits, accepted and
+ * water bits, class and cross-slope per forward direction) come before the landmarks; node and edge counts are those
+ * of the explicit nodes and edges, the cells' ids follow. Landmark distances of 64 MB or more are mapped into
+ * memory on loading and checked in the background ({@link #MAP_MIN_BYTES}).
  * Since version 3 the sections end with the road rules (a rule id per edge, the rule table, the turn-state
  * copies of junctions) and the landmarks (their count and lower-bound speeds in the metadata).
  * The header fixes every section's length, so loading knows the exact file size before it reads a section.

@@ -272,15 +272,23 @@ public final class TerrainCells {
         int maxI = -1;
         int minJ = Integer.MAX_VALUE;
         int maxJ = -1;
+        // per row only the first and last node: in a mostly passable grid that is a step or two from each end
         for (int j = 0; j < ny; j++) {
-            for (int i = 0; i < nx; i++) {
-                if (isPresent(j * nx + i)) {
-                    minI = Math.min(minI, i);
-                    maxI = Math.max(maxI, i);
-                    minJ = Math.min(minJ, j);
-                    maxJ = Math.max(maxJ, j);
-                }
+            int first = 0;
+            while (first < nx && !isPresent(j * nx + first)) {
+                first++;
             }
+            if (first == nx) {
+                continue;
+            }
+            int last = nx - 1;
+            while (!isPresent(j * nx + last)) {
+                last--;
+            }
+            minI = Math.min(minI, first);
+            maxI = Math.max(maxI, last);
+            minJ = Math.min(minJ, j);
+            maxJ = j;
         }
         return maxI < 0 ? null : new double[]{lon(minI), lat(minJ), lon(maxI), lat(maxJ)};
     }

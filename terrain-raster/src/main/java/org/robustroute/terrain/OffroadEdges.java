@@ -6,7 +6,6 @@ import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.RoadClass;
 import org.robustroute.graph.Surface;
-import org.robustroute.graph.TerrainCells;
 
 /** Adds validated off-road segments (terrain and link edges) to the graph, one edge each way. */
 final class OffroadEdges {
@@ -39,10 +38,5 @@ final class OffroadEdges {
         builder.addEdge(a, b, attr, null);
         attr.grade = -grade;
         builder.addEdge(b, a, attr, null);
-    }
-
-    /** @return the ellipsoidal distance of a short segment, metres ({@link TerrainCells#shortDistance}) */
-    static double shortDistance(double lat1, double lon1, double lat2, double lon2) {
-        return TerrainCells.shortDistance(lat1, lon1, lat2, lon2);
     }
 }

@@ -10,6 +10,7 @@ import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.GraphBuilder;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.TerrainCells;
 
 /**
  * Links each road node that is not only on bridge or tunnel edges both ways to its nearest terrain nodes: up to
@@ -132,7 +133,7 @@ final class RoadTerrainLinker {
                     rejected.merge(seg.refusal(), 1L, Long::sum);
                     continue;
                 }
-                double metres = Math.max(0.01, OffroadEdges.shortDistance(lat, lon, grid.lat(gj), grid.lon(gi)));
+                double metres = Math.max(0.01, TerrainCells.shortDistance(lat, lon, grid.lat(gj), grid.lon(gi)));
                 edges.addPair(n, grid.nodeId[g], zRoad, grid.elev[g], metres, EdgeKind.LINK, seg);
                 linkEdges += 2;
                 made++;

@@ -310,7 +310,7 @@ public final class TerrainMerger {
                     cells.acceptEdge(a, f, seg.landClass(), seg.water(), seg.crossSlope());
                 } else {
                     // the length of the row's edge in this direction, as the grid has it
-                    double metres = OffroadEdges.shortDistance(grid.lat(j), grid.lon(0), grid.lat(nj), grid.lon(o[0]));
+                    double metres = TerrainCells.shortDistance(grid.lat(j), grid.lon(0), grid.lat(nj), grid.lon(o[0]));
                     edges.addPair(grid.nodeId[a], grid.nodeId[b], grid.elev[a], grid.elev[b], metres,
                             EdgeKind.TERRAIN, seg);
                 }

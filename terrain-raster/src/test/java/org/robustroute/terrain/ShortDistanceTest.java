@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.within;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 import org.robustroute.graph.GeoMath;
+import org.robustroute.graph.TerrainCells;
 
 /** The short-segment distance used for terrain and link edges agrees with the exact geodesic. */
 class ShortDistanceTest {
@@ -19,7 +20,7 @@ class ShortDistanceTest {
             double bearing = 2 * Math.PI * r.nextDouble();
             double lat2 = lat + d * Math.cos(bearing) / GeoMath.metresPerDegreeLat();
             double lon2 = lon + d * Math.sin(bearing) / GeoMath.metresPerDegreeLon(lat);
-            assertThat(OffroadEdges.shortDistance(lat, lon, lat2, lon2))
+            assertThat(TerrainCells.shortDistance(lat, lon, lat2, lon2))
                     .isCloseTo(GeoMath.distance(lat, lon, lat2, lon2), within(1e-3));
         }
     }
