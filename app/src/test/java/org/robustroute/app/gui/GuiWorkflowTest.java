@@ -1076,6 +1076,9 @@ class GuiWorkflowTest {
         Graph merged = GuiActionRunner.execute(() -> frame.model().graph());
         assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.TERRAIN)).isGreaterThan(1000);
         assertThat(merged.countEdges(org.robustroute.graph.EdgeKind.LINK)).isGreaterThan(0);
+        // the wizard stores the terrain as the implicit grid (issue 12), so the window plans on generated edges
+        assertThat(merged.terrainCells()).as("terrain grid of the wizard's graph").isNotNull();
+        assertThat(merged.explicitEdgeCount()).isLessThan(merged.liveEdgeCount());
         assertThat(java.nio.file.Files.exists(out)).isTrue();
         press(d.button("wizardClose"));
         java.util.List<String> layers = GuiActionRunner.execute(() -> frame.mapView().layers().stream()
