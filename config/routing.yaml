@@ -14,6 +14,11 @@ snap_max_distance_m: 1000      # a start, via point or destination farther than 
 # 15 %, 48: 11 %); the rest of the gap to the exact cost is the metric's, where a vehicle may be faster off-road
 # than the weighting asked for (tracked carrier 35 km/h on ground against the plain weighting's 30 km/h).
 landmarks: 32                  # landmarks per graph, 0 .. 64 (0: none); memory 8 bytes per node and landmark
+# Per query a landmark search evaluates only the landmarks that bound the cost between its ends best (active
+# landmarks, as GraphHopper does): any subset gives an exact search; fewer read less per node but bound less
+# tightly. On the 540 km2 bench scale graph 6 of 32 are the fastest (alt settles 50 k nodes instead of 45 k, bialt
+# as many as with all 32).
+landmarks_active: 6            # landmarks evaluated per query, 1 .. 64 (all of the graph's when it has fewer)
 landmark_road_speed_kmh: 90    # km/h, 1 .. 300
 landmark_offroad_speed_kmh: 35 # km/h, 0.1 .. 300, terrain and link edges of classes not listed below
 # Off-road bound per LAS class, km/h: the fastest of offroad_speed_kmh above and every vehicle's off-road speed

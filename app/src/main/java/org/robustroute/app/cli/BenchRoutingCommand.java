@@ -106,7 +106,7 @@ public final class BenchRoutingCommand implements Callable<Integer> {
                 verdicts);
         List<Snap[]> queries = pairLines != null ? BenchPairs.snap(pairLines, w, rc) : BenchPairs.random(w, pairs, seed, graph);
         for (AlgorithmKind kind : AlgorithmKind.values()) {
-            Router router = new Router(w, kind);
+            Router router = new Router(w, kind.create(w, rc.activeLandmarks()));
             for (int i = 0; i < Math.min(200, queries.size()); i++) {      // JIT warm-up
                 router.route(queries.get(i)[0], queries.get(i)[1]);
             }

@@ -291,7 +291,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
         double[] settledMeans = new double[kinds.size()];
         for (int a = 0; a < kinds.size(); a++) {
             AlgorithmKind kind = kinds.get(a);
-            org.robustroute.graph.routing.RoutingAlgorithm alg = kind.create(w);
+            org.robustroute.graph.routing.RoutingAlgorithm alg = kind.create(w, rc.activeLandmarks());
             Router router = new Router(w, alg);
             for (int i = 0; i < Math.min(20, q.size()); i++) {      // JIT warm-up
                 router.route(q.get(i)[0], q.get(i)[1]);

@@ -106,15 +106,30 @@ class GridExactnessNorthBayreuthTest {
 
     @Test
     void everyAlgorithmOnTheGridGivesDijkstrasCostAndRouteOnTheRecords() {
+        assertThat(((org.robustroute.graph.routing.LandmarkAStar) AlgorithmKind.ALT.create(weighting(grid,
+                "dry-summer"), 3)).usesLandmarks()).as("the grid's landmarks admit the conditions").isTrue();
         for (String weather : List.of("dry-summer", "after-rain")) {
             ConditionsWeighting wg = weighting(grid, weather);
             ConditionsWeighting wr = weighting(records, weather);
             int found = 0;
             for (int[] p : pairs(weather.length(), 16)) {
                 EdgePath ref = new Router(wr, AlgorithmKind.DIJKSTRA).route(p[0], p[1]);
+                List<String> runs = new java.util.ArrayList<>();
+                List<Router> routers = new java.util.ArrayList<>();
                 for (AlgorithmKind k : AlgorithmKind.values()) {
-                    EdgePath got = new Router(wg, k).route(p[0], p[1]);
-                    String at = weather + " " + k + " " + p[0] + "->" + p[1];
+                    runs.add(k.toString());
+                    routers.add(new Router(wg, k));
+                }
+                // the landmark searches also on a few of the graph's landmarks, chosen per query
+                for (int active : new int[]{1, 3, 6}) {
+                    for (AlgorithmKind k : List.of(AlgorithmKind.ALT, AlgorithmKind.BIALT)) {
+                        runs.add(k + " on " + active + " active landmarks");
+                        routers.add(new Router(wg, k.create(wg, active)));
+                    }
+                }
+                for (int i = 0; i < runs.size(); i++) {
+                    EdgePath got = routers.get(i).route(p[0], p[1]);
+                    String at = weather + " " + runs.get(i) + " " + p[0] + "->" + p[1];
                     if (ref == null) {
                         assertThat(got).as(at).isNull();
                         continue;

@@ -10,15 +10,25 @@ import org.robustroute.graph.Weighting;
 public enum AlgorithmKind {
     DIJKSTRA, BIDIJKSTRA, ASTAR, BIASTAR, ALT, BIALT;
 
-    /** @return a new instance of the algorithm over the weighting */
+    /** @return a new instance of the algorithm over the weighting; a landmark search evaluates every landmark */
     public RoutingAlgorithm create(Weighting w) {
+        return create(w, Landmarks.MAX_COUNT);
+    }
+
+    /**
+     * @param activeLandmarks how many of the graph's landmarks {@code alt} and {@code bialt} evaluate per query,
+     *                        those that bound its cost best (1 .. 64; all when the graph has no more;
+     *                        {@link RoutingConfig#activeLandmarks()} is the configured count)
+     * @return a new instance of the algorithm over the weighting
+     */
+    public RoutingAlgorithm create(Weighting w, int activeLandmarks) {
         return switch (this) {
             case DIJKSTRA -> new Dijkstra(w);
             case BIDIJKSTRA -> new BidirectionalDijkstra(w);
             case ASTAR -> new AStar(w);
             case BIASTAR -> new BidirectionalAStar(w);
-            case ALT -> new LandmarkAStar(w);
-            case BIALT -> new BidirectionalLandmarkAStar(w);
+            case ALT -> new LandmarkAStar(w, activeLandmarks);
+            case BIALT -> new BidirectionalLandmarkAStar(w, activeLandmarks);
         };
     }
 

@@ -8,11 +8,26 @@ import org.robustroute.graph.Weighting;
  */
 public final class BidirectionalLandmarkAStar extends BidirectionalAStar {
     private final Landmarks landmarks;
+    private final int active;
 
+    /** Evaluates every landmark: the strongest bound, the most reads per node. */
     public BidirectionalLandmarkAStar(Weighting weighting) {
+        this(weighting, Landmarks.MAX_COUNT);
+    }
+
+    /**
+     * @param activeLandmarks how many of the graph's landmarks each query evaluates, those that bound the cost
+     *                        between its ends best (1 .. 64; all of them when the graph has no more)
+     */
+    public BidirectionalLandmarkAStar(Weighting weighting, int activeLandmarks) {
         super(weighting, false);
+        if (activeLandmarks < 1 || activeLandmarks > Landmarks.MAX_COUNT) {
+            throw new IllegalArgumentException("active landmarks must be 1.." + Landmarks.MAX_COUNT + ", got "
+                    + activeLandmarks);
+        }
         Landmarks l = weighting.graph().landmarks();
         this.landmarks = l != null && l.admits(weighting) ? l : null;
+        this.active = activeLandmarks;
     }
 
     /** @return true when the searches use the landmarks (false: bidirectional Dijkstra) */
@@ -22,7 +37,11 @@ public final class BidirectionalLandmarkAStar extends BidirectionalAStar {
 
     @Override
     protected Heuristic potentialFor(SearchEnds ends) {
-        return landmarks == null ? null : landmarks.averagePotential(ends.sourceNodes(), ends.targetNodes());
+        if (landmarks == null) {
+            return null;
+        }
+        LandmarkBounds b = landmarks.activeBounds(ends.sourceNodes(), ends.targetNodes(), active);
+        return v -> (b.finiteToTargets(v) - b.finiteFromSources(v)) * 0.0005;
     }
 
     @Override

@@ -28,6 +28,8 @@ import org.robustroute.graph.Weighting;
 public final class Landmarks {
     /** Distance of a node the landmark does not reach (or that does not reach it). */
     public static final int UNREACHABLE = Integer.MAX_VALUE;
+    /** Most landmarks a graph may have. */
+    public static final int MAX_COUNT = 64;
 
     private final int count;
     private final int[] nodes;
@@ -160,24 +162,8 @@ public final class Landmarks {
      * weighting this admits; +Infinity where the metric shows no target can be reached
      */
     public Heuristic toTargets(int[] targets) {
-        int k = count;
-        int[][] fromT = new int[targets.length][k];
-        int[][] toT = new int[targets.length][k];
-        for (int i = 0; i < targets.length; i++) {
-            for (int l = 0; l < k; l++) {
-                fromT[i][l] = dist.get((targets[i] * k + l) * 2);
-                toT[i][l] = dist.get((targets[i] * k + l) * 2 + 1);
-            }
-        }
-        return v -> {
-            long bestMs = Long.MAX_VALUE;
-            int base = v * k * 2;
-            for (int i = 0; i < fromT.length; i++) {
-                long h = bound(base, fromT[i], toT[i]);
-                bestMs = Math.min(bestMs, h);
-            }
-            return bestMs == Long.MAX_VALUE ? Double.POSITIVE_INFINITY : bestMs * 0.001;
-        };
+        LandmarkBounds b = LandmarkBounds.all(this, dist, new int[0], targets);
+        return v -> seconds(b.toTargets(v));
     }
 
     /**
@@ -185,37 +171,8 @@ public final class Landmarks {
      * mirror of {@link #toTargets}
      */
     public Heuristic fromSources(int[] sources) {
-        int k = count;
-        int[][] fromS = new int[sources.length][k];
-        int[][] toS = new int[sources.length][k];
-        for (int i = 0; i < sources.length; i++) {
-            for (int l = 0; l < k; l++) {
-                fromS[i][l] = dist.get((sources[i] * k + l) * 2);
-                toS[i][l] = dist.get((sources[i] * k + l) * 2 + 1);
-            }
-        }
-        return v -> {
-            long bestMs = Long.MAX_VALUE;
-            int base = v * k * 2;
-            for (int i = 0; i < fromS.length; i++) {
-                long h = 0;
-                for (int l = 0; l < k && h != Long.MAX_VALUE; l++) {
-                    // d(s, v) >= d(L, v) - d(L, s) and >= d(s, L) - d(v, L)
-                    int fv = dist.get(base + 2 * l);
-                    int tv = dist.get(base + 2 * l + 1);
-                    int fs = fromS[i][l];
-                    int ts = toS[i][l];
-                    if (fs != UNREACHABLE) {
-                        h = fv == UNREACHABLE ? Long.MAX_VALUE : Math.max(h, (long) fv - fs);
-                    }
-                    if (h != Long.MAX_VALUE && tv != UNREACHABLE) {
-                        h = ts == UNREACHABLE ? Long.MAX_VALUE : Math.max(h, (long) ts - tv);
-                    }
-                }
-                bestMs = Math.min(bestMs, h);
-            }
-            return bestMs == Long.MAX_VALUE ? Double.POSITIVE_INFINITY : bestMs * 0.001;
-        };
+        LandmarkBounds b = LandmarkBounds.all(this, dist, sources, new int[0]);
+        return v -> seconds(b.fromSources(v));
     }
 
     /**
@@ -224,82 +181,20 @@ public final class Landmarks {
      * everywhere: a bound that would prove a node unreachable counts as 0 here.
      */
     public Heuristic averagePotential(int[] sources, int[] targets) {
-        int k = count;
-        int[][] fromT = ends(targets, 0);
-        int[][] toT = ends(targets, 1);
-        int[][] fromS = ends(sources, 0);
-        int[][] toS = ends(sources, 1);
-        return v -> {
-            int base = v * k * 2;
-            long ht = Long.MAX_VALUE;
-            for (int i = 0; i < targets.length; i++) {
-                ht = Math.min(ht, finiteBound(base, fromT[i], toT[i]));
-            }
-            long hs = Long.MAX_VALUE;
-            for (int i = 0; i < sources.length; i++) {
-                long h = 0;
-                for (int l = 0; l < k; l++) {
-                    int fv = dist.get(base + 2 * l);
-                    int tv = dist.get(base + 2 * l + 1);
-                    if (fromS[i][l] != UNREACHABLE && fv != UNREACHABLE) {
-                        h = Math.max(h, (long) fv - fromS[i][l]);
-                    }
-                    if (tv != UNREACHABLE && toS[i][l] != UNREACHABLE) {
-                        h = Math.max(h, (long) toS[i][l] - tv);
-                    }
-                }
-                hs = Math.min(hs, h);
-            }
-            return (ht - hs) * 0.0005;
-        };
+        LandmarkBounds b = LandmarkBounds.all(this, dist, sources, targets);
+        return v -> (b.finiteToTargets(v) - b.finiteFromSources(v)) * 0.0005;
     }
 
-    private int[][] ends(int[] nodes, int offset) {
-        int[][] out = new int[nodes.length][count];
-        for (int i = 0; i < nodes.length; i++) {
-            for (int l = 0; l < count; l++) {
-                out[i][l] = dist.get((nodes[i] * count + l) * 2 + offset);
-            }
-        }
-        return out;
+    /**
+     * @param active how many landmarks to evaluate: those that bound the cost from the sources to the targets
+     *               best; all of them when there are no more
+     * @return the bounds of one query on its active landmarks
+     */
+    LandmarkBounds activeBounds(int[] sources, int[] targets, int active) {
+        return LandmarkBounds.active(this, dist, active, sources, targets);
     }
 
-    /** @return the landmark bound to one target without the unreachability proof: the max of finite differences */
-    private long finiteBound(int base, int[] fromT, int[] toT) {
-        long h = 0;
-        for (int l = 0; l < count; l++) {
-            int fv = dist.get(base + 2 * l);
-            int tv = dist.get(base + 2 * l + 1);
-            if (fv != UNREACHABLE && fromT[l] != UNREACHABLE) {
-                h = Math.max(h, (long) fromT[l] - fv);
-            }
-            if (toT[l] != UNREACHABLE && tv != UNREACHABLE) {
-                h = Math.max(h, (long) tv - toT[l]);
-            }
-        }
-        return h;
-    }
-
-    /** @return max over the landmarks of the bound from node {@code base / 2k} to one target; MAX_VALUE if none */
-    private long bound(int base, int[] fromT, int[] toT) {
-        long h = 0;
-        for (int l = 0; l < count; l++) {
-            // d(v, t) >= d(L, t) - d(L, v) and >= d(v, L) - d(t, L)
-            int fv = dist.get(base + 2 * l);
-            int tv = dist.get(base + 2 * l + 1);
-            if (fv != UNREACHABLE) {
-                if (fromT[l] == UNREACHABLE) {
-                    return Long.MAX_VALUE;      // L reaches v but not t: v cannot reach t
-                }
-                h = Math.max(h, (long) fromT[l] - fv);
-            }
-            if (toT[l] != UNREACHABLE) {
-                if (tv == UNREACHABLE) {
-                    return Long.MAX_VALUE;      // t reaches L but v does not: v cannot reach t
-                }
-                h = Math.max(h, (long) tv - toT[l]);
-            }
-        }
-        return h;
+    private static double seconds(long ms) {
+        return ms == LandmarkBounds.UNREACHABLE_MS ? Double.POSITIVE_INFINITY : ms * 0.001;
     }
 }

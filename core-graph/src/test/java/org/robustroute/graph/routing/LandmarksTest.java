@@ -50,6 +50,77 @@ class LandmarksTest {
         assertThat(altSettled).isLessThan(dijkstraSettled / 2);
     }
 
+    @ParameterizedTest
+    @ValueSource(strings = {"alt", "bialt"})
+    void activeLandmarkSubsetsOfEverySizeMatchTheReferenceDijkstra(String name) {
+        long[] settled = new long[9];
+        for (long seed = 21; seed <= 32; seed++) {
+            Graph g = TestGraphs.random(seed, 150 + (int) seed * 5, 3);
+            g.attachLandmarks(Landmarks.compute(g, AT_THE_WEIGHTING, 8, null));
+            FastestWeighting w = TestGraphs.fastest(g);
+            Random r = new Random(seed * 31);
+            for (int q = 0; q < 30; q++) {
+                int s = r.nextInt(g.nodeCount());
+                int t = r.nextInt(g.nodeCount());
+                double expected = ReferenceDijkstra.cost(w, s, t);
+                // 1 .. 8 of the 8 landmarks, and more than the graph has
+                for (int active = 1; active <= 9; active++) {
+                    SearchResult res = AlgorithmKind.parse(name).create(w, active).search(s, t);
+                    String at = String.format("seed %d %d->%d, %d active", seed, s, t, active);
+                    assertThat(res.found()).as(at).isEqualTo(!Double.isInfinite(expected));
+                    if (res.found()) {
+                        assertThat(res.weight()).as(at).isCloseTo(expected, within(1e-9));
+                        assertThat(EdgePath.ofEdges(w, res.edges(), 0).weight()).as(at)
+                                .isCloseTo(expected, within(1e-9));
+                        settled[active - 1] += res.visited();
+                    }
+                }
+            }
+        }
+        // the subsets are real: one landmark guides less than all eight, and asking for more than there are is all
+        assertThat(settled[0]).isGreaterThan(settled[7]);
+        assertThat(settled[8]).isEqualTo(settled[7]);
+    }
+
+    @Test
+    void activeLandmarksBoundNoHigherThanAllOfThemAndTheBestSingleOneAtTheQueryEnds() {
+        Graph g = TestGraphs.random(8, 250, 3);
+        Landmarks l = Landmarks.compute(g, AT_THE_WEIGHTING, 8, null);
+        FastestWeighting w = TestGraphs.fastest(g);
+        Random r = new Random(9);
+        int tighterThanOne = 0;
+        for (int q = 0; q < 200; q++) {
+            int s = r.nextInt(g.nodeCount());
+            int t = r.nextInt(g.nodeCount());
+            double cost = ReferenceDijkstra.cost(w, s, t);
+            long all = l.activeBounds(new int[]{s}, new int[]{t}, 8).toTargets(s);
+            long three = l.activeBounds(new int[]{s}, new int[]{t}, 3).toTargets(s);
+            long one = l.activeBounds(new int[]{s}, new int[]{t}, 1).toTargets(s);
+            String at = s + "->" + t;
+            assertThat(three).as(at).isLessThanOrEqualTo(all);
+            assertThat(one).as(at).isLessThanOrEqualTo(three);
+            if (all != LandmarkBounds.UNREACHABLE_MS) {
+                assertThat(all * 0.001).as(at).isLessThanOrEqualTo(cost);
+                // the active ones are chosen at the query's ends: there the best of them is the best of all
+                assertThat(one).as(at).isEqualTo(all);
+            } else {
+                assertThat(cost).as(at).isInfinite();
+            }
+            // and the subset still bounds every other node of the query
+            for (int v = 0; v < g.nodeCount(); v += 17) {
+                long h = l.activeBounds(new int[]{s}, new int[]{t}, 3).toTargets(v);
+                double toT = ReferenceDijkstra.cost(w, v, t);
+                if (h == LandmarkBounds.UNREACHABLE_MS) {
+                    assertThat(toT).as("%d->%d", v, t).isInfinite();
+                } else {
+                    assertThat(h * 0.001).as("%d->%d", v, t).isLessThanOrEqualTo(toT);
+                    tighterThanOne += h > l.activeBounds(new int[]{s}, new int[]{t}, 1).toTargets(v) ? 1 : 0;
+                }
+            }
+        }
+        assertThat(tighterThanOne).as("nodes where three landmarks bound more than one").isPositive();
+    }
+
     @Test
     void heuristicNeverExceedsTheTrueCostAndIsInfiniteOnlyWhereNoPathExists() {
         Graph g = TestGraphs.random(7, 200, 2);
