@@ -280,6 +280,10 @@ public final class BenchScaleCommand implements Callable<Integer> {
         line.with("landmarks", lm == null ? 0 : lm.count())
                 .with("landmark_bytes_per_cell", lm == null ? 0.0 : 4.0 * lm.distanceCount() / c);
         queries(g, file, cs, kinds, line);
+        if (lm != null) {
+            // the heap copy the landmark searches made of the distances they read (LandmarkColumns)
+            line.with("landmark_copy_bytes_per_cell_after_queries", lm.copiedBytes() / c);
+        }
         line.print();
     }
 

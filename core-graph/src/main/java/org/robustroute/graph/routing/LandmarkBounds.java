@@ -24,6 +24,10 @@ final class LandmarkBounds {
     private final int stride;
     /** Per active landmark its offset in a node's record, 2 * landmark index, ascending. */
     private final int[] offset;
+    /** Per active landmark the offset of its distances in a block of {@link #columns}. */
+    private final int[] columnOffset;
+    /** Where a node's distances are read: the landmark-major copy of the graph's landmarks. */
+    private final LandmarkColumns columns;
     // per end (source or target) and active landmark: d(L, end) and d(end, L), milliseconds
     private final int[][] fromT;
     private final int[][] toT;
@@ -43,6 +47,11 @@ final class LandmarkBounds {
         for (int i = 0; i < sorted.length; i++) {
             offset[i] = 2 * sorted[i];
         }
+        this.columnOffset = new int[sorted.length];
+        for (int i = 0; i < sorted.length; i++) {
+            columnOffset[i] = LandmarkColumns.offset(sorted[i]);
+        }
+        this.columns = landmarks.columns();
         this.fromT = ends(targets, 0);
         this.toT = ends(targets, 1);
         this.fromS = ends(sources, 0);
@@ -121,20 +130,21 @@ final class LandmarkBounds {
      * {@link #UNREACHABLE_MS} where the landmarks prove none can be reached
      */
     long toTargets(int v) {
-        int base = v * stride;
+        int[] block = columns.block(v >>> LandmarkColumns.SHIFT);
+        int i = (v & LandmarkColumns.MASK) << 1;
         long best = UNREACHABLE_MS;
-        for (int i = 0; i < fromT.length; i++) {
-            best = Math.min(best, toTarget(base, fromT[i], toT[i]));
+        for (int e = 0; e < fromT.length; e++) {
+            best = Math.min(best, toTarget(block, i, fromT[e], toT[e]));
         }
         return best;
     }
 
-    private long toTarget(int base, int[] ft, int[] tt) {
+    private long toTarget(int[] block, int i, int[] ft, int[] tt) {
         long h = 0;
         for (int a = 0; a < offset.length; a++) {
             // d(v, t) >= d(L, t) - d(L, v) and >= d(v, L) - d(t, L)
-            int fv = dist.get(base + offset[a]);
-            int tv = dist.get(base + offset[a] + 1);
+            int fv = block[columnOffset[a] + i];
+            int tv = block[columnOffset[a] + i + 1];
             if (fv != UNREACHABLE) {
                 if (ft[a] == UNREACHABLE) {
                     return UNREACHABLE_MS;      // L reaches v but not t: v cannot reach t
@@ -156,20 +166,21 @@ final class LandmarkBounds {
      * {@link #UNREACHABLE_MS} where the landmarks prove no source reaches it
      */
     long fromSources(int v) {
-        int base = v * stride;
+        int[] block = columns.block(v >>> LandmarkColumns.SHIFT);
+        int i = (v & LandmarkColumns.MASK) << 1;
         long best = UNREACHABLE_MS;
-        for (int i = 0; i < fromS.length; i++) {
-            best = Math.min(best, fromSource(base, fromS[i], toS[i]));
+        for (int e = 0; e < fromS.length; e++) {
+            best = Math.min(best, fromSource(block, i, fromS[e], toS[e]));
         }
         return best;
     }
 
-    private long fromSource(int base, int[] fs, int[] ts) {
+    private long fromSource(int[] block, int i, int[] fs, int[] ts) {
         long h = 0;
         for (int a = 0; a < offset.length; a++) {
             // d(s, v) >= d(L, v) - d(L, s) and >= d(s, L) - d(v, L)
-            int fv = dist.get(base + offset[a]);
-            int tv = dist.get(base + offset[a] + 1);
+            int fv = block[columnOffset[a] + i];
+            int tv = block[columnOffset[a] + i + 1];
             if (fs[a] != UNREACHABLE) {
                 if (fv == UNREACHABLE) {
                     return UNREACHABLE_MS;      // L reaches s but not v: s cannot reach v
@@ -192,29 +203,31 @@ final class LandmarkBounds {
      * potential of bidirectional search
      */
     long finiteToTargets(int v) {
-        int base = v * stride;
+        int[] block = columns.block(v >>> LandmarkColumns.SHIFT);
+        int i = (v & LandmarkColumns.MASK) << 1;
         long ht = Long.MAX_VALUE;
-        for (int i = 0; i < fromT.length; i++) {
-            ht = Math.min(ht, finiteToTarget(base, fromT[i], toT[i]));
+        for (int e = 0; e < fromT.length; e++) {
+            ht = Math.min(ht, finiteToTarget(block, i, fromT[e], toT[e]));
         }
         return ht;
     }
 
     /** @return the mirror of {@link #finiteToTargets}: the finite bound from the nearest source, milliseconds */
     long finiteFromSources(int v) {
-        int base = v * stride;
+        int[] block = columns.block(v >>> LandmarkColumns.SHIFT);
+        int i = (v & LandmarkColumns.MASK) << 1;
         long hs = Long.MAX_VALUE;
-        for (int i = 0; i < fromS.length; i++) {
-            hs = Math.min(hs, finiteFromSource(base, fromS[i], toS[i]));
+        for (int e = 0; e < fromS.length; e++) {
+            hs = Math.min(hs, finiteFromSource(block, i, fromS[e], toS[e]));
         }
         return hs;
     }
 
-    private long finiteToTarget(int base, int[] ft, int[] tt) {
+    private long finiteToTarget(int[] block, int i, int[] ft, int[] tt) {
         long h = 0;
         for (int a = 0; a < offset.length; a++) {
-            int fv = dist.get(base + offset[a]);
-            int tv = dist.get(base + offset[a] + 1);
+            int fv = block[columnOffset[a] + i];
+            int tv = block[columnOffset[a] + i + 1];
             if (fv != UNREACHABLE && ft[a] != UNREACHABLE) {
                 h = Math.max(h, (long) ft[a] - fv);
             }
@@ -225,11 +238,11 @@ final class LandmarkBounds {
         return h;
     }
 
-    private long finiteFromSource(int base, int[] fs, int[] ts) {
+    private long finiteFromSource(int[] block, int i, int[] fs, int[] ts) {
         long h = 0;
         for (int a = 0; a < offset.length; a++) {
-            int fv = dist.get(base + offset[a]);
-            int tv = dist.get(base + offset[a] + 1);
+            int fv = block[columnOffset[a] + i];
+            int tv = block[columnOffset[a] + i + 1];
             if (fs[a] != UNREACHABLE && fv != UNREACHABLE) {
                 h = Math.max(h, (long) fv - fs[a]);
             }

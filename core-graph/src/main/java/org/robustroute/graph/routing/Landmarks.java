@@ -39,6 +39,8 @@ public final class Landmarks {
     private final Future<?> check;
     private final LowerBoundSpeeds speeds;
     private final int nodeCount;
+    /** The landmark-major copy the searches read, filled as they go. */
+    private final LandmarkColumns columns;
     private final Map<Weighting, Boolean> admitted = Collections.synchronizedMap(new WeakHashMap<>());
 
     /**
@@ -69,6 +71,7 @@ public final class Landmarks {
                     + " landmarks");
         }
         this.nodeCount = dist.capacity() / (2 * count);
+        this.columns = new LandmarkColumns(dist, count, nodeCount);
     }
 
     /**
@@ -192,6 +195,19 @@ public final class Landmarks {
      */
     LandmarkBounds activeBounds(int[] sources, int[] targets, int active) {
         return LandmarkBounds.active(this, dist, active, sources, targets);
+    }
+
+    /**
+     * @return bytes of heap the searches' landmark-major copy of the distances takes so far: it grows with the area
+     * they reach, up to {@code 4 * distanceCount()}
+     */
+    public long copiedBytes() {
+        return columns.copiedBytes();
+    }
+
+    /** @return the landmark-major copy of the distances that the searches read */
+    LandmarkColumns columns() {
+        return columns;
     }
 
     private static double seconds(long ms) {
