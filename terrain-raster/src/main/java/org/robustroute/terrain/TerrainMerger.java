@@ -87,7 +87,7 @@ public final class TerrainMerger {
      * @param dem      elevation rasters, or null for a graph without heights (grades NaN)
      * @param classes  land-class rasters (see {@link OsmLandcover} to derive them from the OSM file)
      * @param params   grid settings
-     * @param progress receives "terrain rows" and "links" progress; may cancel
+     * @param progress receives "terrain rows", "links" and "assembling graph" progress; may cancel
      * @return the merged graph and a report
      * @throws DataException when the rasters do not overlap the area, naming both extents
      */
@@ -148,7 +148,9 @@ public final class TerrainMerger {
         int nx = grid.nx;
         int ny = grid.ny;
         grid = null;            // its per-position arrays are not needed while the graph's arrays are made
+        progress.update("assembling graph", 0, 1);
         Graph g = builder.buildOnce();
+        progress.update("assembling graph", 1, 1);
         double seconds = (System.nanoTime() - t0) / 1e9;
         long pixels = classes.pixelsDecoded() + (dem == null ? 0 : dem.pixelsDecoded()) - pixels0;
         TerrainReport report = new TerrainReport(roads.nodeCount(), terrain.nodes(), terrain.edges(),

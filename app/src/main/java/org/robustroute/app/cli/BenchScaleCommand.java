@@ -193,7 +193,8 @@ public final class BenchScaleCommand implements Callable<Integer> {
                          TerrainMerger.Representation stored) {
         BenchJson line = BenchJson.of("scale", "area").with("area_km2", km2).with("spacing_m", p.spacingM())
                 .with("representation", representation);
-        ConsoleProgress progress = new ConsoleProgress(System.err);
+        ConsoleProgress console = new ConsoleProgress(System.err);
+        PhaseTimes progress;
         long[] heap = new long[1];
         double preprocessS;
         double share;
@@ -204,22 +205,24 @@ public final class BenchScaleCommand implements Callable<Integer> {
             List<MemoryPoolMXBean> pools = heapPools();
             pools.forEach(MemoryPoolMXBean::resetPeakUsage);
             long t0 = System.nanoTime();
+            progress = new PhaseTimes(console);
             TerrainPreprocessor.Outcome o = TerrainPreprocessor.run(roads, osm, dem,
                     List.of(dir.resolve(DataLocator.CLASSES)), p, Double.NaN, null, defaultClass, cs, progress,
                     stored);
             built = o.merge().graph();
             GraphFile.write(built, file, progress);
             preprocessS = (System.nanoTime() - t0) / 1e9;
+            progress.finish();
             heap[0] = pools.stream().mapToLong(b -> b.getPeakUsage().getUsed()).sum();
             share = o.defaultClassShare();
             grid = built.metadata().get("terrain.grid");
         } catch (OutOfMemoryError e) {
-            progress.finishLine();
+            console.finishLine();
             line.with("error", "out of memory while preprocessing (max heap "
                     + Runtime.getRuntime().maxMemory() / 1048576 + " MB)").print();
             return;
         }
-        progress.finishLine();
+        console.finishLine();
         long cells = cells(grid);
         int terrainNodes = built.countNodes(org.robustroute.graph.NodeKind.TERRAIN);
         int nodes = built.liveNodeCount();
@@ -228,6 +231,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
         line.with("cells", cells).with("terrain_nodes", terrainNodes).with("nodes", nodes).with("edges", edges)
                 .with("default_class", defaultClass).with("default_class_share", share)
                 .with("preprocess_s", preprocessS).with("peak_heap_mb", heap[0] / 1048576.0);
+        progress.seconds().forEach((phase, sec) -> line.with(PhaseTimes.field(phase), sec));
         loadAndQuery(file, cs, kinds, line, cells);
     }
 

@@ -97,17 +97,19 @@ public final class PreprocessCommand implements Callable<Integer> {
             params = params.withBbox(BBox.parse(bbox));
         }
         long t0 = System.nanoTime();
-        ConsoleProgress progress = new ConsoleProgress(System.err);
+        ConsoleProgress console = new ConsoleProgress(System.err);
+        PhaseTimes progress = new PhaseTimes(console);
         ImportResult imported = OsmImporter.importFile(osm, cs, progress);
-        progress.finishLine();
+        console.finishLine();
         TerrainPreprocessor.Outcome outcome = TerrainPreprocessor.run(imported.graph(), osm, dem, classes, params,
                 classPixel == null ? Double.NaN : classPixel, writeClasses,
                 defaultClass == null ? TerrainPreprocessor.NO_DEFAULT_CLASS : defaultClass, cs, progress);
         TerrainMerger.MergeResult merged = outcome.merge();
-        progress.finishLine();
+        console.finishLine();
         Graph g = merged.graph();
         GraphFile.write(g, out, progress);
-        progress.finishLine();
+        progress.finish();
+        console.finishLine();
         System.out.print(merged.report().summary());
         if (defaultClass != null) {
             System.out.printf(java.util.Locale.ROOT, "default class %d: %.1f %% of the area (no class data there)%n",
@@ -115,6 +117,7 @@ public final class PreprocessCommand implements Callable<Integer> {
         }
         System.out.printf(java.util.Locale.ROOT, "graph: %,d nodes, %,d edges; total %.1f s%n", g.liveNodeCount(),
                 g.liveEdgeCount(), (System.nanoTime() - t0) / 1e9);
+        System.out.println("phases: " + progress.summary());
         if (writeClasses != null) {
             System.out.println("wrote " + writeClasses);
         }

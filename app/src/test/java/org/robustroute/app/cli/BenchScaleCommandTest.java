@@ -34,6 +34,19 @@ class BenchScaleCommandTest {
         // 4 x 4 cross-slope), and every terrain edge is generated, not stored
         assertThat(lines[0]).contains("\"representation\":\"grid\"").contains("\"grid_bytes_per_cell\":26.1")
                 .containsPattern("\"file_bytes_per_cell\":[0-9]{1,3}\\.");
+
+        // the preprocessing split into its phases, in order, adding up to preprocess_s
+        String[] phases = {"setup", "terrain_rows", "links", "assembling_graph", "landmark_metric", "landmarks",
+                "writing_graph_file"};
+        double sum = 0;
+        int at = -1;
+        for (String ph : phases) {
+            String key = "\"phase_" + ph + "_s\":";
+            assertThat(lines[0].indexOf(key)).as(ph).isGreaterThan(at);
+            at = lines[0].indexOf(key);
+            sum += number(lines[0], "phase_" + ph + "_s");
+        }
+        assertThat(sum).isCloseTo(number(lines[0], "preprocess_s"), org.assertj.core.api.Assertions.within(0.01));
     }
 
     @Test

@@ -22,7 +22,8 @@ public final class LandmarkPreparation {
      * Chooses landmarks and computes their distances on the metric.
      *
      * @param count    landmarks wanted (fewer when the graph has fewer sectors with nodes)
-     * @param progress receives "landmarks" progress; may cancel
+     * @param progress receives "landmark metric" (the bound graph and the choice) and "landmarks" progress; may
+     *                 cancel
      */
     public static Landmarks compute(Graph g, LowerBoundSpeeds speeds, int count, Progress progress) {
         if (count < 1 || count > 64) {
@@ -37,6 +38,7 @@ public final class LandmarkPreparation {
             return t;
         });
         try {
+            p.update("landmark metric", 0, 1);
             BoundGraph forward = BoundGraph.forward(g, speeds);
             BoundGraph backward = forward.transpose();
             int[] chosen = new int[0];
@@ -46,6 +48,7 @@ public final class LandmarkPreparation {
                 Future<int[]> to = pool.submit(() -> backward.distancesFrom(centre));
                 chosen = choose(g, centre, from.get(), to.get(), count);
             }
+            p.update("landmark metric", 1, 1);
             int k = chosen.length;
             int[] landmarks = chosen;
             int[] dist = new int[n * 2 * k];

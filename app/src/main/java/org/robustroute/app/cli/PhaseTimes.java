@@ -1,0 +1,76 @@
+package org.robustroute.app.cli;
+
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import org.robustroute.graph.Progress;
+
+/**
+ * A {@link Progress} that passes everything on and times the phases of the work by its stage names: a phase runs
+ * from the first update of its stage to the first update of another stage (or {@link #finish}); what comes before
+ * the first stage is the phase {@code setup}. A stage seen again later adds to its phase. Thread-safe.
+ */
+final class PhaseTimes implements Progress {
+    private final Progress delegate;
+    private final Map<String, Long> nanos = new LinkedHashMap<>();
+    private String current = "setup";
+    private long since;
+
+    /** Starts timing, in the phase {@code setup}. */
+    PhaseTimes(Progress delegate) {
+        this.delegate = delegate;
+        this.since = System.nanoTime();
+    }
+
+    @Override
+    public void update(String stage, long done, long total) {
+        synchronized (this) {
+            if (!stage.equals(current)) {
+                switchTo(stage);
+            }
+        }
+        delegate.update(stage, done, total);
+    }
+
+    @Override
+    public boolean isCancelled() {
+        return delegate.isCancelled();
+    }
+
+    /** Ends the running phase; later updates start new ones. */
+    synchronized void finish() {
+        switchTo(null);
+    }
+
+    private void switchTo(String stage) {
+        long now = System.nanoTime();
+        if (current != null) {
+            nanos.merge(current, now - since, Long::sum);
+        }
+        current = stage;
+        since = now;
+    }
+
+    /** @return seconds per phase, in the order the phases began (the running one up to now) */
+    synchronized Map<String, Double> seconds() {
+        Map<String, Double> out = new LinkedHashMap<>();
+        nanos.forEach((k, v) -> out.put(k, v / 1e9));
+        if (current != null) {
+            out.merge(current, (System.nanoTime() - since) / 1e9, Double::sum);
+        }
+        return out;
+    }
+
+    /** @return the JSON field name of a phase: {@code phase_<stage, spaces as underscores>_s} */
+    static String field(String phase) {
+        return "phase_" + phase.trim().replaceAll("[^A-Za-z0-9]+", "_").toLowerCase(Locale.ROOT) + "_s";
+    }
+
+    /** @return the phases as {@code name 1.2 s, name 3.4 s} */
+    String summary() {
+        StringBuilder sb = new StringBuilder();
+        seconds().forEach((k, v) -> sb.append(sb.length() == 0 ? "" : ", ")
+                .append(String.format(Locale.ROOT, "%s %.1f s", k, v)));
+        return sb.toString();
+    }
+}

@@ -1,0 +1,56 @@
+package org.robustroute.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.robustroute.graph.Progress;
+
+class PhaseTimesTest {
+    @Test
+    void phasesFollowTheStagesInOrderAndARepeatedStageAddsToItsPhase() throws Exception {
+        List<String> passed = new ArrayList<>();
+        PhaseTimes t = new PhaseTimes((stage, done, total) -> passed.add(stage + " " + done + "/" + total));
+        Thread.sleep(20);
+        t.update("terrain rows", 1, 2);
+        t.update("terrain rows", 2, 2);
+        Thread.sleep(30);
+        t.update("links", 0, 5);
+        t.update("terrain rows", 1, 1);
+        Thread.sleep(10);
+        t.finish();
+        Map<String, Double> s = t.seconds();
+        assertThat(s.keySet()).containsExactly("setup", "terrain rows", "links");
+        assertThat(s.get("setup")).isGreaterThanOrEqualTo(0.02);
+        assertThat(s.get("terrain rows")).isGreaterThanOrEqualTo(0.04);
+        assertThat(passed).containsExactly("terrain rows 1/2", "terrain rows 2/2", "links 0/5", "terrain rows 1/1");
+        // nothing runs after finish: the figures stay
+        Thread.sleep(5);
+        assertThat(t.seconds()).isEqualTo(s);
+        assertThat(t.summary()).matches("setup \\d+\\.\\d s, terrain rows \\d+\\.\\d s, links \\d+\\.\\d s");
+    }
+
+    @Test
+    void fieldNamesAreLowerCaseWithUnderscores() {
+        assertThat(PhaseTimes.field("writing graph file")).isEqualTo("phase_writing_graph_file_s");
+        assertThat(PhaseTimes.field("Landmark metric")).isEqualTo("phase_landmark_metric_s");
+    }
+
+    @Test
+    void cancellingIsAskedOfTheWrappedProgress() {
+        Progress cancelled = new Progress() {
+            @Override
+            public void update(String stage, long done, long total) {
+            }
+
+            @Override
+            public boolean isCancelled() {
+                return true;
+            }
+        };
+        assertThat(new PhaseTimes(cancelled).isCancelled()).isTrue();
+        assertThat(new PhaseTimes(Progress.NONE).isCancelled()).isFalse();
+    }
+}
