@@ -18,7 +18,7 @@ import org.robustroute.graph.Graph;
  * <p>
  * Immutable once built.
  */
-final class BoundGraph {
+final class BoundGraph implements BoundSearch {
     private static final int BOUND_BITS = 27;
     private static final int BOUND_MASK = (1 << BOUND_BITS) - 1;
     /** Index of an entry whose neighbour follows it; its bound is in the low bits. */
@@ -152,7 +152,7 @@ final class BoundGraph {
      * scanned again; with the width at most the median weight that is rare (on the 20 m terrain grid a few road
      * nodes), while the queue moves no pair between buckets and needs no ordering inside one.
      */
-    private static int bucketShift(long[] magnitudes, long edges) {
+    static int bucketShift(long[] magnitudes, long edges) {
         long seen = 0;
         for (int bit = 0; bit < magnitudes.length; bit++) {
             seen += magnitudes[bit];
@@ -217,7 +217,8 @@ final class BoundGraph {
     }
 
     /** @return true when the node has an edge listed */
-    boolean hasEdges(int node) {
+    @Override
+    public boolean hasEdges(int node) {
         return first[node + 1] > first[node];
     }
 
@@ -226,11 +227,17 @@ final class BoundGraph {
      * the bucket being scanned, is in it; at most 2^10 buckets, the rare longer edges wait in the overflow
      */
     private int windowBits(int bucketShift) {
+        return windowBits(boundBits, bucketShift);
+    }
+
+    /** @return {@link #windowBits(int)} of a metric whose bounds are all below {@code 2^boundBits} ms */
+    static int windowBits(int boundBits, int bucketShift) {
         return Math.max(1, Math.min(10, boundBits - bucketShift + 1));
     }
 
     /** @return the distances of {@link #distancesFrom(int, int)} with the graph's own bucket width */
-    int[] distancesFrom(int origin) {
+    @Override
+    public int[] distancesFrom(int origin) {
         return distancesFrom(origin, shift);
     }
 

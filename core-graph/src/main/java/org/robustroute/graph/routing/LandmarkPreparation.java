@@ -15,6 +15,9 @@ import org.robustroute.graph.Progress;
  * ({@link Landmarks} holds and uses them). Runs the one-to-all searches of {@link BoundGraph} on up to two threads.
  */
 public final class LandmarkPreparation {
+    /** Landmarks searched (both ways) before their distances are copied into the node-major array. */
+    private static final int PER_ROUND = 4;
+
     private LandmarkPreparation() {
     }
 
@@ -26,6 +29,15 @@ public final class LandmarkPreparation {
      *                 cancel
      */
     public static Landmarks compute(Graph g, LowerBoundSpeeds speeds, int count, Progress progress) {
+        return compute(g, speeds, count, progress, GridBoundGraph.TILE_BITS);
+    }
+
+    /**
+     * As {@link #compute(Graph, LowerBoundSpeeds, int, Progress)}; on a graph with an implicit terrain grid the
+     * searches run over {@link GridBoundGraph} in tiles of {@code 2^tileBits} cells a side, -1: over
+     * {@link BoundGraph} (the general layout, the reference the tests compare the grid's with).
+     */
+    static Landmarks compute(Graph g, LowerBoundSpeeds speeds, int count, Progress progress, int tileBits) {
         if (count < 1 || count > 64) {
             throw new IllegalArgumentException("landmark count must be 1..64, got " + count);
         }
@@ -39,8 +51,17 @@ public final class LandmarkPreparation {
         });
         try {
             p.update("landmark metric", 0, 1);
-            BoundGraph forward = BoundGraph.forward(g, speeds);
-            BoundGraph backward = forward.transpose();
+            BoundSearch forward;
+            BoundSearch backward;
+            if (tileBits >= 0 && GridBoundGraph.fits(g, tileBits)) {
+                GridBoundGraph[] both = GridBoundGraph.build(g, speeds, tileBits, pool, threads);
+                forward = both[0];
+                backward = both[1];
+            } else {
+                BoundGraph f = BoundGraph.forward(g, speeds);
+                forward = f;
+                backward = f.transpose();
+            }
             int[] chosen = new int[0];
             if (n > 0) {
                 int centre = centre(g, forward);
@@ -52,23 +73,34 @@ public final class LandmarkPreparation {
             int k = chosen.length;
             int[] landmarks = chosen;
             int[] dist = new int[n * 2 * k];
-            List<Future<?>> jobs = new ArrayList<>();
-            for (int l = 0; l < k; l++) {
-                for (int off = 0; off < 2; off++) {
-                    int li = l;
-                    int o = off;
-                    jobs.add(pool.submit(() -> {
-                        int[] d = (o == 0 ? forward : backward).distancesFrom(landmarks[li]);
-                        for (int v = 0, i = li * 2 + o; v < n; v++, i += 2 * k) {
-                            dist[i] = d[v];
-                        }
-                    }));
+            // a few landmarks' searches at a time, then their distances go into the node-major array together:
+            // one search's alone would touch a cache line of it per node
+            int searches = 2 * k;
+            int done = 0;
+            for (int l0 = 0; l0 < k; l0 += PER_ROUND) {
+                int l1 = Math.min(k, l0 + PER_ROUND);
+                List<Future<int[]>> round = new ArrayList<>();
+                for (int l = l0; l < l1; l++) {
+                    int origin = landmarks[l];
+                    round.add(pool.submit(() -> forward.distancesFrom(origin)));
+                    round.add(pool.submit(() -> backward.distancesFrom(origin)));
                 }
-            }
-            for (int i = 0; i < jobs.size(); i++) {
-                p.checkCancelled();
-                jobs.get(i).get();
-                p.update("landmarks", i + 1, jobs.size());
+                int[][] d = new int[round.size()][];
+                for (int i = 0; i < d.length; i++) {
+                    p.checkCancelled();
+                    d[i] = round.get(i).get();
+                    p.update("landmarks", ++done, searches);
+                }
+                int first = 2 * l0;
+                List<Future<?>> copies = new ArrayList<>();
+                for (int t = 0; t < threads; t++) {
+                    int from = (int) ((long) n * t / threads);
+                    int to = (int) ((long) n * (t + 1) / threads);
+                    copies.add(pool.submit(() -> interleave(d, dist, first, 2 * k, from, to)));
+                }
+                for (Future<?> c : copies) {
+                    c.get();
+                }
             }
             return new Landmarks(chosen, dist, speeds);
         } catch (InterruptedException e) {
@@ -84,8 +116,19 @@ public final class LandmarkPreparation {
         }
     }
 
+    /** Writes {@code d[i][v]} to {@code dist[v * stride + first + i]} for the nodes {@code from .. to - 1}. */
+    private static void interleave(int[][] d, int[] dist, int first, int stride, int from, int to) {
+        int m = d.length;
+        for (int v = from; v < to; v++) {
+            int base = v * stride + first;
+            for (int i = 0; i < m; i++) {
+                dist[base + i] = d[i][v];
+            }
+        }
+    }
+
     /** @return the node nearest the box centre among those with an edge leaving them */
-    private static int centre(Graph g, BoundGraph forward) {
+    private static int centre(Graph g, BoundSearch forward) {
         double cLat = (g.bounds().minLat() + g.bounds().maxLat()) / 2;
         double cLon = (g.bounds().minLon() + g.bounds().maxLon()) / 2;
         double cos = Math.cos(Math.toRadians(cLat));

@@ -40,6 +40,35 @@ class LandmarkDistancesTest {
     }
 
     @Test
+    void theGridLayoutGivesTheGeneralLayoutsLandmarksAndDistancesInEveryTileSize() {
+        for (long seed = 1; seed <= 4; seed++) {
+            // sides that are no multiple of the tile side leave padding cells in the last tiles
+            Graph g = TestGraphs.randomGrid(seed, 40, 57 + (int) seed, 23 + 2 * (int) seed, seed % 2 == 0 ? 8 : 16);
+            Landmarks general = LandmarkPreparation.compute(g, SPEEDS, 7, null, -1);
+            int[] want = new int[general.distanceCount()];
+            general.distances().get(want);
+            for (int tileBits = 0; tileBits <= 3; tileBits++) {
+                Landmarks grid = LandmarkPreparation.compute(g, SPEEDS, 7, null, tileBits);
+                int[] got = new int[grid.distanceCount()];
+                grid.distances().get(got);
+                assertThat(grid.nodes()).as("seed %d, tiles of %d", seed, 1 << tileBits)
+                        .containsExactly(general.nodes());
+                assertThat(got).as("seed %d, tiles of %d", seed, 1 << tileBits).containsExactly(want);
+            }
+        }
+    }
+
+    @Test
+    void gridBoundsPastSixteenBitsAreListedApartAndStayExact() {
+        // class 3 at 2 km/h: its 60 m cells take 108,000 ms, past what a grid slot holds
+        LowerBoundSpeeds slow = LowerBoundSpeeds.of(90, 30, TestGraphs.speeds(), java.util.Map.of(3, 2.0));
+        Graph g = TestGraphs.randomGrid(5, 40, 45, 27, 8);
+        int[] bound = bounds(g, slow);
+        assertThat(Arrays.stream(bound).max().getAsInt()).isGreaterThan(GridBoundGraph.NONE);
+        assertSameAsReference(g, 5, "slow grid", slow);
+    }
+
+    @Test
     void boundsTooLargeForOneIntAndOffsetsOutsideTheCommonOnesStayExact() {
         // a ring of roads, one of them 60 km at 1 km/h (216,000,000 ms, past the 27 bits an entry holds), and
         // chords between far ids
@@ -98,16 +127,24 @@ class LandmarkDistancesTest {
     }
 
     private static int[] bounds(Graph g) {
+        return bounds(g, SPEEDS);
+    }
+
+    private static int[] bounds(Graph g, LowerBoundSpeeds speeds) {
         int[] bound = new int[g.edgeCount()];
         for (int e = 0; e < bound.length; e++) {
-            bound[e] = g.isEdge(e) ? SPEEDS.boundMs(g, e) : 0;
+            bound[e] = g.isEdge(e) ? speeds.boundMs(g, e) : 0;
         }
         return bound;
     }
 
     private static Landmarks assertSameAsReference(Graph g, int count, String what) {
-        Landmarks l = Landmarks.compute(g, SPEEDS, count, null);
-        int[] bound = bounds(g);
+        return assertSameAsReference(g, count, what, SPEEDS);
+    }
+
+    private static Landmarks assertSameAsReference(Graph g, int count, String what, LowerBoundSpeeds speeds) {
+        Landmarks l = Landmarks.compute(g, speeds, count, null);
+        int[] bound = bounds(g, speeds);
         int[] nodes = l.nodes();
         assertThat(nodes).as(what).containsExactly(referenceChoice(g, bound, count));
         int k = nodes.length;
