@@ -232,6 +232,7 @@ public final class BenchScaleCommand implements Callable<Integer> {
                 .with("default_class", defaultClass).with("default_class_share", share)
                 .with("preprocess_s", preprocessS).with("peak_heap_mb", heap[0] / 1048576.0);
         progress.seconds().forEach((phase, sec) -> line.with(PhaseTimes.field(phase), sec));
+        progress.cpuSeconds().forEach((phase, sec) -> line.with(PhaseTimes.cpuField(phase), sec));
         loadAndQuery(file, cs, kinds, line, cells);
     }
 

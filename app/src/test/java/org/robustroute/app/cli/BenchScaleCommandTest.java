@@ -45,6 +45,7 @@ class BenchScaleCommandTest {
             assertThat(lines[0].indexOf(key)).as(ph).isGreaterThan(at);
             at = lines[0].indexOf(key);
             sum += number(lines[0], "phase_" + ph + "_s");
+            assertThat(lines[0]).contains("\"phase_" + ph + "_cpu_s\":");
         }
         assertThat(sum).isCloseTo(number(lines[0], "preprocess_s"), org.assertj.core.api.Assertions.within(0.01));
     }

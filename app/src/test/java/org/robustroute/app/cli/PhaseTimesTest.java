@@ -29,13 +29,34 @@ class PhaseTimesTest {
         // nothing runs after finish: the figures stay
         Thread.sleep(5);
         assertThat(t.seconds()).isEqualTo(s);
-        assertThat(t.summary()).matches("setup \\d+\\.\\d s, terrain rows \\d+\\.\\d s, links \\d+\\.\\d s");
+        assertThat(t.summary()).matches("setup \\d+\\.\\d s, terrain rows \\d+\\.\\d s, links \\d+\\.\\d s"
+                + " \\(CPU \\d+\\.\\d s, \\d+\\.\\d s, \\d+\\.\\d s\\)");
+        assertThat(t.cpuSeconds().keySet()).containsExactly("setup", "terrain rows", "links");
+        assertThat(t.cpuSeconds()).isEqualTo(t.cpuSeconds());
+    }
+
+    @Test
+    void aPhaseThatComputesHasTheCpuTimeItUsed() {
+        PhaseTimes t = new PhaseTimes(Progress.NONE);
+        t.update("busy", 0, 1);
+        java.lang.management.ThreadMXBean threads = java.lang.management.ManagementFactory.getThreadMXBean();
+        long start = threads.getCurrentThreadCpuTime();
+        long x = 0;
+        while (threads.getCurrentThreadCpuTime() - start < 60_000_000L) {
+            x += Long.numberOfTrailingZeros(x + start);
+        }
+        t.update("idle", 0, 1);
+        t.finish();
+        assertThat(x).isNotNegative();
+        assertThat(t.cpuSeconds().get("busy")).isGreaterThanOrEqualTo(0.06);
+        assertThat(t.seconds().get("busy")).isGreaterThanOrEqualTo(0.06);
     }
 
     @Test
     void fieldNamesAreLowerCaseWithUnderscores() {
         assertThat(PhaseTimes.field("writing graph file")).isEqualTo("phase_writing_graph_file_s");
         assertThat(PhaseTimes.field("Landmark metric")).isEqualTo("phase_landmark_metric_s");
+        assertThat(PhaseTimes.cpuField("writing graph file")).isEqualTo("phase_writing_graph_file_cpu_s");
     }
 
     @Test

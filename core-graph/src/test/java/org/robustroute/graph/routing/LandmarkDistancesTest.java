@@ -53,7 +53,8 @@ class LandmarkDistancesTest {
                 grid.distances().get(got);
                 assertThat(grid.nodes()).as("seed %d, tiles of %d", seed, 1 << tileBits)
                         .containsExactly(general.nodes());
-                assertThat(got).as("seed %d, tiles of %d", seed, 1 << tileBits).containsExactly(want);
+                assertThat(java.util.Arrays.mismatch(got, want)).as("seed %d, tiles of %d: first difference", seed,
+                        1 << tileBits).isEqualTo(-1);
             }
         }
     }
