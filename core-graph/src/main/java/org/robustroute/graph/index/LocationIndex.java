@@ -42,6 +42,8 @@ public final class LocationIndex {
     /** For an index made by {@link #forSnaps}: the points (lat, lon interleaved) and radius it answers; else null. */
     private final double[] snapPoints;
     private final double snapRadiusM;
+    /** For an index made by {@link #forSnaps}: per cell whether it lists its edges (others list none); else null. */
+    private final boolean[] listed;
 
     /** Builds the index with a cell size chosen from the graph's extent and segment count. */
     public LocationIndex(Graph graph) {
@@ -85,13 +87,12 @@ public final class LocationIndex {
         double loLon = nodes.minLon();
         double hiLat = nodes.maxLat();
         double hiLon = nodes.maxLon();
-        long segments = 0;
-        for (int e = 0; e < graph.edgeCount(); e++) {
-            if (!graph.isEdge(e)) {
-                continue;
-            }
+        // a terrain grid's edges are straight (two points each) between nodes inside the node box: only the
+        // explicit edges can widen it, and the grid's edges count one segment each
+        long segments = graph.liveEdgeCount();
+        for (int e = 0, m = graph.explicitEdgeCount(); e < m; e++) {
             int pc = graph.pointCount(e);
-            segments += pc - 1;
+            segments += pc - 2;
             for (int i = 1; i < pc - 1; i++) {
                 double lat = graph.pointLat(e, i);
                 double lon = graph.pointLon(e, i);
@@ -127,52 +128,60 @@ public final class LocationIndex {
         this.ny = Math.max(1, (int) Math.floor((box.maxLat() - box.minLat()) / cellLat) + 1);
 
         int cells = nx * ny;
-        int[] windows = snapPoints == null ? null : snapWindows();
-        boolean[] covered = windows == null ? null : covered(windows);
-        int[] near = windows == null ? null : nearWindows(windows);
-        int[] last = new int[cells];
-        int[] counts = new int[cells + 1];
-        forEachEdgeCell(near, covered, last, (c, edge) -> counts[c + 1]++);
-        for (int c = 0; c < cells; c++) {
-            counts[c + 1] += counts[c];
-        }
-        this.edgeCellStart = counts;
-        int[] ids = new int[counts[cells]];
-        this.edgeCellIds = ids;
-        int[] fill = Arrays.copyOf(counts, cells);
-        forEachEdgeCell(near, covered, last, (c, edge) -> ids[fill[c]++] = edge);
+        SnapArea area = snapPoints == null ? null : new SnapArea(this, snapPoints, snapRadiusM);
+        int[][] lists = area == null ? allEdgeLists(cells) : area.edgeLists(cells);
+        this.edgeCellStart = lists[0];
+        this.edgeCellIds = lists[1];
+        this.listed = area == null ? null : area.covered;
 
-        int[] nodeStart = new int[cells + 1];
+        // an index for snaps answers no nearest-node query: it lists no nodes
+        int[] nodeStart = new int[area == null ? cells + 1 : 1];
         this.nodeCellStart = nodeStart;
-        forEachNodeCell(covered, (c, n) -> nodeStart[c + 1]++);
-        for (int c = 0; c < cells; c++) {
-            nodeStart[c + 1] += nodeStart[c];
+        if (area == null) {
+            forEachNodeCell((c, n) -> nodeStart[c + 1]++);
+            for (int c = 0; c < cells; c++) {
+                nodeStart[c + 1] += nodeStart[c];
+            }
         }
-        int[] nodeIds = new int[nodeStart[cells]];
+        int[] nodeIds = new int[nodeStart[nodeStart.length - 1]];
         this.nodeCellIds = nodeIds;
-        int[] nodeFill = Arrays.copyOf(nodeStart, cells);
-        forEachNodeCell(covered, (c, n) -> nodeIds[nodeFill[c]++] = n);
+        if (area == null) {
+            int[] nodeFill = Arrays.copyOf(nodeStart, cells);
+            forEachNodeCell((c, n) -> nodeIds[nodeFill[c]++] = n);
+        }
     }
 
-    /** Calls the action with each node and its cell, where that cell is covered. */
-    private void forEachNodeCell(boolean[] covered, CellAction action) {
+    /** Calls the action with each node and its cell. */
+    private void forEachNodeCell(CellAction action) {
         for (int n = 0; n < graph.nodeCount(); n++) {
-            int c = graph.isNode(n) ? cellOf(graph.lat(n), graph.lon(n)) : -1;
-            if (c >= 0 && (covered == null || covered[c])) {
-                action.accept(c, n);
+            if (graph.isNode(n)) {
+                action.accept(cellOf(graph.lat(n), graph.lon(n)), n);
             }
         }
     }
 
-    /** Calls the action once per indexed edge and covered cell its polyline crosses; last is scratch, cells long. */
-    private void forEachEdgeCell(int[] near, boolean[] covered, int[] last, CellAction action) {
+    /** @return per cell the start of its list (cells + 1 values) and the lists: every edge, increasing per cell */
+    private int[][] allEdgeLists(int cells) {
+        int[] last = new int[cells];
+        int[] counts = new int[cells + 1];
+        forEachEdgeCell(last, (c, edge) -> counts[c + 1]++);
+        for (int c = 0; c < cells; c++) {
+            counts[c + 1] += counts[c];
+        }
+        int[] ids = new int[counts[cells]];
+        int[] fill = Arrays.copyOf(counts, cells);
+        forEachEdgeCell(last, (c, edge) -> ids[fill[c]++] = edge);
+        return new int[][]{counts, ids};
+    }
+
+    /** Calls the action once per edge and cell its polyline crosses; last is scratch, cells long. */
+    private void forEachEdgeCell(int[] last, CellAction action) {
         Arrays.fill(last, -1);
-        int indexed = near == null ? graph.edgeCount() : near.length;
-        for (int k = 0; k < indexed; k++) {
-            final int edge = near == null ? k : near[k];
+        for (int e = 0; e < graph.edgeCount(); e++) {
+            final int edge = e;
             if (graph.isEdge(edge)) {
                 forEachCellOf(edge, c -> {
-                    if (last[c] != edge && (covered == null || covered[c])) {
+                    if (last[c] != edge) {
                         last[c] = edge;
                         action.accept(c, edge);
                     }
@@ -183,101 +192,6 @@ public final class LocationIndex {
 
     private interface CellAction {
         void accept(int cell, int id);
-    }
-
-    /**
-     * @return per snap point the cell range {x0, x1, y0, y1} a snap there within the radius scans: its rings stop
-     * once (r - 1) cells exceed the radius, so r stays below radius / cell + 2
-     */
-    private int[] snapWindows() {
-        int[] w = new int[2 * snapPoints.length];
-        for (int i = 0; i < snapPoints.length / 2; i++) {
-            double lat = snapPoints[2 * i];
-            double lon = snapPoints[2 * i + 1];
-            double cellM = Math.min(cellLon * GeoMath.metresPerDegreeLon(lat), cellLat * METRES_PER_DEG_LAT);
-            double reach = Math.min(Math.ceil(snapRadiusM / cellM) + 2, nx + ny);
-            double qx = Math.floor(u(lon));
-            double qy = Math.floor(v(lat));
-            w[4 * i] = (int) Math.max(0, Math.min(nx - 1, qx - reach));
-            w[4 * i + 1] = (int) Math.max(-1, Math.min(nx - 1, qx + reach));
-            w[4 * i + 2] = (int) Math.max(0, Math.min(ny - 1, qy - reach));
-            w[4 * i + 3] = (int) Math.max(-1, Math.min(ny - 1, qy + reach));
-        }
-        return w;
-    }
-
-    private boolean[] covered(int[] windows) {
-        boolean[] covered = new boolean[nx * ny];
-        for (int i = 0; i < windows.length; i += 4) {
-            for (int iy = windows[i + 2]; iy <= windows[i + 3]; iy++) {
-                for (int ix = windows[i]; ix <= windows[i + 1]; ix++) {
-                    covered[iy * nx + ix] = true;
-                }
-            }
-        }
-        return covered;
-    }
-
-    /** @return the ids, increasing, of the edges whose points' box in clamped cells meets one of the windows */
-    private int[] nearWindows(int[] windows) {
-        // a straight edge's box is its end nodes' cells' box (floor and clamp keep the order): cells per node once
-        int[] cx = new int[graph.nodeCount()];
-        int[] cy = new int[graph.nodeCount()];
-        for (int n = 0; n < cx.length; n++) {
-            if (graph.isNode(n)) {
-                cx[n] = clampX((int) Math.floor(u(graph.lon(n))));
-                cy[n] = clampY((int) Math.floor(v(graph.lat(n))));
-            }
-        }
-        IntList near = new IntList();
-        for (int e = 0; e < graph.edgeCount(); e++) {
-            if (!graph.isEdge(e)) {
-                continue;
-            }
-            boolean hit;
-            if (graph.pointCount(e) == 2) {
-                int s = graph.source(e);
-                int t = graph.target(e);
-                hit = meets(windows, Math.min(cx[s], cx[t]), Math.max(cx[s], cx[t]), Math.min(cy[s], cy[t]),
-                        Math.max(cy[s], cy[t]));
-            } else {
-                hit = nearWindows(e, windows);
-            }
-            if (hit) {
-                near.add(e);
-            }
-        }
-        return near.toArray();
-    }
-
-    private static boolean meets(int[] windows, int x0, int x1, int y0, int y1) {
-        for (int i = 0; i < windows.length; i += 4) {
-            if (x1 >= windows[i] && x0 <= windows[i + 1] && y1 >= windows[i + 2] && y0 <= windows[i + 3]) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    private boolean nearWindows(int e, int[] windows) {
-        int pc = graph.pointCount(e);
-        double u0 = Double.POSITIVE_INFINITY;
-        double u1 = Double.NEGATIVE_INFINITY;
-        double v0 = Double.POSITIVE_INFINITY;
-        double v1 = Double.NEGATIVE_INFINITY;
-        for (int i = 0; i < pc; i++) {
-            double u = u(graph.pointLon(e, i));
-            double v = v(graph.pointLat(e, i));
-            u0 = Math.min(u0, u);
-            u1 = Math.max(u1, u);
-            v0 = Math.min(v0, v);
-            v1 = Math.max(v1, v);
-        }
-        int x0 = clampX((int) Math.floor(u0));
-        int x1 = clampX((int) Math.floor(u1));
-        int y0 = clampY((int) Math.floor(v0));
-        int y1 = clampY((int) Math.floor(v1));
-        return meets(windows, x0, x1, y0, y1);
     }
 
     /** Refuses a query a {@link #forSnaps} index cannot answer as the full index would. */
@@ -310,19 +224,48 @@ public final class LocationIndex {
         return cellLat * METRES_PER_DEG_LAT;
     }
 
-    private int clampX(int ix) {
+    // the grid's shape, for SnapArea
+    int nx() {
+        return nx;
+    }
+
+    int ny() {
+        return ny;
+    }
+
+    double minLon() {
+        return minLon;
+    }
+
+    double minLat() {
+        return minLat;
+    }
+
+    /** @return cell width, degrees */
+    double cellLon() {
+        return cellLon;
+    }
+
+    /** @return cell height, degrees */
+    double cellLat() {
+        return cellLat;
+    }
+
+    int clampX(int ix) {
         return Math.max(0, Math.min(nx - 1, ix));
     }
 
-    private int clampY(int iy) {
+    int clampY(int iy) {
         return Math.max(0, Math.min(ny - 1, iy));
     }
 
-    private double u(double lon) {
+    /** @return the longitude in cell widths east of the grid's west edge */
+    double u(double lon) {
         return (lon - minLon) / cellLon;
     }
 
-    private double v(double lat) {
+    /** @return the latitude in cell heights north of the grid's south edge */
+    double v(double lat) {
         return (lat - minLat) / cellLat;
     }
 
@@ -331,7 +274,7 @@ public final class LocationIndex {
     }
 
     /** Calls back every cell that a segment of the edge's polyline crosses (a cell may come more than once). */
-    private void forEachCellOf(int e, IntConsumer cell) {
+    void forEachCellOf(int e, IntConsumer cell) {
         int pc = graph.pointCount(e);
         double u0 = u(graph.pointLon(e, 0));
         double v0 = v(graph.pointLat(e, 0));
@@ -394,6 +337,9 @@ public final class LocationIndex {
                 break;
             }
             forEachCellInRing(qx, qy, r, c -> {
+                if (listed != null && !listed[c]) {
+                    return;
+                }
                 for (int k = edgeCellStart[c]; k < edgeCellStart[c + 1]; k++) {
                     int e = edgeCellIds[k];
                     if (!edgeFilter.test(e)) {
