@@ -1,5 +1,9 @@
 package org.robustroute.graph;
 
+import java.util.function.IntPredicate;
+import java.util.function.IntUnaryOperator;
+import org.robustroute.graph.util.IntList;
+
 /**
  * Strongly connected components of a graph's directed edges (Tarjan's algorithm, iterative: road graphs of a
  * country have millions of nodes, far too deep for recursion). Components are numbered in the order Tarjan
@@ -26,27 +30,93 @@ public final class StronglyConnectedComponents {
     }
 
     /** @return the components of the edges the filter accepts (for example those a vehicle may use) */
-    public static StronglyConnectedComponents of(Graph g, java.util.function.IntPredicate edgeUsable) {
-        int n = g.nodeCount();
+    public static StronglyConnectedComponents of(Graph g, IntPredicate edgeUsable) {
+        int[] buf = new int[g.maxDegree()];
+        int[] comp = new int[g.nodeCount()];
+        int[] sizes = tarjan(g.nodeCount(), g::isNode, v -> g.outEdges(v, buf),
+                i -> edgeUsable.test(buf[i]) ? g.target(buf[i]) : -1, comp);
+        return new StronglyConnectedComponents(comp, sizes);
+    }
+
+    /**
+     * The nodes of the largest component, as {@code of(g, edgeUsable).largestMask()} gives them, found without a
+     * depth-first search over every grid cell where the graph has an implicit terrain grid: the cells joined by
+     * grid edges usable both ways are strongly connected, so each such region is merged into one node first
+     * (union-find over the grid's arrays) and the search runs over the regions, the explicit nodes and the
+     * remaining edges. Contracting strongly connected sets keeps who reaches whom, so the components are the same;
+     * only their numbering differs, so when two components tie for the largest this falls back to
+     * {@link #of(Graph, IntPredicate)}, whose numbering breaks the tie.
+     *
+     * @return per node id, whether it belongs to the largest component
+     */
+    public static boolean[] largestMask(Graph g, IntPredicate edgeUsable) {
+        TerrainCells tc = g.terrainCells();
+        if (tc == null) {
+            return of(g, edgeUsable).largestMask();
+        }
+        GridRegions regions = new GridRegions(g, edgeUsable);
+        int[] comp = new int[regions.nodes()];
+        int[] pos = new int[1];
+        int[] scc = tarjan(regions.nodes(), v -> true, v -> {
+            pos[0] = regions.first[v];
+            return regions.first[v + 1] - pos[0];
+        }, i -> regions.head[pos[0] + i], comp);
+        // sizes in nodes of the graph: a region counts its cells
+        long[] size = new long[scc.length];
+        for (int v = 0; v < regions.nodes(); v++) {
+            size[comp[v]] += regions.weight(v);
+        }
+        int best = -1;
+        boolean tie = false;
+        for (int c = 0; c < size.length; c++) {
+            if (best < 0 || size[c] > size[best]) {
+                best = c;
+                tie = false;
+            } else if (size[c] == size[best]) {
+                tie = true;
+            }
+        }
+        if (tie) {
+            return of(g, edgeUsable).largestMask();
+        }
+        boolean[] keep = new boolean[g.nodeCount()];
+        for (int n = 0; n < keep.length; n++) {
+            keep[n] = best >= 0 && g.isNode(n) && comp[regions.nodeOf(n)] == best;
+        }
+        return keep;
+    }
+
+    /** Lists the out-arcs of a node and returns how many; {@code head} then knows where arc i leads. */
+    private interface Arcs {
+        int list(int v);
+    }
+
+    /**
+     * Tarjan's algorithm over {@code n} ids, iterative. Per node v, {@code arcs.list(v)} lists its arcs (listed
+     * again on returning to a frame: twice per tree arc); arc i of the node listed last leads to
+     * {@code head.applyAsInt(i)}, or -1 when it is not usable.
+     *
+     * @param comp receives per id its component, numbered in the order they complete; {@link #NOT_A_NODE} for ids
+     *             that are no node
+     * @return the size of each component
+     */
+    private static int[] tarjan(int n, IntPredicate isNode, Arcs arcs, IntUnaryOperator head, int[] comp) {
         int[] index = new int[n];
         int[] low = new int[n];
-        int[] comp = new int[n];
         boolean[] onStack = new boolean[n];
         int[] stack = new int[n];
-        // the depth-first call stack: per frame its node and the position in the node's out-edge list to go on from;
-        // the list of the frame on top is kept in list (listed again on returning to a frame: twice per tree edge)
+        // the depth-first call stack: per frame its node and the position in the node's arc list to go on from
         int[] call = new int[n];
         int[] nextPos = new int[n];
-        int[] list = new int[g.maxDegree()];
         java.util.Arrays.fill(index, -1);
         java.util.Arrays.fill(comp, NOT_A_NODE);
         int sp = 0;
         int counter = 0;
-        org.robustroute.graph.util.IntList sizes = new org.robustroute.graph.util.IntList();
+        IntList sizes = new IntList();
         int listed = -1;
         int listLength = 0;
         for (int root = 0; root < n; root++) {
-            if (index[root] >= 0 || !g.isNode(root)) {
+            if (index[root] >= 0 || !isNode.test(root)) {
                 continue;
             }
             int cp = 0;
@@ -58,15 +128,14 @@ public final class StronglyConnectedComponents {
             while (cp > 0) {
                 int v = call[cp - 1];
                 if (listed != v) {
-                    listLength = g.outEdges(v, list);
+                    listLength = arcs.list(v);
                     listed = v;
                 }
                 if (nextPos[cp - 1] < listLength) {
-                    int edge = list[nextPos[cp - 1]++];
-                    if (!edgeUsable.test(edge)) {
+                    int w = head.applyAsInt(nextPos[cp - 1]++);
+                    if (w < 0) {
                         continue;
                     }
-                    int w = g.target(edge);
                     if (index[w] < 0) {
                         index[w] = low[w] = counter++;
                         stack[sp++] = w;
@@ -99,7 +168,7 @@ public final class StronglyConnectedComponents {
                 }
             }
         }
-        return new StronglyConnectedComponents(comp, sizes.toArray());
+        return sizes.toArray();
     }
 
     /** @return number of components (ids that are no node form none) */

@@ -107,6 +107,38 @@ class StronglyConnectedComponentsTest {
         }
     }
 
+    /**
+     * The largest component found over merged grid regions is the one Tarjan finds over every cell: on random grids
+     * with empty cells and links, for all edges, for filters that close edges in both directions or only one (a
+     * region then splits or joins one way), and for a filter that leaves ties (many single-node components).
+     */
+    @Test
+    void largestMaskOverGridRegionsIsTarjansOverEveryCell() {
+        int compared = 0;
+        for (int neighbours : new int[]{8, 16}) {
+            for (long seed = 1; seed <= 6; seed++) {
+                Graph g = TestGraphs.randomGrid(seed + 30, 40, 9 + (int) seed, 8, neighbours);
+                Random r = new Random(seed);
+                int salt = r.nextInt();
+                java.util.List<java.util.function.IntPredicate> filters = java.util.List.of(
+                        e -> true,
+                        e -> (g.reverseEdge(e) < 0 ? e : Math.min(e, g.reverseEdge(e))) * 31 % 7 != salt % 7,
+                        e -> (e * 0x9E3779B1 ^ salt) % 5 != 0,
+                        e -> e < g.explicitEdgeCount(),
+                        e -> false);
+                for (java.util.function.IntPredicate f : filters) {
+                    boolean[] want = StronglyConnectedComponents.of(g, f).largestMask();
+                    assertThat(StronglyConnectedComponents.largestMask(g, f)).containsExactly(want);
+                    compared++;
+                }
+            }
+        }
+        Graph plain = graph(6, new int[][] {{0, 1}, {1, 2}, {2, 0}, {2, 3}, {3, 4}, {4, 3}, {4, 5}});
+        assertThat(StronglyConnectedComponents.largestMask(plain, e -> true))
+                .containsExactly(true, true, true, false, false, false);
+        assertThat(compared).isEqualTo(60);
+    }
+
     @Test
     void longRingNeedsNoRecursion() {
         int n = 300_000;

@@ -3,6 +3,7 @@ package org.robustroute.graph.rules;
 import java.util.ArrayList;
 import java.util.List;
 import org.robustroute.graph.Graph;
+import org.robustroute.graph.StronglyConnectedComponents;
 
 /**
  * What the road rules of one graph say for one vehicle: per rule, open, closed or destination-only, decided once
@@ -51,11 +52,11 @@ public final class RuleVerdicts {
         }
         // only in a graph whose junctions all connect (an import keeps its largest component): elsewhere the
         // pieces are the caller's business
-        if (!anyClosed || !allJunctionsIn(org.robustroute.graph.StronglyConnectedComponents.of(graph).largestMask())) {
+        if (!anyClosed || !allJunctionsIn(StronglyConnectedComponents.largestMask(graph, e -> true))) {
             return out;
         }
-        boolean[] largest = org.robustroute.graph.StronglyConnectedComponents
-                .of(graph, e -> withoutTurns[graph.ruleId(e)] != CLOSED).largestMask();
+        boolean[] largest = StronglyConnectedComponents.largestMask(graph,
+                e -> withoutTurns[graph.ruleId(e)] != CLOSED);
         boolean[] main = junctionsIn(largest);
         for (int e = 0; e < graph.edgeCount(); e++) {
             if (!graph.isEdge(e)) {
@@ -99,6 +100,11 @@ public final class RuleVerdicts {
     /** @return {@link #OPEN}, {@link #DESTINATION} or {@link #CLOSED} for the edge */
     public byte verdict(int edge) {
         return island.get(edge) ? CLOSED : verdict[graph.ruleId(edge)];
+    }
+
+    /** @return {@link #OPEN}, {@link #DESTINATION} or {@link #CLOSED} for the rule, before any island closure */
+    public byte ruleVerdict(int rule) {
+        return verdict[rule];
     }
 
     /** @return true when no rule of the graph closes anything or restricts to destination for this vehicle */
