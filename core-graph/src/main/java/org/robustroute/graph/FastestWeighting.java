@@ -63,4 +63,10 @@ public final class FastestWeighting implements Weighting {
     public String name() {
         return "fastest";
     }
+
+    /** @return true: a grid edge (terrain) is driven at the off-road speed, so it costs its length over that */
+    @Override
+    public boolean gridCostByClass() {
+        return true;
+    }
 }

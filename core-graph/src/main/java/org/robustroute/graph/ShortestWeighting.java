@@ -39,4 +39,10 @@ public final class ShortestWeighting implements Weighting {
     public String name() {
         return "shortest";
     }
+
+    /** @return as the wrapped weighting: the cost is the length where its time is finite */
+    @Override
+    public boolean gridCostByClass() {
+        return timeWeighting.gridCostByClass();
+    }
 }

@@ -30,4 +30,14 @@ public interface Weighting {
 
     /** @return a short name for reports, for example {@code fastest} */
     String name();
+
+    /**
+     * @return true when the weight and time of every terrain grid edge are functions of its length, land class and
+     * water flag alone (grid edges that agree in these cost the same), so that a check over every grid edge may
+     * test one per combination ({@link GridEdgeClasses}); false, the safe default, when they may depend on
+     * anything else (grade, cross-slope, position, closures of single edges)
+     */
+    default boolean gridCostByClass() {
+        return false;
+    }
 }

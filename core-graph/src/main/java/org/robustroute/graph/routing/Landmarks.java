@@ -8,8 +8,10 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.Future;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.Graph;
+import org.robustroute.graph.GridEdgeClasses;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
+import org.robustroute.graph.rules.RulesWeighting;
 
 /**
  * Landmark distances for goal-directed exact search (ALT: A*, landmarks and the triangle inequality; Goldberg and
@@ -148,16 +150,48 @@ public final class Landmarks {
             return cached;
         }
         Graph g = w.graph();
-        boolean ok = g.nodeCount() == nodeCount;
-        for (int e = 0, m = g.edgeCount(); ok && e < m; e++) {
-            if (!g.isEdge(e)) {
-                continue;
-            }
-            int b = speeds.boundMs(g, e);
-            ok = b == 0 || w.weight(e) * 1000 >= b + 1;
+        boolean ok;
+        if (g.nodeCount() != nodeCount) {
+            ok = false;
+        } else if (w instanceof RulesWeighting r && admits(r.base())) {
+            // road rules only close edges, and a closed edge (+Infinity) is never too cheap
+            ok = true;
+        } else {
+            int explicit = g.explicitEdgeCount();
+            ok = edgesAdmitted(g, w, 0, explicit)
+                    && (w.gridCostByClass() ? gridKindsAdmitted(g, w) : edgesAdmitted(g, w, explicit, g.edgeCount()));
         }
         admitted.put(w, ok);
         return ok;
+    }
+
+    /** @return true when no edge with an id from {@code from} to {@code to} - 1 is cheaper than its bound */
+    private boolean edgesAdmitted(Graph g, Weighting w, int from, int to) {
+        for (int e = from; e < to; e++) {
+            if (g.isEdge(e) && !admitted(g, w, e)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * @return true when no terrain grid edge is cheaper than its bound, for a weighting whose grid edges cost the
+     * same where they agree in length, land class and water flag: so does the bound, so one edge of each kind
+     * ({@link GridEdgeClasses}) and its reverse stand for all (a few thousand instead of millions of edges)
+     */
+    private boolean gridKindsAdmitted(Graph g, Weighting w) {
+        for (int e : GridEdgeClasses.representatives(g)) {
+            if (!admitted(g, w, e) || !admitted(g, w, g.reverseEdge(e))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private boolean admitted(Graph g, Weighting w, int edge) {
+        int b = speeds.boundMs(g, edge);
+        return b == 0 || w.weight(edge) * 1000 >= b + 1;
     }
 
     /**
