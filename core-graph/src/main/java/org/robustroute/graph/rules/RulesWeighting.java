@@ -46,7 +46,9 @@ public final class RulesWeighting implements Weighting {
     public RulesWeighting withAllDestinationsOpen() {
         Graph g = graph();
         BitSet open = new BitSet();
-        for (int e = 0; e < g.edgeCount(); e++) {
+        // the edges of a terrain grid carry no rules (rule 0): they are destination-only only where that is
+        int end = verdicts.ruleVerdict(0) == RuleVerdicts.DESTINATION ? g.edgeCount() : g.explicitEdgeCount();
+        for (int e = 0; e < end; e++) {
             if (g.isEdge(e) && verdicts.verdict(e) == RuleVerdicts.DESTINATION) {
                 open.set(e);
             }
