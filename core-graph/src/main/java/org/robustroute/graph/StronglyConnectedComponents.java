@@ -86,6 +86,46 @@ public final class StronglyConnectedComponents {
         return keep;
     }
 
+    /**
+     * @return a cell of the graph's terrain grid that is a node with no edge in or out (walled in by impassable
+     * ground or rejected edges), the lowest such, or -1 when there is none or no grid. Such a node is a component of
+     * its own. Found from the grid's per-cell arrays; only cells without grid edges are asked for links.
+     */
+    public static int loneCell(Graph g) {
+        TerrainCells tc = g.terrainCells();
+        if (tc == null) {
+            return -1;
+        }
+        int n = tc.cellCount();
+        // cells some grid edge touches: every accepted forward edge joins its cell and its target, both ways
+        long[] touched = new long[(n + 63) >>> 6];
+        for (int c = 0; c < n; c++) {
+            int bits = tc.accepted[c] & 0xFF;
+            if (bits == 0) {
+                continue;
+            }
+            touched[c >>> 6] |= 1L << c;
+            for (int f = 0; f < tc.forward; f++) {
+                if ((bits & 1 << f) != 0) {
+                    int t = c + tc.delta[f];
+                    touched[t >>> 6] |= 1L << t;
+                }
+            }
+        }
+        int[] buf = new int[g.maxDegree()];
+        int first = g.explicitNodeCount();
+        for (int w = 0; w < touched.length; w++) {
+            // present but untouched cells of this word
+            for (long bits = tc.present[w] & ~touched[w]; bits != 0; bits &= bits - 1) {
+                int c = (w << 6) + Long.numberOfTrailingZeros(bits);
+                if (g.outEdges(first + c, buf) == 0 && g.inEdges(first + c, buf) == 0) {
+                    return first + c;
+                }
+            }
+        }
+        return -1;
+    }
+
     /** Lists the out-arcs of a node and returns how many; {@code head} then knows where arc i leads. */
     private interface Arcs {
         int list(int v);

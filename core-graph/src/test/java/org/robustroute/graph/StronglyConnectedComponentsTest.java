@@ -139,6 +139,61 @@ class StronglyConnectedComponentsTest {
         assertThat(compared).isEqualTo(60);
     }
 
+    /**
+     * A lone cell (a node without any edge) is the lowest cell whose lists of out- and in-edges are empty, and it
+     * is never in the largest component of a graph with other nodes: the road rules skip their search then.
+     */
+    @Test
+    void loneCellIsTheFirstCellWithoutEdgesAndOutsideTheLargestComponent() {
+        int lone = 0;
+        for (int neighbours : new int[]{8, 16}) {
+            for (long seed = 1; seed <= 8; seed++) {
+                Graph g = sparseGrid(seed, 9 + (int) seed, 7, neighbours);
+                int want = -1;
+                for (int n = g.explicitNodeCount(); n < g.nodeCount() && want < 0; n++) {
+                    if (g.isNode(n) && TestGraphs.outEdges(g, n).length == 0 && TestGraphs.inEdges(g, n).length == 0) {
+                        want = n;
+                    }
+                }
+                assertThat(StronglyConnectedComponents.loneCell(g)).as("seed %d", seed).isEqualTo(want);
+                if (want >= 0) {
+                    lone++;
+                    assertThat(StronglyConnectedComponents.of(g).largestMask()[want]).isFalse();
+                }
+            }
+        }
+        assertThat(lone).as("grids with a lone cell").isPositive();
+        assertThat(StronglyConnectedComponents.loneCell(graph(2, new int[0][]))).isEqualTo(-1);
+    }
+
+    /** A grid of 60 m cells (nine in ten nodes) where only one edge in three passes: some cells are walled in. */
+    private static Graph sparseGrid(long seed, int nx, int ny, int neighbours) {
+        Random r = new Random(seed);
+        GraphBuilder b = GraphBuilder.from(TestGraphs.random(seed, 5, 2));
+        TerrainCells c = TerrainCells.create(nx, ny, neighbours, TestGraphs.LON0, TestGraphs.LAT0, 60,
+                GeoMath.metresPerDegreeLon(TestGraphs.LAT0), GeoMath.metresPerDegreeLat());
+        for (int cell = 0; cell < nx * ny; cell++) {
+            if (r.nextDouble() < 0.9) {
+                c.setNode(cell, 300);
+            }
+        }
+        int[][] fwd = neighbours == 16 ? TerrainCells.FORWARD_16 : TerrainCells.FORWARD_8;
+        for (int j = 0; j < ny; j++) {
+            for (int i = 0; i < nx; i++) {
+                for (int f = 0; f < fwd.length; f++) {
+                    int ti = i + fwd[f][0];
+                    int tj = j + fwd[f][1];
+                    if (ti >= 0 && ti < nx && tj < ny && c.isPresent(j * nx + i) && c.isPresent(tj * nx + ti)
+                            && r.nextDouble() < 0.3) {
+                        c.acceptEdge(j * nx + i, f, 1, false, 0);
+                    }
+                }
+            }
+        }
+        b.attachCells(c);
+        return b.build();
+    }
+
     @Test
     void longRingNeedsNoRecursion() {
         int n = 300_000;

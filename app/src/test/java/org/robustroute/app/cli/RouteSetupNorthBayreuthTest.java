@@ -69,6 +69,21 @@ class RouteSetupNorthBayreuthTest {
     }
 
     @Test
+    void aLoneCellIsACellWithoutEdgesOutsideTheLargestComponent() {
+        int want = -1;
+        int[] buf = new int[g.maxDegree()];
+        for (int n = g.explicitNodeCount(); n < g.nodeCount() && want < 0; n++) {
+            if (g.isNode(n) && g.outEdges(n, buf) == 0 && g.inEdges(n, buf) == 0) {
+                want = n;
+            }
+        }
+        assertThat(StronglyConnectedComponents.loneCell(g)).isEqualTo(want);
+        if (want >= 0) {
+            assertThat(StronglyConnectedComponents.of(g).largestMask()[want]).isFalse();
+        }
+    }
+
+    @Test
     void placingTheEndsOpensEveryDestinationOnlyEdgeAndNothingClosed() {
         int destinations = 0;
         for (RuleVerdicts v : verdicts) {

@@ -52,7 +52,8 @@ public final class RuleVerdicts {
         }
         // only in a graph whose junctions all connect (an import keeps its largest component): elsewhere the
         // pieces are the caller's business
-        if (!anyClosed || !allJunctionsIn(StronglyConnectedComponents.largestMask(graph, e -> true))) {
+        if (!anyClosed || loneJunction()
+                || !allJunctionsIn(StronglyConnectedComponents.largestMask(graph, e -> true))) {
             return out;
         }
         boolean[] largest = StronglyConnectedComponents.largestMask(graph,
@@ -67,6 +68,15 @@ public final class RuleVerdicts {
             }
         }
         return out;
+    }
+
+    /**
+     * @return true when a grid cell has no edge at all and no turn copy: a component of its own, so (with another
+     * junction) not every junction connects, as the search over every edge would find
+     */
+    private boolean loneJunction() {
+        int c = StronglyConnectedComponents.loneCell(graph);
+        return c >= 0 && graph.turnCopies(c).length == 0 && graph.liveNodeCount() - graph.turnCopyCount() >= 2;
     }
 
     public Graph graph() {
