@@ -15,7 +15,6 @@ import org.robustroute.graph.Weighting;
 import org.robustroute.graph.rules.RouteRules;
 import org.robustroute.graph.rules.RuleVerdicts;
 import org.robustroute.graph.rules.RulesWeighting;
-import org.robustroute.robustness.config.VehicleLoader;
 import org.robustroute.graph.alt.Alternative;
 import org.robustroute.graph.alt.AlternativeConfig;
 import org.robustroute.graph.alt.AlternativeParams;
@@ -25,7 +24,6 @@ import org.robustroute.graph.alt.ParetoGaps;
 import org.robustroute.graph.alt.ParetoRoute;
 import org.robustroute.graph.alt.ParetoRoutes;
 import org.robustroute.graph.index.LocationIndex;
-import org.robustroute.graph.osm.RoadConfig;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.RoutingConfig;
@@ -106,10 +104,12 @@ public final class RouteCommand implements Callable<Integer> {
     public Integer call() {
         new OutputCheck().input("--graph", graph.file()).input("--threats", conditionOptions.threats())
                 .output("--geojson", geojson).output("--gpx", gpx).check();
+        RouteSettings.Ahead ahead = RouteSettings.Ahead.readAhead(config, conditionOptions, conditionsWanted());
         Graph g = graph.load();
-        ConfigSource cs = config.source();
-        RoutingConfig rc = RoutingConfig.load(cs);
-        RulesWeighting rules = new RulesWeighting(weighting(g, cs, rc), roadRules(g, cs));
+        RouteSettings settings = ahead.get();
+        ConfigSource cs = settings.source();
+        RoutingConfig rc = settings.routing();
+        RulesWeighting rules = new RulesWeighting(weighting(g, settings), roadRules(g, settings));
         AlgorithmKind kind = algorithm != null ? AlgorithmKind.parse(algorithm) : rc.algorithm();
         // only the given points are snapped: an index of their neighbourhood, not of every edge of a large graph
         List<String> texts = new ArrayList<>();
@@ -273,11 +273,16 @@ public final class RouteCommand implements Callable<Integer> {
         RouteExports.write(RouteExports.of(paths, labels, figures), geojson, gpx);
     }
 
-    private Weighting weighting(Graph g, ConfigSource cs, RoutingConfig rc) {
-        Weighting time = new FastestWeighting(g, RoadConfig.load(cs), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
-        if (pareto || conditionOptions.requested() || minSuccess != null) {
-            conditions = new org.robustroute.robustness.ConditionsWeighting(g, RoadConfig.load(cs),
-                    conditionOptions.load(cs));
+    /** @return true when the route runs with the conditions weighting (a vehicle, weather, threats or its figures) */
+    private boolean conditionsWanted() {
+        return pareto || conditionOptions.requested() || minSuccess != null;
+    }
+
+    private Weighting weighting(Graph g, RouteSettings s) {
+        RoutingConfig rc = s.routing();
+        Weighting time = new FastestWeighting(g, s.roads(), rc.topSpeedKmh(), rc.offRoadSpeedKmh());
+        if (s.conditions() != null) {
+            conditions = new org.robustroute.robustness.ConditionsWeighting(g, s.roads(), s.conditions());
             time = conditions;
         }
         return switch (weighting.toLowerCase(Locale.ROOT)) {
@@ -288,11 +293,8 @@ public final class RouteCommand implements Callable<Integer> {
     }
 
     /** The road rules of the vehicle (--vehicle, default radar-truck): they bind every route, with or without the model. */
-    private RuleVerdicts roadRules(Graph g, ConfigSource cs) {
-        org.robustroute.robustness.Vehicle v = conditions != null ? conditions.conditions().vehicle()
-                : VehicleLoader.load(cs, conditionOptions.vehicle() != null ? conditionOptions.vehicle()
-                : VehicleLoader.DEFAULT);
-        verdicts = new RuleVerdicts(g, v.roadRules());
+    private RuleVerdicts roadRules(Graph g, RouteSettings s) {
+        verdicts = new RuleVerdicts(g, s.vehicle().roadRules());
         return verdicts;
     }
 
