@@ -17,7 +17,7 @@ public final class ClassSource extends RasterLayer {
      * @param lat latitude, degrees WGS84
      * @return the class code of the pixel holding the position, or {@link #NO_DATA}
      */
-    public int classAt(double lon, double lat) {
+    public synchronized int classAt(double lon, double lat) {
         int i = rasterAt(lon, lat, tmp);
         if (i < 0) {
             return NO_DATA;

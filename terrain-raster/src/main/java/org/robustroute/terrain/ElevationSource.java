@@ -18,7 +18,7 @@ public final class ElevationSource extends RasterLayer {
      * @param lat latitude, degrees WGS84
      * @return the interpolated height, metres; NaN where there is no data
      */
-    public double elevation(double lon, double lat) {
+    public synchronized double elevation(double lon, double lat) {
         int i = rasterAt(lon, lat, tmp);
         return i < 0 ? Double.NaN : rasters.get(i).bilinear(tmp[0], tmp[1]);
     }

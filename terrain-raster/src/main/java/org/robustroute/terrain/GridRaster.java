@@ -13,7 +13,9 @@ import org.robustroute.graph.DataException;
  * large the raster is. Pixel coordinates are continuous with whole numbers at pixel centres: pixel (c, r) covers
  * [c - 0.5, c + 0.5) x [r - 0.5, r + 0.5).
  * <p>
- * Not thread-safe: one merge uses it from one thread.
+ * Thread-safe: several threads may read at once, each through its own {@link Cursor} (the methods without one
+ * share the raster's, under its lock); the cache is locked only to fetch a block other than the cursor's last, and
+ * the block reader is only called under that lock. The block listener is called under it too.
  */
 final class GridRaster implements AutoCloseable {
     final String name;
@@ -37,8 +39,6 @@ final class GridRaster implements AutoCloseable {
     private int residentCount;
     private final int maxBlocks;
     private long clock;
-    private int lastKey = -1;
-    private float[] lastBlock;
     private long pixelsDecoded;
     private BlockListener listener;
 
@@ -127,6 +127,25 @@ final class GridRaster implements AutoCloseable {
 
     /** @return the value at the pixel, NaN outside the raster or where the raster has no data */
     float value(int col, int row) {
+        synchronized (this) {
+            return value(own, col, row);
+        }
+    }
+
+    /**
+     * A reader's place in the block cache: the block it read last. Each thread that reads a raster at once with
+     * others has its own; the block cache behind them is shared and locked only to fetch another block.
+     */
+    static final class Cursor {
+        private int key = -1;
+        private float[] block;
+    }
+
+    /** The cursor of {@link #value(int, int)} and the other methods without one; guarded by this. */
+    private final Cursor own = new Cursor();
+
+    /** As {@link #value(int, int)} through the caller's cursor; thread-safe with a cursor per thread. */
+    float value(Cursor cur, int col, int row) {
         if (col < 0 || row < 0 || col >= width || row >= height) {
             return Float.NaN;
         }
@@ -134,20 +153,26 @@ final class GridRaster implements AutoCloseable {
         int by = row / bh;
         int key = by * blocksAcross + bx;
         float[] b;
-        if (key == lastKey) {
-            b = lastBlock;
+        if (key == cur.key) {
+            b = cur.block;
         } else {
-            b = blocks[key];
-            if (b == null) {
-                b = load(bx, by, key);
-            }
-            lastUse[key] = ++clock;
-            lastKey = key;
-            lastBlock = b;
+            b = block(bx, by, key);
+            cur.key = key;
+            cur.block = b;
         }
         int x0 = bx * bw;
         int w = Math.min(bw, width - x0);
         return b[(row - by * bh) * w + (col - x0)];
+    }
+
+    /** @return the decoded block, read into the cache when it is not there; a block's values never change */
+    private synchronized float[] block(int bx, int by, int key) {
+        float[] b = blocks[key];
+        if (b == null) {
+            b = load(bx, by, key);
+        }
+        lastUse[key] = ++clock;
+        return b;
     }
 
     private float[] load(int bx, int by, int key) {
@@ -190,10 +215,6 @@ final class GridRaster implements AutoCloseable {
         int key = resident[oldest];
         blocks[key] = null;
         resident[oldest] = resident[--residentCount];
-        if (key == lastKey) {
-            lastKey = -1;
-            lastBlock = null;
-        }
     }
 
     /** @return the value at the pixel holding the continuous pixel coordinate */
@@ -201,8 +222,20 @@ final class GridRaster implements AutoCloseable {
         return value((int) Math.floor(col + 0.5), (int) Math.floor(row + 0.5));
     }
 
+    /** As {@link #valueAt(double, double)} through the caller's cursor. */
+    float valueAt(Cursor cur, double col, double row) {
+        return value(cur, (int) Math.floor(col + 0.5), (int) Math.floor(row + 0.5));
+    }
+
     /** @return bilinear interpolation between the four surrounding pixel centres, NaN when one has no data */
     double bilinear(double col, double row) {
+        synchronized (this) {
+            return bilinear(own, col, row);
+        }
+    }
+
+    /** As {@link #bilinear(double, double)} through the caller's cursor; thread-safe with a cursor per thread. */
+    double bilinear(Cursor cur, double col, double row) {
         int c0 = (int) Math.floor(col);
         int r0 = (int) Math.floor(row);
         double fx = col - c0;
@@ -222,10 +255,10 @@ final class GridRaster implements AutoCloseable {
             r0 = height - 2;
             fy = 1;
         }
-        float v00 = value(c0, r0);
-        float v10 = value(c0 + 1, r0);
-        float v01 = value(c0, r0 + 1);
-        float v11 = value(c0 + 1, r0 + 1);
+        float v00 = value(cur, c0, r0);
+        float v10 = value(cur, c0 + 1, r0);
+        float v01 = value(cur, c0, r0 + 1);
+        float v11 = value(cur, c0 + 1, r0 + 1);
         double top = v00 + (v10 - v00) * fx;
         double bottom = v01 + (v11 - v01) * fx;
         return top + (bottom - top) * fy;
@@ -318,18 +351,18 @@ final class GridRaster implements AutoCloseable {
     }
 
     /** @return pixels decoded so far (each decode of a block counts, re-reads after eviction too) */
-    long pixelsDecoded() {
+    synchronized long pixelsDecoded() {
         return pixelsDecoded;
     }
 
     /** Drops every cached block (the raster stays open). */
-    void clearCache() {
+    synchronized void clearCache() {
         for (int i = 0; i < residentCount; i++) {
             blocks[resident[i]] = null;
         }
         residentCount = 0;
-        lastKey = -1;
-        lastBlock = null;
+        own.key = -1;
+        own.block = null;
     }
 
     @Override

@@ -5,6 +5,9 @@ package org.robustroute.terrain;
  * an off-road edge, at full raster resolution: every class pixel it crosses must be buildable and the DEM must
  * have data along it. Gives the most restrictive class crossed, whether it crosses water and the largest
  * cross-slope sampled at the DEM's pixel spacing.
+ * <p>
+ * An instance reads the rasters through cursors of its own ({@link GridRaster.Cursor}): threads that check
+ * segments at once each use their own instance ({@link #forAnotherThread()}).
  */
 final class SegmentValidator {
     /**
@@ -31,6 +34,9 @@ final class SegmentValidator {
     /** Smallest pixel size of the class rasters and of the DEM rasters, metres. */
     private final double classStepM;
     private final double demStepM;
+    /** This instance's places in the block caches of the class rasters and of the DEM rasters. */
+    private final GridRaster.Cursor[] classCursors;
+    private final GridRaster.Cursor[] demCursors;
 
     SegmentValidator(TerrainGrid grid, ElevationSource dem, ClassSource classes, TerrainParams p) {
         this.dem = dem;
@@ -40,6 +46,8 @@ final class SegmentValidator {
         this.ky = grid.ky;
         this.classStepM = minPixelM(classes);
         this.demStepM = dem == null ? Double.NaN : minPixelM(dem);
+        this.classCursors = cursors(classes);
+        this.demCursors = cursors(dem);
         if (dem == null) {
             demJacobian = null;
         } else {
@@ -54,6 +62,32 @@ final class SegmentValidator {
                         (pts[4] - pts[0]) / d, (pts[5] - pts[1]) / d};
             }
         }
+    }
+
+    private SegmentValidator(SegmentValidator v) {
+        this.dem = v.dem;
+        this.classes = v.classes;
+        this.p = v.p;
+        this.kx = v.kx;
+        this.ky = v.ky;
+        this.demJacobian = v.demJacobian;
+        this.classStepM = v.classStepM;
+        this.demStepM = v.demStepM;
+        this.classCursors = cursors(classes);
+        this.demCursors = cursors(dem);
+    }
+
+    /** @return a validator giving the same answers, with cursors of its own, for use on another thread */
+    SegmentValidator forAnotherThread() {
+        return new SegmentValidator(this);
+    }
+
+    private static GridRaster.Cursor[] cursors(RasterLayer layer) {
+        GridRaster.Cursor[] c = new GridRaster.Cursor[layer == null ? 0 : layer.rasters.size()];
+        for (int i = 0; i < c.length; i++) {
+            c[i] = new GridRaster.Cursor();
+        }
+        return c;
     }
 
     /** @return the largest pixel side of the layer's rasters, metres (1 when unknown) */
@@ -89,7 +123,7 @@ final class SegmentValidator {
                      double lonA, double latA, double lonB, double latB, double ux, double uy) {
         ClassWalk walk = new ClassWalk(p);
         boolean ok = ca >= 0 && ca == cb
-                ? walkClasses(walk, classes.rasters.get(ca), cax, cay, cbx, cby)
+                ? walkClasses(walk, classes.rasters.get(ca), classCursors[ca], cax, cay, cbx, cby)
                 : sampleClasses(walk, lonA, latA, lonB, latB);
         if (!ok || dem == null) {
             return walk.segment(Float.NaN);
@@ -144,9 +178,11 @@ final class SegmentValidator {
     }
 
     /** Checks every class pixel the segment touches ({@link Supercover}, corners included). */
-    private static boolean walkClasses(ClassWalk walk, GridRaster r, double ax, double ay, double bx, double by) {
+    private static boolean walkClasses(ClassWalk walk, GridRaster r, GridRaster.Cursor cur, double ax, double ay,
+                                       double bx, double by) {
         // shift so that pixel (c, r), centred on integer coordinates, covers [c, c + 1)
-        return Supercover.walk(ax + 0.5, ay + 0.5, bx + 0.5, by + 0.5, (c, row) -> walk.accept(r.value(c, row)));
+        return Supercover.walk(ax + 0.5, ay + 0.5, bx + 0.5, by + 0.5,
+                (c, row) -> walk.accept(r.value(cur, c, row)));
     }
 
     /** Fallback where the two ends lie in different class rasters: samples at a quarter of the pixel size. */
@@ -166,6 +202,7 @@ final class SegmentValidator {
     /** Heights along the segment at the DEM's pixel spacing; cross-slope from the heights one pixel aside. */
     private Segment profile(ClassWalk walk, int ri, double ax, double ay, double bx, double by, double ux, double uy) {
         GridRaster r = dem.rasters.get(ri);
+        GridRaster.Cursor cur = demCursors[ri];
         double[] jac = demJacobian[ri];
         // perpendicular (left) of the direction in the metric frame, mapped to pixel space
         double nxm = -uy;
@@ -183,12 +220,12 @@ final class SegmentValidator {
             double t = (double) k / n;
             double c = ax + (bx - ax) * t;
             double rr = ay + (by - ay) * t;
-            double z = r.bilinear(c, rr);
+            double z = r.bilinear(cur, c, rr);
             if (Double.isNaN(z)) {
                 return walk.refuse("no elevation");
             }
-            double zl = r.bilinear(c + pc, rr + pr);
-            double zr = r.bilinear(c - pc, rr - pr);
+            double zl = r.bilinear(cur, c + pc, rr + pr);
+            double zr = r.bilinear(cur, c - pc, rr - pr);
             if (!Double.isNaN(zl) && !Double.isNaN(zr)) {
                 // central difference across the segment: (z_left - z_right) / (2 h)
                 maxCross = Math.max(maxCross, Math.abs(zl - zr) / (2 * h));

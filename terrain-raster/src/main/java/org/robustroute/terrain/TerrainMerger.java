@@ -6,6 +6,13 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.TreeMap;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.concurrent.atomic.AtomicInteger;
 import org.robustroute.graph.DataException;
 import org.robustroute.graph.EdgeKind;
 import org.robustroute.graph.Graph;
@@ -34,7 +41,8 @@ import org.robustroute.graph.util.Checksums;
  *   link validated like a terrain edge.</li>
  * </ul>
  * Rasters are read through their block caches in row order, so memory stays bounded by the caches plus the
- * graph itself. Elevation and classes may have different grids and CRSs: every position is transformed from
+ * graph itself. An implicit grid's edges are checked on two threads where there are two cores: after all its
+ * nodes are made, so the rasters are read twice in row order, and with the same result bit for bit. Elevation and classes may have different grids and CRSs: every position is transformed from
  * longitude/latitude into each raster's own pixel grid.
  */
 public final class TerrainMerger {
@@ -67,9 +75,14 @@ public final class TerrainMerger {
     private final Map<Integer, Long> unknownCodes = new TreeMap<>();
     private final Representation representation;
     private TerrainCells cells;
+    /** Threads that check the terrain edges of an implicit grid at once (edge records are made on one). */
+    private final int threads;
+    /** The merge thread's places in the class and DEM block caches, for locating the nodes. */
+    private final GridRaster.Cursor[] classCursors;
+    private final GridRaster.Cursor[] demCursors;
 
     private TerrainMerger(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams p, Progress progress,
-                          Representation representation) {
+                          Representation representation, int threads) {
         this.representation = representation;
         this.roads = roads;
         this.dem = dem;
@@ -78,6 +91,17 @@ public final class TerrainMerger {
         this.progress = progress == null ? Progress.NONE : progress;
         this.builder = GraphBuilder.from(roads);
         this.edges = new OffroadEdges(builder);
+        this.threads = threads;
+        this.classCursors = cursors(classes);
+        this.demCursors = cursors(dem);
+    }
+
+    private static GridRaster.Cursor[] cursors(RasterLayer layer) {
+        GridRaster.Cursor[] c = new GridRaster.Cursor[layer == null ? 0 : layer.rasters.size()];
+        for (int i = 0; i < c.length; i++) {
+            c[i] = new GridRaster.Cursor();
+        }
+        return c;
     }
 
     /**
@@ -87,7 +111,8 @@ public final class TerrainMerger {
      * @param dem      elevation rasters, or null for a graph without heights (grades NaN)
      * @param classes  land-class rasters (see {@link OsmLandcover} to derive them from the OSM file)
      * @param params   grid settings
-     * @param progress receives "terrain rows", "links" and "assembling graph" progress; may cancel
+     * @param progress receives "terrain rows", "terrain edges" (an implicit grid's, checked on two threads), "links"
+     *                 and "assembling graph" progress; may cancel
      * @return the merged graph and a report
      * @throws DataException when the rasters do not overlap the area, naming both extents
      */
@@ -103,10 +128,21 @@ public final class TerrainMerger {
      */
     public static MergeResult merge(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams params,
                                     Progress progress, Representation representation) {
+        return merge(roads, dem, classes, params, progress, representation,
+                Math.max(1, Math.min(2, Runtime.getRuntime().availableProcessors())));
+    }
+
+    /**
+     * As {@link #merge(Graph, ElevationSource, ClassSource, TerrainParams, Progress, Representation)}, checking
+     * an implicit grid's edges on the given number of threads (1: interleaved with the rows' nodes, the reference
+     * the tests compare the threaded merge with).
+     */
+    static MergeResult merge(Graph roads, ElevationSource dem, ClassSource classes, TerrainParams params,
+                             Progress progress, Representation representation, int threads) {
         if (classes == null) {
             throw new IllegalArgumentException("a class source is required; derive one with OsmLandcover");
         }
-        return new TerrainMerger(roads, dem, classes, params, progress, representation).run();
+        return new TerrainMerger(roads, dem, classes, params, progress, representation, threads).run();
     }
 
     private MergeResult run() {
@@ -159,7 +195,7 @@ public final class TerrainMerger {
         return new MergeResult(g, report);
     }
 
-    private void countUnknown(GridRaster r, float[] values, int count) {
+    private synchronized void countUnknown(GridRaster r, float[] values, int count) {
         for (int i = 0; i < count; i++) {
             float v = values[i];
             if (!Float.isNaN(v) && !p.isKnown((int) v)) {
@@ -203,6 +239,9 @@ public final class TerrainMerger {
         double[] row = new double[2 * nx];
         int[] idx = new int[nx];
         double[] px = new double[2 * nx];
+        if (cells != null && threads > 1) {
+            return buildGridInParallel(grid, validator, offsets, row, idx, px);
+        }
         Map<String, Long> rejected = new TreeMap<>();
         int nodes = 0;
         long made = 0;
@@ -218,6 +257,81 @@ public final class TerrainMerger {
             progress.update("terrain rows", Math.min(j + 1, ny), ny);
         }
         return new GridEdges(nodes, made, rejected);
+    }
+
+    /**
+     * The implicit grid's nodes, then its edges on {@link #threads} threads: all rows' nodes first, on this thread
+     * (ids and heights in row order), then the rows' edges, handed out in order so that the threads read the same
+     * part of the rasters; each thread checks with a validator of its own. A cell's edge slots belong to the row it
+     * is in, so the threads write apart, and the grid is the same as the one-thread merge's bit for bit.
+     */
+    private GridEdges buildGridInParallel(TerrainGrid grid, SegmentValidator validator, int[][] offsets,
+                                          double[] row, int[] idx, double[] px) {
+        int ny = grid.ny;
+        int nodes = 0;
+        for (int j = 0; j < ny; j++) {
+            progress.checkCancelled();
+            nodes += computeRow(grid, j, row, idx, px);
+            progress.update("terrain rows", j + 1, ny);
+        }
+        AtomicInteger next = new AtomicInteger();
+        AtomicInteger done = new AtomicInteger();
+        ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
+            Thread t = new Thread(r, "terrain edges");
+            t.setDaemon(true);
+            return t;
+        });
+        List<Future<GridEdges>> parts = new ArrayList<>();
+        try {
+            for (int t = 0; t < threads; t++) {
+                SegmentValidator v = t == 0 ? validator : validator.forAnotherThread();
+                parts.add(pool.submit(() -> {
+                    Map<String, Long> rejected = new TreeMap<>();
+                    long made = 0;
+                    for (int j = next.getAndIncrement(); j < ny && !progress.isCancelled();
+                         j = next.getAndIncrement()) {
+                        made += edgesFromRow(grid, v, j, offsets, rejected);
+                        done.incrementAndGet();
+                    }
+                    return new GridEdges(0, made, rejected);
+                }));
+            }
+            long made = 0;
+            Map<String, Long> rejected = new TreeMap<>();
+            for (Future<GridEdges> f : parts) {
+                GridEdges e = waitFor(f, done, ny);
+                made += e.edges();
+                e.rejected().forEach((k, n) -> rejected.merge(k, n, Long::sum));
+            }
+            progress.checkCancelled();
+            return new GridEdges(nodes, made, rejected);
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    /** Waits for a part of the edge rows, reporting "terrain edges" progress meanwhile. */
+    private GridEdges waitFor(Future<GridEdges> f, AtomicInteger done, int ny) {
+        try {
+            while (true) {
+                progress.update("terrain edges", done.get(), ny);
+                try {
+                    return f.get(200, TimeUnit.MILLISECONDS);
+                } catch (TimeoutException e) {
+                    progress.checkCancelled();
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new Progress.CancelledException();
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException re) {
+                throw re;
+            }
+            throw new IllegalStateException(e.getCause());
+        } finally {
+            progress.update("terrain edges", done.get(), ny);
+        }
     }
 
     /** Locates row j in the rasters and makes its terrain nodes; returns how many. */
@@ -249,7 +363,8 @@ public final class TerrainMerger {
             if (grid.cIdx[g] < 0) {
                 continue;
             }
-            float v = classes.rasters.get(grid.cIdx[g]).valueAt(grid.cPx[g], grid.cPy[g]);
+            int ci = grid.cIdx[g];
+            float v = classes.rasters.get(ci).valueAt(classCursors[ci], grid.cPx[g], grid.cPy[g]);
             if (Float.isNaN(v) || !p.isBuildable((int) v)) {
                 continue;
             }
@@ -258,7 +373,8 @@ public final class TerrainMerger {
                 if (grid.dIdx[g] < 0) {
                     continue;
                 }
-                z = (float) dem.rasters.get(grid.dIdx[g]).bilinear(grid.dPx[g], grid.dPy[g]);
+                int di = grid.dIdx[g];
+                z = (float) dem.rasters.get(di).bilinear(demCursors[di], grid.dPx[g], grid.dPy[g]);
                 if (Float.isNaN(z)) {
                     continue;
                 }

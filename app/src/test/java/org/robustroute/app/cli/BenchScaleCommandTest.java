@@ -36,8 +36,12 @@ class BenchScaleCommandTest {
                 .containsPattern("\"file_bytes_per_cell\":[0-9]{1,3}\\.");
 
         // the preprocessing split into its phases, in order, adding up to preprocess_s
-        String[] phases = {"setup", "terrain_rows", "links", "assembling_graph", "landmark_metric", "landmarks",
-                "writing_graph_file"};
+        // (on two or more cores the grid's edges are checked on two threads, a phase of their own)
+        String[] phases = Runtime.getRuntime().availableProcessors() > 1
+                ? new String[]{"setup", "terrain_rows", "terrain_edges", "links", "assembling_graph", "landmark_metric",
+                        "landmarks", "writing_graph_file"}
+                : new String[]{"setup", "terrain_rows", "links", "assembling_graph", "landmark_metric", "landmarks",
+                        "writing_graph_file"};
         double sum = 0;
         int at = -1;
         for (String ph : phases) {
