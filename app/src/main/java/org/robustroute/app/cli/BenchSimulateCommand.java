@@ -75,7 +75,8 @@ public final class BenchSimulateCommand implements Callable<Integer> {
         LocationIndex index = new LocationIndex(g);
         Snap a = RouteCommand.snap(index, setup.weighting, "--from", from, setup.routing);
         Snap b = RouteCommand.snap(index, setup.weighting, "--to", to, setup.routing);
-        EdgePath route = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
+        EdgePath route = new Router(setup.weighting, setup.routing.algorithm(),
+                setup.routing.activeLandmarks()).route(a, b);
         if (route == null || route.isEmpty()) {
             throw new org.robustroute.graph.DataException("no route from " + from + " to " + to + " in "
                     + graph.file());

@@ -153,7 +153,7 @@ public final class RouteCommand implements Callable<Integer> {
             printRobustEnough(points.get(0), points.get(1));
             return 0;
         }
-        Router router = new Router(w, kind);
+        Router router = new Router(w, kind, rc.activeLandmarks());
         EdgePath p = router.routeVia(points);
         if (p == null) {
             throw new DataException("no route from " + endpoints.from() + " to " + endpoints.to()

@@ -198,7 +198,8 @@ public final class SimulateCommand implements Callable<Integer> {
                 }
             }
         } else {
-            EdgePath p = new Router(setup.weighting, setup.routing.algorithm()).route(a, b);
+            EdgePath p = new Router(setup.weighting, setup.routing.algorithm(),
+                    setup.routing.activeLandmarks()).route(a, b);
             if (p != null) {
                 paths.add(p);
                 labels.add("best");

@@ -181,7 +181,7 @@ final class ConditionsController {
         return () -> {
             RoutingConfig rc = RoutingConfig.load(cs);
             return new RoutePlanner(g, lookup, factory.get().create(g), rc.algorithm(), rc.snapMaxDistanceM())
-                    .withAlternativeParams(AlternativeConfig.load(cs));
+                    .withAlternativeParams(AlternativeConfig.load(cs)).withActiveLandmarks(rc.activeLandmarks());
         };
     }
 

@@ -22,6 +22,7 @@ import org.robustroute.graph.alt.AlternativeRoutes;
 import org.robustroute.graph.alt.AlternativeSet;
 import org.robustroute.graph.routing.AlgorithmKind;
 import org.robustroute.graph.routing.EdgePath;
+import org.robustroute.graph.routing.Landmarks;
 import org.robustroute.graph.routing.Router;
 import org.robustroute.graph.routing.Snap;
 
@@ -37,6 +38,7 @@ public final class RoutePlanner {
     private final double snapMaxM;
     private final AlgorithmKind algorithm;
     private AlternativeParams alternativeParams = AlternativeParams.defaults();
+    private int activeLandmarks = Landmarks.MAX_COUNT;
 
     /**
      * @param snapMaxM a point farther than this from every edge is refused, metres
@@ -48,6 +50,16 @@ public final class RoutePlanner {
         this.weighting = weighting;
         this.algorithm = algorithm;
         this.snapMaxM = snapMaxM;
+    }
+
+    /**
+     * @param count how many landmarks a landmark search evaluates per query ({@code routing.yaml}
+     *              {@code landmarks_active}); all of them unless set
+     * @return this planner
+     */
+    public RoutePlanner withActiveLandmarks(int count) {
+        activeLandmarks = count;
+        return this;
     }
 
     /** @return this planner with other alternative-route parameters */
@@ -93,7 +105,7 @@ public final class RoutePlanner {
             snaps.add(snap(checkpoints.get(i), role));
         }
         Weighting w = at(snaps.toArray(new Snap[0]));
-        Router router = new Router(w, algorithm);
+        Router router = new Router(w, algorithm, activeLandmarks);
         List<EdgePath> legs = router.routeLegs(snaps);
         if (legs == null) {
             for (int i = 1; i < snaps.size(); i++) {

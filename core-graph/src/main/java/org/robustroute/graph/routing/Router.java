@@ -13,8 +13,17 @@ public final class Router {
     private final Weighting weighting;
     private final RoutingAlgorithm algorithm;
 
+    /** A router whose landmark searches evaluate all the graph's landmarks. */
     public Router(Weighting weighting, AlgorithmKind kind) {
         this(weighting, kind.create(weighting));
+    }
+
+    /**
+     * @param activeLandmarks how many landmarks {@code alt} and {@code bialt} evaluate per query, those that bound
+     *                        its cost best ({@link RoutingConfig#activeLandmarks()}); the others ignore it
+     */
+    public Router(Weighting weighting, AlgorithmKind kind, int activeLandmarks) {
+        this(weighting, kind.create(weighting, activeLandmarks));
     }
 
     public Router(Weighting weighting, RoutingAlgorithm algorithm) {
