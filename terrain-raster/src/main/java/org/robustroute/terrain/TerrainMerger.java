@@ -21,6 +21,7 @@ import org.robustroute.graph.NodeKind;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.TerrainCells;
 import org.robustroute.graph.util.Checksums;
+import org.robustroute.graph.util.TaskFailures;
 
 /**
  * Merges a road graph with an off-road terrain grid built from an elevation raster and a land-class raster.
@@ -325,10 +326,7 @@ public final class TerrainMerger {
             Thread.currentThread().interrupt();
             throw new Progress.CancelledException();
         } catch (ExecutionException e) {
-            if (e.getCause() instanceof RuntimeException re) {
-                throw re;
-            }
-            throw new IllegalStateException(e.getCause());
+            throw TaskFailures.unwrap(e);
         } finally {
             progress.update("terrain edges", done.get(), ny);
         }

@@ -9,6 +9,7 @@ import org.robustroute.graph.routing.RoutingConfig;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.Vehicle;
 import org.robustroute.robustness.config.VehicleLoader;
+import org.robustroute.graph.util.TaskFailures;
 
 /**
  * The config files the route command reads before it routes, read in the order the command uses them: routing,
@@ -76,13 +77,7 @@ record RouteSettings(ConfigSource source, RoutingConfig routing, RoadSpeeds road
                 Thread.currentThread().interrupt();
                 throw new IllegalStateException("interrupted while reading the settings", e);
             } catch (ExecutionException e) {
-                if (e.getCause() instanceof RuntimeException r) {
-                    throw r;
-                }
-                if (e.getCause() instanceof Error err) {
-                    throw err;
-                }
-                throw new IllegalStateException(e.getCause());
+                throw TaskFailures.unwrap(e);
             }
         }
     }

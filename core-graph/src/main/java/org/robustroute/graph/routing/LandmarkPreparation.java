@@ -9,6 +9,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.Progress;
+import org.robustroute.graph.util.TaskFailures;
 
 /**
  * The landmark preparation: chooses the landmarks of a graph and computes their distances on the lower-bound metric
@@ -107,10 +108,7 @@ public final class LandmarkPreparation {
             Thread.currentThread().interrupt();
             throw new Progress.CancelledException();
         } catch (ExecutionException e) {
-            if (e.getCause() instanceof RuntimeException re) {
-                throw re;
-            }
-            throw new IllegalStateException(e.getCause());
+            throw TaskFailures.unwrap(e);
         } finally {
             pool.shutdownNow();
         }

@@ -13,6 +13,7 @@ import java.util.concurrent.atomic.AtomicLong;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
 import org.robustroute.graph.routing.EdgePath;
+import org.robustroute.graph.util.TaskFailures;
 
 /**
  * Places roadblocks along routes and measures what each costs (DESIGN.md, section Simulation): sample points
@@ -199,14 +200,7 @@ public final class RoadblockSimulator {
                 throw new Progress.CancelledException();
             } catch (ExecutionException e) {
                 stop.set(true);
-                Throwable c = e.getCause();
-                if (c instanceof RuntimeException re) {
-                    throw re;
-                }
-                if (c instanceof Error er) {
-                    throw er;
-                }
-                throw new IllegalStateException(c);
+                throw TaskFailures.unwrap(e);
             }
         }
     }
