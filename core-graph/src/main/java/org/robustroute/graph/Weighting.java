@@ -40,4 +40,13 @@ public interface Weighting {
     default boolean gridCostByClass() {
         return false;
     }
+
+    /**
+     * @return a weighting of the same graph under which no edge costs more than under this one (this one only adds
+     * to its costs or closes edges), so that a lower bound of it bounds this one too; null, the safe default, when
+     * there is none
+     */
+    default Weighting atLeast() {
+        return null;
+    }
 }

@@ -52,4 +52,13 @@ final class TradeOffWeighting implements Weighting {
     public String name() {
         return base.name() + "+risk";
     }
+
+    /**
+     * @return the base weighting when the time counts at least fully ({@code timeFactor >= 1}): the risk is never
+     * negative, so no edge is cheaper here than there (in floating point too: rounding is monotonic); else null
+     */
+    @Override
+    public Weighting atLeast() {
+        return timeFactor >= 1 && riskFactor >= 0 ? base : null;
+    }
 }

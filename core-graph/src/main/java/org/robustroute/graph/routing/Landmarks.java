@@ -11,7 +11,6 @@ import org.robustroute.graph.Graph;
 import org.robustroute.graph.GridEdgeClasses;
 import org.robustroute.graph.Progress;
 import org.robustroute.graph.Weighting;
-import org.robustroute.graph.rules.RulesWeighting;
 
 /**
  * Landmark distances for goal-directed exact search (ALT: A*, landmarks and the triangle inequality; Goldberg and
@@ -153,8 +152,9 @@ public final class Landmarks {
         boolean ok;
         if (g.nodeCount() != nodeCount) {
             ok = false;
-        } else if (w instanceof RulesWeighting r && admits(r.base())) {
-            // road rules only close edges, and a closed edge (+Infinity) is never too cheap
+        } else if (w.atLeast() != null && w.atLeast().graph() == g && admits(w.atLeast())) {
+            // no edge is cheaper under w than under a weighting the bound holds for: road rules only close edges,
+            // a time-and-risk trade-off only adds risk to the time
             ok = true;
         } else {
             int explicit = g.explicitEdgeCount();

@@ -35,6 +35,12 @@ public final class RulesWeighting implements Weighting {
         return base;
     }
 
+    /** @return the weighting the rules wrap: rules only close edges (+Infinity), they never make one cheaper */
+    @Override
+    public Weighting atLeast() {
+        return base;
+    }
+
     public RuleVerdicts verdicts() {
         return verdicts;
     }
