@@ -24,6 +24,7 @@ import org.robustroute.graph.rules.RulesWeighting;
 import org.robustroute.robustness.Conditions;
 import org.robustroute.robustness.ConditionsWeighting;
 import org.robustroute.robustness.config.VehicleLoader;
+import org.robustroute.graph.routing.AdmissibilityReference;
 
 /**
  * What the route command works out before its search, on the real grid graph of North Bayreuth east of
@@ -139,11 +140,7 @@ class RouteSetupNorthBayreuthTest {
                 verdicts.get(0)), new RulesWeighting(tooFast, verdicts.get(1)).withAllDestinationsOpen(), conditions);
         int admitted = 0;
         for (Weighting w : all) {
-            boolean want = true;
-            for (int e = 0; e < g.edgeCount() && want; e++) {
-                int b = g.isEdge(e) ? bound.boundMs(g, e) : 0;
-                want = b == 0 || w.weight(e) * 1000 >= b + 1;
-            }
+            boolean want = AdmissibilityReference.everyEdge(w, bound);
             assertThat(l.admits(w)).as(w.name()).isEqualTo(want);
             admitted += want ? 1 : 0;
         }

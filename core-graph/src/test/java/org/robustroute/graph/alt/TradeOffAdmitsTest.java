@@ -9,6 +9,7 @@ import org.robustroute.graph.FastestWeighting;
 import org.robustroute.graph.Graph;
 import org.robustroute.graph.TestGraphs;
 import org.robustroute.graph.Weighting;
+import org.robustroute.graph.routing.AdmissibilityReference;
 import org.robustroute.graph.routing.Landmarks;
 import org.robustroute.graph.routing.LowerBoundSpeeds;
 
@@ -24,16 +25,7 @@ class TradeOffAdmitsTest {
 
     /** The reference: every edge id against its bound, with the check's millisecond of slack. */
     private static boolean everyEdge(Weighting w) {
-        Graph g = w.graph();
-        for (int e = 0; e < g.edgeCount(); e++) {
-            if (g.isEdge(e)) {
-                int b = BOUND.boundMs(g, e);
-                if (b != 0 && !(w.weight(e) * 1000 >= b + 1)) {
-                    return false;
-                }
-            }
-        }
-        return true;
+        return AdmissibilityReference.everyEdge(w, BOUND);
     }
 
     @Test

@@ -34,16 +34,7 @@ class LandmarksGridAdmitsTest {
 
     /** The check as it was: every edge id, in order. */
     private static boolean everyEdge(Weighting w) {
-        Graph g = w.graph();
-        for (int e = 0; e < g.edgeCount(); e++) {
-            if (g.isEdge(e)) {
-                int b = BOUND.boundMs(g, e);
-                if (b != 0 && !(w.weight(e) * 1000 >= b + 1)) {
-                    return false;
-                }
-            }
-        }
-        return true;
+        return AdmissibilityReference.everyEdge(w, BOUND);
     }
 
     private static Landmarks landmarks(Graph g) {
